@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.25)
+project(p5sim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAPSTONE REQUIRED IMPORTED_TARGET capstone)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_program(NASM_EXECUTABLE nasm REQUIRED)
+
+# Where user code is loaded; shared by the CLI, the build-time assembly and the tests.
+set(P5SIM_LOAD_ADDRESS 0x00400000)
+
+add_subdirectory(sim)
+add_subdirectory(asm)
+add_subdirectory(tools)
+
+option(P5SIM_BUILD_TESTS "Build the test suite" ON)
+if(P5SIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+option(P5SIM_BUILD_BENCH "Build the benchmarks" ON)
+if(P5SIM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,96 @@
+#pragma once
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "core/flags.h"
+#include "core/reg.h"
+#include "core/types.h"
+
+namespace p5 {
+
+enum class Op : uint8_t {
+#define P5_OP(name, ...) name,
+#include "decode/op_table.def"
+#undef P5_OP
+  Unsupported,  // decoded but not executable on a Pentium or not modelled; see Insn::problem
+  Invalid,      // the bytes do not decode
+};
+inline constexpr int kOpCount = static_cast<int>(Op::Invalid) + 1;
+std::string_view op_name(Op op);
+
+enum class Access : uint8_t { N = 0, R = 1, W = 2, RW = 3, A = 4 };
+constexpr bool reads(Access a) { return a == Access::R || a == Access::RW; }
+constexpr bool writes(Access a) { return a == Access::W || a == Access::RW; }
+
+// Condition codes in the order of their encoding (Jcc = 70+cc, SETcc = 0F 90+cc).
+enum class Cond : uint8_t { O, NO, B, AE, E, NE, BE, A, S, NS, P, NP, L, GE, LE, G, None };
+FlagSet flags_read_by(Cond c);
+
+// Operand shapes, as the pairing and clock tables distinguish them. "1" and "Cl" are the
+// shift-count encodings (D0/D1 and D2/D3) that the Pentium times differently from an
+// immediate count.
+enum class Form : uint8_t {
+  None, R, M, I, Rel, RR, RM, MR, RI, MI, R1, M1, RCl, MCl, RRI, RMI, MRI, RRCl, MRCl, Other
+};
+std::string_view form_name(Form f);
+
+enum class OperandKind : uint8_t { None, Reg, Mem, Imm };
+
+struct MemRef {
+  uint8_t base = kNoGpr;
+  uint8_t index = kNoGpr;
+  uint8_t scale = 1;
+  int32_t disp = 0;
+};
+
+struct Operand {
+  OperandKind kind = OperandKind::None;
+  uint8_t size = 0;  // bytes
+  Access access = Access::N;
+  RegRef reg;
+  MemRef mem;
+  uint32_t imm = 0;  // already truncated to the operand's size
+};
+
+enum class Rep : uint8_t { None, Rep, Repe, Repne };
+
+// One static instruction, decoded once and never changed: everything execution and timing
+// need to know about it without looking at the bytes again.
+struct Insn {
+  Addr addr = 0;
+  uint8_t length = 0;
+  uint8_t prefix_count = 0;  // counted from the raw bytes
+  bool has_0f = false;       // opcode starts with 0F (two-byte opcode map)
+  std::array<uint8_t, 15> bytes{};
+
+  Op op = Op::Invalid;
+  Form form = Form::None;
+  Cond cond = Cond::None;
+  Rep rep = Rep::None;
+  uint8_t op_size = 4;  // operand-size attribute in bytes (1, 2 or 4)
+  uint8_t operand_count = 0;
+  std::array<Operand, 3> operands{};
+
+  RegSet regs_read;     // explicit and implicit, address registers included
+  RegSet regs_written;
+  RegSet addr_regs;     // used for address generation (base and index)
+  FlagSet flags_read;
+  FlagSet flags_written;
+  FlagSet flags_undefined;
+
+  bool reads_memory = false;
+  bool writes_memory = false;
+  bool is_branch = false;    // any control transfer
+  bool is_indirect = false;  // target from a register or memory
+  Addr branch_target = 0;    // direct branches only
+
+  std::string text;     // "add eax, ebx" as Capstone prints it
+  std::string problem;  // for Unsupported/Invalid: why
+
+  const Operand& operand(int i) const { return operands[static_cast<size_t>(i)]; }
+  bool executable() const { return op != Op::Unsupported && op != Op::Invalid; }
+  std::string hex_bytes() const;
+};
+
+}  // namespace p5

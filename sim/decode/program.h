@@ -1,0 +1,60 @@
+#pragma once
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "core/diag.h"
+#include "core/types.h"
+
+namespace p5 {
+
+// An assembled source file: the flat image, its labels and the address -> line map.
+class Program {
+ public:
+  struct LineStart {
+    Addr addr;
+    int line;  // 1-based line of the source file given to NASM
+  };
+
+  Program(std::string source_path, Addr origin, std::vector<uint8_t> image,
+          std::map<std::string, Addr> symbols, std::vector<LineStart> lines,
+          std::vector<std::string> source_text);
+
+  const std::string& source_path() const { return source_path_; }
+  Addr origin() const { return origin_; }
+  const std::vector<uint8_t>& image() const { return image_; }
+  Addr end() const { return origin_ + static_cast<Addr>(image_.size()); }
+  bool contains(Addr a) const { return a >= origin_ && a < end(); }
+  const std::map<std::string, Addr>& symbols() const { return symbols_; }
+  std::optional<Addr> symbol(const std::string& name) const;
+  // Source line whose listing entry covers addr; 0 outside the image.
+  int line_at(Addr addr) const;
+  // Text of a 1-based source line, trimmed; empty when out of range.
+  std::string source_line(int line) const;
+  // "file:line" for an address, for diagnostics.
+  std::string location(Addr addr) const;
+
+ private:
+  std::string source_path_;
+  Addr origin_;
+  std::vector<uint8_t> image_;
+  std::map<std::string, Addr> symbols_;
+  std::vector<LineStart> lines_;  // ascending addresses
+  std::vector<std::string> source_text_;
+};
+
+// Reads NASM's outputs for a source assembled at origin (see assemble()).
+std::variant<Program, Diag> load_nasm_output(const std::string& source_path, Addr origin,
+                                             const std::string& bin_path,
+                                             const std::string& map_path,
+                                             const std::string& listing_path);
+
+// Assembles a source file with NASM as 32-bit flat code at origin. The file must not set
+// its own origin or BITS; p5sim does (as if it began with `bits 32` and `org origin`).
+// NASM errors come back as a Diag with the file and line NASM reported.
+std::variant<Program, Diag> assemble(const std::string& source_path, Addr origin = kLoadAddress);
+
+}  // namespace p5

@@ -1,0 +1,70 @@
+#include "driver/run_report.h"
+
+#include <fmt/format.h>
+
+namespace p5 {
+namespace {
+
+constexpr struct {
+  uint32_t bit;
+  const char* name;
+} kFlagNames[] = {{eflags::CF, "cf"}, {eflags::PF, "pf"}, {eflags::AF, "af"},
+                  {eflags::ZF, "zf"}, {eflags::SF, "sf"}, {eflags::DF, "df"},
+                  {eflags::OF, "of"}};
+
+std::string flag_letters(uint32_t f) {
+  std::string out;
+  for (auto [bit, name] : kFlagNames) {
+    if (!out.empty()) out += ' ';
+    out += fmt::format("{}={}", name, (f & bit) ? 1 : 0);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string format_trace_line(const Program& program, const CpuState& after, const Step& s) {
+  const Insn& in = *s.insn;
+  std::string line = fmt::format("{:08x}  {:<24} {:<28}", in.addr, in.hex_bytes(), in.text);
+  for (uint8_t g = 0; g < kGprCount; ++g)
+    if (in.regs_written.has_gpr(g)) line += fmt::format(" {}={:08x}", gpr_name(g), after.gpr[g]);
+  for (int i = 0; i < s.fx.access_count; ++i) {
+    const MemAccess& a = s.fx.accesses[static_cast<size_t>(i)];
+    line += fmt::format(" [{} {:08x}:{}]", a.write ? "w" : "r", a.addr, a.size);
+  }
+  if (s.fx.branch_taken) line += fmt::format(" -> {:08x}", s.fx.next_eip);
+  const int src = program.line_at(in.addr);
+  if (src) line += fmt::format("  ; line {}", src);
+  return line;
+}
+
+std::string format_run_text(const CpuState& cpu, uint64_t steps, const Step& last) {
+  std::string out;
+  for (uint8_t g = 0; g < kGprCount; g += 4)
+    out += fmt::format("{}={:08x}  {}={:08x}  {}={:08x}  {}={:08x}\n", gpr_name(g), cpu.gpr[g],
+                       gpr_name(g + 1), cpu.gpr[g + 1u], gpr_name(g + 2), cpu.gpr[g + 2u],
+                       gpr_name(g + 3), cpu.gpr[g + 3u]);
+  out += fmt::format("eip={:08x}  eflags={:08x}  {}\n", cpu.eip, cpu.eflags,
+                     flag_letters(cpu.eflags));
+  out += fmt::format("instructions: {}\nexit: {}\n", steps, stop_reason_name(last.stop));
+  return out;
+}
+
+nlohmann::json run_json(const CpuState& cpu, uint64_t steps, const Step& last,
+                        const std::optional<Diag>& error) {
+  nlohmann::json regs;
+  for (uint8_t g = 0; g < kGprCount; ++g) regs[std::string(gpr_name(g))] = cpu.gpr[g];
+  regs["eip"] = cpu.eip;
+  nlohmann::json flags;
+  for (auto [bit, name] : kFlagNames) flags[name] = (cpu.eflags & bit) ? 1 : 0;
+  nlohmann::json exit = {{"reason", stop_reason_name(last.stop)}};
+  if (last.insn) exit["address"] = last.insn->addr;
+  if (error) {
+    exit["message"] = error->message;
+    exit["line"] = error->line;
+  }
+  return {{"registers", regs}, {"eflags", cpu.eflags}, {"flags", flags},
+          {"instructions", steps}, {"exit", exit}};
+}
+
+}  // namespace p5

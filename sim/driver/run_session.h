@@ -1,0 +1,53 @@
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "decode/program.h"
+#include "exec/executor.h"
+
+namespace p5 {
+
+struct RunOptions {
+  std::string file;
+  std::string entry;  // label; empty means `start` if defined, else the first byte
+  std::vector<std::pair<std::string, uint32_t>> regs;  // "eax" = value
+  std::vector<std::pair<Addr, std::string>> mem_files;  // load file contents at address
+  uint64_t max_steps = Executor::kDefaultStepLimit;
+  bool strict_memory = false;  // unmapped accesses fault instead of reading zero
+};
+
+// One functional run of an assembled file: memory laid out, registers set, entry entered.
+class RunSession {
+ public:
+  // Assembles and lays out the program; a Diag for bad input (exit code 2).
+  static std::variant<std::unique_ptr<RunSession>, Diag> create(const RunOptions& options);
+
+  Executor& executor() { return *executor_; }
+  const Program& program() const { return program_; }
+  Memory& memory() { return memory_; }
+  Addr entry() const { return entry_; }
+
+  // Runs to a stop, calling on_step for every executed step.
+  Step run(const std::function<void(const Step&)>& on_step = {});
+
+  // The user-facing error for an aborted run: the instruction, its bytes and source line.
+  Diag abort_diag(const Step& last) const;
+
+ private:
+  RunSession(Program program, Memory::Mode mode);
+
+  Program program_;
+  Memory memory_;
+  std::unique_ptr<Executor> executor_;
+  Addr entry_ = 0;
+};
+
+// Parses a register name for --reg: the 32-bit GPR names, case-insensitive.
+std::optional<Gpr> parse_gpr(std::string name);
+
+}  // namespace p5

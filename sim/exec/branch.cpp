@@ -1,0 +1,51 @@
+// Control transfer: JMP/Jcc/CALL/RET, LOOP/LOOPcc, JECXZ. Effects::next_eip starts as the
+// fall-through address; a taken branch replaces it.
+#include "exec/arith_flags.h"
+
+namespace p5 {
+namespace {
+
+Addr target_of(Context& c) {
+  return c.in.is_indirect ? c.read(0) : c.in.branch_target;
+}
+
+Addr fall_through(const Context& c) { return c.in.addr + c.in.length; }
+
+void loop_if(Context& c, bool extra_condition) {
+  const uint32_t ecx = c.cpu.reg(Gpr::Ecx) - 1;
+  c.set_gpr(Gpr::Ecx, ecx);
+  if (ecx != 0 && extra_condition) c.jump(c.in.branch_target);
+}
+
+}  // namespace
+
+void exec_Jmp(Context& c) {
+  const Addr t = target_of(c);
+  if (c.ok()) c.jump(t);
+}
+
+void exec_Jcc(Context& c) {
+  if (cond_holds(c.in.cond, c.cpu.eflags)) c.jump(c.in.branch_target);
+}
+
+void exec_Call(Context& c) {
+  const Addr t = target_of(c);
+  c.push(fall_through(c), 4);
+  if (c.ok()) c.jump(t);
+}
+
+void exec_Ret(Context& c) {
+  const Addr t = c.pop(4);
+  if (c.in.operand_count > 0) c.set_gpr(Gpr::Esp, c.cpu.reg(Gpr::Esp) + (c.read(0) & 0xFFFF));
+  if (c.ok()) c.jump(t);
+}
+
+void exec_Loop(Context& c) { loop_if(c, true); }
+void exec_Loope(Context& c) { loop_if(c, c.cpu.flag(eflags::ZF)); }
+void exec_Loopne(Context& c) { loop_if(c, !c.cpu.flag(eflags::ZF)); }
+
+void exec_Jecxz(Context& c) {
+  if (c.cpu.reg(Gpr::Ecx) == 0) c.jump(c.in.branch_target);
+}
+
+}  // namespace p5

@@ -1,0 +1,47 @@
+#pragma once
+#include <array>
+#include <cstdint>
+
+#include "core/flags.h"
+#include "core/types.h"
+
+namespace p5 {
+
+struct MemAccess {
+  Addr addr = 0;
+  uint8_t size = 0;  // bytes: 1, 2, 4 or 8
+  bool write = false;
+};
+
+// What one executed step did, beyond the register state: the timing model's input.
+struct Effects {
+  static constexpr int kMaxAccesses = 8;  // PUSHAD/POPAD touch eight dwords
+  std::array<MemAccess, kMaxAccesses> accesses;
+  uint8_t access_count = 0;
+  bool branch_taken = false;
+  // A REP string instruction runs one iteration per step; true while more iterations
+  // follow (EIP stays on the instruction).
+  bool rep_continues = false;
+  Addr next_eip = 0;
+  // Flags this step left undefined beyond the instruction's static set (the OF of a
+  // multi-bit shift, say).
+  FlagSet undefined_flags;
+};
+
+enum class StopReason : uint8_t {
+  None,
+  Returned,     // the entry routine returned to the sentinel address
+  Halted,       // HLT
+  StepLimit,    // the step limit was reached
+  MemoryFault,  // access to unmapped memory in strict mode
+  DivideError,  // #DE: divide by zero or quotient overflow
+  Unsupported,  // an instruction p5sim does not execute
+  InvalidOpcode,
+};
+std::string_view stop_reason_name(StopReason r);
+// Aborted runs exit with code 3 (simulation aborted) or 2 (unsupported input).
+inline bool is_abort(StopReason r) {
+  return r != StopReason::None && r != StopReason::Returned && r != StopReason::Halted;
+}
+
+}  // namespace p5

@@ -1,0 +1,84 @@
+#include "exec/executor.h"
+
+#include "exec/context.h"
+
+namespace p5 {
+namespace {
+
+using Handler = void (*)(Context&);
+constexpr Handler kHandlers[] = {
+#define P5_OP(name, ...) &exec_##name,
+#include "decode/op_table.def"
+#undef P5_OP
+};
+
+}  // namespace
+
+std::string_view stop_reason_name(StopReason r) {
+  switch (r) {
+    case StopReason::None: return "none";
+    case StopReason::Returned: return "returned";
+    case StopReason::Halted: return "hlt";
+    case StopReason::StepLimit: return "step_limit";
+    case StopReason::MemoryFault: return "memory_fault";
+    case StopReason::DivideError: return "divide_error";
+    case StopReason::Unsupported: return "unsupported_instruction";
+    case StopReason::InvalidOpcode: return "invalid_opcode";
+  }
+  return "?";
+}
+
+Executor::Executor(Memory& mem, MachineConfig config)
+    : mem_(mem), config_(std::move(config)), cache_(mem) {}
+
+void Executor::enter(Addr entry) {
+  cpu_.reg(Gpr::Esp) -= 4;
+  mem_.write(cpu_.reg(Gpr::Esp), 4, kReturnSentinel);
+  cpu_.eip = entry;
+}
+
+Step Executor::step() {
+  Step s;
+  if (cpu_.eip == kReturnSentinel) {
+    s.stop = StopReason::Returned;
+    return s;
+  }
+  if (steps_ >= step_limit_) {
+    s.stop = StopReason::StepLimit;
+    return s;
+  }
+  const Insn& in = cache_.at(cpu_.eip);
+  s.insn = &in;
+  if (!in.executable()) [[unlikely]] {
+    s.stop = in.op == Op::Invalid ? StopReason::InvalidOpcode : StopReason::Unsupported;
+    return s;
+  }
+  s.fx.next_eip = in.addr + in.length;
+  Context c{cpu_, mem_, in, s.fx, config_, clock_ ? *clock_ : steps_};
+  kHandlers[static_cast<int>(in.op)](c);
+  if (!c.ok()) [[unlikely]] {
+    s.stop = c.stop;
+    s.fault_addr = c.fault_addr;
+    if (c.stop == StopReason::Halted) {
+      cpu_.eip = s.fx.next_eip;
+      ++steps_;
+    }
+    return s;
+  }
+  cpu_.eip = s.fx.next_eip;
+  ++steps_;
+  if (!mem_.code_writes().empty()) [[unlikely]] {
+    for (const auto& w : mem_.code_writes()) cache_.invalidate(w.addr, w.size);
+    mem_.clear_code_writes();
+  }
+  return s;
+}
+
+Step Executor::run() {
+  for (;;) {
+    Step s = step();
+    if (s.stop != StopReason::None) return s;
+  }
+}
+
+}  // namespace p5

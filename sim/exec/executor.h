@@ -1,0 +1,57 @@
+#pragma once
+#include <cstdint>
+
+#include "core/machine_config.h"
+#include "exec/cpu_state.h"
+#include "exec/effects.h"
+#include "exec/predecode_cache.h"
+
+namespace p5 {
+
+// One executed step: the static instruction and what it did. insn is null when the run
+// stopped before an instruction could start (return to the sentinel, step limit).
+struct Step {
+  const Insn* insn = nullptr;
+  Effects fx;
+  StopReason stop = StopReason::None;
+  Addr fault_addr = 0;  // for MemoryFault
+};
+
+// Runs instructions one at a time. Owns the architectural state; nothing else writes it.
+class Executor {
+ public:
+  static constexpr uint64_t kDefaultStepLimit = 100'000'000;
+
+  Executor(Memory& mem, MachineConfig config);
+
+  CpuState& cpu() { return cpu_; }
+  const CpuState& cpu() const { return cpu_; }
+  Memory& memory() { return mem_; }
+  const MachineConfig& config() const { return config_; }
+
+  void set_step_limit(uint64_t limit) { step_limit_ = limit; }
+  uint64_t steps() const { return steps_; }
+  // RDTSC reads this counter when set (the simulated clock); otherwise the step count.
+  void set_clock(const uint64_t* cycles) { clock_ = cycles; }
+
+  // Pushes the sentinel return address and points EIP at entry.
+  void enter(Addr entry);
+
+  Step step();
+  // Steps until a stop; returns the last step.
+  Step run();
+
+  const Insn& insn_at(Addr addr) { return cache_.at(addr); }
+  uint64_t decode_count() const { return cache_.decode_count(); }
+
+ private:
+  Memory& mem_;
+  MachineConfig config_;
+  CpuState cpu_;
+  PredecodeCache cache_;
+  uint64_t steps_ = 0;
+  uint64_t step_limit_ = kDefaultStepLimit;
+  const uint64_t* clock_ = nullptr;
+};
+
+}  // namespace p5

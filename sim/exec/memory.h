@@ -1,0 +1,94 @@
+#pragma once
+#include <array>
+#include <cstdint>
+#include <cstring>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "core/types.h"
+
+namespace p5 {
+
+// Sparse, paged, little-endian 4 GiB address space. Pages are allocated on first write.
+// In sandbox mode an unmapped read returns zeros; in strict mode it is a fault, as is
+// any access to a page not mapped with map().
+class Memory {
+ public:
+  static constexpr uint32_t kPageBits = 12;
+  static constexpr uint32_t kPageSize = 1u << kPageBits;
+
+  enum class Mode : uint8_t { Sandbox, Strict };
+  explicit Memory(Mode mode = Mode::Sandbox);
+
+  Mode mode() const { return mode_; }
+  // Makes [addr, addr+size) accessible in strict mode (contents zero unless written).
+  void map(Addr addr, uint32_t size);
+  bool is_mapped(Addr addr) const { return page(addr) != nullptr; }
+
+  // Access of 1, 2, 4 or 8 bytes; false on a fault (nothing is written then).
+  bool read(Addr addr, unsigned size, uint64_t& out) const {
+    const Page* p = page(addr);
+    uint32_t off = addr & (kPageSize - 1);
+    if (p && off + size <= kPageSize) [[likely]] {
+      out = 0;
+      std::memcpy(&out, p->bytes.data() + off, size);
+      return true;
+    }
+    return read_slow(addr, size, out);
+  }
+  bool write(Addr addr, unsigned size, uint64_t value) {
+    Page* p = page(addr);
+    uint32_t off = addr & (kPageSize - 1);
+    if (p && off + size <= kPageSize) [[likely]] {
+      std::memcpy(p->bytes.data() + off, &value, size);
+      if (p->holds_code) [[unlikely]] note_code_write(addr, size);
+      return true;
+    }
+    return write_slow(addr, size, value);
+  }
+
+  // Bulk access for loading programs and reading results; faults are not checked here.
+  void write_block(Addr addr, std::span<const uint8_t> data);
+  void read_block(Addr addr, std::span<uint8_t> out) const;
+
+  // A page holding decoded code reports writes to it, so that the predecode cache can drop
+  // instructions the program has overwritten.
+  void mark_code(Addr addr);
+  struct CodeWrite {
+    Addr addr;
+    unsigned size;
+  };
+  std::span<const CodeWrite> code_writes() const { return code_writes_; }
+  void clear_code_writes() { code_writes_.clear(); }
+
+  // Every mapped page's base address, ascending: for comparing whole memories.
+  std::vector<Addr> page_addresses() const;
+
+ private:
+  struct Page {
+    std::array<uint8_t, kPageSize> bytes{};
+    bool holds_code = false;
+  };
+  static constexpr uint32_t kL1Bits = 10;  // 1024 directories of 1024 pages
+  using Directory = std::array<std::unique_ptr<Page>, 1u << kL1Bits>;
+
+  const Page* page(Addr addr) const {
+    const Directory* d = dirs_[addr >> (kPageBits + kL1Bits)].get();
+    return d ? (*d)[(addr >> kPageBits) & ((1u << kL1Bits) - 1)].get() : nullptr;
+  }
+  Page* page(Addr addr) {
+    Directory* d = dirs_[addr >> (kPageBits + kL1Bits)].get();
+    return d ? (*d)[(addr >> kPageBits) & ((1u << kL1Bits) - 1)].get() : nullptr;
+  }
+  Page& page_for_write(Addr addr);
+  bool read_slow(Addr addr, unsigned size, uint64_t& out) const;
+  bool write_slow(Addr addr, unsigned size, uint64_t value);
+  void note_code_write(Addr addr, unsigned size) { code_writes_.push_back({addr, size}); }
+
+  Mode mode_;
+  std::array<std::unique_ptr<Directory>, 1u << (32 - kPageBits - kL1Bits)> dirs_;
+  std::vector<CodeWrite> code_writes_;
+};
+
+}  // namespace p5

@@ -1,0 +1,33 @@
+#include "exec/predecode_cache.h"
+
+namespace p5 {
+
+const Insn*& PredecodeCache::slot_for(Addr addr) {
+  auto& dir = dirs_[addr >> 22];
+  if (!dir) dir = std::make_unique<std::array<std::unique_ptr<PageSlots>, 1024>>();
+  auto& page = (*dir)[(addr >> kPageBits) & 1023];
+  if (!page) page = std::make_unique<PageSlots>();
+  return (*page)[addr & ((1u << kPageBits) - 1)];
+}
+
+const Insn& PredecodeCache::decode_into_cache(Addr addr) {
+  std::array<uint8_t, 15> bytes{};
+  mem_.read_block(addr, bytes);
+  decodes_.push_back(decoder_.decode(addr, bytes));
+  const Insn& in = decodes_.back();
+  for (unsigned i = 0; i < in.length; ++i) mem_.mark_code(addr + i);
+  slot_for(addr) = &in;
+  return in;
+}
+
+void PredecodeCache::invalidate(Addr addr, unsigned size) {
+  // An instruction is at most 15 bytes, so only starts up to 14 bytes before can overlap.
+  for (Addr start = addr - 14; start != addr + size; ++start) {
+    const Insn* const* slot = lookup(start);
+    if (!slot || !*slot) continue;
+    const Insn& in = **slot;
+    if (start + in.length > addr) slot_for(start) = nullptr;
+  }
+}
+
+}  // namespace p5

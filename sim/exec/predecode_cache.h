@@ -1,0 +1,48 @@
+#pragma once
+#include <array>
+#include <deque>
+#include <memory>
+
+#include "decode/decoder.h"
+#include "exec/memory.h"
+
+namespace p5 {
+
+// Decoded instructions by address, decoded on first execution from the bytes in memory.
+// A write into a page holding code drops every entry the written bytes overlap, so
+// self-modifying code executes the new bytes. Dropped Insns stay alive: a step already
+// handed out keeps pointing at the instruction that ran.
+class PredecodeCache {
+ public:
+  explicit PredecodeCache(Memory& mem) : mem_(mem) {}
+
+  const Insn& at(Addr addr) {
+    const Insn* const* slot = lookup(addr);
+    if (slot && *slot) [[likely]] return **slot;
+    return decode_into_cache(addr);
+  }
+  // Drops the instructions that overlap [addr, addr+size).
+  void invalidate(Addr addr, unsigned size);
+  // How many times instructions were decoded (first sight or after a code write).
+  uint64_t decode_count() const { return decodes_.size(); }
+
+ private:
+  static constexpr uint32_t kPageBits = Memory::kPageBits;
+  using PageSlots = std::array<const Insn*, 1u << kPageBits>;
+
+  const Insn* const* lookup(Addr addr) const {
+    const auto& dir = dirs_[addr >> 22];
+    if (!dir) return nullptr;
+    const auto& page = (*dir)[(addr >> kPageBits) & 1023];
+    return page ? &(*page)[addr & ((1u << kPageBits) - 1)] : nullptr;
+  }
+  const Insn*& slot_for(Addr addr);
+  const Insn& decode_into_cache(Addr addr);
+
+  Memory& mem_;
+  Decoder decoder_;
+  std::deque<Insn> decodes_;
+  std::array<std::unique_ptr<std::array<std::unique_ptr<PageSlots>, 1024>>, 1024> dirs_;
+};
+
+}  // namespace p5

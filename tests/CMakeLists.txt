@@ -1,0 +1,30 @@
+find_package(GTest REQUIRED)
+pkg_check_modules(UNICORN REQUIRED IMPORTED_TARGET unicorn)
+
+# Shared helpers: inline NASM for tests, the Unicorn oracle.
+add_library(p5_test_support STATIC support/nasm_snippet.cpp support/unicorn_oracle.cpp)
+target_include_directories(p5_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(p5_test_support PUBLIC p5_exec PkgConfig::UNICORN GTest::gtest)
+
+add_executable(p5_unit_tests
+  decode/decoder_test.cpp
+  decode/program_test.cpp
+  exec/memory_test.cpp
+  exec/executor_test.cpp)
+target_link_libraries(p5_unit_tests PRIVATE p5_test_support GTest::gtest_main)
+target_compile_definitions(p5_unit_tests PRIVATE
+  P5SIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_executable(p5_diff_tests diff/diff_test.cpp diff/sequence_generator.cpp)
+target_link_libraries(p5_diff_tests PRIVATE p5_test_support GTest::gtest_main)
+target_compile_definitions(p5_diff_tests PRIVATE
+  P5SIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" P5SIM_ASM_BUILD_DIR="${CMAKE_BINARY_DIR}/asm")
+add_dependencies(p5_diff_tests p5sim_asm)
+
+include(GoogleTest)
+gtest_discover_tests(p5_unit_tests)
+gtest_discover_tests(p5_diff_tests PROPERTIES LABELS diff)
+
+# The CLI end to end: exit codes and error messages.
+add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh
+         $<TARGET_FILE:p5sim> ${CMAKE_CURRENT_SOURCE_DIR}/cli)

@@ -1,0 +1,134 @@
+// Executor behaviour that the differential tests cannot show: stops, faults, predecode
+// invalidation, effects.
+#include "exec/executor.h"
+
+#include <gtest/gtest.h>
+
+#include "support/nasm_snippet.h"
+
+namespace p5 {
+namespace {
+
+using test::load_snippet;
+using test::run_snippet;
+
+TEST(Executor, ReturnFromTheEntryRoutineEndsTheRun) {
+  auto l = load_snippet("start: mov eax, 42\n ret");
+  Step s = run_snippet(l);
+  EXPECT_EQ(s.stop, StopReason::Returned);
+  EXPECT_EQ(l.executor->cpu().reg(Gpr::Eax), 42u);
+  EXPECT_EQ(l.executor->steps(), 2u);
+  EXPECT_EQ(l.executor->cpu().reg(Gpr::Esp), kInitialEsp);
+}
+
+TEST(Executor, HltEndsTheRun) {
+  auto l = load_snippet("start: hlt\n mov eax, 1");
+  EXPECT_EQ(run_snippet(l).stop, StopReason::Halted);
+  EXPECT_EQ(l.executor->cpu().reg(Gpr::Eax), 0u);
+}
+
+TEST(Executor, StepLimitStopsARunawayLoop) {
+  auto l = load_snippet("start: jmp start");
+  l.executor->set_step_limit(1000);
+  Step s = run_snippet(l);
+  EXPECT_EQ(s.stop, StopReason::StepLimit);
+  EXPECT_EQ(l.executor->steps(), 1000u);
+}
+
+TEST(Executor, DivideByZeroIsADivideErrorWithStateUnchanged) {
+  auto l = load_snippet("start: mov eax, 7\n xor ecx, ecx\n div ecx\n ret");
+  Step s = run_snippet(l);
+  EXPECT_EQ(s.stop, StopReason::DivideError);
+  ASSERT_NE(s.insn, nullptr);
+  EXPECT_EQ(s.insn->op, Op::Div);
+  EXPECT_EQ(l.executor->cpu().reg(Gpr::Eax), 7u);
+}
+
+TEST(Executor, QuotientOverflowIsADivideError) {
+  auto l = load_snippet("start: mov edx, 2\n mov ecx, 2\n div ecx\n ret");
+  EXPECT_EQ(run_snippet(l).stop, StopReason::DivideError);
+}
+
+TEST(Executor, StrictModeFaultNamesTheAddressAndKeepsTheDestination) {
+  auto l = load_snippet("start: mov eax, 5\n mov eax, [0x12345678]\n ret", Memory::Mode::Strict);
+  Step s = run_snippet(l);
+  EXPECT_EQ(s.stop, StopReason::MemoryFault);
+  EXPECT_EQ(s.fault_addr, 0x12345678u);
+  EXPECT_EQ(l.executor->cpu().reg(Gpr::Eax), 5u);
+}
+
+TEST(Executor, UnsupportedInstructionStopsWithoutExecuting) {
+  auto l = load_snippet("start: cmove eax, ebx\n ret");
+  Step s = run_snippet(l);
+  EXPECT_EQ(s.stop, StopReason::Unsupported);
+  ASSERT_NE(s.insn, nullptr);
+  EXPECT_EQ(s.insn->text, "cmove eax, ebx");
+  EXPECT_EQ(l.executor->steps(), 0u);
+}
+
+TEST(Executor, SelfModifyingCodeExecutesTheNewBytes) {
+  // Patches the immediate of the mov at `target` before running it (seed section 11).
+  auto l = load_snippet(
+      "start: mov ecx, 2\n"
+      "again: nop\n"
+      "target: mov eax, 1\n"
+      " mov dword [target+1], 99\n"
+      " dec ecx\n"
+      " jnz again\n"
+      " ret");
+  Step s = run_snippet(l);
+  EXPECT_EQ(s.stop, StopReason::Returned);
+  EXPECT_EQ(l.executor->cpu().reg(Gpr::Eax), 99u);
+  EXPECT_GT(l.executor->decode_count(), 7u);  // the patched mov was decoded twice
+}
+
+TEST(Executor, RepStringRunsOneIterationPerStep) {
+  auto l = load_snippet("start: mov edi, 0x10000\n mov ecx, 3\n mov al, 7\n rep stosb\n ret");
+  for (int i = 0; i < 3; ++i) l.executor->step();
+  int iterations = 0;
+  Step s;
+  do {
+    s = l.executor->step();
+    ASSERT_EQ(s.insn->op, Op::Stos);
+    ASSERT_EQ(s.fx.access_count, 1);
+    EXPECT_TRUE(s.fx.accesses[0].write);
+    EXPECT_EQ(s.fx.accesses[0].addr, 0x10000u + iterations);
+    ++iterations;
+  } while (s.fx.rep_continues);
+  EXPECT_EQ(iterations, 3);
+  EXPECT_EQ(l.executor->cpu().reg(Gpr::Ecx), 0u);
+}
+
+TEST(Executor, EffectsRecordMemoryAccessesAndTakenBranches) {
+  auto l = load_snippet("start: add [0x10000], eax\n jmp next\n nop\nnext: ret");
+  Step add = l.executor->step();
+  ASSERT_EQ(add.fx.access_count, 2);
+  EXPECT_FALSE(add.fx.accesses[0].write);
+  EXPECT_TRUE(add.fx.accesses[1].write);
+  EXPECT_EQ(add.fx.accesses[1].addr, 0x10000u);
+  Step jmp = l.executor->step();
+  EXPECT_TRUE(jmp.fx.branch_taken);
+  EXPECT_EQ(jmp.fx.next_eip, *l.program->symbol("next"));
+}
+
+TEST(Executor, CpuidReportsAP54C) {
+  auto l = load_snippet("start: mov eax, 1\n cpuid\n ret");
+  run_snippet(l);
+  EXPECT_EQ(l.executor->cpu().reg(Gpr::Eax) >> 8 & 0xF, 5u);  // family 5: Pentium
+  EXPECT_EQ(l.executor->cpu().reg(Gpr::Edx) & (1u << 15), 0u);  // no CMOV
+}
+
+TEST(Executor, RdtscReadsTheClockSource) {
+  auto l = load_snippet("start: nop\n nop\n rdtsc\n ret");
+  run_snippet(l);
+  EXPECT_EQ(l.executor->cpu().reg(Gpr::Eax), 2u);  // without timing: the step count
+  auto t = load_snippet("start: rdtsc\n ret");
+  const uint64_t cycles = 0x100000005ull;
+  t.executor->set_clock(&cycles);
+  run_snippet(t);
+  EXPECT_EQ(t.executor->cpu().reg(Gpr::Eax), 5u);
+  EXPECT_EQ(t.executor->cpu().reg(Gpr::Edx), 1u);
+}
+
+}  // namespace
+}  // namespace p5

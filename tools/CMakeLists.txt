@@ -1,0 +1,3 @@
+add_executable(p5sim p5sim.cpp)
+target_link_libraries(p5sim PRIVATE p5_driver CLI11::CLI11)
+set_target_properties(p5sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -7,10 +7,11 @@
 
 namespace p5 {
 
+// Trivially constructible: a step's access slots are filled, never cleared.
 struct MemAccess {
-  Addr addr = 0;
-  uint8_t size = 0;  // bytes: 1, 2, 4 or 8
-  bool write = false;
+  Addr addr;
+  uint8_t size;  // bytes: 1, 2, 4 or 8
+  bool write;
 };
 
 // What one executed step did, beyond the register state: the timing model's input.

@@ -31,8 +31,7 @@ class Memory {
     const Page* p = page(addr);
     uint32_t off = addr & (kPageSize - 1);
     if (p && off + size <= kPageSize) [[likely]] {
-      out = 0;
-      std::memcpy(&out, p->bytes.data() + off, size);
+      out = load_le(p->bytes.data() + off, size);
       return true;
     }
     return read_slow(addr, size, out);
@@ -41,7 +40,7 @@ class Memory {
     Page* p = page(addr);
     uint32_t off = addr & (kPageSize - 1);
     if (p && off + size <= kPageSize) [[likely]] {
-      std::memcpy(p->bytes.data() + off, &value, size);
+      store_le(p->bytes.data() + off, size, value);
       if (p->holds_code) [[unlikely]] note_code_write(addr, size);
       return true;
     }
@@ -72,6 +71,24 @@ class Memory {
   };
   static constexpr uint32_t kL1Bits = 10;  // 1024 directories of 1024 pages
   using Directory = std::array<std::unique_ptr<Page>, 1u << kL1Bits>;
+
+  // Fixed-size copies so that the compiler emits single loads and stores.
+  static uint64_t load_le(const uint8_t* p, unsigned size) {
+    switch (size) {
+      case 1: return *p;
+      case 2: { uint16_t v; std::memcpy(&v, p, 2); return v; }
+      case 4: { uint32_t v; std::memcpy(&v, p, 4); return v; }
+      default: { uint64_t v; std::memcpy(&v, p, 8); return v; }
+    }
+  }
+  static void store_le(uint8_t* p, unsigned size, uint64_t v) {
+    switch (size) {
+      case 1: *p = static_cast<uint8_t>(v); break;
+      case 2: { uint16_t w = static_cast<uint16_t>(v); std::memcpy(p, &w, 2); break; }
+      case 4: { uint32_t w = static_cast<uint32_t>(v); std::memcpy(p, &w, 4); break; }
+      default: std::memcpy(p, &v, 8); break;
+    }
+  }
 
   const Page* page(Addr addr) const {
     const Directory* d = dirs_[addr >> (kPageBits + kL1Bits)].get();

@@ -17,7 +17,16 @@ class PredecodeCache {
   explicit PredecodeCache(Memory& mem) : mem_(mem) {}
 
   const Insn& at(Addr addr) {
+    // Loops run within one page: remember the last page's slots.
+    if ((addr >> kPageBits) == hot_page_ && hot_slots_) [[likely]] {
+      const Insn* in = (*hot_slots_)[addr & ((1u << kPageBits) - 1)];
+      if (in) [[likely]] return *in;
+    }
     const Insn* const* slot = lookup(addr);
+    if (slot) {
+      hot_page_ = addr >> kPageBits;
+      hot_slots_ = page_slots(addr);
+    }
     if (slot && *slot) [[likely]] return **slot;
     return decode_into_cache(addr);
   }
@@ -36,12 +45,18 @@ class PredecodeCache {
     const auto& page = (*dir)[(addr >> kPageBits) & 1023];
     return page ? &(*page)[addr & ((1u << kPageBits) - 1)] : nullptr;
   }
+  const PageSlots* page_slots(Addr addr) const {
+    const auto& dir = dirs_[addr >> 22];
+    return dir ? (*dir)[(addr >> kPageBits) & 1023].get() : nullptr;
+  }
   const Insn*& slot_for(Addr addr);
   const Insn& decode_into_cache(Addr addr);
 
   Memory& mem_;
   Decoder decoder_;
   std::deque<Insn> decodes_;
+  uint32_t hot_page_ = 0;
+  const PageSlots* hot_slots_ = nullptr;
   std::array<std::unique_ptr<std::array<std::unique_ptr<PageSlots>, 1024>>, 1024> dirs_;
 };
 

@@ -1,2 +1,62 @@
 #!/usr/bin/env bash
-exit 0
+# End-to-end checks of the p5sim command line: results, error messages and exit codes
+# (0 success, 2 usage or input error, 3 simulation aborted).
+set -u
+p5sim="$1"
+dir="$2"
+passed=0
+failed=0
+out=$(mktemp)
+err=$(mktemp)
+trap 'rm -f "$out" "$err"' EXIT
+
+# expect NAME CODE PATTERN-IN-STDOUT PATTERN-IN-STDERR -- ARGS...
+expect() {
+  local name="$1" code="$2" want_out="$3" want_err="$4"
+  shift 5
+  "$p5sim" "$@" >"$out" 2>"$err"
+  local rc=$?
+  local ok=1
+  [ "$rc" -eq "$code" ] || { echo "FAIL $name: exit $rc, expected $code"; ok=0; }
+  if [ -n "$want_out" ] && ! grep -qE -- "$want_out" "$out"; then
+    echo "FAIL $name: stdout lacks /$want_out/"; ok=0
+  fi
+  if [ -n "$want_err" ] && ! grep -qE -- "$want_err" "$err"; then
+    echo "FAIL $name: stderr lacks /$want_err/"; ok=0
+  fi
+  if [ $ok -eq 1 ]; then
+    passed=$((passed + 1))
+  else
+    failed=$((failed + 1))
+    sed 's/^/  stdout: /' "$out"
+    sed 's/^/  stderr: /' "$err"
+  fi
+}
+
+expect reg_sets_initial_value 0 '"eax": 42' '' -- run "$dir/add.asm" --reg ebx=41 --json
+expect json_has_exit_reason 0 '"reason": "returned"' '' -- run "$dir/add.asm" --json
+expect json_counts_instructions 0 '"instructions": 3' '' -- run "$dir/add.asm" --json
+expect text_output 0 'eax=00000010' '' -- run "$dir/add.asm" --reg EBX=0xf
+expect entry_label 0 'eax=00000007' '' -- run "$dir/add.asm" --entry other
+expect unknown_entry 2 '' "no label 'nowhere'" -- run "$dir/add.asm" --entry nowhere
+expect trace_lines 0 '00400000  89 d8 +mov eax, ebx +eax=00000029' '' -- \
+  run "$dir/add.asm" --reg ebx=41 --trace
+expect mem_file_loaded 0 '"eax": 1145258561' '' -- run "$dir/load.asm" --mem 0x100000="$dir/load.bin" --json
+expect nasm_error_has_file_and_line 2 '' 'nasm_error.asm:3: error:' -- run "$dir/nasm_error.asm"
+expect unsupported_names_everything 2 '' \
+  "unsupported.asm:2: error: unsupported instruction 'cmove eax, ebx'" -- run "$dir/unsupported.asm"
+expect unsupported_shows_bytes 2 '' '0x00400005: cmove eax, ebx  \(0f 44 c3\)' -- run "$dir/unsupported.asm"
+expect unsupported_shows_source 2 '' 'source: cmove   eax, ebx' -- run "$dir/unsupported.asm"
+expect step_limit 3 '"reason": "step_limit"' 'runaway.asm:[12]: error: step limit of 1000' -- \
+  run "$dir/runaway.asm" --max-steps 1000 --json
+expect divide_error 3 '' 'divide.asm:3: error: divide error' -- run "$dir/divide.asm"
+expect sandbox_reads_zero 0 'eax=00000000' '' -- run "$dir/fault.asm"
+expect strict_memory_faults 3 '' 'fault.asm:2: error: memory fault: access to unmapped address 0x12340000' -- \
+  run "$dir/fault.asm" --strict-memory
+expect missing_file 2 '' 'no such file' -- run "$dir/does_not_exist.asm"
+expect bad_flag 2 '' '' -- run "$dir/add.asm" --no-such-flag
+expect bad_reg_value 2 '' "--reg expects NAME=VALUE" -- run "$dir/add.asm" --reg eax=zz
+expect bad_reg_name 2 '' "unknown register 'xyz'" -- run "$dir/add.asm" --reg xyz=1
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]

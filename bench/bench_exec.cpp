@@ -1,0 +1,108 @@
+// Functional execution speed: simulated instructions per second of p5sim's executor on a
+// fatmap inner loop, and of Unicorn (QEMU's JIT) on the same code in the same run.
+#include <benchmark/benchmark.h>
+#include <fmt/format.h>
+#include <unicorn/unicorn.h>
+
+#include <map>
+#include <memory>
+
+#include "decode/program.h"
+#include "exec/executor.h"
+
+namespace {
+
+const p5::Program& program() {
+  static const p5::Program p = [] {
+    auto r = p5::assemble(P5SIM_BENCH_LOOP);
+    if (auto* d = std::get_if<p5::Diag>(&r)) {
+      fmt::print(stderr, "{}", d->format());
+      std::exit(2);
+    }
+    return std::get<p5::Program>(std::move(r));
+  }();
+  return p;
+}
+
+void BM_P5simExecutor(benchmark::State& state) {
+  const p5::Program& p = program();
+  uint64_t instructions = 0;
+  for (auto _ : state) {
+    p5::Memory mem;
+    mem.write_block(p.origin(), p.image());
+    mem.map(0x00500000, 0x10000);  // the texture, as in Unicorn below
+    p5::Executor ex(mem, p5::p54c());
+    ex.cpu().reg(p5::Gpr::Esp) = p5::kInitialEsp;
+    ex.enter(*p.symbol("start"));
+    p5::Step last = ex.run();
+    if (last.stop != p5::StopReason::Returned) state.SkipWithError("run did not return");
+    instructions += ex.steps();
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(instructions));
+}
+BENCHMARK(BM_P5simExecutor)->Unit(benchmark::kMillisecond);
+
+void BM_Unicorn(benchmark::State& state) {
+  const p5::Program& p = program();
+  // The same run executes the same instruction count as p5sim's: measure it once there.
+  p5::Memory mem;
+  mem.write_block(p.origin(), p.image());
+  p5::Executor ex(mem, p5::p54c());
+  ex.cpu().reg(p5::Gpr::Esp) = p5::kInitialEsp;
+  ex.enter(*p.symbol("start"));
+  ex.run();
+  const uint64_t per_run = ex.steps();
+
+  uint64_t instructions = 0;
+  for (auto _ : state) {
+    uc_engine* uc = nullptr;
+    uc_open(UC_ARCH_X86, UC_MODE_32, &uc);
+    uc_mem_map(uc, p.origin(), 0x10000, UC_PROT_ALL);
+    uc_mem_map(uc, 0x00500000, 0x10000, UC_PROT_ALL);
+    uc_mem_map(uc, 0x00600000, 0x1000, UC_PROT_ALL);
+    uc_mem_map(uc, p5::kInitialEsp - 0x1000, 0x1000, UC_PROT_ALL);
+    uc_mem_write(uc, p.origin(), p.image().data(), p.image().size());
+    uint32_t esp = p5::kInitialEsp - 4, sentinel = p5::kReturnSentinel;
+    uc_mem_write(uc, esp, &sentinel, 4);
+    uc_reg_write(uc, UC_X86_REG_ESP, &esp);
+    if (uc_emu_start(uc, *p.symbol("start"), sentinel, 0, 0) != UC_ERR_OK)
+      state.SkipWithError("unicorn run failed");
+    uc_close(uc);
+    instructions += per_run;
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(instructions));
+}
+BENCHMARK(BM_Unicorn)->Unit(benchmark::kMillisecond);
+
+// Prints the usual table, then the p5sim/Unicorn ratio of this run.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const auto& r : runs) {
+      auto it = r.counters.find("items_per_second");
+      if (it != r.counters.end()) rates_[r.benchmark_name()] = it->second.value;
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+  void Finalize() override {
+    ConsoleReporter::Finalize();
+    auto p = rates_.find("BM_P5simExecutor"), u = rates_.find("BM_Unicorn");
+    if (p == rates_.end() || u == rates_.end()) return;
+    fmt::print("p5sim: {:.1f} M instructions/s, Unicorn: {:.1f} M instructions/s, "
+               "ratio p5sim/Unicorn = {:.2f}\n",
+               p->second / 1e6, u->second / 1e6, p->second / u->second);
+  }
+
+ private:
+  std::map<std::string, double> rates_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  return 0;
+}

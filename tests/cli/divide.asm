@@ -1,0 +1,4 @@
+start:  mov     eax, 10
+        xor     ecx, ecx
+        div     ecx
+        ret

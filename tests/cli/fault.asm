@@ -1,0 +1,3 @@
+start:  mov     esi, 0x12340000
+        mov     eax, [esi]
+        ret

@@ -1,0 +1,2 @@
+start:  mov     eax, [0x00100000]
+        ret

@@ -1,0 +1,2 @@
+start:  inc     eax
+        jmp     start

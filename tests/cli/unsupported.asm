@@ -1,0 +1,3 @@
+start:  mov     eax, 1
+        cmove   eax, ebx        ; P6 instruction
+        ret

@@ -30,7 +30,7 @@ void BM_P5simExecutor(benchmark::State& state) {
   for (auto _ : state) {
     p5::Memory mem;
     mem.write_block(p.origin(), p.image());
-    mem.map(0x00500000, 0x10000);  // the texture, as in Unicorn below
+    mem.map(0x00500000, 0x10000);  // the texture, mapped as in Unicorn below
     p5::Executor ex(mem, p5::p54c());
     ex.cpu().reg(p5::Gpr::Esp) = p5::kInitialEsp;
     ex.enter(*p.symbol("start"));
@@ -59,7 +59,7 @@ void BM_Unicorn(benchmark::State& state) {
     uc_open(UC_ARCH_X86, UC_MODE_32, &uc);
     uc_mem_map(uc, p.origin(), 0x10000, UC_PROT_ALL);
     uc_mem_map(uc, 0x00500000, 0x10000, UC_PROT_ALL);
-    uc_mem_map(uc, 0x00600000, 0x1000, UC_PROT_ALL);
+    uc_mem_map(uc, 0x00600000, 0x11000, UC_PROT_ALL);
     uc_mem_map(uc, p5::kInitialEsp - 0x1000, 0x1000, UC_PROT_ALL);
     uc_mem_write(uc, p.origin(), p.image().data(), p.image().size());
     uint32_t esp = p5::kInitialEsp - 4, sentinel = p5::kReturnSentinel;

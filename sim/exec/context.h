@@ -1,11 +1,12 @@
 #pragma once
-#include "core/machine_config.h"
 #include "decode/insn.h"
 #include "exec/cpu_state.h"
 #include "exec/effects.h"
 #include "exec/memory.h"
 
 namespace p5 {
+
+class Executor;
 
 constexpr uint32_t size_mask(unsigned size) {
   return size >= 4 ? 0xFFFFFFFFu : (1u << (8 * size)) - 1;
@@ -33,8 +34,7 @@ struct Context {
   Memory& mem;
   const Insn& in;
   Effects& fx;
-  const MachineConfig& config;
-  uint64_t clock;  // what RDTSC reads
+  const Executor& machine;  // for what few instructions read: CPUID's config, RDTSC's clock
   StopReason stop = StopReason::None;
   Addr fault_addr = 0;
 
@@ -71,13 +71,9 @@ struct Context {
   // Operand i, zero-extended; immediates come masked to the operand size.
   uint32_t read(int i) {
     const Operand& o = in.operand(i);
-    switch (o.kind) {
-      case OperandKind::Reg: return cpu.get(o.reg);
-      case OperandKind::Mem: return static_cast<uint32_t>(load(effective_address(o.mem), o.size));
-      case OperandKind::Imm: return o.imm & size_mask(in.op_size);
-      case OperandKind::None: break;
-    }
-    return 0;
+    if (o.kind == OperandKind::Reg) [[likely]] return cpu.get(o.reg);
+    if (o.kind == OperandKind::Mem) return static_cast<uint32_t>(load(effective_address(o.mem), o.size));
+    return o.imm & size_mask(in.op_size);
   }
   void write(int i, uint32_t v) {
     if (!ok()) return;

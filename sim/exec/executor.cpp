@@ -39,22 +39,27 @@ void Executor::enter(Addr entry) {
 
 Step Executor::step() {
   Step s;
-  if (cpu_.eip == kReturnSentinel) {
-    s.stop = StopReason::Returned;
-    return s;
-  }
-  if (steps_ >= step_limit_) {
+  if (steps_ >= step_limit_) [[unlikely]] {
     s.stop = StopReason::StepLimit;
     return s;
   }
-  const Insn& in = cache_.at(cpu_.eip);
+  const Insn* cached = cache_.cached(cpu_.eip);
+  if (!cached) [[unlikely]] {
+    // The sentinel is never decoded, so only a cache miss can be a return to it.
+    if (cpu_.eip == kReturnSentinel) {
+      s.stop = StopReason::Returned;
+      return s;
+    }
+    cached = &cache_.decode(cpu_.eip);
+  }
+  const Insn& in = *cached;
   s.insn = &in;
   if (!in.executable()) [[unlikely]] {
     s.stop = in.op == Op::Invalid ? StopReason::InvalidOpcode : StopReason::Unsupported;
     return s;
   }
   s.fx.next_eip = in.addr + in.length;
-  Context c{cpu_, mem_, in, s.fx, config_, clock_ ? *clock_ : steps_};
+  Context c{cpu_, mem_, in, s.fx, *this};
   kHandlers[static_cast<int>(in.op)](c);
   if (!c.ok()) [[unlikely]] {
     s.stop = c.stop;

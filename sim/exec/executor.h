@@ -33,6 +33,7 @@ class Executor {
   uint64_t steps() const { return steps_; }
   // RDTSC reads this counter when set (the simulated clock); otherwise the step count.
   void set_clock(const uint64_t* cycles) { clock_ = cycles; }
+  uint64_t clock() const { return clock_ ? *clock_ : steps_; }
 
   // Pushes the sentinel return address and points EIP at entry.
   void enter(Addr entry);

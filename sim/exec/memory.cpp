@@ -12,6 +12,16 @@ Memory::Page& Memory::page_for_write(Addr addr) {
   return *pg;
 }
 
+Memory::Page* Memory::refill_tlb(Addr addr) const {
+  const uint32_t number = addr >> kPageBits;
+  Directory* d = dirs_[addr >> (kPageBits + kL1Bits)].get();
+  Page* p = d ? (*d)[number & ((1u << kL1Bits) - 1)].get() : nullptr;
+  if (p) tlb_[number & (kTlbEntries - 1)] = {number, p};
+  return p;
+}
+
+void Memory::note_code_write(Addr addr, unsigned size) { code_writes_.push_back({addr, size}); }
+
 void Memory::map(Addr addr, uint32_t size) {
   if (size == 0) return;
   uint64_t first = addr >> kPageBits;

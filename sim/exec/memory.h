@@ -29,7 +29,7 @@ class Memory {
   // Access of 1, 2, 4 or 8 bytes; false on a fault (nothing is written then).
   bool read(Addr addr, unsigned size, uint64_t& out) const {
     const Page* p = page(addr);
-    uint32_t off = addr & (kPageSize - 1);
+    const uint32_t off = addr & (kPageSize - 1);
     if (p && off + size <= kPageSize) [[likely]] {
       out = load_le(p->bytes.data() + off, size);
       return true;
@@ -90,22 +90,31 @@ class Memory {
     }
   }
 
-  const Page* page(Addr addr) const {
-    const Directory* d = dirs_[addr >> (kPageBits + kL1Bits)].get();
-    return d ? (*d)[(addr >> kPageBits) & ((1u << kL1Bits) - 1)].get() : nullptr;
+  // A small direct-mapped cache of page pointers in front of the two-level table: a
+  // texture loop touches a handful of pages. Pages are never freed, so entries stay valid.
+  static constexpr uint32_t kTlbEntries = 64;
+  struct TlbEntry {
+    uint32_t page_number = 0xFFFFFFFF;  // no page has this number (addresses are 32-bit)
+    Page* page = nullptr;
+  };
+
+  Page* page(Addr addr) const {
+    const uint32_t number = addr >> kPageBits;
+    TlbEntry& e = tlb_[number & (kTlbEntries - 1)];
+    if (e.page_number == number) [[likely]] return e.page;
+    return refill_tlb(addr);
   }
-  Page* page(Addr addr) {
-    Directory* d = dirs_[addr >> (kPageBits + kL1Bits)].get();
-    return d ? (*d)[(addr >> kPageBits) & ((1u << kL1Bits) - 1)].get() : nullptr;
-  }
+  // Kept out of line so that the fast paths stay small in the instruction handlers.
+  [[gnu::noinline]] Page* refill_tlb(Addr addr) const;
   Page& page_for_write(Addr addr);
   bool read_slow(Addr addr, unsigned size, uint64_t& out) const;
   bool write_slow(Addr addr, unsigned size, uint64_t value);
-  void note_code_write(Addr addr, unsigned size) { code_writes_.push_back({addr, size}); }
+  [[gnu::noinline]] void note_code_write(Addr addr, unsigned size);
 
   Mode mode_;
   std::array<std::unique_ptr<Directory>, 1u << (32 - kPageBits - kL1Bits)> dirs_;
   std::vector<CodeWrite> code_writes_;
+  mutable std::array<TlbEntry, kTlbEntries> tlb_{};
 };
 
 }  // namespace p5

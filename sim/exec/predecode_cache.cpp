@@ -10,7 +10,7 @@ const Insn*& PredecodeCache::slot_for(Addr addr) {
   return (*page)[addr & ((1u << kPageBits) - 1)];
 }
 
-const Insn& PredecodeCache::decode_into_cache(Addr addr) {
+const Insn& PredecodeCache::decode(Addr addr) {
   std::array<uint8_t, 15> bytes{};
   mem_.read_block(addr, bytes);
   decodes_.push_back(decoder_.decode(addr, bytes));

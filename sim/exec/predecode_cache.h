@@ -16,19 +16,22 @@ class PredecodeCache {
  public:
   explicit PredecodeCache(Memory& mem) : mem_(mem) {}
 
-  const Insn& at(Addr addr) {
+  // The decoded instruction at addr, or null when it has not been decoded (or was dropped).
+  const Insn* cached(Addr addr) {
     // Loops run within one page: remember the last page's slots.
-    if ((addr >> kPageBits) == hot_page_ && hot_slots_) [[likely]] {
-      const Insn* in = (*hot_slots_)[addr & ((1u << kPageBits) - 1)];
-      if (in) [[likely]] return *in;
-    }
+    if ((addr >> kPageBits) == hot_page_ && hot_slots_) [[likely]]
+      return (*hot_slots_)[addr & ((1u << kPageBits) - 1)];
     const Insn* const* slot = lookup(addr);
-    if (slot) {
-      hot_page_ = addr >> kPageBits;
-      hot_slots_ = page_slots(addr);
-    }
-    if (slot && *slot) [[likely]] return **slot;
-    return decode_into_cache(addr);
+    if (!slot) return nullptr;
+    hot_page_ = addr >> kPageBits;
+    hot_slots_ = page_slots(addr);
+    return *slot;
+  }
+  // Decodes the bytes now in memory at addr and caches the result.
+  const Insn& decode(Addr addr);
+  const Insn& at(Addr addr) {
+    const Insn* in = cached(addr);
+    return in ? *in : decode(addr);
   }
   // Drops the instructions that overlap [addr, addr+size).
   void invalidate(Addr addr, unsigned size);
@@ -50,7 +53,6 @@ class PredecodeCache {
     return dir ? (*dir)[(addr >> kPageBits) & 1023].get() : nullptr;
   }
   const Insn*& slot_for(Addr addr);
-  const Insn& decode_into_cache(Addr addr);
 
   Memory& mem_;
   Decoder decoder_;

@@ -1,5 +1,6 @@
 // Flag instructions, LAHF/SAHF, NOP, CPUID, RDTSC, HLT.
 #include "exec/context.h"
+#include "exec/executor.h"
 
 namespace p5 {
 
@@ -30,15 +31,15 @@ void exec_Cpuid(Context& c) {
     c.set_gpr(Gpr::Ecx, 0x6C65746E);  // "ntel"
     return;
   }
-  c.set_gpr(Gpr::Eax, c.config.cpuid_signature);
+  c.set_gpr(Gpr::Eax, c.machine.config().cpuid_signature);
   c.set_gpr(Gpr::Ebx, 0);
   c.set_gpr(Gpr::Ecx, 0);
-  c.set_gpr(Gpr::Edx, c.config.cpuid_features);
+  c.set_gpr(Gpr::Edx, c.machine.config().cpuid_features);
 }
 
 void exec_Rdtsc(Context& c) {
-  c.set_gpr(Gpr::Eax, static_cast<uint32_t>(c.clock));
-  c.set_gpr(Gpr::Edx, static_cast<uint32_t>(c.clock >> 32));
+  c.set_gpr(Gpr::Eax, static_cast<uint32_t>(c.machine.clock()));
+  c.set_gpr(Gpr::Edx, static_cast<uint32_t>(c.machine.clock() >> 32));
 }
 
 void exec_Hlt(Context& c) { c.stop = StopReason::Halted; }

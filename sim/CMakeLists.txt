@@ -3,7 +3,7 @@ add_library(p5_core STATIC core/reg.cpp core/flags.cpp core/diag.cpp core/machin
 target_include_directories(p5_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_library(p5_decode STATIC decode/insn.cpp decode/decoder.cpp decode/reg_fixups.cpp
-                             decode/program.cpp)
+                             decode/program.cpp decode/timing_class.cpp)
 target_link_libraries(p5_decode PUBLIC p5_core fmt::fmt PRIVATE PkgConfig::CAPSTONE)
 
 add_library(p5_exec STATIC exec/memory.cpp exec/predecode_cache.cpp exec/executor.cpp
@@ -12,5 +12,18 @@ add_library(p5_exec STATIC exec/memory.cpp exec/predecode_cache.cpp exec/executo
                            exec/system.cpp)
 target_link_libraries(p5_exec PUBLIC p5_decode)
 
-add_library(p5_driver STATIC driver/run_session.cpp driver/run_report.cpp)
-target_link_libraries(p5_driver PUBLIC p5_exec nlohmann_json::nlohmann_json)
+add_library(p5_driver STATIC driver/run_session.cpp driver/run_report.cpp
+                             driver/static_code.cpp driver/analyze_session.cpp)
+target_link_libraries(p5_driver PUBLIC p5_exec p5_timing p5_report nlohmann_json::nlohmann_json)
+
+# What the pipeline emits (records, stall reasons, verdicts): views need only this.
+add_library(p5_records STATIC timing/stall_reason.cpp timing/pair_verdict.cpp)
+target_link_libraries(p5_records PUBLIC p5_decode)
+
+add_library(p5_timing STATIC timing/pairing.cpp timing/agi.cpp timing/btb.cpp
+                             timing/pipeline.cpp)
+target_link_libraries(p5_timing PUBLIC p5_exec p5_records)
+
+add_library(p5_report STATIC report/analysis.cpp report/text_views.cpp report/json_report.cpp)
+target_link_libraries(p5_report PUBLIC p5_records nlohmann_json::nlohmann_json)
+target_compile_definitions(p5_report PRIVATE P5SIM_VERSION="${PROJECT_VERSION}")

@@ -6,8 +6,11 @@
 #include <cstdio>
 #include <iostream>
 
+#include "driver/analyze_session.h"
 #include "driver/run_report.h"
 #include "driver/run_session.h"
+#include "report/json_report.h"
+#include "report/text_views.h"
 
 namespace {
 
@@ -34,14 +37,15 @@ std::optional<std::pair<std::string, std::string>> split_assignment(const std::s
   return std::pair{s.substr(0, eq), s.substr(eq + 1)};
 }
 
-int run_command(p5::RunOptions options, const std::vector<std::string>& regs,
-                const std::vector<std::string>& mems, bool trace, bool json) {
+// --reg and --mem values into RunOptions; false (after printing why) when malformed.
+bool parse_run_inputs(p5::RunOptions& options, const std::vector<std::string>& regs,
+                      const std::vector<std::string>& mems) {
   for (const auto& r : regs) {
     auto a = split_assignment(r);
     auto value = a ? parse_u32(a->second) : std::nullopt;
     if (!value) {
       fmt::print(stderr, "error: --reg expects NAME=VALUE, got '{}'\n", r);
-      return kExitInput;
+      return false;
     }
     options.regs.emplace_back(a->first, *value);
   }
@@ -50,10 +54,21 @@ int run_command(p5::RunOptions options, const std::vector<std::string>& regs,
     auto addr = a ? parse_u32(a->first) : std::nullopt;
     if (!addr) {
       fmt::print(stderr, "error: --mem expects ADDR=FILE, got '{}'\n", m);
-      return kExitInput;
+      return false;
     }
     options.mem_files.emplace_back(*addr, a->second);
   }
+  return true;
+}
+
+int exit_code_for(p5::StopReason stop) {
+  const bool bad_input = stop == p5::StopReason::Unsupported || stop == p5::StopReason::InvalidOpcode;
+  return bad_input ? kExitInput : kExitAborted;
+}
+
+int run_command(p5::RunOptions options, const std::vector<std::string>& regs,
+                const std::vector<std::string>& mems, bool trace, bool json) {
+  if (!parse_run_inputs(options, regs, mems)) return kExitInput;
   auto created = p5::RunSession::create(options);
   if (auto* d = std::get_if<p5::Diag>(&created)) {
     fmt::print(stderr, "{}", d->format());
@@ -73,10 +88,106 @@ int run_command(p5::RunOptions options, const std::vector<std::string>& regs,
   }
   if (error) {
     fmt::print(stderr, "{}", error->format());
-    const bool bad_input =
-        last.stop == p5::StopReason::Unsupported || last.stop == p5::StopReason::InvalidOpcode;
-    return bad_input ? kExitInput : kExitAborted;
+    return exit_code_for(last.stop);
   }
+  return kExitOk;
+}
+
+struct AnalyzeFlags {
+  bool pairs = false, timeline = false, bottlenecks = false, ticks_only = false, json = false;
+};
+
+// One analysis run; a Diag (exit code in `code`) when the input or the run failed.
+struct AnalyzeRun {
+  std::unique_ptr<p5::AnalyzeSession> session;
+  std::optional<p5::Diag> error;
+  int code = kExitOk;
+};
+AnalyzeRun analyze_once(const p5::AnalyzeOptions& o) {
+  AnalyzeRun r;
+  auto created = p5::AnalyzeSession::create(o);
+  if (auto* d = std::get_if<p5::Diag>(&created)) {
+    r.error = *d;
+    r.code = kExitInput;
+    return r;
+  }
+  r.session = std::move(std::get<std::unique_ptr<p5::AnalyzeSession>>(created));
+  p5::Step last = r.session->run();
+  if (p5::is_abort(last.stop)) {
+    r.error = r.session->session().abort_diag(last);
+    r.code = exit_code_for(last.stop);
+  }
+  return r;
+}
+
+// --bottlenecks: each effect made free in turn, and what it saves per iteration.
+struct Ablation {
+  const char* name;
+  void (*apply)(p5::MachineConfig&);
+};
+constexpr Ablation kAblations[] = {
+    {"agi", [](p5::MachineConfig& m) { m.agi = false; }},
+    {"branch prediction", [](p5::MachineConfig& m) { m.perfect_btb = true; }},
+    {"prefix decode", [](p5::MachineConfig& m) { m.prefix_clocks = 0; }},
+    {"first-execution pairing", [](p5::MachineConfig& m) { m.first_execution_rule = false; }},
+};
+
+nlohmann::json parameters_json(const p5::AnalyzeSession& s) {
+  const auto& o = s.options();
+  nlohmann::json regs = nlohmann::json::object();
+  for (const auto& [name, value] : o.run.regs) regs[name] = value;
+  return {{"file", o.run.file},      {"entry", o.run.entry.empty() ? "start" : o.run.entry},
+          {"mode", s.is_loop() ? "loop" : "block"}, {"iterations", o.iterations},
+          {"warmup", s.warmup()},    {"registers", regs},
+          {"max_steps", o.run.max_steps}, {"strict_memory", o.run.strict_memory}};
+}
+
+int analyze_command(p5::AnalyzeOptions options, const std::vector<std::string>& regs,
+                    const std::vector<std::string>& mems, const AnalyzeFlags& f) {
+  if (!parse_run_inputs(options.run, regs, mems)) return kExitInput;
+  AnalyzeRun base = analyze_once(options);
+  if (!base.session) {
+    fmt::print(stderr, "{}", base.error->format());
+    return base.code;
+  }
+  const p5::Analysis& a = base.session->analysis();
+  nlohmann::json bottlenecks = nlohmann::json::object();
+  if (f.bottlenecks) {
+    for (const Ablation& ab : kAblations) {
+      p5::AnalyzeOptions o = options;
+      ab.apply(o.run.machine);
+      AnalyzeRun r = analyze_once(o);
+      if (r.session)
+        bottlenecks[ab.name] = a.ticks_per_iteration() - r.session->analysis().ticks_per_iteration();
+    }
+  }
+  if (f.ticks_only) {
+    fmt::print("{:.2f}\n", a.ticks_per_iteration());
+  } else if (f.json) {
+    nlohmann::json doc = p5::analysis_json(a, base.session->code().lines,
+                                           parameters_json(*base.session), options.run.machine,
+                                           true);
+    if (f.bottlenecks) doc["bottlenecks"] = bottlenecks;
+    if (base.error) doc["error"] = {{"message", base.error->message}, {"line", base.error->line}};
+    std::cout << doc.dump(2) << "\n";
+  } else {
+    fmt::print("{} ({} mode)\n\n{}\n{}", options.run.file, base.session->is_loop() ? "loop" : "block",
+               p5::summary_text(a), p5::instruction_info_text(a));
+    if (f.pairs) fmt::print("\n{}", p5::pairs_text(a));
+    if (f.timeline) fmt::print("\n{}", p5::timeline_text(a));
+    if (f.bottlenecks) {
+      fmt::print("\nBottlenecks: cycles per iteration saved if the effect were free\n");
+      for (const auto& [name, saved] : bottlenecks.items())
+        fmt::print("  {:<26} {:>6.2f}\n", name, saved.get<double>());
+    }
+  }
+  if (base.error) {
+    fmt::print(stderr, "{}", base.error->format());
+    return base.code;
+  }
+  if (a.iterations_done() < options.iterations)
+    fmt::print(stderr, "note: the code stopped after {} of {} iterations\n", a.iterations_done(),
+               options.iterations);
   return kExitOk;
 }
 
@@ -101,6 +212,34 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--trace", trace, "print every executed instruction");
   run_cmd->add_flag("--json", json, "print the result as JSON");
 
+  p5::AnalyzeOptions analyze;
+  std::vector<std::string> a_regs, a_mems;
+  AnalyzeFlags a_flags;
+  std::string cpu = "p54c";
+  bool perfect_btb = false, no_agi = false, no_pairing = false, perfect_dcache = false;
+  auto* an = app.add_subcommand("analyze", "predict the timing of a loop or block");
+  an->add_option("file", analyze.run.file, "NASM source")->required();
+  an->add_option("--entry", analyze.run.entry, "label to start at (default: start)");
+  an->add_option("--reg", a_regs, "initial register value, e.g. --reg ebp=320");
+  an->add_option("--mem", a_mems, "load a file into memory, e.g. --mem 0x500000=tex.raw");
+  an->add_option("--iterations", analyze.iterations, "loop iterations or block repetitions")
+      ->check(CLI::PositiveNumber);
+  an->add_option("--warmup", analyze.warmup, "iterations left out of the steady state (default min(10, N/4))");
+  an->add_option("--timeline-max-iterations", analyze.timeline_iterations,
+                 "iterations shown by --timeline and in --json (default 16)");
+  an->add_option("--max-steps", analyze.run.max_steps, "stop with an error after this many steps");
+  an->add_option("--cpu", cpu, "machine preset")->check(CLI::IsMember({"p54c"}));
+  an->add_flag("--strict-memory", analyze.run.strict_memory, "fault on unmapped memory");
+  an->add_flag("--perfect-btb", perfect_btb, "every branch predicted right");
+  an->add_flag("--no-agi", no_agi, "address generation interlocks cost nothing");
+  an->add_flag("--no-pairing", no_pairing, "never pair (what pairing buys)");
+  an->add_flag("--perfect-dcache", perfect_dcache, "every data access hits L1 (the model has no caches yet)");
+  an->add_flag("--pairs", a_flags.pairs, "one row per issue clock of a steady iteration");
+  an->add_flag("--timeline", a_flags.timeline, "cycle grid of the first iterations");
+  an->add_flag("--bottlenecks", a_flags.bottlenecks, "rerun with each effect free");
+  an->add_flag("--ticks-only", a_flags.ticks_only, "print only the steady ticks per iteration");
+  an->add_flag("--json", a_flags.json, "the report as JSON");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -108,5 +247,12 @@ int main(int argc, char** argv) {
     return rc == 0 ? kExitOk : kExitInput;
   }
   if (run_cmd->parsed()) return run_command(run, regs, mems, trace, json);
+  if (an->parsed()) {
+    analyze.run.machine.perfect_btb = perfect_btb;
+    analyze.run.machine.agi = !no_agi;
+    analyze.run.machine.pairing = !no_pairing;
+    analyze.run.machine.perfect_dcache = perfect_dcache;
+    return analyze_command(analyze, a_regs, a_mems, a_flags);
+  }
   return kExitInput;
 }

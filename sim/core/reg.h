@@ -51,6 +51,7 @@ class RegSet {
   constexpr RegSet operator|(RegSet o) const { return RegSet(bits_ | o.bits_); }
   constexpr RegSet operator&(RegSet o) const { return RegSet(bits_ & o.bits_); }
   constexpr RegSet& operator|=(RegSet o) { bits_ |= o.bits_; return *this; }
+  constexpr RegSet without(RegSet o) const { return RegSet(bits_ & ~o.bits_); }
   constexpr bool empty() const { return bits_ == 0; }
   constexpr bool intersects(RegSet o) const { return (bits_ & o.bits_) != 0; }
   constexpr bool has_gpr(uint8_t gpr) const { return (bits_ >> (3 * gpr)) & 7; }

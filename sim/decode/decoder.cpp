@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "decode/reg_fixups.h"
+#include "decode/timing_class.h"
 
 namespace p5 {
 namespace {
@@ -314,6 +315,7 @@ Insn Decoder::decode(Addr addr, std::span<const uint8_t> bytes) const {
     }
   }
   in.operand_count = static_cast<uint8_t>(explicit_count);
+  in.has_displacement = x.encoding.disp_size > 0;
 
   // Operand size: the first explicit register/memory operand, else the prefix attribute.
   if (!string_op) {
@@ -385,6 +387,7 @@ Insn Decoder::decode(Addr addr, std::span<const uint8_t> bytes) const {
   if (in.op == Op::Ret) in.is_indirect = true;
 
   in.form = classify(in, opcode.empty() ? 0 : opcode[in.has_0f ? 1 : 0]);
+  classify_timing(in);
   return in;
 }
 

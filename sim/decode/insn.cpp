@@ -36,6 +36,11 @@ std::string_view form_name(Form f) {
   return kNames[static_cast<int>(f)];
 }
 
+std::string_view pair_class_name(PairClass c) {
+  static constexpr std::string_view kNames[] = {"UV", "PU", "PV", "NP"};
+  return kNames[static_cast<int>(c)];
+}
+
 std::string Insn::hex_bytes() const {
   std::string out;
   for (int i = 0; i < length; ++i) {

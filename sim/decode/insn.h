@@ -55,6 +55,15 @@ struct Operand {
 
 enum class Rep : uint8_t { None, Rep, Repe, Repne };
 
+// P5-TIMING.md section 2: UV pairs in either pipe, PU only as the U member, PV only as the V
+// member (branches), NP never.
+enum class PairClass : uint8_t { UV, PU, PV, NP };
+std::string_view pair_class_name(PairClass c);
+
+// The columns of the imperfect-pairing table (section 4.2): register-only or MOV,
+// read/modify, read/modify/write.
+enum class CycleClass : uint8_t { Simple, ReadModify, ReadModifyWrite };
+
 // One static instruction, decoded once and never changed: everything execution and timing
 // need to know about it without looking at the bytes again.
 struct Insn {
@@ -79,11 +88,20 @@ struct Insn {
   FlagSet flags_written;
   FlagSet flags_undefined;
 
+  bool has_displacement = false;  // the encoding carries a displacement (moffs included)
   bool reads_memory = false;
   bool writes_memory = false;
   bool is_branch = false;    // any control transfer
   bool is_indirect = false;  // target from a register or memory
   Addr branch_target = 0;    // direct branches only
+
+  // Timing facts of the static instruction (decode/timing_class.cpp).
+  PairClass pair = PairClass::NP;
+  CycleClass cycle_class = CycleClass::Simple;
+  uint8_t clocks = 1;             // execution clocks alone, L1 hit, aligned
+  uint8_t clocks_per_repeat = 0;  // extra clocks per further REP iteration
+  uint8_t decode_prefixes = 0;    // prefix bytes that cost a P1 decode clock (0Fh included)
+  const char* not_pairable_why = nullptr;  // for PU/NP: the rule, as a short phrase
 
   std::string text;     // "add eax, ebx" as Capstone prints it
   std::string problem;  // for Unsupported/Invalid: why

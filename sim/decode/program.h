@@ -34,6 +34,8 @@ class Program {
   int line_at(Addr addr) const;
   // Text of a 1-based source line, trimmed; empty when out of range.
   std::string source_line(int line) const;
+  // Where each listing line with code or data starts, ascending.
+  const std::vector<LineStart>& line_starts() const { return lines_; }
   // "file:line" for an address, for diagnostics.
   std::string location(Addr addr) const;
 

@@ -46,7 +46,7 @@ std::variant<std::unique_ptr<RunSession>, Diag> RunSession::create(const RunOpti
     s->entry_ = p.symbol("start").value_or(p.origin());
   }
 
-  s->executor_ = std::make_unique<Executor>(s->memory_, p54c());
+  s->executor_ = std::make_unique<Executor>(s->memory_, o.machine);
   Executor& ex = *s->executor_;
   ex.cpu().reg(Gpr::Esp) = kInitialEsp;
   for (const auto& [name, value] : o.regs) {

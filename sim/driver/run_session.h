@@ -19,6 +19,7 @@ struct RunOptions {
   std::vector<std::pair<Addr, std::string>> mem_files;  // load file contents at address
   uint64_t max_steps = Executor::kDefaultStepLimit;
   bool strict_memory = false;  // unmapped accesses fault instead of reading zero
+  MachineConfig machine = p54c();
 };
 
 // One functional run of an assembled file: memory laid out, registers set, entry entered.

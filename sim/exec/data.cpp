@@ -18,17 +18,31 @@ void exec_Movsx(Context& c) {
 }
 void exec_Lea(Context& c) { c.write(0, c.effective_address(c.in.operand(1).mem)); }
 
+// The memory operand is stored before the register: its address may use the register
+// (xchg [ebx+4], bl), and the processor forms the address once, from the old value.
 void exec_Xchg(Context& c) {
   uint32_t a = c.read(0), b = c.read(1);
-  c.write(1, a);
-  c.write(0, b);
+  if (c.in.operand(0).kind == OperandKind::Mem) {
+    c.write(0, b);
+    c.write(1, a);
+  } else {
+    c.write(1, a);
+    c.write(0, b);
+  }
 }
 
+// As for XCHG, memory first; with two registers DEST is written last, so that
+// XADD r, r leaves the sum.
 void exec_Xadd(Context& c) {
   uint32_t dst = c.read(0), src = c.read(1);
   auto r = add_with_flags(dst, src, 0, c.in.op_size);
-  c.write(1, dst);
-  c.write(0, r.value);
+  if (c.in.operand(0).kind == OperandKind::Mem) {
+    c.write(0, r.value);
+    c.write(1, dst);
+  } else {
+    c.write(1, dst);
+    c.write(0, r.value);
+  }
   c.set_flags(eflags::kArith, r.flags);
 }
 

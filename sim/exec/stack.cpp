@@ -33,9 +33,11 @@ void exec_Popfd(Context& c) {
   c.set_flags(eflags::kUserWritable, v);
 }
 
+// ESP takes all of EBP (the stack is 32-bit); with 66h only BP is popped.
 void exec_Leave(Context& c) {
   c.set_gpr(Gpr::Esp, c.cpu.reg(Gpr::Ebp));
-  c.set_gpr(Gpr::Ebp, c.pop(4));
+  const uint32_t v = c.pop(c.in.op_size);
+  c.set_reg({static_cast<uint8_t>(Gpr::Ebp), c.in.op_size == 2 ? Lane::Word : Lane::Dword}, v);
 }
 
 }  // namespace p5

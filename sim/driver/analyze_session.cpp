@@ -1,0 +1,71 @@
+#include "driver/analyze_session.h"
+
+#include <algorithm>
+
+namespace p5 {
+namespace {
+
+bool is_backward_branch(const Insn& in) {
+  return in.is_branch && !in.is_indirect && in.op != Op::Call && in.branch_target <= in.addr;
+}
+
+}  // namespace
+
+uint32_t AnalyzeSession::warmup() const {
+  return options_.warmup.value_or(std::min<uint32_t>(10, options_.iterations / 4));
+}
+
+std::variant<std::unique_ptr<AnalyzeSession>, Diag> AnalyzeSession::create(const AnalyzeOptions& o) {
+  auto run = RunSession::create(o.run);
+  if (auto* d = std::get_if<Diag>(&run)) return *d;
+  std::unique_ptr<AnalyzeSession> a(new AnalyzeSession());
+  a->options_ = o;
+  a->session_ = std::move(std::get<std::unique_ptr<RunSession>>(run));
+  a->code_ = static_code(a->session_->program(), Decoder());
+  a->loop_ = has_backward_branch(a->code_);
+  a->pipeline_ = std::make_unique<Pipeline>(o.run.machine);
+  a->analysis_ = std::make_unique<Analysis>(
+      a->code_.insns, Analysis::Options{o.iterations, a->warmup(), o.timeline_iterations});
+  a->pipeline_->add_listener(a->analysis_.get());
+  a->session_->executor().set_clock(&a->pipeline_->now());
+  return a;
+}
+
+Step AnalyzeSession::run() {
+  Executor& ex = session_->executor();
+  const Program& program = session_->program();
+  const Addr entry = session_->entry();
+  uint32_t iteration = 0;
+  Addr loop_branch = 0;
+  bool loop_branch_seen = false;
+  Step last;
+  while (iteration < options_.iterations) {
+    const Addr eip = ex.cpu().eip;
+    if (eip != kReturnSentinel && !program.contains(eip)) {
+      // Leaving the file's code ends a block pass (and a loop run).
+      if (loop_) break;
+      ++iteration;
+      ex.cpu().eip = entry;
+      continue;
+    }
+    last = ex.step();
+    if (last.stop == StopReason::Returned && !loop_) {
+      if (++iteration < options_.iterations) ex.enter(entry);
+      continue;
+    }
+    if (last.stop != StopReason::None) break;
+    pipeline_->feed(last, iteration);
+    if (loop_ && !last.fx.rep_continues && is_backward_branch(*last.insn)) {
+      if (!loop_branch_seen) {
+        loop_branch = last.insn->addr;
+        loop_branch_seen = true;
+      }
+      if (last.insn->addr == loop_branch) ++iteration;
+    }
+  }
+  pipeline_->finish();
+  analysis_->end_of_run();
+  return last;
+}
+
+}  // namespace p5

@@ -1,0 +1,85 @@
+#include "report/analysis.h"
+
+#include <algorithm>
+
+namespace p5 {
+
+Analysis::Analysis(const std::vector<Insn>& statics, Options options)
+    : statics_(statics), options_(options), per_insn_(statics.size()) {
+  for (size_t i = 0; i < statics.size(); ++i) index_[statics[i].addr] = static_cast<int>(i);
+}
+
+int Analysis::index_of(Addr a) const {
+  auto it = index_.find(a);
+  return it == index_.end() ? -1 : it->second;
+}
+
+void Analysis::on_issue(const IssueRecord& r) {
+  const bool steady = r.iteration >= options_.warmup;
+  ++instructions_;
+  if (steady) ++instructions_steady_;
+  if (r.partner >= 0) ++paired_;
+  for (int i = 0; i < r.stall_count; ++i) {
+    const StallEntry& s = r.stalls[static_cast<size_t>(i)];
+    stalls_total_[static_cast<size_t>(s.reason)] += s.cycles;
+    if (steady) stalls_steady_[static_cast<size_t>(s.reason)] += s.cycles;
+  }
+  if (int idx = index_of(r.insn->addr); idx >= 0) {
+    PerInstruction& p = per_insn_[static_cast<size_t>(idx)];
+    ++p.executed;
+    if (r.pipe == Pipe::V) ++p.in_v;
+    else ++p.in_u;
+    if (r.pipe == Pipe::U && r.partner < 0) {
+      ++p.alone;
+      ++p.refusals[static_cast<size_t>(r.verdict.rule)];
+    }
+  }
+  const Cycle end = r.cycle + r.cycles;
+  total_end_ = std::max(total_end_, end);
+  if (iteration_end_.size() <= r.iteration) iteration_end_.resize(r.iteration + 1, 0);
+  iteration_end_[r.iteration] = std::max(iteration_end_[r.iteration], end);
+
+  if (r.iteration < options_.timeline_iterations) timeline_.push_back(r);
+  if (r.iteration != current_iteration_number_) {
+    if (!current_iteration_.empty()) last_iteration_.swap(current_iteration_);
+    current_iteration_.clear();
+    current_iteration_number_ = r.iteration;
+  }
+  current_iteration_.push_back(r);
+}
+
+// The final iteration ends the run, so its last instruction never meets a successor: the
+// one before it is the better picture of the steady state, when there is one.
+void Analysis::end_of_run() {
+  if (last_iteration_.empty()) last_iteration_.swap(current_iteration_);
+  current_iteration_.clear();
+}
+
+uint32_t Analysis::steady_iterations() const {
+  const uint32_t done = iterations_done();
+  return done > options_.warmup ? done - options_.warmup : 0;
+}
+
+double Analysis::ticks_per_iteration() const {
+  const uint32_t done = iterations_done();
+  if (done == 0) return 0;
+  if (steady_iterations() == 0) return ticks_per_iteration_cold();
+  const Cycle start = options_.warmup > 0 ? iteration_end_[options_.warmup - 1] : 0;
+  return static_cast<double>(iteration_end_[done - 1] - start) / steady_iterations();
+}
+
+double Analysis::ticks_per_iteration_cold() const {
+  const uint32_t done = iterations_done();
+  return done ? static_cast<double>(iteration_end_[done - 1]) / done : 0;
+}
+
+double Analysis::stalls_per_iteration(StallReason r) const {
+  const uint32_t n = steady_iterations();
+  if (n == 0) {
+    const uint32_t done = iterations_done();
+    return done ? static_cast<double>(stalls_total_[static_cast<size_t>(r)]) / done : 0;
+  }
+  return static_cast<double>(stalls_steady_[static_cast<size_t>(r)]) / n;
+}
+
+}  // namespace p5

@@ -1,0 +1,77 @@
+#pragma once
+#include <array>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "decode/insn.h"
+#include "timing/issue_record.h"
+
+namespace p5 {
+
+// What the views show, derived from the IssueRecord stream alone (DESIGN.md rule 3).
+// Steady-state figures exclude the warm-up iterations (rule 4: warm-up is subtraction).
+class Analysis : public IssueListener {
+ public:
+  struct Options {
+    uint32_t iterations = 100;
+    uint32_t warmup = 10;
+    uint32_t timeline_iterations = 16;  // records kept for --timeline and --json
+  };
+  // statics: every instruction of the assembled file in address order.
+  Analysis(const std::vector<Insn>& statics, Options options);
+
+  void on_issue(const IssueRecord& r) override;
+  // The run is over.
+  void end_of_run();
+
+  struct PerInstruction {
+    uint64_t executed = 0;
+    uint64_t in_u = 0;
+    uint64_t in_v = 0;
+    uint64_t alone = 0;  // in U without a partner
+    std::array<uint64_t, 16> refusals{};  // by PairRule, when alone
+  };
+
+  const std::vector<Insn>& statics() const { return statics_; }
+  int index_of(Addr a) const;  // -1 when not a static instruction of the file
+  const PerInstruction& per_instruction(int index) const { return per_insn_[static_cast<size_t>(index)]; }
+  const Options& options() const { return options_; }
+
+  uint32_t iterations_done() const { return static_cast<uint32_t>(iteration_end_.size()); }
+  Cycle cycles() const { return total_end_; }
+  uint64_t instructions() const { return instructions_; }
+  uint64_t instructions_steady() const { return instructions_steady_; }
+  uint64_t paired_instructions() const { return paired_; }
+  // Clocks per iteration after warm-up, and over all iterations (preamble included).
+  double ticks_per_iteration() const;
+  double ticks_per_iteration_cold() const;
+  // Stall cycles per steady-state iteration for one reason.
+  double stalls_per_iteration(StallReason r) const;
+  uint64_t stall_cycles_total(StallReason r) const { return stalls_total_[static_cast<size_t>(r)]; }
+  uint32_t steady_iterations() const;
+
+  const std::vector<IssueRecord>& timeline() const { return timeline_; }
+  // The records of the last iteration that another followed (the final one if it is the
+  // only one): one steady-state iteration for --pairs.
+  const std::vector<IssueRecord>& last_iteration() const { return last_iteration_; }
+
+ private:
+  const std::vector<Insn>& statics_;
+  Options options_;
+  std::unordered_map<Addr, int> index_;
+  std::vector<PerInstruction> per_insn_;
+  std::vector<Cycle> iteration_end_;  // end clock of each iteration seen
+  Cycle total_end_ = 0;
+  uint64_t instructions_ = 0;
+  uint64_t instructions_steady_ = 0;
+  uint64_t paired_ = 0;
+  std::array<uint64_t, kStallReasonCount> stalls_total_{};
+  std::array<uint64_t, kStallReasonCount> stalls_steady_{};
+  std::vector<IssueRecord> timeline_;
+  std::vector<IssueRecord> current_iteration_;
+  std::vector<IssueRecord> last_iteration_;
+  uint32_t current_iteration_number_ = 0;
+};
+
+}  // namespace p5

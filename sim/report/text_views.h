@@ -1,0 +1,18 @@
+#pragma once
+#include <string>
+
+#include "report/analysis.h"
+
+namespace p5 {
+
+// The text views of `p5sim analyze` (fmt); each derives everything from the Analysis.
+std::string summary_text(const Analysis& a);
+std::string instruction_info_text(const Analysis& a);
+// One row per issue slot of the last complete iteration: U | V | why nothing paired.
+std::string pairs_text(const Analysis& a);
+// llvm-mca style grid of the first iterations, legend first.
+std::string timeline_text(const Analysis& a);
+// "agi 1 (ebx), prefix 1" for a record's stalls.
+std::string stall_list(const IssueRecord& r);
+
+}  // namespace p5

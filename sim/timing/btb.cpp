@@ -1,0 +1,52 @@
+#include "timing/btb.h"
+
+#include <utility>
+
+namespace p5 {
+
+Btb::Btb(const MachineConfig& m)
+    : sets_(m.btb_sets), ways_(m.btb_ways), entries_(static_cast<size_t>(m.btb_sets) * m.btb_ways) {}
+
+// Set index: the low bits of the key address; tag: the rest (8.5).
+const Btb::Entry* Btb::find(Addr key) const {
+  const Entry* set = &entries_[(key % sets_) * ways_];
+  for (uint32_t w = 0; w < ways_; ++w)
+    if (set[w].valid && set[w].tag == key / sets_) return &set[w];
+  return nullptr;
+}
+Btb::Entry* Btb::find(Addr key) { return const_cast<Entry*>(std::as_const(*this).find(key)); }
+
+Btb::Prediction Btb::lookup(Addr key) const {
+  const Entry* e = find(key);
+  if (!e) return {};
+  return {true, e->state >= 2, e->target};
+}
+
+void Btb::update(Addr key, bool taken, Addr target) {
+  Entry* e = find(key);
+  if (!e) {
+    if (!taken) return;  // an entry is made only when a branch is taken (8.3, 8.9)
+    Entry* set = &entries_[(key % sets_) * ways_];
+    e = nullptr;
+    for (uint32_t w = 0; w < ways_ && !e; ++w)
+      if (!set[w].valid) e = &set[w];
+    if (!e) {
+      lfsr_ = static_cast<uint16_t>((lfsr_ >> 1) ^ (-(lfsr_ & 1u) & 0xB400u));
+      e = &set[lfsr_ % ways_];
+    }
+    *e = {true, key / sets_, target, 3};
+    return;
+  }
+  if (taken) {
+    if (e->state < 3) ++e->state;
+    e->target = target;
+  } else if (--e->state == 0) {
+    e->valid = false;  // state 0 doubles as "no entry" (8.3)
+  }
+}
+
+void Btb::weaken(Addr key) {
+  if (Entry* e = find(key); e && --e->state == 0) e->valid = false;
+}
+
+}  // namespace p5

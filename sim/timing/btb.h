@@ -1,0 +1,47 @@
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/machine_config.h"
+#include "core/types.h"
+
+namespace p5 {
+
+// Models: the P54C branch target buffer (P5-TIMING.md 8.1-8.3, 8.5, 8.9, 8.10): 256
+// entries, 4-way, indexed by the address of the U instruction of the pair before the
+// branch's pair; a 2-bit counter per entry, allocated in state 3 when a branch is first
+// taken, dropped when it falls to state 0; the target is the last one seen (which is how
+// RET and indirect jumps are predicted). Replacement is pseudo-random (a fixed LFSR, so
+// runs are reproducible). Does not model: the tight-loop forwarding of 8.4.
+class Btb {
+ public:
+  explicit Btb(const MachineConfig& m);
+
+  struct Prediction {
+    bool hit = false;
+    bool taken = false;  // state 2 or 3
+    Addr target = 0;
+  };
+  Prediction lookup(Addr key) const;
+  // A branch resolved at the pair keyed by key.
+  void update(Addr key, bool taken, Addr target);
+  // An entry that predicted a jump where there was none is weakened (8.7).
+  void weaken(Addr key);
+
+ private:
+  struct Entry {
+    bool valid = false;
+    Addr tag = 0;
+    Addr target = 0;
+    uint8_t state = 0;
+  };
+  Entry* find(Addr key);
+  const Entry* find(Addr key) const;
+
+  uint32_t sets_;
+  uint32_t ways_;
+  std::vector<Entry> entries_;
+  uint16_t lfsr_ = 0xACE1;
+};
+
+}  // namespace p5

@@ -1,0 +1,68 @@
+#include "timing/pairing.h"
+
+namespace p5 {
+namespace {
+
+constexpr RegSet kEsp = RegSet::of(reg32(Gpr::Esp));
+
+// PUSH r/imm, POP r and CALL rel change ESP without contending with each other in the
+// combinations of 3.8: PUSH+PUSH, PUSH+CALL, POP+POP.
+bool esp_exception(const Insn& u, const Insn& v) {
+  auto simple = [](const Insn& in, Op op) { return in.op == op && in.pair != PairClass::NP; };
+  if (simple(u, Op::Push)) return simple(v, Op::Push) || (v.op == Op::Call && !v.is_indirect);
+  return simple(u, Op::Pop) && simple(v, Op::Pop);
+}
+
+uint8_t first_gpr(RegSet s) {
+  for (uint8_t g = 0; g < kGprCount; ++g)
+    if (s.has_gpr(g)) return g;
+  return kNoGpr;
+}
+
+RegSet lanes_of(RegSet s, uint8_t gpr) { return s & RegSet::of({gpr, Lane::Dword}); }
+
+// Register contention between what U writes and what V uses (3.1, 3.2, 3.4).
+PairVerdict contention(RegSet u_writes, RegSet v_uses, PairRule whole_rule) {
+  const uint8_t g = first_gpr(u_writes.whole() & v_uses.whole());
+  if (g == kNoGpr) return {PairRule::Paired};
+  PairVerdict v{whole_rule, g, lanes_of(u_writes, g), lanes_of(v_uses, g)};
+  if (!v.u_lanes.intersects(v.v_lanes)) v.rule = PairRule::Partial;
+  return v;
+}
+
+}  // namespace
+
+RegSet pairing_writes(const Insn& in) {
+  RegSet w = in.regs_written;
+  const uint8_t opcode = in.bytes[in.prefix_count];
+  if (in.op == Op::Mov && (opcode == 0xA2 || opcode == 0xA3))
+    w |= RegSet::of({0, in.op_size == 1 ? Lane::Low8 : in.op_size == 2 ? Lane::Word : Lane::Dword});
+  return w;
+}
+
+PairVerdict can_pair(const Insn& u, const Insn& v, bool v_start_known, const MachineConfig& m) {
+  if (!m.pairing) return {PairRule::Disabled};
+  if (u.pair == PairClass::NP) return {PairRule::UNotPairable};
+  if (u.pair == PairClass::PV) return {PairRule::BranchInU};
+  if (v.pair == PairClass::NP || v.pair == PairClass::PU)
+    return {v.decode_prefixes > 0 && v.pair == PairClass::PU ? PairRule::Prefix
+                                                              : PairRule::VNotPairable};
+  if (u.length - u.prefix_count > m.max_pair_length || v.length - v.prefix_count > m.max_pair_length)
+    return {PairRule::Length};
+  if (m.first_execution_rule && !v_start_known && u.length != 1) return {PairRule::FirstExecution};
+
+  RegSet u_writes = pairing_writes(u);
+  RegSet v_reads = v.regs_read, v_writes = v.regs_written;
+  if (esp_exception(u, v)) {
+    u_writes = u_writes.without(kEsp);
+    v_reads = v_reads.without(kEsp);
+    v_writes = v_writes.without(kEsp);
+  }
+  if (PairVerdict raw = contention(u_writes, v_reads, PairRule::Raw); !raw.paired()) return raw;
+  if (PairVerdict waw = contention(u_writes, v_writes, PairRule::Waw); !waw.paired()) return waw;
+  // Two flag writers pair (3.5); a flag reader pairs only if it is a Jcc (3.6).
+  if (v.flags_read.intersects(u.flags_written) && v.op != Op::Jcc) return {PairRule::FlagsRaw};
+  return {PairRule::Paired};
+}
+
+}  // namespace p5

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "decode/program.h"
+#include "driver/analyze_session.h"
 #include "exec/executor.h"
 
 namespace {
@@ -41,6 +42,24 @@ void BM_P5simExecutor(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<int64_t>(instructions));
 }
 BENCHMARK(BM_P5simExecutor)->Unit(benchmark::kMillisecond);
+
+// The same run as `p5sim analyze` does it: executor, timing model and analysis, one
+// iteration per pass of the inner loop (320 pixels x 10,000 scanlines).
+void BM_P5simTiming(benchmark::State& state) {
+  p5::AnalyzeOptions o;
+  o.run.file = P5SIM_BENCH_LOOP;
+  o.iterations = 320 * 10'000;
+  uint64_t instructions = 0;
+  for (auto _ : state) {
+    auto created = p5::AnalyzeSession::create(o);
+    auto& session = *std::get<std::unique_ptr<p5::AnalyzeSession>>(created);
+    session.run();
+    instructions += session.analysis().instructions();
+    benchmark::DoNotOptimize(session.analysis().cycles());
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(instructions));
+}
+BENCHMARK(BM_P5simTiming)->Unit(benchmark::kMillisecond);
 
 void BM_Unicorn(benchmark::State& state) {
   const p5::Program& p = program();
@@ -86,11 +105,13 @@ class RatioReporter : public benchmark::ConsoleReporter {
   }
   void Finalize() override {
     ConsoleReporter::Finalize();
-    auto p = rates_.find("BM_P5simExecutor"), u = rates_.find("BM_Unicorn");
-    if (p == rates_.end() || u == rates_.end()) return;
-    fmt::print("p5sim: {:.1f} M instructions/s, Unicorn: {:.1f} M instructions/s, "
-               "ratio p5sim/Unicorn = {:.2f}\n",
-               p->second / 1e6, u->second / 1e6, p->second / u->second);
+    auto p = rates_.find("BM_P5simExecutor"), t = rates_.find("BM_P5simTiming"),
+         u = rates_.find("BM_Unicorn");
+    if (p == rates_.end() || t == rates_.end() || u == rates_.end()) return;
+    fmt::print("p5sim functional: {:.1f} M instructions/s, with timing: {:.1f} M/s, Unicorn: "
+               "{:.1f} M/s; functional/Unicorn = {:.2f}, timing/Unicorn = {:.2f}\n",
+               p->second / 1e6, t->second / 1e6, u->second / 1e6, p->second / u->second,
+               t->second / u->second);
   }
 
  private:

@@ -57,10 +57,13 @@ class RegSet {
   constexpr bool has_gpr(uint8_t gpr) const { return (bits_ >> (3 * gpr)) & 7; }
   // Every lane of each GPR touched: the view of "partial registers count as whole".
   constexpr RegSet whole() const {
-    uint32_t out = 0;
-    for (int g = 0; g < kGprCount; ++g)
-      if (has_gpr(g)) out |= 7u << (3 * g);
-    return RegSet(out);
+    constexpr uint32_t kLowLane = 0x249249;  // bit 0 of each 3-bit group
+    const uint32_t any = (bits_ | bits_ >> 1 | bits_ >> 2) & kLowLane;
+    return RegSet(any * 7);
+  }
+  // The lowest-numbered GPR in the set, or kNoGpr.
+  constexpr uint8_t first_gpr() const {
+    return bits_ ? static_cast<uint8_t>(__builtin_ctz(bits_) / 3) : kNoGpr;
   }
   constexpr uint32_t bits() const { return bits_; }
   friend constexpr bool operator==(RegSet, RegSet) = default;

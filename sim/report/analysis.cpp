@@ -6,12 +6,15 @@ namespace p5 {
 
 Analysis::Analysis(const std::vector<Insn>& statics, Options options)
     : statics_(statics), options_(options), per_insn_(statics.size()) {
-  for (size_t i = 0; i < statics.size(); ++i) index_[statics[i].addr] = static_cast<int>(i);
+  if (statics.empty()) return;
+  first_addr_ = statics.front().addr;
+  index_.assign(statics.back().addr - first_addr_ + 1, -1);
+  for (size_t i = 0; i < statics.size(); ++i) index_[statics[i].addr - first_addr_] = static_cast<int>(i);
 }
 
 int Analysis::index_of(Addr a) const {
-  auto it = index_.find(a);
-  return it == index_.end() ? -1 : it->second;
+  const Addr off = a - first_addr_;
+  return off < index_.size() ? index_[off] : -1;
 }
 
 void Analysis::on_issue(const IssueRecord& r) {
@@ -40,16 +43,22 @@ void Analysis::on_issue(const IssueRecord& r) {
   iteration_end_[r.iteration] = std::max(iteration_end_[r.iteration], end);
 
   if (r.iteration < options_.timeline_iterations) timeline_.push_back(r);
+  // Keep iterations until the first steady one is complete, then stop copying records.
+  if (sample_done_) return;
   if (r.iteration != current_iteration_number_) {
     if (!current_iteration_.empty()) last_iteration_.swap(current_iteration_);
     current_iteration_.clear();
     current_iteration_number_ = r.iteration;
+    if (r.iteration > options_.warmup) {
+      sample_done_ = true;
+      return;
+    }
   }
   current_iteration_.push_back(r);
 }
 
-// The final iteration ends the run, so its last instruction never meets a successor: the
-// one before it is the better picture of the steady state, when there is one.
+// The final iteration ends the run, so its last instruction never meets a successor: an
+// earlier one is the better picture of the steady state, when there is one.
 void Analysis::end_of_run() {
   if (last_iteration_.empty()) last_iteration_.swap(current_iteration_);
   current_iteration_.clear();

@@ -1,7 +1,6 @@
 #pragma once
 #include <array>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include "decode/insn.h"
@@ -52,14 +51,17 @@ class Analysis : public IssueListener {
   uint32_t steady_iterations() const;
 
   const std::vector<IssueRecord>& timeline() const { return timeline_; }
-  // The records of the last iteration that another followed (the final one if it is the
-  // only one): one steady-state iteration for --pairs.
+  // The records of the first steady-state iteration (or, in a shorter run, of the last
+  // iteration that another followed, else the only one): the sample --pairs shows.
   const std::vector<IssueRecord>& last_iteration() const { return last_iteration_; }
 
  private:
   const std::vector<Insn>& statics_;
   Options options_;
-  std::unordered_map<Addr, int> index_;
+  // Static index by offset from the first instruction's address (-1: none), so that the
+  // per-record lookup is an array access.
+  Addr first_addr_ = 0;
+  std::vector<int> index_;
   std::vector<PerInstruction> per_insn_;
   std::vector<Cycle> iteration_end_;  // end clock of each iteration seen
   Cycle total_end_ = 0;
@@ -72,6 +74,7 @@ class Analysis : public IssueListener {
   std::vector<IssueRecord> current_iteration_;
   std::vector<IssueRecord> last_iteration_;
   uint32_t current_iteration_number_ = 0;
+  bool sample_done_ = false;
 };
 
 }  // namespace p5

@@ -24,7 +24,6 @@ struct MachineConfig {
   // Code not yet executed from the code cache pairs only after a 1-byte instruction.
   // [3.13, AF20 rule 9]
   bool first_execution_rule = true;
-  uint8_t code_line_bytes = 32;  // code cache line [10.1, IDM97 2.5]
   // One clock when an address register was written in the previous clock; --no-agi
   // makes it free. [6.1]
   bool agi = true;

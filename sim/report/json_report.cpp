@@ -11,7 +11,6 @@ nlohmann::json machine_json(const MachineConfig& m) {
           {"pairing", m.pairing},
           {"max_pair_length", m.max_pair_length},
           {"first_execution_rule", m.first_execution_rule},
-          {"code_line_bytes", m.code_line_bytes},
           {"agi", m.agi},
           {"agi_clocks", m.agi_clocks},
           {"prefix_clocks", m.prefix_clocks},

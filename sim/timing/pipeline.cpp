@@ -30,7 +30,11 @@ bool conditional(const Insn& in) {
 
 }  // namespace
 
-Pipeline::Pipeline(const MachineConfig& m) : m_(m), btb_(m), lines_(m.code_line_bytes) {}
+// Executed code is tracked per byte, not per code-cache line: the length marks that let
+// D1 find the start of a V candidate exist only for instructions that have executed
+// before, so on a first run nothing pairs after a multi-byte instruction even within a
+// line that has started executing (3.13).
+Pipeline::Pipeline(const MachineConfig& m) : m_(m), btb_(m) {}
 
 void Pipeline::feed(const Step& s, uint32_t iteration) {
   if (held_.active && held_.step.insn == s.insn && held_.step.fx.rep_continues) {
@@ -42,7 +46,7 @@ void Pipeline::feed(const Step& s, uint32_t iteration) {
     held_ = {s, iteration, 1, true};
     return;
   }
-  const PairVerdict verdict = can_pair(*held_.step.insn, *s.insn, lines_.known(s.insn->addr), m_);
+  const PairVerdict verdict = can_pair(*held_.step.insn, *s.insn, executed_.known(s.insn->addr), m_);
   if (verdict.paired() && !s.fx.rep_continues) {
     const Held v{s, iteration, 1, true};
     issue(held_, &v, verdict, nullptr);
@@ -80,8 +84,11 @@ uint16_t Pipeline::branch_penalty(const Held& last, bool in_v) {
   }
   const bool taken = last.step.fx.branch_taken;
   const Addr target = last.step.fx.next_eip;
-  const bool wrong = predicted_taken != taken || (taken && p.target != target);
-  btb_.update(prev_u_addr_, taken, target);
+  // A jump to the immediately following address never gets an entry and is therefore
+  // always mispredicted (8.9).
+  const bool to_next = taken && target == in.addr + in.length;
+  const bool wrong = to_next || predicted_taken != taken || (taken && p.target != target);
+  if (!to_next) btb_.update(prev_u_addr_, taken, target);
   if (!wrong) return 0;
   flush_reason_ = StallReason::Mispredict;
   flush_culprit_ = &in;
@@ -171,8 +178,8 @@ void Pipeline::issue(const Held& u, const Held* v, PairVerdict verdict, const In
   } else if (shadow_slots_left_ > 0 && --shadow_slots_left_ == 0) {
     shadow_credit_ = 0;
   }
-  lines_.mark(ui.addr, ui.length);
-  if (vi) lines_.mark(vi->addr, vi->length);
+  executed_.mark(ui.addr);
+  if (vi) executed_.mark(vi->addr);
   prev_u_addr_ = ui.addr;
   have_prev_slot_ = true;
 }

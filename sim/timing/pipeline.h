@@ -4,7 +4,7 @@
 #include "core/machine_config.h"
 #include "exec/executor.h"
 #include "timing/btb.h"
-#include "timing/executed_lines.h"
+#include "timing/executed_code.h"
 #include "timing/issue_record.h"
 
 namespace p5 {
@@ -40,7 +40,7 @@ class Pipeline {
 
   MachineConfig m_;
   Btb btb_;
-  ExecutedLines lines_;
+  ExecutedCode executed_;
   std::vector<IssueListener*> listeners_;
   Held held_;
 

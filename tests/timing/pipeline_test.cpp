@@ -1,0 +1,221 @@
+// Clocks of pairs and of multi-cycle instructions, and the pipeline's accounting
+// (P5-TIMING.md sections 4.1, 4.2, 11, 16). Rows are "<cycle> <pipe> <rule>" (see
+// timing_harness.h); the tests look at the second run (index 1) of the code.
+#include "timing/pipeline.h"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "support/timing_harness.h"
+
+namespace p5 {
+namespace {
+
+using test::issue;
+using test::stall;
+using Slots = std::vector<std::string>;
+
+constexpr int kTwice = 2;
+constexpr int kRepeat = 1;
+
+// --- Imperfect pairing (4.1, 4.2) ---
+
+struct PairCost {
+  const char* u;
+  const char* v;
+  unsigned clocks;
+};
+
+void PrintTo(const PairCost& c, std::ostream* os) { *os << c.u << " / " << c.v; }
+
+class PipelinePairCost : public testing::TestWithParam<PairCost> {};
+
+// P5-TIMING 4.2 (Agner Table 4.1): a pair occupies both pipes for its cost by the cycle
+// classes of its members (register-only or MOV 1, read/modify 2, read/modify/write 3);
+// the next slot starts after it.
+TEST_P(PipelinePairCost, PairTakesTheClocksOfTheCostTable) {
+  const PairCost& c = GetParam();
+  const auto t = issue(fmt::format("start: {}\n {}\n nop", c.u, c.v), p54c(), kTwice);
+  const auto r = t.run(kRepeat);
+  EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U paired", "0 V", fmt::format("{} U no_next", c.clocks)}));
+  EXPECT_EQ(r[0].cycles, c.clocks);
+  EXPECT_EQ(r[1].cycles, c.clocks);
+}
+
+constexpr const char* kUReg = "mov ecx, edx";
+constexpr const char* kURm = "add eax, [0x1000]";
+constexpr const char* kURmw = "add [0x1000], ebx";
+constexpr const char* kVReg = "mov esi, edi";
+constexpr const char* kVRm = "add ebp, [0x2000]";
+constexpr const char* kVRmw = "add [0x2000], edx";
+
+INSTANTIATE_TEST_SUITE_P(Table, PipelinePairCost,
+                         testing::Values(PairCost{kUReg, kVReg, 1}, PairCost{kUReg, kVRm, 2},
+                                         PairCost{kUReg, kVRmw, 3}, PairCost{kURm, kVReg, 2},
+                                         PairCost{kURm, kVRm, 2}, PairCost{kURm, kVRmw, 3},
+                                         PairCost{kURmw, kVReg, 3}, PairCost{kURmw, kVRm, 4},
+                                         PairCost{kURmw, kVRmw, 5}));
+
+// P5-TIMING 4.2: the clocks a pair waits for its slower member beyond that member's own
+// clocks are imperfect-pairing stalls: two read/modify/write instructions take 5, two
+// more than either alone.
+TEST(PipelineTiming, TwoReadModifyWritePairsWaitTwoClocksForTheSequencing) {
+  const auto t = issue("start: add [0x1000], ebx\n add [0x2000], edx", p54c(), kTwice);
+  const auto r = t.run(kRepeat);
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_EQ(r[0].cycles, 5);
+  EXPECT_EQ(stall(r[0], StallReason::MultiCycle), 2u);
+  EXPECT_EQ(stall(r[0], StallReason::ImperfectPair), 2u);
+
+  const auto balanced = issue("start: add eax, [0x1000]\n add ebp, [0x2000]", p54c(), kTwice);
+  EXPECT_EQ(stall(balanced.run(kRepeat)[0], StallReason::ImperfectPair), 0u);
+}
+
+// --- Multi-cycle instructions that do not pair (11) ---
+
+struct NpClocks {
+  const char* insn;
+  unsigned clocks;
+  unsigned prefix_clocks;  // 0Fh escape / 66h decode clocks on P1 (7.1)
+};
+
+void PrintTo(const NpClocks& c, std::ostream* os) { *os << c.insn; }
+
+class PipelineNpClocks : public testing::TestWithParam<NpClocks> {};
+
+// P5-TIMING 11, 7.1: an NP instruction issues alone, after its prefix decode clocks, and
+// the next instruction starts when its clocks are over. Two 1-clock pairs come before it,
+// so no register it uses was written in the previous clock (6.1) and nothing shadows the
+// prefix (7.2).
+TEST_P(PipelineNpClocks, InstructionTakesItsClocks) {
+  const NpClocks& c = GetParam();
+  const auto t = issue(fmt::format(R"(
+    start: mov ecx, 3
+           mov ebx, 5
+           nop
+           nop
+           {}
+           nop)", c.insn), p54c(), kTwice);
+  const auto r = t.run(kRepeat);
+  const unsigned at = 2 + c.prefix_clocks;
+  EXPECT_EQ(t.slots(kRepeat),
+            (Slots{"0 U paired", "0 V", "1 U paired", "1 V", fmt::format("{} U u_not_pairable", at),
+                   fmt::format("{} U no_next", at + c.clocks)}));
+  EXPECT_EQ(stall(r[4], StallReason::Prefix), c.prefix_clocks);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Section11, PipelineNpClocks,
+    testing::Values(NpClocks{"mul ecx", 9, 0}, NpClocks{"mul bl", 11, 0},
+                    NpClocks{"mul cx", 11, 1}, NpClocks{"imul ecx", 9, 0},
+                    NpClocks{"imul eax, ecx", 9, 1}, NpClocks{"div ecx", 41, 0},
+                    NpClocks{"div bl", 17, 0}, NpClocks{"div cx", 25, 1},
+                    NpClocks{"idiv ecx", 46, 0}, NpClocks{"cdq", 2, 0}, NpClocks{"cwde", 3, 0},
+                    NpClocks{"movzx eax, bl", 3, 1}, NpClocks{"movsx eax, bx", 3, 1},
+                    NpClocks{"xchg eax, ecx", 2, 0}, NpClocks{"xchg ebx, ecx", 3, 0},
+                    NpClocks{"neg eax", 1, 0}, NpClocks{"shl eax, cl", 4, 0},
+                    NpClocks{"rcl eax, 3", 8, 0}, NpClocks{"shld eax, ebx, 3", 4, 1},
+                    NpClocks{"push dword [esi]", 2, 0}, NpClocks{"pop dword [esi]", 3, 0},
+                    NpClocks{"cld", 2, 0}, NpClocks{"setne al", 1, 1},
+                    NpClocks{"bswap eax", 1, 1}, NpClocks{"bt eax, ebx", 4, 1},
+                    NpClocks{"xlatb", 4, 0}));
+
+class PipelineRepStos : public testing::TestWithParam<unsigned> {};
+
+// P5-TIMING 11: REP STOS takes 10+n clocks, plus the REP decode clock (not shadowed here).
+TEST_P(PipelineRepStos, RepStosTakesTenPlusNClocks) {
+  const unsigned n = GetParam();
+  const auto t = issue(fmt::format(R"(
+    start: mov ecx, {}
+           mov edi, 0x1000
+           nop
+           nop
+           rep stosd
+           nop)", n), p54c(), kTwice);
+  const auto r = t.run(kRepeat);
+  EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U paired", "0 V", "1 U paired", "1 V", "3 U u_not_pairable",
+                                     fmt::format("{} U no_next", 3 + 10 + n)}));
+  EXPECT_EQ(r[4].repeats, n);
+  EXPECT_EQ(r[4].cycles, 10 + n);
+}
+
+INSTANTIATE_TEST_SUITE_P(Counts, PipelineRepStos, testing::Values(1u, 5u, 40u));
+
+// --- Accounting invariants (16; DESIGN.md: every lost cycle has a named reason) ---
+
+// A loop with AGI, RAW, prefix, multi-cycle, imperfect-pair and misprediction stalls.
+constexpr const char* kEverything = R"(
+    start: mov ecx, 4
+    top:   mov esi, [0x1000]
+           mov ebx, [esi]
+           add eax, [0x1004]
+           add [0x1008], ebx
+           mov ax, 1
+           mul ecx
+           shl edx, cl
+           add [0x100c], eax
+           add [0x1010], edx
+           dec ecx
+           jnz top
+           nop)";
+
+// Total clocks = issue slots + the sum of all stall cycles.
+TEST(PipelineTiming, TotalCyclesAreSlotsPlusStalls) {
+  const auto t = issue(kEverything, p54c(), kTwice);
+  uint64_t slots = 0;
+  for (const IssueRecord& r : t.records) slots += r.pipe == Pipe::U ? 1 : 0;
+  EXPECT_EQ(slots, t.pipeline->slots());
+  EXPECT_GT(t.stall_cycles(), 0u);
+  EXPECT_EQ(t.pipeline->now(), t.pipeline->slots() + t.stall_cycles());
+}
+
+// Each slot starts where the previous one ended plus its own front-end stalls (flush,
+// AGI, prefix) and lasts 1 clock plus its multi-cycle and imperfect-pair stalls; a V
+// record shares its U partner's cycle.
+TEST(PipelineTiming, EachSlotStartsWhenThePreviousEndsPlusItsStalls) {
+  const auto t = issue(kEverything, p54c(), kTwice);
+  Cycle end = 0;
+  const IssueRecord* u = nullptr;
+  for (const IssueRecord& r : t.records) {
+    if (r.pipe == Pipe::V) {
+      ASSERT_NE(u, nullptr);
+      EXPECT_EQ(r.partner, static_cast<int64_t>(u->seq));
+      EXPECT_EQ(r.cycle, u->cycle);
+      EXPECT_EQ(r.cycles, u->cycles);
+      continue;
+    }
+    const uint32_t front = stall(r, StallReason::Mispredict) + stall(r, StallReason::Misapplied) +
+                           stall(r, StallReason::Agi) + stall(r, StallReason::Prefix);
+    const uint32_t body = stall(r, StallReason::MultiCycle) + stall(r, StallReason::ImperfectPair);
+    EXPECT_EQ(r.cycle, end + front) << r.insn->text;
+    EXPECT_EQ(r.cycles, 1 + body) << r.insn->text;
+    end = r.cycle + r.cycles;
+    u = &r;
+  }
+  EXPECT_EQ(end, t.pipeline->now());
+}
+
+// RDTSC reads the pipeline's clock when the executor's clock is bound to Pipeline::now():
+// the clocks of the slots issued before it executes (mov 1 + imul 9, 11), not the step
+// count.
+TEST(PipelineTiming, RdtscReadsThePipelineClock) {
+  auto l = test::load_snippet("start: mov ecx, 3\n imul ecx\n nop\n rdtsc\n hlt");
+  Pipeline pipeline(p54c());
+  l.executor->set_clock(&pipeline.now());
+  bool seen = false;
+  for (;;) {
+    const Step s = l.executor->step();
+    if (s.stop != StopReason::None) break;
+    if (s.insn->op == Op::Rdtsc) {
+      seen = true;
+      EXPECT_EQ(l.executor->cpu().reg(Gpr::Eax), pipeline.now());
+      EXPECT_EQ(l.executor->cpu().reg(Gpr::Edx), 0u);
+    }
+    pipeline.feed(s, 0);
+  }
+  ASSERT_TRUE(seen);
+  EXPECT_EQ(l.executor->cpu().reg(Gpr::Eax), 10u);
+}
+
+}  // namespace
+}  // namespace p5

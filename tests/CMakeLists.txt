@@ -1,21 +1,27 @@
 find_package(GTest REQUIRED)
 pkg_check_modules(UNICORN REQUIRED IMPORTED_TARGET unicorn)
 
-# Shared helpers: inline NASM for tests, the Unicorn oracle.
-add_library(p5_test_support STATIC support/nasm_snippet.cpp support/unicorn_oracle.cpp)
+# Shared helpers: inline NASM for tests, the Unicorn oracle, snippets through the pipeline.
+add_library(p5_test_support STATIC support/nasm_snippet.cpp support/unicorn_oracle.cpp
+                                   support/timing_harness.cpp)
 target_include_directories(p5_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(p5_test_support PUBLIC p5_exec PkgConfig::UNICORN GTest::gtest)
+target_link_libraries(p5_test_support PUBLIC p5_exec p5_timing PkgConfig::UNICORN GTest::gtest)
 
 add_executable(p5_unit_tests
   decode/decoder_test.cpp
   decode/program_test.cpp
   exec/memory_test.cpp
-  exec/executor_test.cpp)
+  exec/executor_test.cpp
+  timing/pairing_test.cpp
+  timing/agi_test.cpp
+  timing/btb_test.cpp
+  timing/pipeline_test.cpp)
 target_link_libraries(p5_unit_tests PRIVATE p5_test_support GTest::gtest_main)
 target_compile_definitions(p5_unit_tests PRIVATE
   P5SIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
-add_executable(p5_diff_tests diff/diff_test.cpp diff/sequence_generator.cpp)
+add_executable(p5_diff_tests diff/diff_test.cpp diff/sequence_generator.cpp
+  diff/sequence_generator.h)
 target_link_libraries(p5_diff_tests PRIVATE p5_test_support GTest::gtest_main)
 target_compile_definitions(p5_diff_tests PRIVATE
   P5SIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" P5SIM_ASM_BUILD_DIR="${CMAKE_BINARY_DIR}/asm")
@@ -28,3 +34,7 @@ gtest_discover_tests(p5_diff_tests PROPERTIES LABELS diff)
 # The CLI end to end: exit codes and error messages.
 add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh
          $<TARGET_FILE:p5sim> ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+
+# Golden files of the analyze text views.
+add_test(NAME golden_views COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden_test.sh
+         $<TARGET_FILE:p5sim> ${CMAKE_SOURCE_DIR})

@@ -37,7 +37,7 @@ struct MachineConfig {
 
   // --- Branch prediction (section 8, P1) ---
   bool perfect_btb = false;  // --perfect-btb: every branch predicted right
-  uint16_t btb_sets = 64;    // 256 entries, 4-way [8.1, AF20 3.2]
+  uint16_t btb_sets = 64;    // 256 entries, 4-way [8.1, AF20 3.2]; a power of two
   uint8_t btb_ways = 4;
   uint8_t jcc_mispredict_u = 3;  // extra clocks, Jcc in U [8.11, IDM97 2.2]
   uint8_t jcc_mispredict_v = 4;  // extra clocks, Jcc in V (verified in WB) [8.11, 1.5]

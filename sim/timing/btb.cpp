@@ -5,13 +5,15 @@
 namespace p5 {
 
 Btb::Btb(const MachineConfig& m)
-    : sets_(m.btb_sets), ways_(m.btb_ways), entries_(static_cast<size_t>(m.btb_sets) * m.btb_ways) {}
+    : set_bits_(static_cast<uint32_t>(__builtin_ctz(m.btb_sets))),
+      ways_(m.btb_ways),
+      entries_(static_cast<size_t>(m.btb_sets) * m.btb_ways) {}
 
 // Set index: the low bits of the key address; tag: the rest (8.5).
 const Btb::Entry* Btb::find(Addr key) const {
-  const Entry* set = &entries_[(key % sets_) * ways_];
+  const Entry* set = &entries_[(key & ((1u << set_bits_) - 1)) * ways_];
   for (uint32_t w = 0; w < ways_; ++w)
-    if (set[w].valid && set[w].tag == key / sets_) return &set[w];
+    if (set[w].valid && set[w].tag == key >> set_bits_) return &set[w];
   return nullptr;
 }
 Btb::Entry* Btb::find(Addr key) { return const_cast<Entry*>(std::as_const(*this).find(key)); }
@@ -26,7 +28,7 @@ void Btb::update(Addr key, bool taken, Addr target) {
   Entry* e = find(key);
   if (!e) {
     if (!taken) return;  // an entry is made only when a branch is taken (8.3, 8.9)
-    Entry* set = &entries_[(key % sets_) * ways_];
+    Entry* set = &entries_[(key & ((1u << set_bits_) - 1)) * ways_];
     e = nullptr;
     for (uint32_t w = 0; w < ways_ && !e; ++w)
       if (!set[w].valid) e = &set[w];
@@ -34,7 +36,7 @@ void Btb::update(Addr key, bool taken, Addr target) {
       lfsr_ = static_cast<uint16_t>((lfsr_ >> 1) ^ (-(lfsr_ & 1u) & 0xB400u));
       e = &set[lfsr_ % ways_];
     }
-    *e = {true, key / sets_, target, 3};
+    *e = {true, key >> set_bits_, target, 3};
     return;
   }
   if (taken) {

@@ -38,7 +38,7 @@ class Btb {
   Entry* find(Addr key);
   const Entry* find(Addr key) const;
 
-  uint32_t sets_;
+  uint32_t set_bits_;  // sets are a power of two: index = low bits, tag = the rest
   uint32_t ways_;
   std::vector<Entry> entries_;
   uint16_t lfsr_ = 0xACE1;

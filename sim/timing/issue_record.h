@@ -34,7 +34,7 @@ struct IssueRecord {
   // On a U record: why the next instruction did not pair (rule Paired if it did).
   PairVerdict verdict;
   const Insn* next = nullptr;  // the V candidate that was refused
-  std::array<StallEntry, kMaxStalls> stalls{};
+  std::array<StallEntry, kMaxStalls> stalls;  // the first stall_count are set
   uint8_t stall_count = 0;
   uint32_t repeats = 1;  // REP string iterations
   bool mispredicted = false;

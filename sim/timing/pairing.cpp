@@ -13,17 +13,11 @@ bool esp_exception(const Insn& u, const Insn& v) {
   return simple(u, Op::Pop) && simple(v, Op::Pop);
 }
 
-uint8_t first_gpr(RegSet s) {
-  for (uint8_t g = 0; g < kGprCount; ++g)
-    if (s.has_gpr(g)) return g;
-  return kNoGpr;
-}
-
 RegSet lanes_of(RegSet s, uint8_t gpr) { return s & RegSet::of({gpr, Lane::Dword}); }
 
 // Register contention between what U writes and what V uses (3.1, 3.2, 3.4).
 PairVerdict contention(RegSet u_writes, RegSet v_uses, PairRule whole_rule) {
-  const uint8_t g = first_gpr(u_writes.whole() & v_uses.whole());
+  const uint8_t g = (u_writes.whole() & v_uses.whole()).first_gpr();
   if (g == kNoGpr) return {PairRule::Paired};
   PairVerdict v{whole_rule, g, lanes_of(u_writes, g), lanes_of(v_uses, g)};
   if (!v.u_lanes.intersects(v.v_lanes)) v.rule = PairRule::Partial;
@@ -53,6 +47,9 @@ PairVerdict can_pair(const Insn& u, const Insn& v, bool v_start_known, const Mac
 
   RegSet u_writes = pairing_writes(u);
   RegSet v_reads = v.regs_read, v_writes = v.regs_written;
+  const bool flags_raw = v.flags_read.intersects(u.flags_written) && v.op != Op::Jcc;
+  if (!flags_raw && !u_writes.whole().intersects((v_reads | v_writes).whole()))
+    return {PairRule::Paired};  // the common case, decided without naming a culprit
   if (esp_exception(u, v)) {
     u_writes = u_writes.without(kEsp);
     v_reads = v_reads.without(kEsp);
@@ -61,7 +58,7 @@ PairVerdict can_pair(const Insn& u, const Insn& v, bool v_start_known, const Mac
   if (PairVerdict raw = contention(u_writes, v_reads, PairRule::Raw); !raw.paired()) return raw;
   if (PairVerdict waw = contention(u_writes, v_writes, PairRule::Waw); !waw.paired()) return waw;
   // Two flag writers pair (3.5); a flag reader pairs only if it is a Jcc (3.6).
-  if (v.flags_read.intersects(u.flags_written) && v.op != Op::Jcc) return {PairRule::FlagsRaw};
+  if (flags_raw) return {PairRule::FlagsRaw};
   return {PairRule::Paired};
 }
 

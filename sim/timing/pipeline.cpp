@@ -15,12 +15,6 @@ uint16_t clocks_of(const Insn& in, uint32_t repeats) {
   return static_cast<uint16_t>(in.clocks + (in.clocks_per_repeat ? in.clocks_per_repeat * repeats : 0));
 }
 
-uint8_t first_gpr(RegSet s) {
-  for (uint8_t g = 0; g < kGprCount; ++g)
-    if (s.has_gpr(g)) return g;
-  return kNoGpr;
-}
-
 bool conditional(const Insn& in) {
   switch (in.op) {
     case Op::Jcc: case Op::Loop: case Op::Loope: case Op::Loopne: case Op::Jecxz: return true;
@@ -37,23 +31,24 @@ bool conditional(const Insn& in) {
 Pipeline::Pipeline(const MachineConfig& m) : m_(m), btb_(m) {}
 
 void Pipeline::feed(const Step& s, uint32_t iteration) {
-  if (held_.active && held_.step.insn == s.insn && held_.step.fx.rep_continues) {
+  if (held_.active && held_.insn == s.insn && held_.rep_continues) {
     ++held_.repeats;  // the next iteration of a REP string instruction
-    held_.step = s;
+    held_.next_eip = s.fx.next_eip;
+    held_.rep_continues = s.fx.rep_continues;
     return;
   }
   if (!held_.active) {
-    held_ = {s, iteration, 1, true};
+    held_ = hold(s, iteration);
     return;
   }
-  const PairVerdict verdict = can_pair(*held_.step.insn, *s.insn, executed_.known(s.insn->addr), m_);
+  const PairVerdict verdict = can_pair(*held_.insn, *s.insn, executed_.known(s.insn->addr), m_);
   if (verdict.paired() && !s.fx.rep_continues) {
-    const Held v{s, iteration, 1, true};
+    const Held v = hold(s, iteration);
     issue(held_, &v, verdict, nullptr);
     held_.active = false;
   } else {
     issue(held_, nullptr, verdict, s.insn);
-    held_ = {s, iteration, 1, true};
+    held_ = hold(s, iteration);
   }
 }
 
@@ -71,7 +66,7 @@ void Pipeline::emit(const IssueRecord& r) {
 // for a slot without one (8.3, 8.5-8.7, 8.9-8.11). Returns the penalty clocks.
 uint16_t Pipeline::branch_penalty(const Held& last, bool in_v) {
   if (m_.perfect_btb || !have_prev_slot_) return 0;
-  const Insn& in = *last.step.insn;
+  const Insn& in = *last.insn;
   const Btb::Prediction p = btb_.lookup(prev_u_addr_);
   // While a misprediction flushes the pipeline the next branch cannot load its target.
   const bool predicted_taken = p.taken && !prev_mispredicted_;
@@ -82,8 +77,8 @@ uint16_t Pipeline::branch_penalty(const Held& last, bool in_v) {
     flush_culprit_ = &in;
     return m_.misapplied_penalty;
   }
-  const bool taken = last.step.fx.branch_taken;
-  const Addr target = last.step.fx.next_eip;
+  const bool taken = last.taken;
+  const Addr target = last.next_eip;
   // A jump to the immediately following address never gets an entry and is therefore
   // always mispredicted (8.9).
   const bool to_next = taken && target == in.addr + in.length;
@@ -97,8 +92,8 @@ uint16_t Pipeline::branch_penalty(const Held& last, bool in_v) {
 }
 
 void Pipeline::issue(const Held& u, const Held* v, PairVerdict verdict, const Insn* next) {
-  const Insn& ui = *u.step.insn;
-  const Insn* vi = v ? v->step.insn : nullptr;
+  const Insn& ui = *u.insn;
+  const Insn* vi = v ? v->insn : nullptr;
   IssueRecord ur;
   ur.seq = seq_++;
   ur.insn = &ui;
@@ -119,7 +114,7 @@ void Pipeline::issue(const Held& u, const Held* v, PairVerdict verdict, const In
   if (m_.agi && !flush_) {
     RegSet uses = agi_consumer_uses(ui);
     if (vi) uses |= agi_consumer_uses(*vi);
-    agi_gpr = first_gpr(uses & prev_writes_);
+    agi_gpr = (uses & prev_writes_).first_gpr();
     if (agi_gpr != kNoGpr) agi = m_.agi_clocks;
   }
   // Prefix decode clocks, partly hidden by earlier multi-cycle work (7.2); prefix decode
@@ -150,7 +145,7 @@ void Pipeline::issue(const Held& u, const Held* v, PairVerdict verdict, const In
   flush_ = branch_penalty(v ? *v : u, v != nullptr);
   ur.mispredicted = flush_ > 0 && flush_reason_ == StallReason::Mispredict && !vi;
 
-  IssueRecord vr;
+  IssueRecord vr;  // filled only for a pair
   if (vi) {
     vr.seq = seq_++;
     vr.insn = vi;

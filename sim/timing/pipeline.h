@@ -28,12 +28,19 @@ class Pipeline {
   uint64_t slots() const { return slots_; }
 
  private:
+  // What the pipeline keeps of a step: the U candidate waiting for its successor.
   struct Held {
-    Step step;
+    const Insn* insn = nullptr;
+    Addr next_eip = 0;
+    bool taken = false;
+    bool rep_continues = false;
     uint32_t iteration = 0;
     uint32_t repeats = 1;
     bool active = false;
   };
+  static Held hold(const Step& s, uint32_t iteration) {
+    return {s.insn, s.fx.next_eip, s.fx.branch_taken, s.fx.rep_continues, iteration, 1, true};
+  }
   void issue(const Held& u, const Held* v, PairVerdict verdict, const Insn* next);
   void emit(const IssueRecord& r);
   uint16_t branch_penalty(const Held& last, bool in_v);

@@ -20,7 +20,7 @@ target_link_libraries(p5_driver PUBLIC p5_exec p5_timing p5_report nlohmann_json
 add_library(p5_records STATIC timing/stall_reason.cpp timing/pair_verdict.cpp)
 target_link_libraries(p5_records PUBLIC p5_decode)
 
-add_library(p5_timing STATIC timing/pairing.cpp timing/agi.cpp timing/btb.cpp
+add_library(p5_timing STATIC timing/pairing.cpp timing/btb.cpp
                              timing/pipeline.cpp)
 target_link_libraries(p5_timing PUBLIC p5_exec p5_records)
 

@@ -102,6 +102,10 @@ struct Insn {
   uint8_t clocks_per_repeat = 0;  // extra clocks per further REP iteration
   uint8_t decode_prefixes = 0;    // prefix bytes that cost a P1 decode clock (0Fh included)
   const char* not_pairable_why = nullptr;  // for PU/NP: the rule, as a short phrase
+  // Whole-register sets the pipeline consults every clock (timing_class.cpp says why).
+  RegSet pair_writes;  // what the pairing logic sees written (3.15)
+  RegSet agi_writes;   // writes that can stall a following address computation (6.5)
+  RegSet agi_uses;     // registers needed in D2 (6.1, 6.4, 6.5)
 
   std::string text;     // "add eax, ebx" as Capstone prints it
   std::string problem;  // for Unsupported/Invalid: why

@@ -190,6 +190,45 @@ Timing timing_of(const Insn& in) {
   return {PairClass::NP, 1, CycleClass::Simple, "not executable"};
 }
 
+bool implicit_stack_op(const Insn& in) {
+  switch (in.op) {
+    case Op::Push: case Op::Pop: case Op::Call: case Op::Ret: case Op::Pushad:
+    case Op::Popad: case Op::Pushfd: case Op::Popfd:
+      return true;
+    default:
+      return false;
+  }
+}
+
+constexpr RegSet kEsp = RegSet::of(reg32(Gpr::Esp));
+
+// The short-form accumulator store MOV [moffs],AL/AX/EAX (A2/A3) counts for pairing as if
+// it wrote the accumulator (3.15).
+RegSet pairing_writes(const Insn& in) {
+  RegSet w = in.regs_written;
+  const uint8_t op = opcode_byte(in);
+  if (in.op == Op::Mov && (op == 0xA2 || op == 0xA3))
+    w |= RegSet::of({0, in.op_size == 1 ? Lane::Low8 : in.op_size == 2 ? Lane::Word : Lane::Dword});
+  return w;
+}
+
+// Any write of any part of a register counts for AGI (6.3), except that the ESP changes of
+// PUSH/POP/CALL/RET are predicted and never cause one; RET n does (6.5).
+RegSet agi_writes(const Insn& in) {
+  RegSet w = in.regs_written.whole();
+  const bool ret_n = in.op == Op::Ret && in.operand_count > 0;
+  return implicit_stack_op(in) && !ret_n ? w.without(kEsp) : w;
+}
+
+// Base and index registers, LEA's included (6.4); ESP for instructions that address the
+// stack implicitly (6.5); LEAVE forms ESP from EBP.
+RegSet agi_uses(const Insn& in) {
+  RegSet r = in.addr_regs.whole();
+  if (implicit_stack_op(in)) r |= kEsp;
+  if (in.op == Op::Leave) r |= RegSet::of(reg32(Gpr::Ebp));
+  return r;
+}
+
 }  // namespace
 
 void classify_timing(Insn& in) {
@@ -213,6 +252,9 @@ void classify_timing(Insn& in) {
   in.cycle_class = t.cycle;
   in.not_pairable_why = t.why;
   in.clocks_per_repeat = t.per_repeat;
+  in.pair_writes = pairing_writes(in);
+  in.agi_writes = agi_writes(in);
+  in.agi_uses = agi_uses(in);
 }
 
 }  // namespace p5

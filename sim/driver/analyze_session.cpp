@@ -41,26 +41,29 @@ Step AnalyzeSession::run() {
   Step last;
   while (iteration < options_.iterations) {
     const Addr eip = ex.cpu().eip;
-    if (eip != kReturnSentinel && !program.contains(eip)) {
+    if (eip != kReturnSentinel && !program.contains(eip)) [[unlikely]] {
       // Leaving the file's code ends a block pass (and a loop run).
       if (loop_) break;
       ++iteration;
       ex.cpu().eip = entry;
       continue;
     }
-    last = ex.step();
-    if (last.stop == StopReason::Returned && !loop_) {
-      if (++iteration < options_.iterations) ex.enter(entry);
-      continue;
+    const Step s = ex.step();
+    if (s.stop != StopReason::None) [[unlikely]] {
+      last = s;
+      if (s.stop == StopReason::Returned && !loop_) {
+        if (++iteration < options_.iterations) ex.enter(entry);
+        continue;
+      }
+      break;
     }
-    if (last.stop != StopReason::None) break;
-    pipeline_->feed(last, iteration);
-    if (loop_ && !last.fx.rep_continues && is_backward_branch(*last.insn)) {
+    pipeline_->feed(s, iteration);
+    if (loop_ && s.insn->is_branch && !s.fx.rep_continues && is_backward_branch(*s.insn)) {
       if (!loop_branch_seen) {
-        loop_branch = last.insn->addr;
+        loop_branch = s.insn->addr;
         loop_branch_seen = true;
       }
-      if (last.insn->addr == loop_branch) ++iteration;
+      if (s.insn->addr == loop_branch) ++iteration;
     }
   }
   pipeline_->finish();

@@ -22,7 +22,7 @@ void Analysis::on_issue(const IssueRecord& r) {
   ++instructions_;
   if (steady) ++instructions_steady_;
   if (r.partner >= 0) ++paired_;
-  for (int i = 0; i < r.stall_count; ++i) {
+  for (int i = 0; i < r.stall_count; ++i) {  // usually none
     const StallEntry& s = r.stalls[static_cast<size_t>(i)];
     stalls_total_[static_cast<size_t>(s.reason)] += s.cycles;
     if (steady) stalls_steady_[static_cast<size_t>(s.reason)] += s.cycles;

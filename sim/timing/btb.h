@@ -29,12 +29,13 @@ class Btb {
   void weaken(Addr key);
 
  private:
+  // State 0 is "no entry" (8.3), so an entry is valid exactly when its state is not 0.
   struct Entry {
-    bool valid = false;
     Addr tag = 0;
     Addr target = 0;
     uint8_t state = 0;
   };
+  size_t set_start(Addr key) const;
   Entry* find(Addr key);
   const Entry* find(Addr key) const;
 

@@ -26,14 +26,6 @@ PairVerdict contention(RegSet u_writes, RegSet v_uses, PairRule whole_rule) {
 
 }  // namespace
 
-RegSet pairing_writes(const Insn& in) {
-  RegSet w = in.regs_written;
-  const uint8_t opcode = in.bytes[in.prefix_count];
-  if (in.op == Op::Mov && (opcode == 0xA2 || opcode == 0xA3))
-    w |= RegSet::of({0, in.op_size == 1 ? Lane::Low8 : in.op_size == 2 ? Lane::Word : Lane::Dword});
-  return w;
-}
-
 PairVerdict can_pair(const Insn& u, const Insn& v, bool v_start_known, const MachineConfig& m) {
   if (!m.pairing) return {PairRule::Disabled};
   if (u.pair == PairClass::NP) return {PairRule::UNotPairable};
@@ -45,7 +37,7 @@ PairVerdict can_pair(const Insn& u, const Insn& v, bool v_start_known, const Mac
     return {PairRule::Length};
   if (m.first_execution_rule && !v_start_known && u.length != 1) return {PairRule::FirstExecution};
 
-  RegSet u_writes = pairing_writes(u);
+  RegSet u_writes = u.pair_writes;
   RegSet v_reads = v.regs_read, v_writes = v.regs_written;
   const bool flags_raw = v.flags_read.intersects(u.flags_written) && v.op != Op::Jcc;
   if (!flags_raw && !u_writes.whole().intersects((v_reads | v_writes).whole()))

@@ -13,8 +13,4 @@ namespace p5 {
 // cache, i.e. whether the line where the V candidate starts has executed before (3.13).
 PairVerdict can_pair(const Insn& u, const Insn& v, bool v_start_known, const MachineConfig& m);
 
-// The registers the pairing logic sees an instruction write: its real writes plus the
-// accumulator for the short-form accumulator store MOV [mem],AL/AX/EAX (3.15).
-RegSet pairing_writes(const Insn& in);
-
 }  // namespace p5

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "timing/agi.h"
 #include "timing/pairing.h"
 
 namespace p5 {
@@ -112,8 +111,8 @@ void Pipeline::issue(const Held& u, const Held* v, PairVerdict verdict, const In
   uint16_t agi = 0;
   uint8_t agi_gpr = kNoGpr;
   if (m_.agi && !flush_) {
-    RegSet uses = agi_consumer_uses(ui);
-    if (vi) uses |= agi_consumer_uses(*vi);
+    RegSet uses = ui.agi_uses;
+    if (vi) uses |= vi->agi_uses;
     agi_gpr = (uses & prev_writes_).first_gpr();
     if (agi_gpr != kNoGpr) agi = m_.agi_clocks;
   }
@@ -164,8 +163,8 @@ void Pipeline::issue(const Held& u, const Held* v, PairVerdict verdict, const In
   now_ = start + length;
   ++slots_;
   prev_mispredicted_ = flush_ > 0 && flush_reason_ == StallReason::Mispredict;
-  prev_writes_ = agi_producer_writes(ui);
-  if (vi) prev_writes_ |= agi_producer_writes(*vi);
+  prev_writes_ = ui.agi_writes;
+  if (vi) prev_writes_ |= vi->agi_writes;
   const uint16_t credit = static_cast<uint16_t>(length - 1 + agi);
   if (credit > 0) {
     shadow_credit_ = credit;

@@ -28,8 +28,8 @@ expect() {
     passed=$((passed + 1))
   else
     failed=$((failed + 1))
-    sed 's/^/  stdout: /' "$out"
-    sed 's/^/  stderr: /' "$err"
+    head -20 "$out" | sed 's/^/  stdout: /'
+    head -20 "$err" | sed 's/^/  stderr: /'
   fi
 }
 
@@ -57,6 +57,25 @@ expect missing_file 2 '' 'no such file' -- run "$dir/does_not_exist.asm"
 expect bad_flag 2 '' '' -- run "$dir/add.asm" --no-such-flag
 expect bad_reg_value 2 '' "--reg expects NAME=VALUE" -- run "$dir/add.asm" --reg eax=zz
 expect bad_reg_name 2 '' "unknown register 'xyz'" -- run "$dir/add.asm" --reg xyz=1
+
+# analyze
+expect analyze_loop_mode 0 '\(loop mode\)' '' -- analyze "$dir/agi.asm"
+expect analyze_block_mode 0 '\(block mode\)' '' -- analyze "$dir/block.asm" --iterations 10
+expect analyze_ticks_only 0 '^4\.00$' '' -- analyze "$dir/agi.asm" --ticks-only
+expect analyze_no_agi_is_faster 0 '^3\.00$' '' -- analyze "$dir/agi.asm" --ticks-only --no-agi
+expect analyze_names_the_agi 0 'agi 1 \(esi\)' '' -- analyze "$dir/agi.asm" --pairs
+expect analyze_json_schema 0 '"schema": 1' '' -- analyze "$dir/agi.asm" --json
+expect analyze_json_summary 0 '"ticks_per_iteration": 4\.0' '' -- analyze "$dir/agi.asm" --json
+expect analyze_json_stalls 0 '"agi": 1\.0' '' -- analyze "$dir/agi.asm" --json
+expect analyze_json_timeline 0 '"why_not_paired": "' '' -- analyze "$dir/agi.asm" --json
+expect analyze_bottlenecks 0 'agi +1\.00' '' -- analyze "$dir/agi.asm" --bottlenecks
+expect analyze_iterations_counted 0 'Iterations: +40 \(warm-up 10, steady 30\)' '' -- \
+  analyze "$dir/agi.asm" --iterations 40
+expect analyze_bad_iterations 2 '' '' -- analyze "$dir/agi.asm" --iterations 0
+expect analyze_bad_cpu 2 '' '' -- analyze "$dir/agi.asm" --cpu k6
+expect analyze_nasm_error 2 '' 'nasm_error.asm:3: error:' -- analyze "$dir/nasm_error.asm"
+expect analyze_unsupported 2 '' "unsupported instruction 'cmove eax, ebx'" -- analyze "$dir/unsupported.asm"
+expect analyze_divide_error 3 '' 'divide error' -- analyze "$dir/divide.asm"
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -41,7 +41,7 @@ void BM_P5simExecutor(benchmark::State& state) {
   }
   state.SetItemsProcessed(static_cast<int64_t>(instructions));
 }
-BENCHMARK(BM_P5simExecutor)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_P5simExecutor)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 // The same run as `p5sim analyze` does it: executor, timing model and analysis, one
 // iteration per pass of the inner loop (320 pixels x 10,000 scanlines).
@@ -59,7 +59,7 @@ void BM_P5simTiming(benchmark::State& state) {
   }
   state.SetItemsProcessed(static_cast<int64_t>(instructions));
 }
-BENCHMARK(BM_P5simTiming)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_P5simTiming)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 void BM_Unicorn(benchmark::State& state) {
   const p5::Program& p = program();
@@ -91,15 +91,17 @@ void BM_Unicorn(benchmark::State& state) {
   }
   state.SetItemsProcessed(static_cast<int64_t>(instructions));
 }
-BENCHMARK(BM_Unicorn)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Unicorn)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
-// Prints the usual table, then the p5sim/Unicorn ratio of this run.
+// Prints the usual table, then the ratios of the medians of this run (the machines are
+// noisy: medians of five repetitions, all measured in the same run).
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const auto& r : runs) {
+      if (r.run_type != Run::RT_Aggregate || r.aggregate_name != "median") continue;
       auto it = r.counters.find("items_per_second");
-      if (it != r.counters.end()) rates_[r.benchmark_name()] = it->second.value;
+      if (it != r.counters.end()) rates_[r.run_name.function_name] = it->second.value;
     }
     ConsoleReporter::ReportRuns(runs);
   }

@@ -75,23 +75,41 @@ std::string instruction_info_text(const Analysis& a) {
   return out;
 }
 
+// One row per clock: the issue clock of each slot shows its U and V instructions and why
+// nothing went to V; the clocks lost before it (flush, AGI, prefix decode) and the extra
+// EX clocks after it get rows of their own that name the reason.
 std::string pairs_text(const Analysis& a) {
   const auto& recs = a.last_iteration();
   if (recs.empty()) return "no complete iteration\n";
   const Cycle base = recs.front().cycle - front_stall_cycles(recs.front());
-  std::string out = fmt::format("iteration {} (cycles from its first issue clock)\n",
+  std::string out = fmt::format("iteration {} (cycles from its first clock)\n",
                                 recs.front().iteration);
-  out += fmt::format("{:>5}  {:<30} {:<30} {}\n", "cycle", "U pipe", "V pipe", "why not paired; stalls");
+  auto row = [&](Cycle c, const std::string& u, const std::string& v, const std::string& why) {
+    out += fmt::format("{:>5}  {:<30} {:<30} {}\n", c - base, u, v, why);
+  };
+  out += fmt::format("{:>5}  {:<30} {:<30} {}\n", "cycle", "U pipe", "V pipe",
+                     "why nothing paired / what the clock waits for");
   for (size_t i = 0; i < recs.size(); ++i) {
     const IssueRecord& u = recs[i];
     if (u.pipe != Pipe::U) continue;
     const IssueRecord* v = (i + 1 < recs.size() && recs[i + 1].partner == static_cast<int64_t>(u.seq))
                                ? &recs[i + 1] : nullptr;
-    std::string why = v ? "" : describe(u.verdict, *u.insn, u.next);
-    const std::string stalls = stall_list(u);
-    if (!stalls.empty()) why += (why.empty() ? "" : "; ") + stalls;
-    out += fmt::format("{:>5}  {:<30} {:<30} {}\n", u.cycle - base, u.insn->text,
-                       v ? v->insn->text : "-", why);
+    Cycle c = u.cycle - front_stall_cycles(u);
+    for (int k = 0; k < u.stall_count; ++k) {
+      const StallEntry& st = u.stalls[static_cast<size_t>(k)];
+      if (!before_ex(st.reason)) continue;
+      std::string why(stall_info(st.reason).key);
+      if (st.gpr != kNoGpr) why += fmt::format(": {} written in the previous clock", gpr_name(st.gpr));
+      else if (st.culprit) why += fmt::format(": {}", st.culprit->text);
+      for (uint16_t n = 0; n < st.cycles; ++n) row(c++, "-", "-", why);
+    }
+    row(c++, u.insn->text, v ? v->insn->text : "-", v ? "" : describe(u.verdict, *u.insn, u.next));
+    for (int k = 0; k < u.stall_count; ++k) {
+      const StallEntry& st = u.stalls[static_cast<size_t>(k)];
+      if (before_ex(st.reason)) continue;
+      const std::string why = fmt::format("{}: the slot takes {} clocks", stall_info(st.reason).key, u.cycles);
+      for (uint16_t n = 0; n < st.cycles; ++n) row(c++, "...", v ? "..." : "-", why);
+    }
   }
   return out;
 }

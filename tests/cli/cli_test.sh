@@ -63,7 +63,7 @@ expect analyze_loop_mode 0 '\(loop mode\)' '' -- analyze "$dir/agi.asm"
 expect analyze_block_mode 0 '\(block mode\)' '' -- analyze "$dir/block.asm" --iterations 10
 expect analyze_ticks_only 0 '^4\.00$' '' -- analyze "$dir/agi.asm" --ticks-only
 expect analyze_no_agi_is_faster 0 '^3\.00$' '' -- analyze "$dir/agi.asm" --ticks-only --no-agi
-expect analyze_names_the_agi 0 'agi 1 \(esi\)' '' -- analyze "$dir/agi.asm" --pairs
+expect analyze_names_the_agi 0 'agi: esi written in the previous clock' '' -- analyze "$dir/agi.asm" --pairs
 expect analyze_json_schema 0 '"schema": 1' '' -- analyze "$dir/agi.asm" --json
 expect analyze_json_summary 0 '"ticks_per_iteration": 4\.0' '' -- analyze "$dir/agi.asm" --json
 expect analyze_json_stalls 0 '"agi": 1\.0' '' -- analyze "$dir/agi.asm" --json

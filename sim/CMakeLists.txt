@@ -1,5 +1,5 @@
 # One static library per module; link edges follow the data flow (DESIGN.md).
-add_library(p5_core STATIC core/reg.cpp core/flags.cpp core/diag.cpp core/machine_config.cpp)
+add_library(p5_core STATIC core/reg.cpp core/diag.cpp core/machine_config.cpp)
 target_include_directories(p5_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_library(p5_decode STATIC decode/insn.cpp decode/decoder.cpp decode/reg_fixups.cpp

@@ -1,6 +1,5 @@
 #pragma once
 #include <cstdint>
-#include <string>
 
 namespace p5 {
 
@@ -38,8 +37,5 @@ class FlagSet {
  private:
   uint32_t bits_ = 0;
 };
-
-// "cf|zf" style names, for traces and test messages.
-std::string flag_names(FlagSet f);
 
 }  // namespace p5

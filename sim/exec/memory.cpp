@@ -73,15 +73,4 @@ void Memory::read_block(Addr addr, std::span<uint8_t> out) const {
 
 void Memory::mark_code(Addr addr) { page_for_write(addr).holds_code = true; }
 
-std::vector<Addr> Memory::page_addresses() const {
-  std::vector<Addr> out;
-  for (size_t d = 0; d < dirs_.size(); ++d) {
-    if (!dirs_[d]) continue;
-    for (size_t p = 0; p < dirs_[d]->size(); ++p)
-      if ((*dirs_[d])[p])
-        out.push_back(static_cast<Addr>(((d << kL1Bits) | p) << kPageBits));
-  }
-  return out;
-}
-
 }  // namespace p5

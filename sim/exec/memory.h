@@ -21,7 +21,6 @@ class Memory {
   enum class Mode : uint8_t { Sandbox, Strict };
   explicit Memory(Mode mode = Mode::Sandbox);
 
-  Mode mode() const { return mode_; }
   // Makes [addr, addr+size) accessible in strict mode (contents zero unless written).
   void map(Addr addr, uint32_t size);
   bool is_mapped(Addr addr) const { return page(addr) != nullptr; }
@@ -60,9 +59,6 @@ class Memory {
   };
   std::span<const CodeWrite> code_writes() const { return code_writes_; }
   void clear_code_writes() { code_writes_.clear(); }
-
-  // Every mapped page's base address, ascending: for comparing whole memories.
-  std::vector<Addr> page_addresses() const;
 
  private:
   struct Page {

@@ -20,7 +20,6 @@ int Analysis::index_of(Addr a) const {
 void Analysis::on_issue(const IssueRecord& r) {
   const bool steady = r.iteration >= options_.warmup;
   ++instructions_;
-  if (steady) ++instructions_steady_;
   if (r.partner >= 0) ++paired_;
   for (int i = 0; i < r.stall_count; ++i) {  // usually none
     const StallEntry& s = r.stalls[static_cast<size_t>(i)];
@@ -37,10 +36,12 @@ void Analysis::on_issue(const IssueRecord& r) {
       ++p.refusals[static_cast<size_t>(r.verdict.rule)];
     }
   }
+  // Records come in issue order, so an iteration's end only grows.
   const Cycle end = r.cycle + r.cycles;
-  total_end_ = std::max(total_end_, end);
-  if (iteration_end_.size() <= r.iteration) iteration_end_.resize(r.iteration + 1, 0);
-  iteration_end_[r.iteration] = std::max(iteration_end_[r.iteration], end);
+  if (r.iteration >= iteration_end_.size()) [[unlikely]]
+    iteration_end_.resize(r.iteration + 1, iteration_end_.empty() ? 0 : iteration_end_.back());
+  iteration_end_[r.iteration] = end;
+  total_end_ = end;
 
   if (r.iteration < options_.timeline_iterations) timeline_.push_back(r);
   // Keep iterations until the first steady one is complete, then stop copying records.

@@ -40,14 +40,12 @@ class Analysis : public IssueListener {
   uint32_t iterations_done() const { return static_cast<uint32_t>(iteration_end_.size()); }
   Cycle cycles() const { return total_end_; }
   uint64_t instructions() const { return instructions_; }
-  uint64_t instructions_steady() const { return instructions_steady_; }
   uint64_t paired_instructions() const { return paired_; }
   // Clocks per iteration after warm-up, and over all iterations (preamble included).
   double ticks_per_iteration() const;
   double ticks_per_iteration_cold() const;
   // Stall cycles per steady-state iteration for one reason.
   double stalls_per_iteration(StallReason r) const;
-  uint64_t stall_cycles_total(StallReason r) const { return stalls_total_[static_cast<size_t>(r)]; }
   uint32_t steady_iterations() const;
 
   const std::vector<IssueRecord>& timeline() const { return timeline_; }
@@ -66,7 +64,6 @@ class Analysis : public IssueListener {
   std::vector<Cycle> iteration_end_;  // end clock of each iteration seen
   Cycle total_end_ = 0;
   uint64_t instructions_ = 0;
-  uint64_t instructions_steady_ = 0;
   uint64_t paired_ = 0;
   std::array<uint64_t, kStallReasonCount> stalls_total_{};
   std::array<uint64_t, kStallReasonCount> stalls_steady_{};

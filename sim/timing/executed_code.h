@@ -20,7 +20,7 @@ class ExecutedCode {
   void mark(Addr a) { chunk(a, true)->bits[(a % kChunkBytes) / 64] |= 1ull << (a % 64); }
 
  private:
-  static constexpr uint32_t kChunkBytes = 256;  // one bitmap per 256 bytes of code
+  static constexpr uint32_t kChunkBytes = 4096;  // one bitmap per 4 KiB of code
   struct Chunk {
     uint64_t bits[kChunkBytes / 64] = {};
   };

@@ -20,6 +20,7 @@ find_program(NASM_EXECUTABLE nasm REQUIRED)
 set(P5SIM_LOAD_ADDRESS 0x00400000)
 
 add_subdirectory(sim)
+add_subdirectory(workloads)
 add_subdirectory(asm)
 add_subdirectory(tools)
 

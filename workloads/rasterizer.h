@@ -1,0 +1,53 @@
+#pragma once
+#include <array>
+#include <cstdint>
+#include <functional>
+
+namespace p5::workloads {
+
+// A triangle corner: integer screen position, texture position in 26:6 fixed point
+// (fatmap.txt section 7's vertex).
+struct Vertex {
+  int x = 0, y = 0;
+  int u = 0, v = 0;
+};
+
+// One scanline to draw: `width` pixels from column x on row y, the texture position of the
+// first pixel and the constant deltas per pixel, all 16:16.
+struct Span {
+  int y = 0;
+  int x = 0;
+  int width = 0;
+  int32_t u = 0, v = 0;
+  int32_t dudx = 0, dvdx = 0;
+};
+
+enum class DeltaFormula {
+  LongestScanline,  // section 8: temp and width from the longest scanline
+  Pursey,           // section 8: Mark Pursey's formula, no longest scanline needed
+};
+
+struct RasterOptions {
+  DeltaFormula formula = DeltaFormula::LongestScanline;
+  // Section 15: move u, v of each scanline back by the fraction of x that truncation cut.
+  bool prestep = false;
+  // Section 17: scanline clipping to [left, right) x [top, bottom).
+  bool clip = true;
+  int clip_left = 0, clip_right = 320, clip_top = 0, clip_bottom = 200;
+};
+
+using SpanSink = std::function<void(const Span&)>;
+
+// fatmap.txt's DrawTextureTriangle (sections 7-8, 15, 17) in the seed's exact integer
+// arithmetic: edges in 16:16, u and v in 16:16 interpolated down the left edge, constant
+// deltas computed once per triangle, with the seed's zero-height and divide-overflow
+// guards. Calls sink once per visible scanline of positive width, top to bottom. Returns
+// the number of scanlines passed to the sink.
+int draw_texture_triangle(const std::array<Vertex, 3>& vertices, const RasterOptions& options,
+                          const SpanSink& sink);
+
+// The seed's shl10idiv: a 26:6 value times 2^10 (so 16:16 over a 16:16 divisor) in 64
+// bits, divided as IDIV does (truncating toward zero).
+int32_t shl10idiv(int32_t x, int32_t y);
+
+}  // namespace p5::workloads

@@ -1,0 +1,29 @@
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "workloads/rasterizer.h"
+
+namespace p5::workloads {
+
+// The 320x200 8-bit frame buffer of the seed (mode 13h).
+struct Frame {
+  static constexpr int kWidth = 320, kHeight = 200;
+  std::vector<uint8_t> pixels = std::vector<uint8_t>(kWidth * kHeight, 0);
+  uint8_t& at(int x, int y) { return pixels[static_cast<size_t>(y * kWidth + x)]; }
+  uint8_t at(int x, int y) const { return pixels[static_cast<size_t>(y * kWidth + x)]; }
+};
+
+// A 256x256 8-bit texture, row v at v * 256.
+struct Texture {
+  std::vector<uint8_t> texels = std::vector<uint8_t>(256 * 256, 0);
+  uint8_t at(int u, int v) const { return texels[static_cast<size_t>((v & 255) * 256 + (u & 255))]; }
+};
+
+// Section 7's C inner loop: u and v in 24:8 (the 16:16 values shifted right by 8), the
+// texel at (v & 0xff00) + ((u & 0xff00) >> 8). Every section 9 loop with 8-bit fractions
+// computes the same texels (their 8.8 registers are the low 16 bits of these 24:8 values).
+void span_24_8(const Span& s, const Texture& t, Frame& f);
+
+}  // namespace p5::workloads

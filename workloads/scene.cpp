@@ -1,0 +1,179 @@
+#include "workloads/scene.h"
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <random>
+#include <sstream>
+
+namespace p5::workloads {
+namespace {
+
+constexpr double kDegrees = std::numbers::pi / 180;
+
+Vertex vertex(double x, double y, double u, double v) {
+  return {static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y)),
+          static_cast<int>(std::lround(u * 64)), static_cast<int>(std::lround(v * 64))};
+}
+
+// The whole screen, its texture turned by `degrees` about the texture's centre and scaled
+// so that 256 texels span the screen's height.
+Scene quad(const std::string& name, double degrees) {
+  const double c = std::cos(degrees * kDegrees), s = std::sin(degrees * kDegrees);
+  auto corner = [&](double x, double y) {
+    const double dx = (x - 160) * 256 / 200, dy = (y - 100) * 256 / 200;
+    return vertex(x, y, 128 + c * dx - s * dy, 128 + s * dx + c * dy);
+  };
+  const Vertex a = corner(0, 0), b = corner(320, 0), d = corner(320, 200), e = corner(0, 200);
+  return {name, "full-screen quad, texture turned " + std::to_string(static_cast<int>(degrees)) +
+                    " degrees",
+          {{a, b, d}, {a, d, e}}};
+}
+
+Mesh cube_mesh() {
+  Mesh m;
+  // Each face has its own four points so that it carries the whole texture.
+  static constexpr int kFaces[6][4][3] = {
+      {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}}, {{1, -1, 1}, {-1, -1, 1}, {-1, 1, 1}, {1, 1, 1}},
+      {{-1, -1, 1}, {-1, -1, -1}, {-1, 1, -1}, {-1, 1, 1}}, {{1, -1, -1}, {1, -1, 1}, {1, 1, 1}, {1, 1, -1}},
+      {{-1, -1, 1}, {1, -1, 1}, {1, -1, -1}, {-1, -1, -1}}, {{-1, 1, -1}, {1, 1, -1}, {1, 1, 1}, {-1, 1, 1}}};
+  static constexpr double kUv[4][2] = {{0, 0}, {255, 0}, {255, 255}, {0, 255}};
+  for (const auto& face : kFaces) {
+    const int base = static_cast<int>(m.points.size());
+    for (int k = 0; k < 4; ++k)
+      m.points.push_back({double(face[k][0]), double(face[k][1]), double(face[k][2]), kUv[k][0], kUv[k][1]});
+    m.faces.push_back({base, base + 1, base + 2});
+    m.faces.push_back({base, base + 2, base + 3});
+  }
+  return m;
+}
+
+// A sphere of 18 rings by 25 segments (850 triangles), placed so small that, as in the
+// seed's chrmface histogram (section 16), most scanlines are 1 or 2 pixels wide.
+Mesh sphere_mesh() {
+  constexpr int kRings = 18, kSegments = 25;
+  Mesh m;
+  for (int r = 0; r <= kRings; ++r)
+    for (int s = 0; s <= kSegments; ++s) {
+      const double theta = r * std::numbers::pi / kRings, phi = s * 2 * std::numbers::pi / kSegments;
+      m.points.push_back({std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi),
+                          s * 255.0 / kSegments, r * 255.0 / kRings});
+    }
+  for (int r = 0; r < kRings; ++r)
+    for (int s = 0; s < kSegments; ++s) {
+      const int a = r * (kSegments + 1) + s, b = a + 1, c = a + kSegments + 1, d = c + 1;
+      if (r > 0) m.faces.push_back({a, b, d});
+      if (r < kRings - 1) m.faces.push_back({a, d, c});
+    }
+  return m;
+}
+
+Scene random_scene() {
+  std::mt19937 rng(1996);
+  std::uniform_int_distribution<int> x(-20, 339), y(-20, 219), t(0, 255 * 64);
+  Scene s{"random", "200 seeded random triangles, some partly off-screen", {}};
+  for (int n = 0; n < 200; ++n) {
+    Triangle tri;
+    for (Vertex& v : tri) v = {x(rng), y(rng), t(rng), t(rng)};
+    s.triangles.push_back(tri);
+  }
+  return s;
+}
+
+}  // namespace
+
+std::vector<Triangle> project(const Mesh& m, const Placement& p) {
+  const double cx = std::cos(p.rotate_x * kDegrees), sx = std::sin(p.rotate_x * kDegrees);
+  const double cy = std::cos(p.rotate_y * kDegrees), sy = std::sin(p.rotate_y * kDegrees);
+  const double cz = std::cos(p.rotate_z * kDegrees), sz = std::sin(p.rotate_z * kDegrees);
+  constexpr double kFocal = 100;  // y = +-1 at z = 1 spans the 200 rows
+  std::vector<Vertex> screen;
+  for (const Mesh::Point& q : m.points) {
+    double y = q.y * cx - q.z * sx, z = q.y * sx + q.z * cx, x = q.x;
+    const double x2 = x * cy + z * sy;
+    z = -x * sy + z * cy;
+    x = x2 * cz - y * sz;
+    y = x2 * sz + y * cz;
+    z += p.distance;
+    if (z < 0.01) z = 0.01;  // behind the camera: pinned to the near plane
+    screen.push_back(vertex(160 + kFocal * x / z, 100 - kFocal * y / z, q.u, q.v));
+  }
+  std::vector<Triangle> out;
+  for (const auto& f : m.faces)
+    out.push_back({screen[static_cast<size_t>(f[0])], screen[static_cast<size_t>(f[1])],
+                   screen[static_cast<size_t>(f[2])]});
+  return out;
+}
+
+std::vector<std::string> scene_names() {
+  return {"quad0", "quad45", "quad90", "cube", "mesh", "random"};
+}
+
+std::optional<Scene> builtin_scene(const std::string& name) {
+  if (name == "quad0") return quad(name, 0);
+  if (name == "quad45") return quad(name, 45);
+  if (name == "quad90") return quad(name, 90);
+  if (name == "cube")
+    return Scene{name, "a cube turned 30/40/10 degrees, 12 triangles",
+                 project(cube_mesh(), {30, 40, 10, 4})};
+  if (name == "mesh")
+    return Scene{name, "a sphere of 850 small triangles; most scanlines are 1 or 2 pixels",
+                 project(sphere_mesh(), {20, 30, 0, 2.5})};
+  if (name == "random") return random_scene();
+  return std::nullopt;
+}
+
+std::variant<Mesh, std::string> load_obj(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) return path + ": cannot read the file";
+  Mesh m;
+  std::vector<std::array<double, 3>> positions;
+  std::vector<std::array<double, 2>> texcoords;
+  int line_no = 0;
+  auto error = [&](const std::string& what) { return path + ":" + std::to_string(line_no) + ": " + what; };
+  // Resolves a 1-based (or negative, relative) OBJ index into a table of `count`.
+  auto resolve = [](long i, size_t count) -> long { return i < 0 ? static_cast<long>(count) + i : i - 1; };
+  for (std::string line; std::getline(f, line);) {
+    ++line_no;
+    std::istringstream s(line);
+    std::string kind;
+    if (!(s >> kind) || kind[0] == '#') continue;
+    if (kind == "v") {
+      std::array<double, 3> p{};
+      if (!(s >> p[0] >> p[1] >> p[2])) return error("'v' needs three numbers");
+      positions.push_back(p);
+    } else if (kind == "vt") {
+      std::array<double, 2> t{};
+      if (!(s >> t[0] >> t[1])) return error("'vt' needs two numbers");
+      texcoords.push_back(t);
+    } else if (kind == "f") {
+      std::vector<int> corners;
+      for (std::string token; s >> token;) {
+        long vi = 0, ti = 0;
+        char slash = 0;
+        std::istringstream ts(token);
+        if (!(ts >> vi)) return error("bad face corner '" + token + "'");
+        if (ts >> slash && slash == '/' && ts.peek() != '/') ts >> ti;
+        const long v = resolve(vi, positions.size());
+        if (v < 0 || v >= static_cast<long>(positions.size()))
+          return error("face refers to vertex " + std::to_string(vi) + " of " + std::to_string(positions.size()));
+        if (ti == 0) return error("face corner '" + token + "' has no texture coordinate (vt)");
+        const long t = resolve(ti, texcoords.size());
+        if (t < 0 || t >= static_cast<long>(texcoords.size()))
+          return error("face refers to texture coordinate " + std::to_string(ti) + " of " +
+                       std::to_string(texcoords.size()));
+        const auto& p = positions[static_cast<size_t>(v)];
+        const auto& tc = texcoords[static_cast<size_t>(t)];
+        // OBJ texture coordinates run 0..1 with v upwards; texels run 0..256 downwards.
+        m.points.push_back({p[0], p[1], p[2], tc[0] * 256, (1 - tc[1]) * 256});
+        corners.push_back(static_cast<int>(m.points.size()) - 1);
+      }
+      if (corners.size() < 3) return error("a face needs at least three corners");
+      for (size_t k = 1; k + 1 < corners.size(); ++k) m.faces.push_back({corners[0], corners[k], corners[k + 1]});
+    }
+  }
+  if (m.faces.empty()) return path + ": no faces";
+  return m;
+}
+
+}  // namespace p5::workloads

@@ -9,8 +9,9 @@ foreach(src ${P5SIM_ASM_SOURCES})
     OUTPUT ${out}.bin ${out}.map ${out}.lst
     COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/asm
     COMMAND ${NASM_EXECUTABLE} -f bin --before "bits 32" --before "org ${P5SIM_LOAD_ADDRESS}"
-            --before "[map symbols ${out}.map]" -l ${out}.lst -o ${out}.bin ${src}
-    DEPENDS ${src}
+            --before "[map symbols ${out}.map]" -i ${CMAKE_CURRENT_SOURCE_DIR}/
+            -l ${out}.lst -o ${out}.bin ${src}
+    DEPENDS ${src} ${CMAKE_CURRENT_SOURCE_DIR}/span_contract.inc
     COMMENT "nasm ${name}.asm"
     VERBATIM)
   list(APPEND P5SIM_ASM_OUTPUTS ${out}.bin)

@@ -13,8 +13,10 @@ add_library(p5_exec STATIC exec/memory.cpp exec/predecode_cache.cpp exec/executo
 target_link_libraries(p5_exec PUBLIC p5_decode)
 
 add_library(p5_driver STATIC driver/run_session.cpp driver/run_report.cpp
-                             driver/static_code.cpp driver/analyze_session.cpp)
-target_link_libraries(p5_driver PUBLIC p5_exec p5_timing p5_report nlohmann_json::nlohmann_json)
+                             driver/static_code.cpp driver/analyze_session.cpp
+                             driver/render_session.cpp)
+target_link_libraries(p5_driver PUBLIC p5_exec p5_timing p5_report p5_workloads
+                                       nlohmann_json::nlohmann_json)
 
 # What the pipeline emits (records, stall reasons, verdicts): views need only this.
 add_library(p5_records STATIC timing/stall_reason.cpp timing/pair_verdict.cpp)

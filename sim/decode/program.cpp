@@ -143,8 +143,11 @@ std::variant<Program, Diag> assemble(const std::string& source_path, Addr origin
                     err = dir / "stderr.txt";
   const std::string org = fmt::format("org 0x{:x}", origin);
   const std::string map_directive = fmt::format("[map symbols {}]", map);
+  // %include looks next to the source file first, as a C compiler does.
+  const std::string include_dir = (fs::path(source_path).parent_path() / "").string();
   std::vector<std::string> args = {"nasm", "-f", "bin", "--before", "bits 32",
                                    "--before", org, "--before", map_directive,
+                                   "-i", include_dir.empty() ? "./" : include_dir,
                                    "-l", lst, "-o", bin, source_path};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());

@@ -77,5 +77,16 @@ expect analyze_nasm_error 2 '' 'nasm_error.asm:3: error:' -- analyze "$dir/nasm_
 expect analyze_unsupported 2 '' "unsupported instruction 'cmove eax, ebx'" -- analyze "$dir/unsupported.asm"
 expect analyze_divide_error 3 '' 'divide error' -- analyze "$dir/divide.asm"
 
+# render
+expect render_matches_reference 0 'mismatching pixels 0' '' -- render --loop "$dir/span6.asm" --scene mesh
+expect render_ticks_per_pixel 0 'fitted: 6\.[0-9]+ per pixel' '' -- render --loop "$dir/span6.asm" --scene quad0
+expect render_json 0 '"mismatched_pixels": 0' '' -- render --loop "$dir/span6.asm" --scene cube --json
+expect render_catches_a_broken_loop 1 'mismatching pixels [1-9]' 'pixels differ from the reference' -- \
+  render --loop "$dir/span6_broken.asm" --scene quad0
+expect render_needs_span_label 2 '' "no label 'span'" -- render --loop "$dir/add.asm"
+expect render_unknown_scene 2 '' "no scene 'teapot'" -- render --loop "$dir/span6.asm" --scene teapot
+expect render_bad_texture 2 '' 'cannot read the file' -- render --loop "$dir/span6.asm" --texture nowhere.png
+expect render_bad_obj 2 '' 'bad.obj:2: error: .v. needs three numbers' -- render --loop "$dir/span6.asm" --scene "$dir/bad.obj"
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

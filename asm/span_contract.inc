@@ -1,0 +1,25 @@
+; The span contract of `p5sim render`: before each scanline the harness stores these
+; variables and calls the file's `span` routine, which draws the scanline and returns.
+; Everything a loop needs per scanline comes from here; registers are free for it.
+;
+;   [span_dest]   address of the first pixel (frame buffer + y * 320 + x)
+;   [span_width]  pixels to draw, > 0
+;   [left_u]      u of the first pixel, 16:16        [left_v]   v, 16:16
+;   [dudx]        du per pixel, 16:16                [dvdx]     dv per pixel, 16:16
+;   [du]          du per pixel, 24:8 (dudx >> 8)     [dv]       dv per pixel, 24:8
+;   [texture]     texture base, 256x256 bytes, aligned on 64 KiB
+;
+; Memory map: code at 0x00400000, texture at 0x00500000, frame buffer at 0x00600000
+; (320x200 bytes), these variables at 0x00620000, stack below 0x00800000.
+TEXTURE_BASE    equ 0x00500000
+FRAME_BASE      equ 0x00600000
+SPAN_VARS       equ 0x00620000
+span_dest       equ SPAN_VARS + 0
+span_width      equ SPAN_VARS + 4
+left_u          equ SPAN_VARS + 8
+left_v          equ SPAN_VARS + 12
+dudx            equ SPAN_VARS + 16
+dvdx            equ SPAN_VARS + 20
+du              equ SPAN_VARS + 24
+dv              equ SPAN_VARS + 28
+texture         equ SPAN_VARS + 32

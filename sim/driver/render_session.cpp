@@ -1,0 +1,103 @@
+#include "driver/render_session.h"
+
+#include <fmt/format.h>
+
+#include "workloads/span_contract.h"
+
+namespace p5 {
+
+namespace contract = workloads::contract;
+
+std::variant<std::unique_ptr<RenderSession>, Diag> RenderSession::create(RenderOptions o) {
+  RunOptions run;
+  run.file = o.loop_file;
+  run.entry = "span";
+  run.machine = o.machine;
+  run.max_steps = UINT64_MAX;  // the limit applies per scanline, below
+  auto created = RunSession::create(run);
+  if (auto* d = std::get_if<Diag>(&created)) {
+    if (d->message.rfind("no label 'span'", 0) == 0)
+      d->notes.push_back("a render loop provides a `span` routine; see asm/span_contract.inc");
+    return *d;
+  }
+  std::unique_ptr<RenderSession> s(new RenderSession(std::move(o)));
+  s->run_ = std::move(std::get<std::unique_ptr<RunSession>>(created));
+  s->span_entry_ = s->run_->entry();
+  s->pipeline_ = std::make_unique<Pipeline>(s->options_.machine);
+  s->run_->executor().set_clock(&s->pipeline_->now());
+  s->run_->memory().write_block(contract::kTexture, s->options_.texture.texels);
+  return s;
+}
+
+std::variant<RenderSession::Result, Diag> RenderSession::render() {
+  Result r;
+  r.cycles_per_pixel.assign(workloads::Frame::kWidth * workloads::Frame::kHeight, 0);
+  Executor& ex = run_->executor();
+  Memory& mem = run_->memory();
+  // Sums for the least-squares line cycles = overhead + loop * width.
+  double sw = 0, sc = 0, sww = 0, swc = 0;
+  std::optional<Diag> error;
+  for (const workloads::Triangle& tri : options_.scene.triangles) {
+    workloads::draw_texture_triangle(tri, options_.raster, [&](const workloads::Span& sp) {
+      if (error) return;
+      workloads::span_24_8(sp, options_.texture, reference_);
+      const Addr dest = contract::kFrame + static_cast<Addr>(sp.y * workloads::Frame::kWidth + sp.x);
+      const uint32_t vars[] = {dest,
+                               static_cast<uint32_t>(sp.width),
+                               static_cast<uint32_t>(sp.u),
+                               static_cast<uint32_t>(sp.v),
+                               static_cast<uint32_t>(sp.dudx),
+                               static_cast<uint32_t>(sp.dvdx),
+                               static_cast<uint32_t>(sp.dudx >> 8),
+                               static_cast<uint32_t>(sp.dvdx >> 8),
+                               contract::kTexture};
+      for (size_t i = 0; i < std::size(vars); ++i) mem.write(contract::kVars + 4 * static_cast<Addr>(i), 4, vars[i]);
+      ex.cpu().reg(Gpr::Esp) = kInitialEsp;
+      ex.enter(span_entry_);
+      const Cycle before = pipeline_->now();
+      const uint64_t steps_before = ex.steps();
+      auto fail = [&](Diag d) {
+        d.notes.push_back(fmt::format("while drawing the scanline y={} x={} width={}", sp.y, sp.x, sp.width));
+        error = std::move(d);
+      };
+      for (;;) {
+        const Step st = ex.step();
+        if (st.stop == StopReason::Returned) break;
+        if (st.stop != StopReason::None) return fail(run_->abort_diag(st));
+        pipeline_->feed(st, 0);
+        if (ex.steps() - steps_before >= options_.max_steps_per_span) {
+          return fail(Diag{run_->program().source_path(), run_->program().line_at(st.insn->addr),
+                           fmt::format("step limit of {} steps per scanline reached (a runaway loop?)",
+                                       options_.max_steps_per_span),
+                           {fmt::format("at 0x{:08x}: {}", st.insn->addr, st.insn->text)}});
+        }
+      }
+      pipeline_->finish();
+      const Cycle spent = pipeline_->now() - before;
+      r.cycles += spent;
+      ++r.scanlines;
+      r.pixels += static_cast<uint64_t>(sp.width);
+      if (r.width_histogram.size() <= static_cast<size_t>(sp.width)) r.width_histogram.resize(static_cast<size_t>(sp.width) + 1, 0);
+      ++r.width_histogram[static_cast<size_t>(sp.width)];
+      for (int i = 0; i < sp.width; ++i)
+        r.cycles_per_pixel[static_cast<size_t>(sp.y * workloads::Frame::kWidth + sp.x + i)] = spent / static_cast<Cycle>(sp.width);
+      sw += sp.width;
+      sc += static_cast<double>(spent);
+      sww += static_cast<double>(sp.width) * sp.width;
+      swc += static_cast<double>(sp.width) * static_cast<double>(spent);
+    });
+    if (error) return *error;
+  }
+  mem.read_block(contract::kFrame, simulated_.pixels);
+  for (size_t i = 0; i < simulated_.pixels.size(); ++i)
+    if (simulated_.pixels[i] != reference_.pixels[i]) ++r.mismatched_pixels;
+  if (r.pixels) r.ticks_per_pixel = static_cast<double>(r.cycles) / static_cast<double>(r.pixels);
+  const double n = static_cast<double>(r.scanlines);
+  if (n > 1 && n * sww - sw * sw != 0) {
+    r.loop_ticks_per_pixel = (n * swc - sw * sc) / (n * sww - sw * sw);
+    r.overhead_per_scanline = (sc - r.loop_ticks_per_pixel * sw) / n;
+  }
+  return r;
+}
+
+}  // namespace p5

@@ -1,0 +1,61 @@
+#pragma once
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "core/machine_config.h"
+#include "driver/run_session.h"
+#include "timing/pipeline.h"
+#include "workloads/reference_spans.h"
+#include "workloads/scene.h"
+
+namespace p5 {
+
+struct RenderOptions {
+  std::string loop_file;  // a NASM file with a `span` routine (asm/span_contract.inc)
+  workloads::Scene scene;
+  workloads::Texture texture;
+  workloads::RasterOptions raster;
+  MachineConfig machine = p54c();
+  uint64_t max_steps_per_span = 10'000'000;
+};
+
+// `p5sim render`: the reference rasterizer walks the scene; for every scanline the reference
+// span draws into the reference frame and the loop's `span` routine runs in the simulator
+// (executor and pipeline, whose state carries over from span to span as on real hardware)
+// drawing into simulated memory. The frames must be equal pixel for pixel.
+class RenderSession {
+ public:
+  static std::variant<std::unique_ptr<RenderSession>, Diag> create(RenderOptions o);
+
+  struct Result {
+    uint64_t scanlines = 0;
+    uint64_t pixels = 0;
+    uint64_t mismatched_pixels = 0;
+    Cycle cycles = 0;                 // in the span routine, its setup included
+    double ticks_per_pixel = 0;       // cycles / pixels
+    double loop_ticks_per_pixel = 0;  // slope of cycles against width (least squares)
+    double overhead_per_scanline = 0; // intercept: the per-scanline setup
+    std::vector<uint64_t> width_histogram;  // scanlines by width (index = width)
+    std::vector<Cycle> cycles_per_pixel;    // per frame pixel: its scanline's cycles / width
+  };
+  // Renders the scene; a Diag when the loop aborts (fault, step limit, unsupported).
+  std::variant<Result, Diag> render();
+
+  const workloads::Frame& reference() const { return reference_; }
+  const workloads::Frame& simulated() const { return simulated_; }
+
+ private:
+  explicit RenderSession(RenderOptions o) : options_(std::move(o)) {}
+
+  RenderOptions options_;
+  std::unique_ptr<RunSession> run_;
+  std::unique_ptr<Pipeline> pipeline_;
+  Addr span_entry_ = 0;
+  workloads::Frame reference_;
+  workloads::Frame simulated_;
+};
+
+}  // namespace p5

@@ -1,0 +1,21 @@
+#pragma once
+#include <cstdint>
+
+// The span contract between `p5sim render` and a loop's `span` routine; asm/span_contract.inc
+// declares the same addresses for the asm side and the two must agree.
+namespace p5::workloads::contract {
+
+inline constexpr uint32_t kTexture = 0x00500000;  // 64 KiB aligned
+inline constexpr uint32_t kFrame = 0x00600000;    // 320x200 bytes
+inline constexpr uint32_t kVars = 0x00620000;
+inline constexpr uint32_t kSpanDest = kVars + 0;
+inline constexpr uint32_t kSpanWidth = kVars + 4;
+inline constexpr uint32_t kLeftU = kVars + 8;
+inline constexpr uint32_t kLeftV = kVars + 12;
+inline constexpr uint32_t kDudx = kVars + 16;
+inline constexpr uint32_t kDvdx = kVars + 20;
+inline constexpr uint32_t kDu = kVars + 24;
+inline constexpr uint32_t kDv = kVars + 28;
+inline constexpr uint32_t kTextureVar = kVars + 32;
+
+}  // namespace p5::workloads::contract

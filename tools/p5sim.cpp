@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -319,6 +320,22 @@ int render_command(const RenderFlags& f) {
   return kExitOk;
 }
 
+// `p5sim list`: what the names given to --loop, --scene, --texture and --cpu can be.
+int list_command() {
+  fmt::print("loops (asm/; render needs a `span` routine):\n");
+  std::vector<std::string> loops;
+  for (const auto& e : std::filesystem::directory_iterator(P5SIM_ASM_DIR))
+    if (e.path().extension() == ".asm") loops.push_back(e.path().stem().string());
+  std::sort(loops.begin(), loops.end());
+  for (const auto& l : loops) fmt::print("  {}\n", l);
+  fmt::print("scenes:\n");
+  for (const auto& name : p5::workloads::scene_names())
+    fmt::print("  {:<8} {}\n", name, p5::workloads::builtin_scene(name)->description);
+  fmt::print("textures:\n  {}\nmachine presets:\n  p54c     Pentium P54C (the default)\n",
+             fmt::join(p5::workloads::texture_names(), ", "));
+  return kExitOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -381,6 +398,8 @@ int main(int argc, char** argv) {
   rc->add_flag("--pursey", rf.pursey, "Mark Pursey's delta formula (section 8)");
   rc->add_flag("--json", rf.json, "the report as JSON");
 
+  auto* list = app.add_subcommand("list", "loops, scenes, textures and machine presets");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -389,6 +408,7 @@ int main(int argc, char** argv) {
   }
   if (run_cmd->parsed()) return run_command(run, regs, mems, trace, json);
   if (rc->parsed()) return render_command(rf);
+  if (list->parsed()) return list_command();
   if (an->parsed()) {
     analyze.run.machine.perfect_btb = perfect_btb;
     analyze.run.machine.agi = !no_agi;

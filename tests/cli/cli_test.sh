@@ -88,5 +88,8 @@ expect render_unknown_scene 2 '' "no scene 'teapot'" -- render --loop "$dir/span
 expect render_bad_texture 2 '' 'cannot read the file' -- render --loop "$dir/span6.asm" --texture nowhere.png
 expect render_bad_obj 2 '' 'bad.obj:2: error: .v. needs three numbers' -- render --loop "$dir/span6.asm" --scene "$dir/bad.obj"
 
+expect list_names_everything 0 'quad90 +full-screen quad' '' -- list
+expect list_names_loops 0 'tmap_6tick' '' -- list
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

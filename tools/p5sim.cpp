@@ -15,6 +15,7 @@
 #include "report/json_report.h"
 #include "report/text_views.h"
 #include "workloads/png_io.h"
+#include "workloads/texel_error.h"
 #include "workloads/textures.h"
 
 namespace {
@@ -268,6 +269,7 @@ int render_command(const RenderFlags& f) {
     return kExitAborted;
   }
   const auto& r = std::get<p5::RenderSession::Result>(rendered);
+  const auto error = p5::workloads::texel_error(o.scene, o.raster, p5::workloads::texel_24_8);
   if (!f.png.empty()) {
     const std::string e = p5::workloads::write_indexed_png(f.png, 320, 200, session.simulated().pixels, palette);
     if (!e.empty()) { fmt::print(stderr, "error: {}\n", e); return kExitInput; }
@@ -298,6 +300,7 @@ int render_command(const RenderFlags& f) {
                       {"cycles", r.cycles}, {"ticks_per_pixel", r.ticks_per_pixel},
                       {"loop_ticks_per_pixel", r.loop_ticks_per_pixel},
                       {"overhead_per_scanline", r.overhead_per_scanline},
+                      {"texel_error_mean", error.mean}, {"texel_error_max", error.max},
                       {"scanline_widths", widths}}}};
     std::cout << doc.dump(2) << "\n";
   } else {
@@ -310,6 +313,8 @@ int render_command(const RenderFlags& f) {
     for (size_t w = 1; w < r.width_histogram.size() && w <= 8; ++w)
       widths += fmt::format(" {}:{}", w, r.width_histogram[w]);
     fmt::print("scanline widths (1-8):{}\n", widths);
+    fmt::print("texel error against an ideal float mapper: mean {:.3f}, max {:.3f} texels\n",
+               error.mean, error.max);
     if (!f.heatmap.empty())
       fmt::print("heatmap {}: blue = 0 up to yellow = {} cycles per pixel\n", f.heatmap, hottest);
   }

@@ -2,14 +2,30 @@
 
 namespace p5::workloads {
 
-void span_24_8(const Span& s, const Texture& t, Frame& f) {
-  int32_t u = s.u >> 8, v = s.v >> 8;
-  const int32_t du = s.dudx >> 8, dv = s.dvdx >> 8;
+// Pixel i of a 24:8 loop: u and v stepped i times by the 24:8 deltas (which drop the low
+// 8 bits of dudx, dvdx: the seed's "shaky textures").
+TexelPos texel_24_8(const Span& s, int i) {
+  const int32_t u = (s.u >> 8) + i * (s.dudx >> 8), v = (s.v >> 8) + i * (s.dvdx >> 8);
+  return {(u >> 8) & 0xFF, (v >> 8) & 0xFF};
+}
+
+TexelPos texel_16_16(const Span& s, int i) {
+  const int32_t u = s.u + i * s.dudx, v = s.v + i * s.dvdx;
+  return {(u >> 16) & 0xFF, (v >> 16) & 0xFF};
+}
+
+namespace {
+
+void draw(const Span& s, const Texture& t, Frame& f, TexelRule rule) {
   for (int i = 0; i < s.width; ++i) {
-    f.at(s.x + i, s.y) = t.texels[static_cast<size_t>((v & 0xFF00) + ((u & 0xFF00) >> 8))];
-    u += du;
-    v += dv;
+    const TexelPos p = rule(s, i);
+    f.at(s.x + i, s.y) = t.at(p.u, p.v);
   }
 }
+
+}  // namespace
+
+void span_24_8(const Span& s, const Texture& t, Frame& f) { draw(s, t, f, texel_24_8); }
+void span_16_16(const Span& s, const Texture& t, Frame& f) { draw(s, t, f, texel_16_16); }
 
 }  // namespace p5::workloads

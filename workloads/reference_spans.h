@@ -26,4 +26,15 @@ struct Texture {
 // computes the same texels (their 8.8 registers are the low 16 bits of these 24:8 values).
 void span_24_8(const Span& s, const Texture& t, Frame& f);
 
+// A loop keeping u and v in 16:16: the texel at (v >> 16, u >> 16).
+void span_16_16(const Span& s, const Texture& t, Frame& f);
+
+// Which texel a span's pixel i reads, for the accuracy measurement.
+struct TexelPos {
+  int u, v;
+};
+using TexelRule = TexelPos (*)(const Span& s, int i);
+TexelPos texel_24_8(const Span& s, int i);
+TexelPos texel_16_16(const Span& s, int i);
+
 }  // namespace p5::workloads

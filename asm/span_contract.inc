@@ -9,8 +9,18 @@
 ;   [du]          du per pixel, 24:8 (dudx >> 8)     [dv]       dv per pixel, 24:8
 ;   [texture]     texture base, 256x256 bytes, aligned on 64 KiB
 ;
+; A file may also define a `triangle` routine: the harness calls it once before each
+; triangle's scanlines, with [dudx], [dvdx], [du], [dv] set for the triangle and
+;   [table]         where per-triangle tables go (section 13)
+;   [table_length]  the longest scanline's width, rounded up, plus one
+; Its cycles are reported apart from the scanlines'.
+;
+; The first line of the form `; REFERENCE: 24.8 | 16.16 | lookup` names the C++ span
+; whose arithmetic the loop must reproduce pixel for pixel (default 24.8).
+;
 ; Memory map: code at 0x00400000, texture at 0x00500000, frame buffer at 0x00600000
-; (320x200 bytes), these variables at 0x00620000, stack below 0x00800000.
+; (320x200 bytes), these variables at 0x00620000, tables at 0x00700000, stack below
+; 0x00800000.
 TEXTURE_BASE    equ 0x00500000
 FRAME_BASE      equ 0x00600000
 SPAN_VARS       equ 0x00620000
@@ -23,3 +33,5 @@ dvdx            equ SPAN_VARS + 20
 du              equ SPAN_VARS + 24
 dv              equ SPAN_VARS + 28
 texture         equ SPAN_VARS + 32
+table           equ SPAN_VARS + 36
+table_length    equ SPAN_VARS + 40

@@ -295,7 +295,8 @@ int render_command(const RenderFlags& f) {
         {"parameters", {{"loop", o.loop_file}, {"scene", o.scene.name}, {"texture", f.texture},
                         {"prestep", f.prestep}, {"formula", f.pursey ? "pursey" : "longest_scanline"}}},
         {"machine", p5::machine_json(o.machine)},
-        {"workload", {{"triangles", o.scene.triangles.size()}, {"scanlines", r.scanlines},
+        {"workload", {{"triangles", o.scene.triangles.size()}, {"triangle_cycles", r.triangle_cycles},
+                      {"scanlines", r.scanlines},
                       {"pixels", r.pixels}, {"mismatched_pixels", r.mismatched_pixels},
                       {"cycles", r.cycles}, {"ticks_per_pixel", r.ticks_per_pixel},
                       {"loop_ticks_per_pixel", r.loop_ticks_per_pixel},
@@ -307,6 +308,9 @@ int render_command(const RenderFlags& f) {
     fmt::print("loop {}, scene {} ({} triangles: {}), texture {}\n", o.loop_file, o.scene.name,
                o.scene.triangles.size(), o.scene.description, f.texture);
     fmt::print("scanlines {}, pixels {}, mismatching pixels {}\n", r.scanlines, r.pixels, r.mismatched_pixels);
+    if (r.triangle_cycles)
+      fmt::print("per-triangle setup: {} cycles over {} triangles (not in ticks per pixel)\n",
+                 r.triangle_cycles, r.triangles);
     fmt::print("ticks per pixel {:.2f} (fitted: {:.2f} per pixel + {:.2f} per scanline)\n",
                r.ticks_per_pixel, r.loop_ticks_per_pixel, r.overhead_per_scanline);
     std::string widths;

@@ -1,6 +1,7 @@
 #include "workloads/rasterizer.h"
 
 #include <algorithm>
+#include <cstdlib>
 
 namespace p5::workloads {
 namespace {
@@ -64,6 +65,11 @@ int32_t shl10idiv(int32_t x, int32_t y) {
 
 int draw_texture_triangle(const std::array<Vertex, 3>& vertices, const RasterOptions& o,
                           const SpanSink& sink) {
+  return draw_texture_triangle(vertices, o, nullptr, sink);
+}
+
+int draw_texture_triangle(const std::array<Vertex, 3>& vertices, const RasterOptions& o,
+                          const SetupSink& on_setup, const SpanSink& sink) {
   const Vertex* v1 = &vertices[0];
   const Vertex* v2 = &vertices[1];
   const Vertex* v3 = &vertices[2];
@@ -110,6 +116,12 @@ int draw_texture_triangle(const std::array<Vertex, 3>& vertices, const RasterOpt
                           static_cast<int64_t>(v1->v - v2->v) * 65536), longest);
   }
 
+  if (on_setup) {
+    // |longest| is the longest scanline in 16:16; before the divide guard changed it.
+    const int64_t width = std::abs(static_cast<int64_t>(temp) * (v3->x - v1->x) +
+                                   static_cast<int64_t>(v1->x - v2->x) * 65536);
+    on_setup({dudx, dvdx, static_cast<int>((width + 0xFFFF) >> 16) + 1});
+  }
   int drawn = 0;
   for (int y = v1->y;; ++y) {
     Span s{y, left.x >> 16, (right.x >> 16) - (left.x >> 16), left.u, left.v, dudx, dvdx};

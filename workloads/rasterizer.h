@@ -38,6 +38,14 @@ struct RasterOptions {
 
 using SpanSink = std::function<void(const Span&)>;
 
+// What a triangle's setup computed once, before its scanlines: what per-triangle code
+// (a lookup-table builder, code patching) works from.
+struct TriangleSetup {
+  int32_t dudx = 0, dvdx = 0;  // 16:16
+  int longest_width = 0;       // pixels in the longest scanline, rounded up
+};
+using SetupSink = std::function<void(const TriangleSetup&)>;
+
 // fatmap.txt's DrawTextureTriangle (sections 7-8, 15, 17) in the seed's exact integer
 // arithmetic: edges in 16:16, u and v in 16:16 interpolated down the left edge, constant
 // deltas computed once per triangle, with the seed's zero-height and divide-overflow
@@ -45,6 +53,9 @@ using SpanSink = std::function<void(const Span&)>;
 // the number of scanlines passed to the sink.
 int draw_texture_triangle(const std::array<Vertex, 3>& vertices, const RasterOptions& options,
                           const SpanSink& sink);
+// The same, telling on_setup the triangle's constants before its first scanline.
+int draw_texture_triangle(const std::array<Vertex, 3>& vertices, const RasterOptions& options,
+                          const SetupSink& on_setup, const SpanSink& sink);
 
 // The seed's shl10idiv: a 26:6 value times 2^10 (so 16:16 over a 16:16 divisor) in 64
 // bits, divided as IDIV does (truncating toward zero).

@@ -26,6 +26,26 @@ void draw(const Span& s, const Texture& t, Frame& f, TexelRule rule) {
 }  // namespace
 
 void span_24_8(const Span& s, const Texture& t, Frame& f) { draw(s, t, f, texel_24_8); }
+
+std::vector<int32_t> lookup_table(const TriangleSetup& t, int length) {
+  std::vector<int32_t> table(static_cast<size_t>(length));
+  const int32_t du = t.dudx >> 8, dv = t.dvdx >> 8;
+  int32_t u = 0, v = 0;
+  for (int32_t& entry : table) {
+    entry = (v & ~0xFF) | ((u >> 8) & 0xFF);
+    u += du;
+    v += dv;
+  }
+  return table;
+}
+
+void span_lookup(const Span& s, const std::vector<int32_t>& table, const Texture& t, Frame& f) {
+  const int32_t start = ((s.u >> 16) & 0xFF) + ((s.v >> 16) & 0xFF) * 256;
+  for (int i = 0; i < s.width && i < static_cast<int>(table.size()); ++i) {
+    const int32_t at = start + table[static_cast<size_t>(i)];
+    f.at(s.x + i, s.y) = at >= 0 && at < 256 * 256 ? t.texels[static_cast<size_t>(at)] : 0;
+  }
+}
 void span_16_16(const Span& s, const Texture& t, Frame& f) { draw(s, t, f, texel_16_16); }
 
 }  // namespace p5::workloads

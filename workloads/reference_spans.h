@@ -29,6 +29,16 @@ void span_24_8(const Span& s, const Texture& t, Frame& f);
 // A loop keeping u and v in 16:16: the texel at (v >> 16, u >> 16).
 void span_16_16(const Span& s, const Texture& t, Frame& f);
 
+// Section 13's lookup table as its asm builder makes it: entry i = (v & ~0xFF) | u's whole
+// part's low byte (the seed's C adds the whole of u >> 8 instead, which differs once u
+// passes 255), u and v starting at 0 and stepped by the 24:8 deltas: the offset of pixel i
+// from the scanline's first texel. `length` entries (the longest scanline).
+std::vector<int32_t> lookup_table(const TriangleSetup& t, int length);
+// The table-lookup loop: pixel i reads texel (start + table[i]) where start is the whole
+// u and v of the scanline's first pixel; the fractions are ignored (section 14's
+// distortion) and offsets past the 64 KiB texture read what memory holds there, zero.
+void span_lookup(const Span& s, const std::vector<int32_t>& table, const Texture& t, Frame& f);
+
 // Which texel a span's pixel i reads, for the accuracy measurement.
 struct TexelPos {
   int u, v;

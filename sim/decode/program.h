@@ -32,6 +32,7 @@ class Program {
   std::optional<Addr> symbol(const std::string& name) const;
   // Source line whose listing entry covers addr; 0 outside the image.
   int line_at(Addr addr) const;
+  int line_count() const { return static_cast<int>(source_text_.size()); }
   // Text of a 1-based source line, trimmed; empty when out of range.
   std::string source_line(int line) const;
   // Where each listing line with code or data starts, ascending.

@@ -23,24 +23,86 @@ std::variant<std::unique_ptr<RenderSession>, Diag> RenderSession::create(RenderO
   std::unique_ptr<RenderSession> s(new RenderSession(std::move(o)));
   s->run_ = std::move(std::get<std::unique_ptr<RunSession>>(created));
   s->span_entry_ = s->run_->entry();
+  const Program& program = s->run_->program();
+  s->triangle_entry_ = program.symbol("triangle");
+  for (int line = 1; line <= program.line_count(); ++line) {
+    const std::string text = program.source_line(line);
+    const std::string key = "; REFERENCE:";
+    if (text.rfind(key, 0) != 0) continue;
+    std::string kind = text.substr(key.size());
+    kind.erase(0, kind.find_first_not_of(' '));
+    kind.erase(kind.find_last_not_of(' ') + 1);
+    if (kind == "24.8") s->reference_kind_ = Reference::Fixed24_8;
+    else if (kind == "16.16") s->reference_kind_ = Reference::Fixed16_16;
+    else if (kind == "lookup") s->reference_kind_ = Reference::Lookup;
+    else return Diag{program.source_path(), line, fmt::format("unknown reference span '{}'", kind),
+                     {"one of: 24.8, 16.16, lookup"}};
+    break;
+  }
   s->pipeline_ = std::make_unique<Pipeline>(s->options_.machine);
   s->run_->executor().set_clock(&s->pipeline_->now());
   s->run_->memory().write_block(contract::kTexture, s->options_.texture.texels);
   return s;
 }
 
+std::optional<Diag> RenderSession::call(Addr entry, Cycle& spent) {
+  Executor& ex = run_->executor();
+  ex.cpu().reg(Gpr::Esp) = kInitialEsp;
+  ex.enter(entry);
+  const Cycle before = pipeline_->now();
+  const uint64_t steps_before = ex.steps();
+  for (;;) {
+    const Step st = ex.step();
+    if (st.stop == StopReason::Returned) break;
+    if (st.stop != StopReason::None) return run_->abort_diag(st);
+    pipeline_->feed(st, 0);
+    if (ex.steps() - steps_before >= options_.max_steps_per_span)
+      return Diag{run_->program().source_path(), run_->program().line_at(st.insn->addr),
+                  fmt::format("step limit of {} steps per call reached (a runaway loop?)",
+                              options_.max_steps_per_span),
+                  {fmt::format("at 0x{:08x}: {}", st.insn->addr, st.insn->text)}};
+  }
+  pipeline_->finish();
+  spent = pipeline_->now() - before;
+  return std::nullopt;
+}
+
 std::variant<RenderSession::Result, Diag> RenderSession::render() {
   Result r;
   r.cycles_per_pixel.assign(workloads::Frame::kWidth * workloads::Frame::kHeight, 0);
-  Executor& ex = run_->executor();
   Memory& mem = run_->memory();
   // Sums for the least-squares line cycles = overhead + loop * width.
   double sw = 0, sc = 0, sww = 0, swc = 0;
   std::optional<Diag> error;
+  std::vector<int32_t> table;
+  auto on_setup = [&](const workloads::TriangleSetup& t) {
+    if (error) return;
+    ++r.triangles;
+    const int length = std::min(t.longest_width, workloads::Frame::kWidth + 1);
+    if (reference_kind_ == Reference::Lookup) table = workloads::lookup_table(t, length);
+    if (!triangle_entry_) return;
+    const uint32_t vars[][2] = {{contract::kDudx, static_cast<uint32_t>(t.dudx)},
+                                {contract::kDvdx, static_cast<uint32_t>(t.dvdx)},
+                                {contract::kDu, static_cast<uint32_t>(t.dudx >> 8)},
+                                {contract::kDv, static_cast<uint32_t>(t.dvdx >> 8)},
+                                {contract::kTableVar, contract::kTable},
+                                {contract::kTableLength, static_cast<uint32_t>(length)}};
+    for (const auto& [addr, value] : vars) mem.write(addr, 4, value);
+    Cycle spent = 0;
+    if (auto d = call(*triangle_entry_, spent)) {
+      d->notes.push_back(fmt::format("in the triangle setup of triangle {}", r.triangles - 1));
+      error = std::move(*d);
+    }
+    r.triangle_cycles += spent;
+  };
   for (const workloads::Triangle& tri : options_.scene.triangles) {
-    workloads::draw_texture_triangle(tri, options_.raster, [&](const workloads::Span& sp) {
+    workloads::draw_texture_triangle(tri, options_.raster, on_setup, [&](const workloads::Span& sp) {
       if (error) return;
-      workloads::span_24_8(sp, options_.texture, reference_);
+      switch (reference_kind_) {
+        case Reference::Fixed24_8: workloads::span_24_8(sp, options_.texture, reference_); break;
+        case Reference::Fixed16_16: workloads::span_16_16(sp, options_.texture, reference_); break;
+        case Reference::Lookup: workloads::span_lookup(sp, table, options_.texture, reference_); break;
+      }
       const Addr dest = contract::kFrame + static_cast<Addr>(sp.y * workloads::Frame::kWidth + sp.x);
       const uint32_t vars[] = {dest,
                                static_cast<uint32_t>(sp.width),
@@ -52,28 +114,12 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
                                static_cast<uint32_t>(sp.dvdx >> 8),
                                contract::kTexture};
       for (size_t i = 0; i < std::size(vars); ++i) mem.write(contract::kVars + 4 * static_cast<Addr>(i), 4, vars[i]);
-      ex.cpu().reg(Gpr::Esp) = kInitialEsp;
-      ex.enter(span_entry_);
-      const Cycle before = pipeline_->now();
-      const uint64_t steps_before = ex.steps();
-      auto fail = [&](Diag d) {
-        d.notes.push_back(fmt::format("while drawing the scanline y={} x={} width={}", sp.y, sp.x, sp.width));
-        error = std::move(d);
-      };
-      for (;;) {
-        const Step st = ex.step();
-        if (st.stop == StopReason::Returned) break;
-        if (st.stop != StopReason::None) return fail(run_->abort_diag(st));
-        pipeline_->feed(st, 0);
-        if (ex.steps() - steps_before >= options_.max_steps_per_span) {
-          return fail(Diag{run_->program().source_path(), run_->program().line_at(st.insn->addr),
-                           fmt::format("step limit of {} steps per scanline reached (a runaway loop?)",
-                                       options_.max_steps_per_span),
-                           {fmt::format("at 0x{:08x}: {}", st.insn->addr, st.insn->text)}});
-        }
+      Cycle spent = 0;
+      if (auto d = call(span_entry_, spent)) {
+        d->notes.push_back(fmt::format("while drawing the scanline y={} x={} width={}", sp.y, sp.x, sp.width));
+        error = std::move(*d);
+        return;
       }
-      pipeline_->finish();
-      const Cycle spent = pipeline_->now() - before;
       r.cycles += spent;
       ++r.scanlines;
       r.pixels += static_cast<uint64_t>(sp.width);

@@ -30,7 +30,12 @@ class RenderSession {
  public:
   static std::variant<std::unique_ptr<RenderSession>, Diag> create(RenderOptions o);
 
+  // The C++ span whose arithmetic the loop reproduces (`; REFERENCE:` in its header).
+  enum class Reference { Fixed24_8, Fixed16_16, Lookup };
+
   struct Result {
+    uint64_t triangles = 0;
+    Cycle triangle_cycles = 0;  // in the `triangle` routine, when the loop has one
     uint64_t scanlines = 0;
     uint64_t pixels = 0;
     uint64_t mismatched_pixels = 0;
@@ -44,16 +49,21 @@ class RenderSession {
   // Renders the scene; a Diag when the loop aborts (fault, step limit, unsupported).
   std::variant<Result, Diag> render();
 
+  Reference reference_kind() const { return reference_kind_; }
   const workloads::Frame& reference() const { return reference_; }
   const workloads::Frame& simulated() const { return simulated_; }
 
  private:
   explicit RenderSession(RenderOptions o) : options_(std::move(o)) {}
+  // Runs a routine of the loop to its return through the pipeline; its cycles in `spent`.
+  std::optional<Diag> call(Addr entry, Cycle& spent);
 
   RenderOptions options_;
   std::unique_ptr<RunSession> run_;
   std::unique_ptr<Pipeline> pipeline_;
   Addr span_entry_ = 0;
+  std::optional<Addr> triangle_entry_;
+  Reference reference_kind_ = Reference::Fixed24_8;
   workloads::Frame reference_;
   workloads::Frame simulated_;
 };

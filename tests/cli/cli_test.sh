@@ -83,6 +83,10 @@ expect render_ticks_per_pixel 0 'fitted: 6\.[0-9]+ per pixel' '' -- render --loo
 expect render_json 0 '"mismatched_pixels": 0' '' -- render --loop "$dir/span6.asm" --scene cube --json
 expect render_catches_a_broken_loop 1 'mismatching pixels [1-9]' 'pixels differ from the reference' -- \
   render --loop "$dir/span6_broken.asm" --scene quad0
+expect render_lookup_loop_matches 0 'mismatching pixels 0' '' -- render --loop "$dir/span_lookup.asm" --scene random
+expect render_lookup_counts_triangle_setup 0 'per-triangle setup: [0-9]+ cycles over 12 triangles' '' -- \
+  render --loop "$dir/span_lookup.asm" --scene cube
+expect render_bad_reference 2 '' "unknown reference span 'exact'" -- render --loop "$dir/bad_reference.asm"
 expect render_needs_span_label 2 '' "no label 'span'" -- render --loop "$dir/add.asm"
 expect render_unknown_scene 2 '' "no scene 'teapot'" -- render --loop "$dir/span6.asm" --scene teapot
 expect render_bad_texture 2 '' 'cannot read the file' -- render --loop "$dir/span6.asm" --texture nowhere.png

@@ -1,0 +1,2 @@
+; REFERENCE: exact
+span: ret

@@ -221,6 +221,13 @@ p5::workloads::Palette heat_palette() {
   return p;
 }
 
+nlohmann::json stalls_json(const p5::RenderSession::Result& r) {
+  nlohmann::json j = nlohmann::json::object();
+  for (int k = 0; k < p5::kStallReasonCount; ++k)
+    j[std::string(p5::stall_info(static_cast<p5::StallReason>(k)).key)] = r.stalls_per_pixel[static_cast<size_t>(k)];
+  return j;
+}
+
 int render_command(const RenderFlags& f) {
   p5::RenderOptions o;
   o.loop_file = loop_path(f.loop);
@@ -269,7 +276,7 @@ int render_command(const RenderFlags& f) {
     return kExitAborted;
   }
   const auto& r = std::get<p5::RenderSession::Result>(rendered);
-  const auto error = p5::workloads::texel_error(o.scene, o.raster, p5::workloads::texel_24_8);
+  const auto error = p5::workloads::texel_error(o.scene, o.raster, session.reference_kind());
   if (!f.png.empty()) {
     const std::string e = p5::workloads::write_indexed_png(f.png, 320, 200, session.simulated().pixels, palette);
     if (!e.empty()) { fmt::print(stderr, "error: {}\n", e); return kExitInput; }
@@ -302,6 +309,7 @@ int render_command(const RenderFlags& f) {
                       {"loop_ticks_per_pixel", r.loop_ticks_per_pixel},
                       {"overhead_per_scanline", r.overhead_per_scanline},
                       {"texel_error_mean", error.mean}, {"texel_error_max", error.max},
+                      {"pair_rate", r.pair_rate}, {"stalls_per_pixel", stalls_json(r)},
                       {"scanline_widths", widths}}}};
     std::cout << doc.dump(2) << "\n";
   } else {
@@ -319,6 +327,13 @@ int render_command(const RenderFlags& f) {
     fmt::print("scanline widths (1-8):{}\n", widths);
     fmt::print("texel error against an ideal float mapper: mean {:.3f}, max {:.3f} texels\n",
                error.mean, error.max);
+    std::string stalls;
+    for (int k = 0; k < p5::kStallReasonCount; ++k)
+      if (r.stalls_per_pixel[static_cast<size_t>(k)] >= 0.005)
+        stalls += fmt::format(" {} {:.2f}", p5::stall_info(static_cast<p5::StallReason>(k)).key,
+                              r.stalls_per_pixel[static_cast<size_t>(k)]);
+    fmt::print("pair rate {:.1f}%, stall cycles per pixel:{}\n", 100 * r.pair_rate,
+               stalls.empty() ? " none" : stalls);
     if (!f.heatmap.empty())
       fmt::print("heatmap {}: blue = 0 up to yellow = {} cycles per pixel\n", f.heatmap, hottest);
   }

@@ -16,7 +16,7 @@ TexelPos texel_16_16(const Span& s, int i) {
 
 namespace {
 
-void draw(const Span& s, const Texture& t, Frame& f, TexelRule rule) {
+void draw(const Span& s, const Texture& t, Frame& f, TexelPos (*rule)(const Span&, int)) {
   for (int i = 0; i < s.width; ++i) {
     const TexelPos p = rule(s, i);
     f.at(s.x + i, s.y) = t.at(p.u, p.v);
@@ -39,12 +39,31 @@ std::vector<int32_t> lookup_table(const TriangleSetup& t, int length) {
   return table;
 }
 
+namespace {
+
+int32_t lookup_offset(const Span& s, const std::vector<int32_t>& table, int i) {
+  return ((s.u >> 16) & 0xFF) + ((s.v >> 16) & 0xFF) * 256 + table[static_cast<size_t>(i)];
+}
+
+}  // namespace
+
 void span_lookup(const Span& s, const std::vector<int32_t>& table, const Texture& t, Frame& f) {
-  const int32_t start = ((s.u >> 16) & 0xFF) + ((s.v >> 16) & 0xFF) * 256;
   for (int i = 0; i < s.width && i < static_cast<int>(table.size()); ++i) {
-    const int32_t at = start + table[static_cast<size_t>(i)];
+    const int32_t at = lookup_offset(s, table, i);
     f.at(s.x + i, s.y) = at >= 0 && at < 256 * 256 ? t.texels[static_cast<size_t>(at)] : 0;
   }
+}
+
+TexelPos texel_lookup(const Span& s, const std::vector<int32_t>& table, int i) {
+  const int32_t at = lookup_offset(s, table, i);
+  return {at & 0xFF, (at >> 8) & 0xFF};
+}
+
+std::optional<SpanKind> parse_span_kind(const std::string& name) {
+  if (name == "24.8") return SpanKind::Fixed24_8;
+  if (name == "16.16") return SpanKind::Fixed16_16;
+  if (name == "lookup") return SpanKind::Lookup;
+  return std::nullopt;
 }
 void span_16_16(const Span& s, const Texture& t, Frame& f) { draw(s, t, f, texel_16_16); }
 

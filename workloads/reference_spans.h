@@ -1,6 +1,8 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "workloads/rasterizer.h"
@@ -39,12 +41,16 @@ std::vector<int32_t> lookup_table(const TriangleSetup& t, int length);
 // distortion) and offsets past the 64 KiB texture read what memory holds there, zero.
 void span_lookup(const Span& s, const std::vector<int32_t>& table, const Texture& t, Frame& f);
 
+// The arithmetic a loop reproduces, named by the `; REFERENCE:` line of its file.
+enum class SpanKind { Fixed24_8, Fixed16_16, Lookup };
+std::optional<SpanKind> parse_span_kind(const std::string& name);  // "24.8", "16.16", "lookup"
+
 // Which texel a span's pixel i reads, for the accuracy measurement.
 struct TexelPos {
   int u, v;
 };
-using TexelRule = TexelPos (*)(const Span& s, int i);
 TexelPos texel_24_8(const Span& s, int i);
 TexelPos texel_16_16(const Span& s, int i);
+TexelPos texel_lookup(const Span& s, const std::vector<int32_t>& table, int i);
 
 }  // namespace p5::workloads

@@ -23,13 +23,19 @@ double wrapped(double exact, int texel) {
 
 }  // namespace
 
-TexelError texel_error(const Scene& scene, const RasterOptions& options, TexelRule rule) {
+TexelError texel_error(const Scene& scene, const RasterOptions& options, SpanKind kind) {
   TexelError e;
   double sum = 0;
+  std::vector<int32_t> table;
+  auto setup = [&](const TriangleSetup& t) {
+    if (kind == SpanKind::Lookup) table = lookup_table(t, t.longest_width);
+  };
   for (const Triangle& t : scene.triangles)
-    draw_texture_triangle(t, options, [&](const Span& s) {
+    draw_texture_triangle(t, options, setup, [&](const Span& s) {
       for (int i = 0; i < s.width; ++i) {
-        const TexelPos p = rule(s, i);
+        const TexelPos p = kind == SpanKind::Fixed24_8    ? texel_24_8(s, i)
+                           : kind == SpanKind::Fixed16_16 ? texel_16_16(s, i)
+                                                          : texel_lookup(s, table, i);
         const double du = wrapped(std::floor(affine(t, &Vertex::u, s.x + i, s.y)), p.u);
         const double dv = wrapped(std::floor(affine(t, &Vertex::v, s.x + i, s.y)), p.v);
         const double d = std::hypot(du, dv);

@@ -12,6 +12,6 @@ struct TexelError {
   double max = 0;
   uint64_t pixels = 0;
 };
-TexelError texel_error(const Scene& scene, const RasterOptions& options, TexelRule rule);
+TexelError texel_error(const Scene& scene, const RasterOptions& options, SpanKind kind);
 
 }  // namespace p5::workloads

@@ -32,14 +32,19 @@ std::variant<std::unique_ptr<RenderSession>, Diag> RenderSession::create(RenderO
     std::string kind = text.substr(key.size());
     kind.erase(0, kind.find_first_not_of(' '));
     kind.erase(kind.find_last_not_of(' ') + 1);
-    if (kind == "24.8") s->reference_kind_ = Reference::Fixed24_8;
-    else if (kind == "16.16") s->reference_kind_ = Reference::Fixed16_16;
-    else if (kind == "lookup") s->reference_kind_ = Reference::Lookup;
-    else return Diag{program.source_path(), line, fmt::format("unknown reference span '{}'", kind),
-                     {"one of: 24.8, 16.16, lookup"}};
+    const auto parsed = workloads::parse_span_kind(kind);
+    if (!parsed)
+      return Diag{program.source_path(), line, fmt::format("unknown reference span '{}'", kind),
+                  {"one of: 24.8, 16.16, lookup"}};
+    s->reference_kind_ = *parsed;
     break;
   }
   s->pipeline_ = std::make_unique<Pipeline>(s->options_.machine);
+  s->code_ = static_code(program, Decoder());
+  // No timeline and no warm-up: every scanline counts; iterations are scanlines.
+  s->analysis_ = std::make_unique<Analysis>(s->code_.insns, Analysis::Options{UINT32_MAX, 0, 0});
+  s->span_records_.analysis = s->analysis_.get();
+  s->pipeline_->add_listener(&s->span_records_);
   s->run_->executor().set_clock(&s->pipeline_->now());
   s->run_->memory().write_block(contract::kTexture, s->options_.texture.texels);
   return s;
@@ -55,7 +60,7 @@ std::optional<Diag> RenderSession::call(Addr entry, Cycle& spent) {
     const Step st = ex.step();
     if (st.stop == StopReason::Returned) break;
     if (st.stop != StopReason::None) return run_->abort_diag(st);
-    pipeline_->feed(st, 0);
+    pipeline_->feed(st, scanline_);
     if (ex.steps() - steps_before >= options_.max_steps_per_span)
       return Diag{run_->program().source_path(), run_->program().line_at(st.insn->addr),
                   fmt::format("step limit of {} steps per call reached (a runaway loop?)",
@@ -79,7 +84,7 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
     if (error) return;
     ++r.triangles;
     const int length = std::min(t.longest_width, workloads::Frame::kWidth + 1);
-    if (reference_kind_ == Reference::Lookup) table = workloads::lookup_table(t, length);
+    if (reference_kind_ == workloads::SpanKind::Lookup) table = workloads::lookup_table(t, length);
     if (!triangle_entry_) return;
     const uint32_t vars[][2] = {{contract::kDudx, static_cast<uint32_t>(t.dudx)},
                                 {contract::kDvdx, static_cast<uint32_t>(t.dvdx)},
@@ -99,9 +104,9 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
     workloads::draw_texture_triangle(tri, options_.raster, on_setup, [&](const workloads::Span& sp) {
       if (error) return;
       switch (reference_kind_) {
-        case Reference::Fixed24_8: workloads::span_24_8(sp, options_.texture, reference_); break;
-        case Reference::Fixed16_16: workloads::span_16_16(sp, options_.texture, reference_); break;
-        case Reference::Lookup: workloads::span_lookup(sp, table, options_.texture, reference_); break;
+        case workloads::SpanKind::Fixed24_8: workloads::span_24_8(sp, options_.texture, reference_); break;
+        case workloads::SpanKind::Fixed16_16: workloads::span_16_16(sp, options_.texture, reference_); break;
+        case workloads::SpanKind::Lookup: workloads::span_lookup(sp, table, options_.texture, reference_); break;
       }
       const Addr dest = contract::kFrame + static_cast<Addr>(sp.y * workloads::Frame::kWidth + sp.x);
       const uint32_t vars[] = {dest,
@@ -115,13 +120,17 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
                                contract::kTexture};
       for (size_t i = 0; i < std::size(vars); ++i) mem.write(contract::kVars + 4 * static_cast<Addr>(i), 4, vars[i]);
       Cycle spent = 0;
-      if (auto d = call(span_entry_, spent)) {
+      span_records_.in_span = true;
+      auto failed = call(span_entry_, spent);
+      span_records_.in_span = false;
+      if (auto d = failed) {
         d->notes.push_back(fmt::format("while drawing the scanline y={} x={} width={}", sp.y, sp.x, sp.width));
         error = std::move(*d);
         return;
       }
       r.cycles += spent;
       ++r.scanlines;
+      ++scanline_;
       r.pixels += static_cast<uint64_t>(sp.width);
       if (r.width_histogram.size() <= static_cast<size_t>(sp.width)) r.width_histogram.resize(static_cast<size_t>(sp.width) + 1, 0);
       ++r.width_histogram[static_cast<size_t>(sp.width)];
@@ -137,7 +146,15 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
   mem.read_block(contract::kFrame, simulated_.pixels);
   for (size_t i = 0; i < simulated_.pixels.size(); ++i)
     if (simulated_.pixels[i] != reference_.pixels[i]) ++r.mismatched_pixels;
-  if (r.pixels) r.ticks_per_pixel = static_cast<double>(r.cycles) / static_cast<double>(r.pixels);
+  analysis_->end_of_run();
+  if (r.pixels) {
+    r.ticks_per_pixel = static_cast<double>(r.cycles) / static_cast<double>(r.pixels);
+    const double per_pixel = static_cast<double>(analysis_->iterations_done()) / static_cast<double>(r.pixels);
+    for (int k = 0; k < kStallReasonCount; ++k)
+      r.stalls_per_pixel[static_cast<size_t>(k)] = analysis_->stalls_per_iteration(static_cast<StallReason>(k)) * per_pixel;
+  }
+  if (analysis_->instructions())
+    r.pair_rate = static_cast<double>(analysis_->paired_instructions()) / static_cast<double>(analysis_->instructions());
   const double n = static_cast<double>(r.scanlines);
   if (n > 1 && n * sww - sw * sw != 0) {
     r.loop_ticks_per_pixel = (n * swc - sw * sc) / (n * sww - sw * sw);

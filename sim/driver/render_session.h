@@ -7,6 +7,8 @@
 
 #include "core/machine_config.h"
 #include "driver/run_session.h"
+#include "driver/static_code.h"
+#include "report/analysis.h"
 #include "timing/pipeline.h"
 #include "workloads/reference_spans.h"
 #include "workloads/scene.h"
@@ -30,9 +32,6 @@ class RenderSession {
  public:
   static std::variant<std::unique_ptr<RenderSession>, Diag> create(RenderOptions o);
 
-  // The C++ span whose arithmetic the loop reproduces (`; REFERENCE:` in its header).
-  enum class Reference { Fixed24_8, Fixed16_16, Lookup };
-
   struct Result {
     uint64_t triangles = 0;
     Cycle triangle_cycles = 0;  // in the `triangle` routine, when the loop has one
@@ -45,11 +44,15 @@ class RenderSession {
     double overhead_per_scanline = 0; // intercept: the per-scanline setup
     std::vector<uint64_t> width_histogram;  // scanlines by width (index = width)
     std::vector<Cycle> cycles_per_pixel;    // per frame pixel: its scanline's cycles / width
+    double pair_rate = 0;                   // of the span routines' instructions
+    // Stall cycles per pixel by reason, in the span routines (StallReason order).
+    std::array<double, kStallReasonCount> stalls_per_pixel{};
   };
   // Renders the scene; a Diag when the loop aborts (fault, step limit, unsupported).
   std::variant<Result, Diag> render();
 
-  Reference reference_kind() const { return reference_kind_; }
+  // The C++ span whose arithmetic the loop reproduces (`; REFERENCE:` in its header).
+  workloads::SpanKind reference_kind() const { return reference_kind_; }
   const workloads::Frame& reference() const { return reference_; }
   const workloads::Frame& simulated() const { return simulated_; }
 
@@ -61,9 +64,22 @@ class RenderSession {
   RenderOptions options_;
   std::unique_ptr<RunSession> run_;
   std::unique_ptr<Pipeline> pipeline_;
+  StaticCode code_;
+  std::unique_ptr<Analysis> analysis_;  // of the span routines; an iteration is a scanline
+  uint32_t scanline_ = 0;
+  // Passes the span routines' records to the analysis, not the triangle routine's: each
+  // call ends with Pipeline::finish(), so a call's records all arrive during the call.
+  struct SpanRecords : IssueListener {
+    Analysis* analysis = nullptr;
+    bool in_span = false;
+    void on_issue(const IssueRecord& r) override {
+      if (in_span) analysis->on_issue(r);
+    }
+  };
+  SpanRecords span_records_;
   Addr span_entry_ = 0;
   std::optional<Addr> triangle_entry_;
-  Reference reference_kind_ = Reference::Fixed24_8;
+  workloads::SpanKind reference_kind_ = workloads::SpanKind::Fixed24_8;
   workloads::Frame reference_;
   workloads::Frame simulated_;
 };

@@ -14,8 +14,8 @@ TEST(TexelError, SixteenBitFractionsAreCloserToTheIdealMapperThanEightBit) {
   o.prestep = true;
   for (const char* name : {"quad45", "cube", "random"}) {
     const Scene s = *builtin_scene(name);
-    const TexelError e8 = texel_error(s, o, texel_24_8);
-    const TexelError e16 = texel_error(s, o, texel_16_16);
+    const TexelError e8 = texel_error(s, o, SpanKind::Fixed24_8);
+    const TexelError e16 = texel_error(s, o, SpanKind::Fixed16_16);
     EXPECT_GT(e8.pixels, 0u) << name;
     EXPECT_EQ(e8.pixels, e16.pixels) << name;
     EXPECT_LT(e16.mean, e8.mean) << name;
@@ -27,18 +27,27 @@ TEST(TexelError, PresteppingRemovesTheTruncationError) {
   const Scene s = *builtin_scene("cube");
   RasterOptions pre;
   pre.prestep = true;
-  EXPECT_GT(texel_error(s, {}, texel_16_16).mean, 1.0);  // du is several texels per pixel
-  EXPECT_LT(texel_error(s, pre, texel_16_16).mean, 0.1);
+  EXPECT_GT(texel_error(s, {}, SpanKind::Fixed16_16).mean, 1.0);  // du is several texels per pixel
+  EXPECT_LT(texel_error(s, pre, SpanKind::Fixed16_16).mean, 0.1);
 }
 
 TEST(TexelError, AnExactlyAffineMappingWithSixteenBitsIsAtMostATexelOff) {
   // u = x, v = y: the ideal texel of pixel (x, y) is (x, y).
   const Scene s{"identity", "", {{{{10, 10, 10 * 64, 10 * 64}, {250, 30, 250 * 64, 30 * 64},
                                    {60, 190, 60 * 64, 190 * 64}}}}};
-  const TexelError e = texel_error(s, {}, texel_16_16);
+  const TexelError e = texel_error(s, {}, SpanKind::Fixed16_16);
   EXPECT_GT(e.pixels, 1000u);
   EXPECT_LE(e.max, 1.5);
   EXPECT_LT(e.mean, 0.7);
+}
+
+TEST(TexelError, TheLookupLoopIgnoresTheScanlinesStartingFractions) {
+  // Section 14: always starting at the table's beginning distorts; pre-stepping cannot
+  // help it, while it fixes the 24:8 loop.
+  const Scene s = *builtin_scene("quad45");
+  RasterOptions pre;
+  pre.prestep = true;
+  EXPECT_GT(texel_error(s, pre, SpanKind::Lookup).mean, texel_error(s, pre, SpanKind::Fixed24_8).mean);
 }
 
 TEST(ReferenceSpan, SixteenSixteenReadsTheWholeParts) {

@@ -9,21 +9,19 @@
 #include <iostream>
 
 #include "driver/analyze_session.h"
-#include "driver/render_session.h"
 #include "driver/run_report.h"
 #include "driver/run_session.h"
 #include "report/json_report.h"
 #include "report/text_views.h"
-#include "workloads/png_io.h"
-#include "workloads/texel_error.h"
+#include "tools/render_command.h"
+#include "workloads/scene.h"
 #include "workloads/textures.h"
 
 namespace {
 
-constexpr int kExitOk = 0;
-constexpr int kExitMismatch = 1;
-constexpr int kExitInput = 2;
-constexpr int kExitAborted = 3;
+using p5::cli::kExitAborted;
+using p5::cli::kExitInput;
+using p5::cli::kExitOk;
 
 // A 32-bit number in C notation (0x10, 16, 020).
 std::optional<uint32_t> parse_u32(const std::string& text) {
@@ -198,152 +196,6 @@ int analyze_command(p5::AnalyzeOptions options, const std::vector<std::string>& 
   return kExitOk;
 }
 
-struct RenderFlags {
-  std::string loop, scene = "quad0", texture = "xor", png, heatmap;
-  std::vector<double> rotate;
-  double distance = 3;
-  bool json = false, prestep = false, pursey = false;
-};
-
-// A loop is a file, or the name of one in asm/ ("tmap_6tick").
-std::string loop_path(const std::string& name) {
-  if (std::filesystem::exists(name)) return name;
-  return std::string(P5SIM_ASM_DIR) + "/" + name + ".asm";
-}
-
-// Blue through red to yellow: where the cycles go.
-p5::workloads::Palette heat_palette() {
-  p5::workloads::Palette p;
-  for (int i = 0; i < 256; ++i) {
-    const int r = std::min(255, i * 2), g = std::max(0, i * 2 - 255), b = std::max(0, 160 - i * 2);
-    p[static_cast<size_t>(i)] = {uint8_t(r), uint8_t(g), uint8_t(b)};
-  }
-  return p;
-}
-
-nlohmann::json stalls_json(const p5::RenderSession::Result& r) {
-  nlohmann::json j = nlohmann::json::object();
-  for (int k = 0; k < p5::kStallReasonCount; ++k)
-    j[std::string(p5::stall_info(static_cast<p5::StallReason>(k)).key)] = r.stalls_per_pixel[static_cast<size_t>(k)];
-  return j;
-}
-
-int render_command(const RenderFlags& f) {
-  p5::RenderOptions o;
-  o.loop_file = loop_path(f.loop);
-  if (auto scene = p5::workloads::builtin_scene(f.scene)) {
-    o.scene = *scene;
-  } else if (std::filesystem::exists(f.scene)) {
-    auto mesh = p5::workloads::load_obj(f.scene);
-    if (auto* e = std::get_if<std::string>(&mesh)) {
-      // "file:12: message" becomes "file:12: error: message".
-      const size_t colon = e->find(": ", f.scene.size());
-      fmt::print(stderr, "{}: error: {}\n", e->substr(0, colon), e->substr(colon + 2));
-      return kExitInput;
-    }
-    p5::workloads::Placement pl;
-    if (f.rotate.size() == 3) pl = {f.rotate[0], f.rotate[1], f.rotate[2], f.distance};
-    pl.distance = f.distance;
-    o.scene = {f.scene, "OBJ file", p5::workloads::project(std::get<p5::workloads::Mesh>(mesh), pl)};
-  } else {
-    fmt::print(stderr, "error: no scene '{}' (built in: {})\n", f.scene,
-               fmt::join(p5::workloads::scene_names(), ", "));
-    return kExitInput;
-  }
-  p5::workloads::Palette palette = p5::workloads::gray_palette();
-  if (auto tex = p5::workloads::builtin_texture(f.texture)) {
-    o.texture = *tex;
-  } else {
-    auto png = p5::workloads::read_texture_png(f.texture);
-    if (auto* e = std::get_if<std::string>(&png)) {
-      fmt::print(stderr, "error: texture {} (built in: {})\n", *e, fmt::join(p5::workloads::texture_names(), ", "));
-      return kExitInput;
-    }
-    o.texture = std::get<p5::workloads::PalettedTexture>(png).texture;
-    palette = std::get<p5::workloads::PalettedTexture>(png).palette;
-  }
-  o.raster.prestep = f.prestep;
-  if (f.pursey) o.raster.formula = p5::workloads::DeltaFormula::Pursey;
-  auto created = p5::RenderSession::create(o);
-  if (auto* d = std::get_if<p5::Diag>(&created)) {
-    fmt::print(stderr, "{}", d->format());
-    return kExitInput;
-  }
-  auto& session = *std::get<std::unique_ptr<p5::RenderSession>>(created);
-  auto rendered = session.render();
-  if (auto* d = std::get_if<p5::Diag>(&rendered)) {
-    fmt::print(stderr, "{}", d->format());
-    return kExitAborted;
-  }
-  const auto& r = std::get<p5::RenderSession::Result>(rendered);
-  const auto error = p5::workloads::texel_error(o.scene, o.raster, session.reference_kind());
-  if (!f.png.empty()) {
-    const std::string e = p5::workloads::write_indexed_png(f.png, 320, 200, session.simulated().pixels, palette);
-    if (!e.empty()) { fmt::print(stderr, "error: {}\n", e); return kExitInput; }
-  }
-  p5::Cycle hottest = 1;
-  for (p5::Cycle c : r.cycles_per_pixel) hottest = std::max(hottest, c);
-  if (!f.heatmap.empty()) {
-    // The frame, then a 12-row legend strip from 0 (left) to the hottest pixel (right).
-    std::vector<uint8_t> heat(320 * 212, 0);
-    for (size_t i = 0; i < r.cycles_per_pixel.size(); ++i)
-      heat[i] = static_cast<uint8_t>(std::min<p5::Cycle>(255, r.cycles_per_pixel[i] * 255 / hottest));
-    for (int y = 200; y < 212; ++y)
-      for (int x = 0; x < 320; ++x) heat[static_cast<size_t>(y * 320 + x)] = static_cast<uint8_t>(x * 255 / 319);
-    const std::string e = p5::workloads::write_indexed_png(f.heatmap, 320, 212, heat, heat_palette());
-    if (!e.empty()) { fmt::print(stderr, "error: {}\n", e); return kExitInput; }
-  }
-  if (f.json) {
-    nlohmann::json widths = nlohmann::json::object();
-    for (size_t w = 1; w < r.width_histogram.size(); ++w)
-      if (r.width_histogram[w]) widths[std::to_string(w)] = r.width_histogram[w];
-    nlohmann::json doc = {
-        {"schema", p5::kJsonSchemaVersion},
-        {"parameters", {{"loop", o.loop_file}, {"scene", o.scene.name}, {"texture", f.texture},
-                        {"prestep", f.prestep}, {"formula", f.pursey ? "pursey" : "longest_scanline"}}},
-        {"machine", p5::machine_json(o.machine)},
-        {"workload", {{"triangles", o.scene.triangles.size()}, {"triangle_cycles", r.triangle_cycles},
-                      {"scanlines", r.scanlines},
-                      {"pixels", r.pixels}, {"mismatched_pixels", r.mismatched_pixels},
-                      {"cycles", r.cycles}, {"ticks_per_pixel", r.ticks_per_pixel},
-                      {"loop_ticks_per_pixel", r.loop_ticks_per_pixel},
-                      {"overhead_per_scanline", r.overhead_per_scanline},
-                      {"texel_error_mean", error.mean}, {"texel_error_max", error.max},
-                      {"pair_rate", r.pair_rate}, {"stalls_per_pixel", stalls_json(r)},
-                      {"scanline_widths", widths}}}};
-    std::cout << doc.dump(2) << "\n";
-  } else {
-    fmt::print("loop {}, scene {} ({} triangles: {}), texture {}\n", o.loop_file, o.scene.name,
-               o.scene.triangles.size(), o.scene.description, f.texture);
-    fmt::print("scanlines {}, pixels {}, mismatching pixels {}\n", r.scanlines, r.pixels, r.mismatched_pixels);
-    if (r.triangle_cycles)
-      fmt::print("per-triangle setup: {} cycles over {} triangles (not in ticks per pixel)\n",
-                 r.triangle_cycles, r.triangles);
-    fmt::print("ticks per pixel {:.2f} (fitted: {:.2f} per pixel + {:.2f} per scanline)\n",
-               r.ticks_per_pixel, r.loop_ticks_per_pixel, r.overhead_per_scanline);
-    std::string widths;
-    for (size_t w = 1; w < r.width_histogram.size() && w <= 8; ++w)
-      widths += fmt::format(" {}:{}", w, r.width_histogram[w]);
-    fmt::print("scanline widths (1-8):{}\n", widths);
-    fmt::print("texel error against an ideal float mapper: mean {:.3f}, max {:.3f} texels\n",
-               error.mean, error.max);
-    std::string stalls;
-    for (int k = 0; k < p5::kStallReasonCount; ++k)
-      if (r.stalls_per_pixel[static_cast<size_t>(k)] >= 0.005)
-        stalls += fmt::format(" {} {:.2f}", p5::stall_info(static_cast<p5::StallReason>(k)).key,
-                              r.stalls_per_pixel[static_cast<size_t>(k)]);
-    fmt::print("pair rate {:.1f}%, stall cycles per pixel:{}\n", 100 * r.pair_rate,
-               stalls.empty() ? " none" : stalls);
-    if (!f.heatmap.empty())
-      fmt::print("heatmap {}: blue = 0 up to yellow = {} cycles per pixel\n", f.heatmap, hottest);
-  }
-  if (r.mismatched_pixels) {
-    fmt::print(stderr, "error: {} pixels differ from the reference rasterizer\n", r.mismatched_pixels);
-    return kExitMismatch;
-  }
-  return kExitOk;
-}
-
 // `p5sim list`: what the names given to --loop, --scene, --texture and --cpu can be.
 int list_command() {
   fmt::print("loops (asm/; render needs a `span` routine):\n");
@@ -409,15 +261,17 @@ int main(int argc, char** argv) {
   an->add_flag("--ticks-only", a_flags.ticks_only, "print only the steady ticks per iteration");
   an->add_flag("--json", a_flags.json, "the report as JSON");
 
-  RenderFlags rf;
+  p5::cli::RenderFlags rf;
   auto* rc = app.add_subcommand("render", "draw a scene with a loop; compare with the reference");
-  rc->add_option("--loop", rf.loop, "asm file with a `span` routine, or a name in asm/")->required();
+  rc->add_option("--loop", rf.loops, "asm file with a `span` routine, or a name in asm/ (repeat for a table)")
+      ->required();
   rc->add_option("--scene", rf.scene, "built-in scene or an OBJ file (default quad0)");
   rc->add_option("--rotate", rf.rotate, "OBJ rotation X,Y,Z in degrees")->delimiter(',')->expected(3);
   rc->add_option("--distance", rf.distance, "OBJ distance from the camera (default 3)");
   rc->add_option("--texture", rf.texture, "checker, xor, noise, or a 256x256 8-bit PNG (default xor)");
   rc->add_option("--png", rf.png, "write the simulated frame");
   rc->add_option("--heatmap", rf.heatmap, "write the cycles spent per pixel");
+  rc->add_option("--out", rf.out_dir, "with several loops: write LOOP.png and LOOP-heatmap.png here");
   rc->add_flag("--prestep", rf.prestep, "pre-step u and v (fatmap section 15)");
   rc->add_flag("--pursey", rf.pursey, "Mark Pursey's delta formula (section 8)");
   rc->add_flag("--json", rf.json, "the report as JSON");
@@ -431,7 +285,7 @@ int main(int argc, char** argv) {
     return rc == 0 ? kExitOk : kExitInput;
   }
   if (run_cmd->parsed()) return run_command(run, regs, mems, trace, json);
-  if (rc->parsed()) return render_command(rf);
+  if (rc->parsed()) return p5::cli::render_command(rf);
   if (list->parsed()) return list_command();
   if (an->parsed()) {
     analyze.run.machine.perfect_btb = perfect_btb;

@@ -92,6 +92,10 @@ expect render_unknown_scene 2 '' "no scene 'teapot'" -- render --loop "$dir/span
 expect render_bad_texture 2 '' 'cannot read the file' -- render --loop "$dir/span6.asm" --texture nowhere.png
 expect render_bad_obj 2 '' 'bad.obj:2: error: .v. needs three numbers' -- render --loop "$dir/span6.asm" --scene "$dir/bad.obj"
 
+expect render_table 0 'span_lookup +0 +[0-9.]+' '' -- render --scene cube --loop "$dir/span6.asm" --loop "$dir/span_lookup.asm"
+expect render_table_fails_on_a_broken_loop 1 'span6_broken +[1-9]' '' -- \
+  render --scene quad0 --loop "$dir/span6.asm" --loop "$dir/span6_broken.asm"
+
 expect list_names_everything 0 'quad90 +full-screen quad' '' -- list
 expect list_names_loops 0 'tmap_6tick' '' -- list
 

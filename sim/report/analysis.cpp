@@ -17,32 +17,51 @@ int Analysis::index_of(Addr a) const {
   return off < index_.size() ? index_[off] : -1;
 }
 
+// The common record (no stalls, past the kept iterations, inside the current iteration)
+// takes no call: what is rare lives in the functions below, so that this one stays short.
 void Analysis::on_issue(const IssueRecord& r) {
-  const bool steady = r.iteration >= options_.warmup;
   ++instructions_;
   if (r.partner >= 0) ++paired_;
-  for (int i = 0; i < r.stall_count; ++i) {  // usually none
+  if (r.stall_count > 0) count_stalls(r);
+  if (int idx = index_of(r.insn->addr); idx >= 0) {
+    PerInstruction& p = per_insn_[static_cast<size_t>(idx)];
+    ++p.executed;
+    if (r.pipe == Pipe::V) {
+      ++p.in_v;
+    } else {
+      ++p.in_u;
+      if (r.partner < 0) {
+        ++p.alone;
+        ++p.refusals[static_cast<size_t>(r.verdict.rule)];
+      }
+    }
+  }
+  if (r.iteration != end_iteration_) [[unlikely]] start_iteration(r.iteration);
+  // Records come in issue order, so an iteration's end only grows.
+  const Cycle end = r.cycle + r.cycles;
+  iteration_end_[r.iteration] = end;
+  total_end_ = end;
+  if (r.iteration < options_.timeline_iterations || !sample_done_) [[unlikely]] keep(r);
+}
+
+void Analysis::count_stalls(const IssueRecord& r) {
+  const bool steady = r.iteration >= options_.warmup;
+  for (int i = 0; i < r.stall_count; ++i) {
     const StallEntry& s = r.stalls[static_cast<size_t>(i)];
     stalls_total_[static_cast<size_t>(s.reason)] += s.cycles;
     if (steady) stalls_steady_[static_cast<size_t>(s.reason)] += s.cycles;
   }
-  if (int idx = index_of(r.insn->addr); idx >= 0) {
-    PerInstruction& p = per_insn_[static_cast<size_t>(idx)];
-    ++p.executed;
-    if (r.pipe == Pipe::V) ++p.in_v;
-    else ++p.in_u;
-    if (r.pipe == Pipe::U && r.partner < 0) {
-      ++p.alone;
-      ++p.refusals[static_cast<size_t>(r.verdict.rule)];
-    }
-  }
-  // Records come in issue order, so an iteration's end only grows.
-  const Cycle end = r.cycle + r.cycles;
-  if (r.iteration >= iteration_end_.size()) [[unlikely]]
-    iteration_end_.resize(r.iteration + 1, iteration_end_.empty() ? 0 : iteration_end_.back());
-  iteration_end_[r.iteration] = end;
-  total_end_ = end;
+}
 
+void Analysis::start_iteration(uint32_t iteration) {
+  // push_back, not resize: one iteration at a time is the usual step, and resize's fill
+  // path costs more than the push.
+  while (iteration >= iteration_end_.size())
+    iteration_end_.push_back(iteration_end_.empty() ? 0 : iteration_end_.back());
+  end_iteration_ = iteration;
+}
+
+void Analysis::keep(const IssueRecord& r) {
   if (r.iteration < options_.timeline_iterations) timeline_.push_back(r);
   // Keep iterations until the first steady one is complete, then stop copying records.
   if (sample_done_) return;

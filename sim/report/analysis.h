@@ -54,6 +54,12 @@ class Analysis : public IssueListener {
   const std::vector<IssueRecord>& last_iteration() const { return last_iteration_; }
 
  private:
+  void count_stalls(const IssueRecord& r);
+  // Makes room for iteration's end clock, a new iteration starting at the last end seen.
+  void start_iteration(uint32_t iteration);
+  // Copies r into the timeline and the pairs sample while they still take records.
+  void keep(const IssueRecord& r);
+
   const std::vector<Insn>& statics_;
   Options options_;
   // Static index by offset from the first instruction's address (-1: none), so that the
@@ -62,6 +68,7 @@ class Analysis : public IssueListener {
   std::vector<int> index_;
   std::vector<PerInstruction> per_insn_;
   std::vector<Cycle> iteration_end_;  // end clock of each iteration seen
+  uint32_t end_iteration_ = UINT32_MAX;  // the iteration of the last record, none yet
   Cycle total_end_ = 0;
   uint64_t instructions_ = 0;
   uint64_t paired_ = 0;

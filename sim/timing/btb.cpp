@@ -6,25 +6,12 @@ namespace p5 {
 
 Btb::Btb(const MachineConfig& m)
     : set_bits_(static_cast<uint32_t>(__builtin_ctz(m.btb_sets))),
+      set_mask_(m.btb_sets - 1u),
       ways_(m.btb_ways),
-      entries_(static_cast<size_t>(m.btb_sets) * m.btb_ways) {}
+      entries_(static_cast<size_t>(m.btb_sets) * m.btb_ways),
+      live_(m.btb_sets) {}
 
-// Set index: the low bits of the key address; tag: the rest (8.5).
-size_t Btb::set_start(Addr key) const { return (key & ((1u << set_bits_) - 1)) * ways_; }
-
-const Btb::Entry* Btb::find(Addr key) const {
-  const Entry* set = &entries_[set_start(key)];
-  for (uint32_t w = 0; w < ways_; ++w)
-    if (set[w].state != 0 && set[w].tag == key >> set_bits_) return &set[w];
-  return nullptr;
-}
 Btb::Entry* Btb::find(Addr key) { return const_cast<Entry*>(std::as_const(*this).find(key)); }
-
-Btb::Prediction Btb::lookup(Addr key) const {
-  const Entry* e = find(key);
-  if (!e) return {};
-  return {true, e->state >= 2, e->target};
-}
 
 void Btb::update(Addr key, bool taken, Addr target) {
   Entry* e = find(key);
@@ -34,7 +21,9 @@ void Btb::update(Addr key, bool taken, Addr target) {
     e = nullptr;
     for (uint32_t w = 0; w < ways_ && !e; ++w)
       if (set[w].state == 0) e = &set[w];
-    if (!e) {
+    if (e) {
+      ++live_[key & set_mask_];
+    } else {
       lfsr_ = static_cast<uint16_t>((lfsr_ >> 1) ^ (-(lfsr_ & 1u) & 0xB400u));
       e = &set[lfsr_ % ways_];
     }
@@ -45,12 +34,17 @@ void Btb::update(Addr key, bool taken, Addr target) {
     if (e->state < 3) ++e->state;
     e->target = target;
   } else {
-    --e->state;  // reaching 0 drops the entry: state 0 doubles as "no entry" (8.3)
+    decrement(key, *e);
   }
 }
 
 void Btb::weaken(Addr key) {
-  if (Entry* e = find(key)) --e->state;
+  if (Entry* e = find(key)) decrement(key, *e);
+}
+
+// Reaching 0 drops the entry: state 0 doubles as "no entry" (8.3).
+void Btb::decrement(Addr key, Entry& e) {
+  if (--e.state == 0) --live_[key & set_mask_];
 }
 
 }  // namespace p5

@@ -22,7 +22,14 @@ class Btb {
     bool taken = false;  // state 2 or 3
     Addr target = 0;
   };
-  Prediction lookup(Addr key) const;
+  // Inline, with an empty-set test first: the pipeline looks up every slot, and most keys
+  // fall in a set that holds no entry at all.
+  Prediction lookup(Addr key) const {
+    if (live_[key & set_mask_] == 0) return {};
+    const Entry* e = find(key);
+    if (!e) return {};
+    return {true, e->state >= 2, e->target};
+  }
   // A branch resolved at the pair keyed by key.
   void update(Addr key, bool taken, Addr target);
   // An entry that predicted a jump where there was none is weakened (8.7).
@@ -35,13 +42,22 @@ class Btb {
     Addr target = 0;
     uint8_t state = 0;
   };
-  size_t set_start(Addr key) const;
+  // Set index: the low bits of the key address; tag: the rest (8.5).
+  size_t set_start(Addr key) const { return (key & set_mask_) * ways_; }
   Entry* find(Addr key);
-  const Entry* find(Addr key) const;
+  const Entry* find(Addr key) const {
+    const Entry* set = &entries_[set_start(key)];
+    for (uint32_t w = 0; w < ways_; ++w)
+      if (set[w].state != 0 && set[w].tag == key >> set_bits_) return &set[w];
+    return nullptr;
+  }
+  void decrement(Addr key, Entry& e);
 
   uint32_t set_bits_;  // sets are a power of two: index = low bits, tag = the rest
+  uint32_t set_mask_;
   uint32_t ways_;
   std::vector<Entry> entries_;
+  std::vector<uint8_t> live_;  // valid entries per set
   uint16_t lfsr_ = 0xACE1;
 };
 

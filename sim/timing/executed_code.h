@@ -27,7 +27,7 @@ class ExecutedCode {
 
   Chunk* chunk(Addr a, bool create) {
     const uint32_t key = a / kChunkBytes;
-    if (hot_ && hot_key_ == key) return hot_;
+    if (hot_key_ == key) return hot_;
     auto it = chunks_.find(key);
     if (it == chunks_.end()) {
       if (!create) return nullptr;
@@ -39,7 +39,8 @@ class ExecutedCode {
   }
 
   std::unordered_map<uint32_t, std::unique_ptr<Chunk>> chunks_;
-  uint32_t hot_key_ = 0;
+  // No address maps to this key, so the first lookup misses without a null test on hot_.
+  uint32_t hot_key_ = UINT32_MAX;
   Chunk* hot_ = nullptr;
 };
 

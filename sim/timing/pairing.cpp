@@ -26,22 +26,9 @@ PairVerdict contention(RegSet u_writes, RegSet v_uses, PairRule whole_rule) {
 
 }  // namespace
 
-PairVerdict can_pair(const Insn& u, const Insn& v, bool v_start_known, const MachineConfig& m) {
-  if (!m.pairing) return {PairRule::Disabled};
-  if (u.pair == PairClass::NP) return {PairRule::UNotPairable};
-  if (u.pair == PairClass::PV) return {PairRule::BranchInU};
-  if (v.pair == PairClass::NP || v.pair == PairClass::PU)
-    return {v.decode_prefixes > 0 && v.pair == PairClass::PU ? PairRule::Prefix
-                                                              : PairRule::VNotPairable};
-  if (u.length - u.prefix_count > m.max_pair_length || v.length - v.prefix_count > m.max_pair_length)
-    return {PairRule::Length};
-  if (m.first_execution_rule && !v_start_known && u.length != 1) return {PairRule::FirstExecution};
-
+PairVerdict pair_conflict(const Insn& u, const Insn& v, bool flags_raw) {
   RegSet u_writes = u.pair_writes;
   RegSet v_reads = v.regs_read, v_writes = v.regs_written;
-  const bool flags_raw = v.flags_read.intersects(u.flags_written) && v.op != Op::Jcc;
-  if (!flags_raw && !u_writes.whole().intersects((v_reads | v_writes).whole()))
-    return {PairRule::Paired};  // the common case, decided without naming a culprit
   if (esp_exception(u, v)) {
     u_writes = u_writes.without(kEsp);
     v_reads = v_reads.without(kEsp);

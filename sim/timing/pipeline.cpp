@@ -2,8 +2,6 @@
 
 #include <algorithm>
 
-#include "timing/pairing.h"
-
 namespace p5 {
 namespace {
 
@@ -29,28 +27,6 @@ bool conditional(const Insn& in) {
 // line that has started executing (3.13).
 Pipeline::Pipeline(const MachineConfig& m) : m_(m), btb_(m) {}
 
-void Pipeline::feed(const Step& s, uint32_t iteration) {
-  if (held_.active && held_.insn == s.insn && held_.rep_continues) {
-    ++held_.repeats;  // the next iteration of a REP string instruction
-    held_.next_eip = s.fx.next_eip;
-    held_.rep_continues = s.fx.rep_continues;
-    return;
-  }
-  if (!held_.active) {
-    held_ = hold(s, iteration);
-    return;
-  }
-  const PairVerdict verdict = can_pair(*held_.insn, *s.insn, executed_.known(s.insn->addr), m_);
-  if (verdict.paired() && !s.fx.rep_continues) {
-    const Held v = hold(s, iteration);
-    issue(held_, &v, verdict, nullptr);
-    held_.active = false;
-  } else {
-    issue(held_, nullptr, verdict, s.insn);
-    held_ = hold(s, iteration);
-  }
-}
-
 void Pipeline::finish() {
   if (!held_.active) return;
   issue(held_, nullptr, PairVerdict{PairRule::NoNext}, nullptr);
@@ -62,15 +38,21 @@ void Pipeline::emit(const IssueRecord& r) {
 }
 
 // Prediction and BTB update for the branch that ends a slot, or the misapplied-entry check
-// for a slot without one (8.3, 8.5-8.7, 8.9-8.11). Returns the penalty clocks.
-uint16_t Pipeline::branch_penalty(const Held& last, bool in_v) {
+// for a slot without one (8.3, 8.5-8.7, 8.9-8.11). Returns the penalty clocks. Inline in
+// issue, its only caller, for the common slot that neither ends in a branch nor hits.
+inline uint16_t Pipeline::branch_penalty(const Held& last, bool in_v) {
   if (m_.perfect_btb || !have_prev_slot_) return 0;
-  const Insn& in = *last.insn;
   const Btb::Prediction p = btb_.lookup(prev_u_addr_);
   // While a misprediction flushes the pipeline the next branch cannot load its target.
   const bool predicted_taken = p.taken && !prev_mispredicted_;
+  if (!last.insn->is_branch && !predicted_taken) return 0;  // most slots: nothing to resolve
+  return resolve_branch(last, in_v, p, predicted_taken);
+}
+
+uint16_t Pipeline::resolve_branch(const Held& last, bool in_v, Btb::Prediction p,
+                                  bool predicted_taken) {
+  const Insn& in = *last.insn;
   if (!in.is_branch) {
-    if (!predicted_taken) return 0;
     btb_.weaken(prev_u_addr_);
     flush_reason_ = StallReason::Misapplied;
     flush_culprit_ = &in;
@@ -97,35 +79,34 @@ void Pipeline::issue(const Held& u, const Held* v, PairVerdict verdict, const In
   ur.seq = seq_++;
   ur.insn = &ui;
   ur.iteration = u.iteration;
-  ur.pipe = Pipe::U;
   ur.verdict = verdict;
   ur.next = next;
   ur.repeats = u.repeats;
 
   Cycle start = now_;
-  if (flush_) {
+  uint16_t agi = 0;
+  if (flush_) [[unlikely]] {
+    // AGI is hidden by a flush, which refills D2 anyway.
     ur.add_stall(flush_reason_, flush_, kNoGpr, flush_culprit_);
     start += flush_;
-  }
-  // AGI: hidden by a flush, which refills D2 anyway.
-  uint16_t agi = 0;
-  uint8_t agi_gpr = kNoGpr;
-  if (m_.agi && !flush_) {
+  } else if (m_.agi) {
     RegSet uses = ui.agi_uses;
     if (vi) uses |= vi->agi_uses;
-    agi_gpr = (uses & prev_writes_).first_gpr();
-    if (agi_gpr != kNoGpr) agi = m_.agi_clocks;
+    const uint8_t agi_gpr = (uses & prev_writes_).first_gpr();
+    if (agi_gpr != kNoGpr) {
+      agi = m_.agi_clocks;
+      ur.add_stall(StallReason::Agi, agi, agi_gpr);
+    }
   }
   // Prefix decode clocks, partly hidden by earlier multi-cycle work (7.2); prefix decode
   // and an AGI overlap (6.7).
   uint16_t prefix = static_cast<uint16_t>(ui.decode_prefixes * m_.prefix_clocks);
-  if (shadow_slots_left_ > 0) {
+  if (prefix && shadow_slots_left_ > 0) {
     const uint16_t hidden = std::min(prefix, shadow_credit_);
     prefix = static_cast<uint16_t>(prefix - hidden);
     shadow_credit_ = static_cast<uint16_t>(shadow_credit_ - hidden);
   }
   const uint16_t front = std::max(agi, prefix);
-  ur.add_stall(StallReason::Agi, agi, agi_gpr);
   ur.add_stall(StallReason::Prefix, static_cast<uint16_t>(front - agi));
   start += front;
 
@@ -142,10 +123,9 @@ void Pipeline::issue(const Held& u, const Held* v, PairVerdict verdict, const In
   ur.cycles = length;
 
   flush_ = branch_penalty(v ? *v : u, v != nullptr);
-  ur.mispredicted = flush_ > 0 && flush_reason_ == StallReason::Mispredict && !vi;
-
-  IssueRecord vr;  // filled only for a pair
+  const bool mispredicted = flush_ > 0 && flush_reason_ == StallReason::Mispredict;
   if (vi) {
+    IssueRecord vr;
     vr.seq = seq_++;
     vr.insn = vi;
     vr.iteration = v->iteration;
@@ -154,15 +134,18 @@ void Pipeline::issue(const Held& u, const Held* v, PairVerdict verdict, const In
     vr.pipe = Pipe::V;
     vr.partner = static_cast<int64_t>(ur.seq);
     vr.verdict = PairVerdict{PairRule::Paired};
-    vr.mispredicted = flush_ > 0 && flush_reason_ == StallReason::Mispredict;
+    vr.mispredicted = mispredicted;
     ur.partner = static_cast<int64_t>(vr.seq);
+    emit(ur);
+    emit(vr);
+  } else {
+    ur.mispredicted = mispredicted;
+    emit(ur);
   }
-  emit(ur);
-  if (vi) emit(vr);
 
   now_ = start + length;
   ++slots_;
-  prev_mispredicted_ = flush_ > 0 && flush_reason_ == StallReason::Mispredict;
+  prev_mispredicted_ = mispredicted;
   prev_writes_ = ui.agi_writes;
   if (vi) prev_writes_ |= vi->agi_writes;
   const uint16_t credit = static_cast<uint16_t>(length - 1 + agi);
@@ -172,8 +155,8 @@ void Pipeline::issue(const Held& u, const Held* v, PairVerdict verdict, const In
   } else if (shadow_slots_left_ > 0 && --shadow_slots_left_ == 0) {
     shadow_credit_ = 0;
   }
-  executed_.mark(ui.addr);
-  if (vi) executed_.mark(vi->addr);
+  if (!u.marked) executed_.mark(ui.addr);
+  if (vi && !v->marked) executed_.mark(vi->addr);
   prev_u_addr_ = ui.addr;
   have_prev_slot_ = true;
 }

@@ -6,9 +6,13 @@
 ; (the texel address is ebx), so it must be `adc bh, ah` as in the 5-tick loop: with dh
 ; the v coordinate would never advance. This file uses bh.
 ;
-; Contract (label .inner): ebx = texture base (64 KiB aligned), bl = u and bh = v whole
-; parts; ecx = u (24:8), ebp = du (24:8); dh = v fraction, dl = dv fraction, ah = dv
-; whole part; edi = destination base, esi = pixels left (> 0): pixel i goes to [edi+i].
+; REFERENCE: 24.8
+; Contract: asm/span_contract.inc (`span` per scanline; `start` draws one 320-pixel
+; scanline for `p5sim analyze`). Drawing from the right end, u and v start at the last
+; pixel and step by -du, -dv: the same 24:8 values as the left-to-right loops, in the
+; other order. Inner loop registers (label .inner): ebx = texture base, bl = u and bh = v
+; whole parts; ecx = u (24:8), ebp = -du (24:8); dh = v fraction, dl = -dv fraction,
+; ah = -dv whole part; edi = destination - 1, esi = pixels left (> 0): pixel i at [edi+i].
 ;
 ; Prediction, all data in L1 (P5-TIMING.md): 4 clocks per pixel; the seed agrees.
 ;   add ecx,ebp    | mov al,[ebx]                        -> 1
@@ -16,20 +20,41 @@
 ;   adc bh,ah      | mov [edi+esi],al                    -> 1
 ;   dec esi        | jnz .inner                          -> 1  (a flag writer pairs with
 ;                                                              a Jcc reading it, 3.6)
-; RUN: analyze --iterations 200
-TEXTURE equ 0x00500000
-SCREEN  equ 0x00600000
+%include "span_contract.inc"
 
-start:  mov     ebx, TEXTURE
-        mov     edi, SCREEN
-        mov     esi, 0x10000
-        mov     ecx, 0x1000             ; u = 16.0 (24:8)
-        mov     ebp, 0xC0               ; du = 0.75
-        mov     dl, 0x40                ; dv fraction = 0.25
-        mov     dh, 0x80                ; v fraction = 0.5
-        mov     ah, 0                   ; dv whole part
-        mov     bh, 32                  ; v whole part
-        mov     bl, ch
+start:  mov     dword [span_dest], FRAME_BASE
+        mov     dword [span_width], 320
+        mov     dword [left_u], 0x00100000      ; u = 16.0
+        mov     dword [left_v], 0x00208000      ; v = 32.5
+        mov     dword [du], 0xC0                ; du = 0.75 (24:8)
+        mov     dword [dv], 0x40                ; dv = 0.25 (24:8)
+        mov     dword [texture], TEXTURE_BASE
+        call    span
+        ret
+
+span:   mov     esi, [span_width]
+        mov     edi, [span_dest]
+        dec     edi
+        lea     eax, [esi-1]            ; steps from the first pixel to the last
+        mov     ecx, [du]
+        imul    ecx, eax
+        mov     edx, [left_u]
+        shr     edx, 8
+        add     ecx, edx                ; u at the last pixel (24:8)
+        mov     ebp, [du]
+        neg     ebp                     ; -du
+        mov     edx, [dv]
+        imul    edx, eax
+        mov     eax, [left_v]
+        shr     eax, 8
+        add     edx, eax                ; v at the last pixel (24:8)
+        mov     ebx, [texture]
+        mov     bh, dh                  ; v whole part
+        mov     dh, dl                  ; v fraction
+        mov     eax, [dv]
+        neg     eax                     ; -dv: al = fraction, ah = whole part
+        mov     dl, al
+        mov     bl, ch                  ; u whole part
 .inner: add     ecx, ebp                ; update u
         mov     al, [ebx]               ; get pixel
         mov     bl, ch

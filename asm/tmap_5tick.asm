@@ -2,9 +2,11 @@
 ; dh/bh. No memory variables, so it cannot be unrolled to write a word or dword at a time.
 ; Seed: "this version should run at 5 ticks per pixel."
 ;
-; Contract (label .inner): ebx = texture base (64 KiB aligned), bl = u and bh = v whole
-; parts; ecx = u (24:8), esi = du (24:8); dh = v fraction, dl = dv fraction, ah = dv
-; whole part; edi = destination; ebp = pixels left (> 0).
+; REFERENCE: 24.8
+; Contract: asm/span_contract.inc (`span` per scanline; `start` draws one 320-pixel
+; scanline for `p5sim analyze`). Inner loop registers (label .inner): ebx = texture base,
+; bl = u and bh = v whole parts; ecx = u (24:8), esi = du (24:8); dh = v fraction, dl = dv
+; fraction, ah = dv whole part; edi = destination; ebp = pixels left (> 0).
 ;
 ; Prediction, all data in L1 (P5-TIMING.md): 5 clocks per pixel; the seed agrees.
 ;   add ecx,esi    | mov al,[ebx]                        -> 1
@@ -15,25 +17,34 @@
 ;   inc edi        | dec ebp                             -> 1
 ;   jnz .inner alone in U                                -> 1
 ; No AGI: ebx is last written by adc bh,ah two slots before the next mov al,[ebx].
-; RUN: analyze --iterations 200
-TEXTURE equ 0x00500000
-SCREEN  equ 0x00600000
+%include "span_contract.inc"
 
-start:  mov     ebx, TEXTURE
-        mov     edi, SCREEN
-        mov     ebp, 0x10000
-        mov     ecx, 0x1000             ; u = 16.0 (24:8)
-        mov     esi, 0xC0               ; du = 0.75
-        mov     dl, 0x40                ; dv fraction = 0.25
-        mov     dh, 0x80                ; v fraction = 0.5
-        mov     ah, 0                   ; dv whole part
-        mov     bh, 32                  ; v whole part
+start:  mov     dword [span_dest], FRAME_BASE
+        mov     dword [span_width], 320
+        mov     dword [left_u], 0x00100000      ; u = 16.0
+        mov     dword [left_v], 0x00208000      ; v = 32.5
+        mov     dword [du], 0xC0                ; du = 0.75 (24:8)
+        mov     dword [dv], 0x40                ; dv = 0.25 (24:8)
+        mov     dword [texture], TEXTURE_BASE
+        call    span
+        ret
+
+span:   mov     ebx, [texture]
+        mov     ecx, [left_u]
+        shr     ecx, 8                  ; make it 24:8
+        mov     esi, [du]
+        mov     dl, [dv]                ; fractional part of delta v
+        mov     dh, [left_v+1]          ; fractional part of current v
+        mov     ah, [dv+1]              ; whole part of delta v
+        mov     bh, [left_v+2]          ; whole part of current v
         mov     bl, ch
+        mov     edi, [span_dest]
+        mov     ebp, [span_width]
 .inner: add     ecx, esi                ; update u
         mov     al, [ebx]               ; get pixel from the aligned texture
         mov     bl, ch
         add     dh, dl                  ; update fractional part of v
-        adc     bh, ah                  ; + whole part of dv (+carry)
+        adc     bh, ah                  ; + whole part of delta v (+carry)
         mov     [edi], al               ; plot pixel
         inc     edi
         dec     ebp

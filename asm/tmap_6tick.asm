@@ -1,9 +1,12 @@
 ; fatmap.txt section 9, first traditional inner loop: u and v in two 32-bit registers.
 ; Seed: "This loop should run at 6 ticks per pixel."
+; REFERENCE: 24.8
 ;
-; Contract (label .inner): ebx = texture base, 64 KiB aligned, bl/bh = u/v of the current
+; Contract: asm/span_contract.inc. `span` sets up the registers from the scanline's
+; variables and draws it; `start` draws one 320-pixel scanline (for `p5sim analyze`).
+; Inner loop registers (label .inner): ebx = texture base with bl/bh = u/v of the current
 ; texel; ecx = u, edx = v (24:8); esi = du (24:8); [dv] = dv (24:8); edi = destination;
-; ebp = pixels left (> 0). Draws ebp pixels left to right.
+; ebp = pixels left (> 0).
 ;
 ; Prediction, all data in L1 (P5-TIMING.md): 6 clocks per pixel.
 ;   add edx,[dv] (2 clocks, read/modify) | add ecx,esi   -> 2  (4.2: row r/m, column reg)
@@ -12,18 +15,28 @@
 ;   inc edi         | dec ebp                            -> 1
 ;   jnz .inner alone in U (the pair before it is full)   -> 1  (1.9, 2.3)
 ; No AGI: ebx is written two slots before the next mov al,[ebx]. The seed agrees.
-; RUN: analyze --iterations 200
-TEXTURE equ 0x00500000
-SCREEN  equ 0x00600000
+%include "span_contract.inc"
 
-start:  mov     ebx, TEXTURE
-        mov     edi, SCREEN
-        mov     ebp, 0x10000
-        mov     ecx, 0x1000             ; u = 16.0
-        mov     edx, 0x2000             ; v = 32.0
-        mov     esi, 0xC0               ; du = 0.75
-        mov     bl, ch
+start:  mov     dword [span_dest], FRAME_BASE
+        mov     dword [span_width], 320
+        mov     dword [left_u], 0x00100000      ; u = 16.0
+        mov     dword [left_v], 0x00200000      ; v = 32.0
+        mov     dword [du], 0xC0                ; du = 0.75 (24:8)
+        mov     dword [dv], 0x40                ; dv = 0.25 (24:8)
+        mov     dword [texture], TEXTURE_BASE
+        call    span
+        ret
+
+span:   mov     ecx, [left_u]           ; current u
+        mov     edx, [left_v]           ; current v
+        shr     ecx, 8                  ; make them 24:8
+        shr     edx, 8
+        mov     ebx, [texture]
+        mov     bl, ch                  ; make ebx point to the first texel
         mov     bh, dh
+        mov     esi, [du]
+        mov     edi, [span_dest]
+        mov     ebp, [span_width]
 .inner: add     edx, [dv]               ; update v
         add     ecx, esi                ; update u
         mov     al, [ebx]               ; get pixel from the aligned texture
@@ -34,5 +47,3 @@ start:  mov     ebx, TEXTURE
         dec     ebp
         jnz     .inner
         ret
-
-dv:     dd      0x40                    ; dv = 0.25

@@ -1,9 +1,11 @@
 ; fatmap.txt section 9, second loop: u and v interpolated directly in bl/bh, the
 ; fractional parts in cl/ch, the carry carrying the overflow into the whole parts.
 ;
-; Contract (label .inner): ebx = texture base (64 KiB aligned) with bl = u, bh = v whole
-; parts; cl/ch = u/v fractions; dl/dh = du/dv fractions; [du+1]/[dv+1] = du/dv whole
-; parts; edi = destination; ebp = pixels left (> 0).
+; REFERENCE: 24.8
+; Contract: asm/span_contract.inc (`span` per scanline; `start` draws one 320-pixel
+; scanline for `p5sim analyze`). Inner loop registers (label .inner): ebx = texture base
+; with bl = u, bh = v whole parts; cl/ch = u/v fractions; dl/dh = du/dv fractions;
+; [du+1]/[dv+1] = du/dv whole parts; edi = destination; ebp = pixels left (> 0).
 ;
 ; Prediction, all data in L1 (P5-TIMING.md): 7 clocks per pixel; the seed gives no figure.
 ;   mov al,[ebx]   | add cl,dl                           -> 1
@@ -14,17 +16,27 @@
 ;   inc edi        | dec ebp                             -> 1
 ;   jnz .inner alone in U                                -> 1
 ; No AGI: bh is written three slots before the next mov al,[ebx].
-; RUN: analyze --iterations 200
-TEXTURE equ 0x00500000
-SCREEN  equ 0x00600000
+%include "span_contract.inc"
 
-start:  mov     ebx, TEXTURE + 0x2010   ; v = 32, u = 16
-        mov     edi, SCREEN
-        mov     ebp, 0x10000
-        mov     cl, 0x00                ; u fraction
-        mov     ch, 0x80                ; v fraction
-        mov     dl, [du]                ; du fraction
-        mov     dh, [dv]                ; dv fraction
+start:  mov     dword [span_dest], FRAME_BASE
+        mov     dword [span_width], 320
+        mov     dword [left_u], 0x00100000      ; u = 16.0
+        mov     dword [left_v], 0x00208000      ; v = 32.5
+        mov     dword [du], 0xC0                ; du = 0.75 (24:8)
+        mov     dword [dv], 0x40                ; dv = 0.25 (24:8)
+        mov     dword [texture], TEXTURE_BASE
+        call    span
+        ret
+
+span:   mov     ebx, [texture]
+        mov     cl, [left_u+1]          ; fractional part of current u
+        mov     ch, [left_v+1]          ; fractional part of current v
+        mov     dl, [du]                ; fractional part of delta u
+        mov     dh, [dv]                ; fractional part of delta v
+        mov     bl, [left_u+2]          ; whole part of current u
+        mov     bh, [left_v+2]          ; whole part of current v
+        mov     edi, [span_dest]
+        mov     ebp, [span_width]
 .inner: mov     al, [ebx]               ; get pixel from the aligned texture
         add     cl, dl                  ; update fractional part of u
         adc     bl, [du+1]              ; + whole part of du (+carry)
@@ -35,6 +47,3 @@ start:  mov     ebx, TEXTURE + 0x2010   ; v = 32, u = 16
         dec     ebp
         jnz     .inner
         ret
-
-du:     dd      0xC0                    ; du = 0.75 (24:8)
-dv:     dd      0x40                    ; dv = 0.25 (24:8)

@@ -57,14 +57,19 @@ std::map<std::string, Addr> parse_map(const std::string& text) {
   return out;
 }
 
-// Listing rows, in NASM's fixed columns: line number (0-5), offset (7-14), bytes (16-33),
-// and for lines from %include files and macro expansions a "<level>" marker at column 36.
+// Listing rows, in NASM's fixed columns: line number (0-5), offset (7-14), bytes (16-33,
+// with a '-' at 34 when the bytes go on in the next row), and for lines from %include
+// files and macro expansions a "<level>" marker at column 36.
 // Nested lines are attributed to the line of the main file that included or invoked them.
 std::vector<Program::LineStart> parse_listing(const std::string& text, Addr origin) {
   std::vector<Program::LineStart> out;
   int top_line = 0;
+  bool continues = false;  // the previous row's bytes went on: a '-' at column 34
   for (const auto& row : split_lines(text)) {
     if (row.size() < 7 || !std::isdigit(static_cast<unsigned char>(row[5]))) continue;
+    const bool continuation = continues;
+    continues = row.size() > 34 && row[34] == '-';
+    if (continuation) continue;  // more bytes of the statement above, not a statement
     const bool nested = row.size() > 36 && row[36] == '<';
     // Continuation rows of a long data line end before column 36.
     if (!nested && row.size() > 36) top_line = std::stoi(row.substr(0, 6));

@@ -5,10 +5,6 @@
 namespace p5 {
 namespace {
 
-bool is_backward_branch(const Insn& in) {
-  return in.is_branch && !in.is_indirect && in.op != Op::Call && in.branch_target <= in.addr;
-}
-
 }  // namespace
 
 uint32_t AnalyzeSession::warmup() const {
@@ -22,7 +18,7 @@ std::variant<std::unique_ptr<AnalyzeSession>, Diag> AnalyzeSession::create(const
   a->options_ = o;
   a->session_ = std::move(std::get<std::unique_ptr<RunSession>>(run));
   a->code_ = static_code(a->session_->program(), Decoder());
-  a->loop_ = has_backward_branch(a->code_);
+  a->loop_branch_ = last_backward_branch(a->code_);
   a->pipeline_ = std::make_unique<Pipeline>(o.run.machine);
   a->analysis_ = std::make_unique<Analysis>(
       a->code_.insns, Analysis::Options{o.iterations, a->warmup(), o.timeline_iterations});
@@ -36,14 +32,13 @@ Step AnalyzeSession::run() {
   const Program& program = session_->program();
   const Addr entry = session_->entry();
   uint32_t iteration = 0;
-  Addr loop_branch = 0;
-  bool loop_branch_seen = false;
+  const bool loop = loop_branch_.has_value();
   Step last;
   while (iteration < options_.iterations) {
     const Addr eip = ex.cpu().eip;
     if (eip != kReturnSentinel && !program.contains(eip)) [[unlikely]] {
       // Leaving the file's code ends a block pass (and a loop run).
-      if (loop_) break;
+      if (loop) break;
       ++iteration;
       ex.cpu().eip = entry;
       continue;
@@ -51,20 +46,14 @@ Step AnalyzeSession::run() {
     const Step s = ex.step();
     if (s.stop != StopReason::None) [[unlikely]] {
       last = s;
-      if (s.stop == StopReason::Returned && !loop_) {
+      if (s.stop == StopReason::Returned && !loop) {
         if (++iteration < options_.iterations) ex.enter(entry);
         continue;
       }
       break;
     }
     pipeline_->feed(s, iteration);
-    if (loop_ && s.insn->is_branch && !s.fx.rep_continues && is_backward_branch(*s.insn)) {
-      if (!loop_branch_seen) {
-        loop_branch = s.insn->addr;
-        loop_branch_seen = true;
-      }
-      if (s.insn->addr == loop_branch) ++iteration;
-    }
+    if (loop && s.insn->addr == *loop_branch_ && !s.fx.rep_continues) ++iteration;
   }
   pipeline_->finish();
   analysis_->end_of_run();

@@ -18,9 +18,10 @@ struct AnalyzeOptions {
 };
 
 // `p5sim analyze`: runs the code through executor and pipeline. Code with a backward
-// jmp/jcc/loop is a loop, and an iteration is one execution of the first backward branch
-// that runs; code without one is a block, repeated back to back (as llvm-mca does), an
-// iteration being one pass from the entry until it returns or leaves the file's code.
+// jmp/jcc/loop is a loop, and an iteration is one execution of the last backward branch
+// in address order (see last_backward_branch); code without one is a block, repeated back
+// to back (as llvm-mca does), an iteration being one pass from the entry until it returns
+// or leaves the file's code.
 class AnalyzeSession {
  public:
   static std::variant<std::unique_ptr<AnalyzeSession>, Diag> create(const AnalyzeOptions& o);
@@ -28,7 +29,7 @@ class AnalyzeSession {
   // Runs to the requested iterations or a stop; returns the last step.
   Step run();
 
-  bool is_loop() const { return loop_; }
+  bool is_loop() const { return loop_branch_.has_value(); }
   const Analysis& analysis() const { return *analysis_; }
   const StaticCode& code() const { return code_; }
   const RunSession& session() const { return *session_; }
@@ -41,7 +42,7 @@ class AnalyzeSession {
   AnalyzeOptions options_;
   std::unique_ptr<RunSession> session_;
   StaticCode code_;
-  bool loop_ = false;
+  std::optional<Addr> loop_branch_;
   std::unique_ptr<Pipeline> pipeline_;
   std::unique_ptr<Analysis> analysis_;
 };

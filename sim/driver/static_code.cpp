@@ -56,11 +56,12 @@ StaticCode static_code(const Program& p, const Decoder& d) {
   return out;
 }
 
-bool has_backward_branch(const StaticCode& code) {
+std::optional<Addr> last_backward_branch(const StaticCode& code) {
+  std::optional<Addr> last;
   for (const Insn& in : code.insns)
     if (in.is_branch && !in.is_indirect && in.op != Op::Call && in.branch_target <= in.addr)
-      return true;
-  return false;
+      last = in.addr;
+  return last;
 }
 
 }  // namespace p5

@@ -1,4 +1,5 @@
 #pragma once
+#include <optional>
 #include <vector>
 
 #include "decode/decoder.h"
@@ -15,7 +16,9 @@ struct StaticCode {
 };
 StaticCode static_code(const Program& p, const Decoder& d);
 
-// Whether the code has a backward direct jmp/jcc/loop (a loop rather than a block).
-bool has_backward_branch(const StaticCode& code);
+// The address of the code's last backward direct jmp/jcc/loop in address order, if it has
+// one (a loop rather than a block). Setup code comes before the loop it sets up, so the
+// last backward branch closes the innermost loop of a file like asm/'s.
+std::optional<Addr> last_backward_branch(const StaticCode& code);
 
 }  // namespace p5

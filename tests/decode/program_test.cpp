@@ -25,6 +25,15 @@ TEST(Program, EveryAddressMapsBackToItsSourceLine) {
   EXPECT_EQ(p.line_at(kLoadAddress + 100), 0);
 }
 
+TEST(Program, LongInstructionsAreOneStatementOverSeveralListingRows) {
+  // 10 bytes: NASM's listing shows them on two rows, the first ending in '-'.
+  Program p = test::assemble_snippet("start:\n  mov dword [0x620000], 0x600000\n  ret");
+  ASSERT_EQ(p.line_starts().size(), 2u);
+  EXPECT_EQ(p.line_starts()[0].addr, kLoadAddress);
+  EXPECT_EQ(p.line_starts()[1].addr, kLoadAddress + 10);
+  EXPECT_EQ(p.line_at(kLoadAddress + 9), 2);
+}
+
 TEST(Program, MacroExpansionsMapToTheInvokingLine) {
   Program p = test::assemble_snippet(
       "%macro two 0\n  nop\n  nop\n%endmacro\nstart:\n  two\n  ret");

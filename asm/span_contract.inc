@@ -35,3 +35,19 @@ dv              equ SPAN_VARS + 28
 texture         equ SPAN_VARS + 32
 table           equ SPAN_VARS + 36
 table_length    equ SPAN_VARS + 40
+
+; The `start` of a loop file: the variables of one 320-pixel scanline from u = 16,
+; v = 32.5 with du = 0.75, dv = 0.25 per pixel, for `p5sim analyze` and `p5sim run`.
+%macro ONE_SCANLINE 0
+        mov     dword [span_dest], FRAME_BASE
+        mov     dword [span_width], 320
+        mov     dword [left_u], 0x00100000
+        mov     dword [left_v], 0x00208000
+        mov     dword [dudx], 0x0000C000
+        mov     dword [dvdx], 0x00004000
+        mov     dword [du], 0xC0
+        mov     dword [dv], 0x40
+        mov     dword [texture], TEXTURE_BASE
+        mov     dword [table], 0x00700000
+        mov     dword [table_length], 321
+%endmacro

@@ -18,13 +18,7 @@
 ;   dec ebp         | jnz .inner                         -> 1  (3.6)
 %include "span_contract.inc"
 
-start:  mov     dword [span_dest], FRAME_BASE
-        mov     dword [span_width], 320
-        mov     dword [left_u], 0x00108000
-        mov     dword [left_v], 0x00204000
-        mov     dword [dudx], 0x0000C123
-        mov     dword [dvdx], 0x00004321
-        mov     dword [texture], TEXTURE_BASE
+start:  ONE_SCANLINE
         call    span
         ret
 

@@ -22,13 +22,7 @@
 ;                                                              a Jcc reading it, 3.6)
 %include "span_contract.inc"
 
-start:  mov     dword [span_dest], FRAME_BASE
-        mov     dword [span_width], 320
-        mov     dword [left_u], 0x00100000      ; u = 16.0
-        mov     dword [left_v], 0x00208000      ; v = 32.5
-        mov     dword [du], 0xC0                ; du = 0.75 (24:8)
-        mov     dword [dv], 0x40                ; dv = 0.25 (24:8)
-        mov     dword [texture], TEXTURE_BASE
+start:  ONE_SCANLINE
         call    span
         ret
 

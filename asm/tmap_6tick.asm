@@ -17,13 +17,7 @@
 ; No AGI: ebx is written two slots before the next mov al,[ebx]. The seed agrees.
 %include "span_contract.inc"
 
-start:  mov     dword [span_dest], FRAME_BASE
-        mov     dword [span_width], 320
-        mov     dword [left_u], 0x00100000      ; u = 16.0
-        mov     dword [left_v], 0x00200000      ; v = 32.0
-        mov     dword [du], 0xC0                ; du = 0.75 (24:8)
-        mov     dword [dv], 0x40                ; dv = 0.25 (24:8)
-        mov     dword [texture], TEXTURE_BASE
+start:  ONE_SCANLINE
         call    span
         ret
 

@@ -6,9 +6,15 @@ p5sim="$1"
 dir="$2"
 passed=0
 failed=0
+asm="$dir/../../asm"
 out=$(mktemp)
 err=$(mktemp)
-trap 'rm -f "$out" "$err"' EXIT
+scratch=$(mktemp -d)
+trap 'rm -rf "$out" "$err" "$scratch"' EXIT
+# A loop with a deliberate error, which the pixel check must catch: u drifts by 1/256.
+cp "$asm/span_contract.inc" "$scratch/"
+sed 's/^\(        add     ecx, esi .*\)$/\1\n        inc     ecx/' "$asm/tmap_6tick.asm" >"$scratch/tmap_6tick_broken.asm"
+grep -q 'inc     ecx' "$scratch/tmap_6tick_broken.asm" || { echo "FAIL: could not derive the broken loop"; exit 1; }
 
 # expect NAME CODE PATTERN-IN-STDOUT PATTERN-IN-STDERR -- ARGS...
 expect() {
@@ -78,23 +84,23 @@ expect analyze_unsupported 2 '' "unsupported instruction 'cmove eax, ebx'" -- an
 expect analyze_divide_error 3 '' 'divide error' -- analyze "$dir/divide.asm"
 
 # render
-expect render_matches_reference 0 'mismatching pixels 0' '' -- render --loop "$dir/span6.asm" --scene mesh
-expect render_ticks_per_pixel 0 'fitted: 6\.[0-9]+ per pixel' '' -- render --loop "$dir/span6.asm" --scene quad0
-expect render_json 0 '"mismatched_pixels": 0' '' -- render --loop "$dir/span6.asm" --scene cube --json
+expect render_matches_reference 0 'mismatching pixels 0' '' -- render --loop "$asm/tmap_6tick.asm" --scene mesh
+expect render_ticks_per_pixel 0 'fitted: 6\.[0-9]+ per pixel' '' -- render --loop "$asm/tmap_6tick.asm" --scene quad0
+expect render_json 0 '"mismatched_pixels": 0' '' -- render --loop "$asm/tmap_6tick.asm" --scene cube --json
 expect render_catches_a_broken_loop 1 'mismatching pixels [1-9]' 'pixels differ from the reference' -- \
-  render --loop "$dir/span6_broken.asm" --scene quad0
-expect render_lookup_loop_matches 0 'mismatching pixels 0' '' -- render --loop "$dir/span_lookup.asm" --scene random
+  render --loop "$scratch/tmap_6tick_broken.asm" --scene quad0
+expect render_lookup_loop_matches 0 'mismatching pixels 0' '' -- render --loop "$asm/tmap_lookup.asm" --scene random
 expect render_lookup_counts_triangle_setup 0 'per-triangle setup: [0-9]+ cycles over 12 triangles' '' -- \
-  render --loop "$dir/span_lookup.asm" --scene cube
+  render --loop "$asm/tmap_lookup.asm" --scene cube
 expect render_bad_reference 2 '' "unknown reference span 'exact'" -- render --loop "$dir/bad_reference.asm"
 expect render_needs_span_label 2 '' "no label 'span'" -- render --loop "$dir/add.asm"
-expect render_unknown_scene 2 '' "no scene 'teapot'" -- render --loop "$dir/span6.asm" --scene teapot
-expect render_bad_texture 2 '' 'cannot read the file' -- render --loop "$dir/span6.asm" --texture nowhere.png
-expect render_bad_obj 2 '' 'bad.obj:2: error: .v. needs three numbers' -- render --loop "$dir/span6.asm" --scene "$dir/bad.obj"
+expect render_unknown_scene 2 '' "no scene 'teapot'" -- render --loop "$asm/tmap_6tick.asm" --scene teapot
+expect render_bad_texture 2 '' 'cannot read the file' -- render --loop "$asm/tmap_6tick.asm" --texture nowhere.png
+expect render_bad_obj 2 '' 'bad.obj:2: error: .v. needs three numbers' -- render --loop "$asm/tmap_6tick.asm" --scene "$dir/bad.obj"
 
-expect render_table 0 'span_lookup +0 +[0-9.]+' '' -- render --scene cube --loop "$dir/span6.asm" --loop "$dir/span_lookup.asm"
-expect render_table_fails_on_a_broken_loop 1 'span6_broken +[1-9]' '' -- \
-  render --scene quad0 --loop "$dir/span6.asm" --loop "$dir/span6_broken.asm"
+expect render_table 0 'tmap_lookup +0 +[0-9.]+' '' -- render --scene cube --loop "$asm/tmap_6tick.asm" --loop "$asm/tmap_lookup.asm"
+expect render_table_fails_on_a_broken_loop 1 'tmap_6tick_broken +[1-9]' '' -- \
+  render --scene quad0 --loop "$asm/tmap_6tick.asm" --loop "$scratch/tmap_6tick_broken.asm"
 
 expect list_names_everything 0 'quad90 +full-screen quad' '' -- list
 expect list_names_loops 0 'tmap_6tick' '' -- list

@@ -42,16 +42,18 @@ Mesh cube_mesh() {
     const int base = static_cast<int>(m.points.size());
     for (int k = 0; k < 4; ++k)
       m.points.push_back({double(face[k][0]), double(face[k][1]), double(face[k][2]), kUv[k][0], kUv[k][1]});
-    m.faces.push_back({base, base + 1, base + 2});
-    m.faces.push_back({base, base + 2, base + 3});
+    // Counter-clockwise seen from outside, like the sphere and OBJ files.
+    m.faces.push_back({base, base + 2, base + 1});
+    m.faces.push_back({base, base + 3, base + 2});
   }
   return m;
 }
 
-// A sphere of 18 rings by 25 segments (850 triangles), placed so small that, as in the
-// seed's chrmface histogram (section 16), most scanlines are 1 or 2 pixels wide.
+// A sphere of 36 rings by 46 segments, about 850 of whose triangles face the camera,
+// placed so small that, as in the seed's chrmface histogram (section 16), most scanlines
+// are 1 or 2 pixels wide.
 Mesh sphere_mesh() {
-  constexpr int kRings = 18, kSegments = 25;
+  constexpr int kRings = 36, kSegments = 46;
   Mesh m;
   for (int r = 0; r <= kRings; ++r)
     for (int s = 0; s <= kSegments; ++s) {
@@ -88,6 +90,7 @@ std::vector<Triangle> project(const Mesh& m, const Placement& p) {
   const double cz = std::cos(p.rotate_z * kDegrees), sz = std::sin(p.rotate_z * kDegrees);
   constexpr double kFocal = 100;  // y = +-1 at z = 1 spans the 200 rows
   std::vector<Vertex> screen;
+  std::vector<std::array<double, 3>> camera;
   for (const Mesh::Point& q : m.points) {
     double y = q.y * cx - q.z * sx, z = q.y * sx + q.z * cx, x = q.x;
     const double x2 = x * cy + z * sy;
@@ -96,12 +99,24 @@ std::vector<Triangle> project(const Mesh& m, const Placement& p) {
     y = x2 * sz + y * cz;
     z += p.distance;
     if (z < 0.01) z = 0.01;  // behind the camera: pinned to the near plane
+    camera.push_back({x, y, z});
     screen.push_back(vertex(160 + kFocal * x / z, 100 - kFocal * y / z, q.u, q.v));
   }
   std::vector<Triangle> out;
-  for (const auto& f : m.faces)
+  for (const auto& f : m.faces) {
+    // Back faces are not drawn: faces wind counter-clockwise seen from outside (the OBJ
+    // convention), so a face whose normal points away from the camera is hidden.
+    const auto& a = camera[static_cast<size_t>(f[0])];
+    const auto& b = camera[static_cast<size_t>(f[1])];
+    const auto& c = camera[static_cast<size_t>(f[2])];
+    const double e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    const double e2[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                         e1[0] * e2[1] - e1[1] * e2[0]};
+    if (n[0] * a[0] + n[1] * a[1] + n[2] * a[2] >= 0) continue;
     out.push_back({screen[static_cast<size_t>(f[0])], screen[static_cast<size_t>(f[1])],
                    screen[static_cast<size_t>(f[2])]});
+  }
   return out;
 }
 
@@ -114,10 +129,10 @@ std::optional<Scene> builtin_scene(const std::string& name) {
   if (name == "quad45") return quad(name, 45);
   if (name == "quad90") return quad(name, 90);
   if (name == "cube")
-    return Scene{name, "a cube turned 30/40/10 degrees, 12 triangles",
+    return Scene{name, "a cube turned 30/40/10 degrees, its 3 visible faces",
                  project(cube_mesh(), {30, 40, 10, 4})};
   if (name == "mesh")
-    return Scene{name, "a sphere of 850 small triangles; most scanlines are 1 or 2 pixels",
+    return Scene{name, "a sphere showing about 850 small triangles; most scanlines are 1 or 2 pixels",
                  project(sphere_mesh(), {20, 30, 0, 2.5})};
   if (name == "random") return random_scene();
   return std::nullopt;

@@ -36,12 +36,13 @@ struct Placement {
 };
 
 // Projects onto the 320x200 screen (focal length chosen so that y = +-1 at distance 1
-// spans the screen height), rounding to whole pixels and 26:6 texels.
+// spans the screen height), rounding to whole pixels and 26:6 texels; faces turned away
+// from the camera (wound clockwise as seen) are left out.
 std::vector<Triangle> project(const Mesh& m, const Placement& p);
 
 // The built-in scenes: quad0, quad45, quad90 (a full-screen quad with its texture rotated;
-// at 90 the texture is walked vertically), cube, mesh (850 small triangles, most scanlines
-// 1-2 pixels wide), random (seeded triangles).
+// at 90 the texture is walked vertically), cube, mesh (about 850 small visible triangles,
+// most scanlines 1-2 pixels wide), random (seeded triangles). Back faces are culled.
 std::vector<std::string> scene_names();
 std::optional<Scene> builtin_scene(const std::string& name);
 

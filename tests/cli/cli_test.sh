@@ -90,7 +90,7 @@ expect render_json 0 '"mismatched_pixels": 0' '' -- render --loop "$asm/tmap_6ti
 expect render_catches_a_broken_loop 1 'mismatching pixels [1-9]' 'pixels differ from the reference' -- \
   render --loop "$scratch/tmap_6tick_broken.asm" --scene quad0
 expect render_lookup_loop_matches 0 'mismatching pixels 0' '' -- render --loop "$asm/tmap_lookup.asm" --scene random
-expect render_lookup_counts_triangle_setup 0 'per-triangle setup: [0-9]+ cycles over 12 triangles' '' -- \
+expect render_lookup_counts_triangle_setup 0 'per-triangle setup: [0-9]+ cycles over 6 triangles' '' -- \
   render --loop "$asm/tmap_lookup.asm" --scene cube
 expect render_bad_reference 2 '' "unknown reference span 'exact'" -- render --loop "$dir/bad_reference.asm"
 expect render_needs_span_label 2 '' "no label 'span'" -- render --loop "$dir/add.asm"

@@ -36,7 +36,8 @@ TEST(Scenes, EveryBuiltinSceneIsDeterministicAndDrawsPixels) {
 
 TEST(Scenes, TheDenseMeshIsMostlyOneAndTwoPixelScanlines) {
   const Scene mesh = *builtin_scene("mesh");
-  EXPECT_EQ(mesh.triangles.size(), 850u);
+  EXPECT_GT(mesh.triangles.size(), 800u);  // about 850 facing the camera
+  EXPECT_LT(mesh.triangles.size(), 900u);
   const auto h = width_histogram(mesh);
   int total = 0, narrow = 0;
   for (const auto& [width, n] : h) {
@@ -82,7 +83,7 @@ std::string write_temp(const std::string& text) {
 TEST(ObjLoader, TriangulatesPolygonsAndProjectsThem) {
   const std::string path = write_temp(
       "# a square\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
-      "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3 4/4\n");
+      "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 4/4 3/3 2/2 1/1\n");  // facing the camera
   auto r = load_obj(path);
   std::remove(path.c_str());
   ASSERT_TRUE(std::holds_alternative<Mesh>(r)) << std::get<std::string>(r);
@@ -91,8 +92,12 @@ TEST(ObjLoader, TriangulatesPolygonsAndProjectsThem) {
   const auto tris = project(m, {0, 0, 0, 2});
   ASSERT_EQ(tris.size(), 2u);
   EXPECT_EQ(tris[0][0].x, 160 - 50);  // x = -1 at distance 2, focal 100
-  EXPECT_EQ(tris[0][0].y, 100 + 50);
-  EXPECT_EQ(tris[0][0].v, 256 * 64);  // OBJ v = 0 is the texture's bottom row
+  EXPECT_EQ(tris[0][0].y, 100 - 50);  // y = +1 is up
+  EXPECT_EQ(tris[0][0].v, 0);         // OBJ v = 1 is the texture's top row
+  // The same square seen from behind is culled.
+  Mesh back = m;
+  for (auto& f : back.faces) std::swap(f[1], f[2]);
+  EXPECT_TRUE(project(back, {0, 0, 0, 2}).empty());
 }
 
 TEST(ObjLoader, ErrorsNameTheFileAndLine) {

@@ -45,6 +45,22 @@ Timing alu(const Insn& in, PairClass pair, const char* why = nullptr) {
   return {pair, 1, CycleClass::Simple, why};
 }
 
+// Rotates: by 1 pairs in U (1 clock, 3 with memory); by another immediate or by CL it is
+// not pairable, with the clocks of `by_imm` / `by_cl` for a register / memory operand.
+struct NpClocks {
+  uint8_t reg, mem;
+  const char* why;
+};
+Timing rotate(const Insn& in, NpClocks by_imm, NpClocks by_cl) {
+  const bool mem = any_memory(in);
+  const Count c = count_of(in);
+  if (c == Count::One)
+    return mem ? Timing{PairClass::PU, 3, CycleClass::ReadModifyWrite, "rotate is U-only"}
+               : Timing{PairClass::PU, 1, CycleClass::Simple, "rotate is U-only"};
+  const NpClocks& np = c == Count::Immediate ? by_imm : by_cl;
+  return {PairClass::NP, mem ? np.mem : np.reg, CycleClass::Simple, np.why};
+}
+
 Timing timing_of(const Insn& in) {
   const bool mem = any_memory(in);
   const unsigned size = in.op_size;
@@ -76,31 +92,11 @@ Timing timing_of(const Insn& in) {
       return mem ? Timing{PairClass::PU, 3, CycleClass::ReadModifyWrite, "shift is U-only"}
                  : Timing{PairClass::PU, 1, CycleClass::Simple, "shift is U-only"};
     case Op::Rol: case Op::Ror:  // by imm != 1: Agner measured NP [15.3]
-      switch (count_of(in)) {
-        case Count::One:
-          return mem ? Timing{PairClass::PU, 3, CycleClass::ReadModifyWrite, "rotate is U-only"}
-                     : Timing{PairClass::PU, 1, CycleClass::Simple, "rotate is U-only"};
-        case Count::Immediate:
-          return {PairClass::NP, static_cast<uint8_t>(mem ? 3 : 1), CycleClass::Simple,
-                  "rotate by an immediate other than 1 is not pairable"};
-        case Count::Cl:
-          return {PairClass::NP, static_cast<uint8_t>(mem ? 5 : 4), CycleClass::Simple,
-                  "rotate by CL is not pairable"};
-      }
-      break;
+      return rotate(in, {1, 3, "rotate by an immediate other than 1 is not pairable"},
+                    {4, 5, "rotate by CL is not pairable"});
     case Op::Rcl: case Op::Rcr:
-      switch (count_of(in)) {
-        case Count::One:
-          return mem ? Timing{PairClass::PU, 3, CycleClass::ReadModifyWrite, "rotate is U-only"}
-                     : Timing{PairClass::PU, 1, CycleClass::Simple, "rotate is U-only"};
-        case Count::Immediate:
-          return {PairClass::NP, static_cast<uint8_t>(mem ? 10 : 8), CycleClass::Simple,
-                  "RCL/RCR by an immediate other than 1 are not pairable"};
-        case Count::Cl:
-          return {PairClass::NP, static_cast<uint8_t>(mem ? 9 : 7), CycleClass::Simple,
-                  "RCL/RCR by CL are not pairable"};
-      }
-      break;
+      return rotate(in, {8, 10, "RCL/RCR by an immediate other than 1 are not pairable"},
+                    {7, 9, "RCL/RCR by CL are not pairable"});
     case Op::Shld: case Op::Shrd:
       return {PairClass::NP, static_cast<uint8_t>(mem ? 5 : 4), CycleClass::Simple,
               "SHLD/SHRD are not pairable"};

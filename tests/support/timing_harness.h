@@ -10,6 +10,9 @@
 
 namespace p5::test {
 
+// Expected rows of IssueTrace::slots(), "<cycle> <pipe> <rule>".
+using Slots = std::vector<std::string>;
+
 // A snippet run through Executor and Pipeline. Keeps the program, executor and pipeline
 // alive so that the records' Insn pointers stay valid.
 struct IssueTrace {

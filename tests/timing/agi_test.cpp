@@ -10,7 +10,7 @@ namespace {
 
 using test::issue;
 using test::stall;
-using Slots = std::vector<std::string>;
+using test::Slots;
 
 constexpr int kTwice = 2;
 constexpr int kRepeat = 1;

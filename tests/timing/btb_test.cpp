@@ -11,7 +11,7 @@ namespace {
 
 using test::issue;
 using test::stall;
-using Slots = std::vector<std::string>;
+using test::Slots;
 
 constexpr Addr kKey = 0x00400010;
 constexpr Addr kTarget = 0x00400100;

@@ -13,7 +13,7 @@ namespace {
 using test::issue;
 using test::stall;
 using test::why;
-using Slots = std::vector<std::string>;
+using test::Slots;
 
 constexpr int kTwice = 2;   // run the code twice ...
 constexpr int kRepeat = 1;  // ... and look at the repeated run

@@ -19,7 +19,8 @@ add_executable(p5_unit_tests
   workloads/rasterizer_test.cpp
   workloads/scene_test.cpp
   workloads/png_io_test.cpp
-  workloads/texel_error_test.cpp)
+  workloads/texel_error_test.cpp
+  workloads/palmer_span_test.cpp)
 target_link_libraries(p5_unit_tests PRIVATE p5_test_support p5_workloads GTest::gtest_main)
 target_compile_definitions(p5_unit_tests PRIVATE
   P5SIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -1,5 +1,9 @@
 #include "workloads/reference_spans.h"
 
+#include <utility>
+
+#include "workloads/span_contract.h"
+
 namespace p5::workloads {
 
 // Pixel i of a 24:8 loop: u and v stepped i times by the 24:8 deltas (which drop the low
@@ -59,11 +63,87 @@ TexelPos texel_lookup(const Span& s, const std::vector<int32_t>& table, int i) {
   return {at & 0xFF, (at >> 8) & 0xFF};
 }
 
+namespace {
+
+// Palmer's registers (see span_palmer) at the first pixel the loop draws; step() is one
+// pass of its inner loop's arithmetic.
+struct PalmerRegisters {
+  uint32_t edx, ebx, ecx, ebp;
+
+  PalmerRegisters(const Span& s, PalmerDirection d) {
+    // 24:8, wrapping as the asm's 32-bit registers do: only the low 16 bits are packed.
+    uint32_t u = static_cast<uint32_t>(s.u >> 8), v = static_cast<uint32_t>(s.v >> 8);
+    int32_t du = s.dudx >> 8, dv = s.dvdx >> 8;
+    if (d == PalmerDirection::RightToLeft) {
+      const uint32_t steps = static_cast<uint32_t>(s.width - 1);
+      u += steps * static_cast<uint32_t>(du);
+      v += steps * static_cast<uint32_t>(dv);
+      du = -du;
+      dv = -dv;
+    }
+    const uint32_t m = dv < 0 ? 0xFF : 0;
+    edx = contract::kTexture | (v & 0xFF00) | ((u >> 8) & 0xFF);
+    ebx = (u & 0xFF) << 24 | (v & 0xFFFF);
+    ecx = (static_cast<uint32_t>(du) & 0xFF) << 24 | m << 16 | (static_cast<uint32_t>(dv) & 0xFFFF);
+    ebp = (static_cast<uint32_t>(du) >> 8) & 0xFF;
+  }
+
+  // add ebx, ecx / adc edx, ebp / mov dh, bh
+  void step() {
+    const uint64_t sum = uint64_t{ebx} + ecx;
+    ebx = static_cast<uint32_t>(sum);
+    edx += ebp + static_cast<uint32_t>(sum >> 32);
+    edx = (edx & ~0xFF00u) | (ebx & 0xFF00u);
+  }
+
+  uint8_t texel(const Texture& t) const {
+    const uint32_t offset = edx - contract::kTexture;
+    return offset < 256 * 256 ? t.texels[offset] : 0;
+  }
+};
+
+// How many steps the loop takes before it draws pixel i (from the left); run right to
+// left it starts at the right end. The mapping is its own inverse: step k draws pixel
+// palmer_steps_before(s, d, k).
+int palmer_steps_before(const Span& s, PalmerDirection d, int i) {
+  return d == PalmerDirection::RightToLeft ? s.width - 1 - i : i;
+}
+
+}  // namespace
+
+void span_palmer(const Span& s, PalmerDirection d, const Texture& t, Frame& f) {
+  PalmerRegisters r(s, d);
+  for (int k = 0; k < s.width; ++k, r.step()) f.at(s.x + palmer_steps_before(s, d, k), s.y) = r.texel(t);
+}
+
+TexelPos texel_palmer(const Span& s, PalmerDirection d, int i) {
+  PalmerRegisters r(s, d);
+  for (int k = palmer_steps_before(s, d, i); k > 0; --k) r.step();
+  return {static_cast<int>(r.edx & 0xFF), static_cast<int>((r.edx >> 8) & 0xFF)};
+}
+
+namespace {
+
+constexpr std::pair<const char*, SpanKind> kSpanKindNames[] = {
+    {"24.8", SpanKind::Fixed24_8},
+    {"16.16", SpanKind::Fixed16_16},
+    {"lookup", SpanKind::Lookup},
+    {"palmer-rtl", SpanKind::PalmerRightToLeft},
+    {"palmer-ltr", SpanKind::PalmerLeftToRight},
+};
+
+}  // namespace
+
 std::optional<SpanKind> parse_span_kind(const std::string& name) {
-  if (name == "24.8") return SpanKind::Fixed24_8;
-  if (name == "16.16") return SpanKind::Fixed16_16;
-  if (name == "lookup") return SpanKind::Lookup;
+  for (const auto& [text, kind] : kSpanKindNames)
+    if (name == text) return kind;
   return std::nullopt;
+}
+
+std::string span_kind_names() {
+  std::string names;
+  for (const auto& [text, kind] : kSpanKindNames) names += (names.empty() ? "" : ", ") + std::string(text);
+  return names;
 }
 void span_16_16(const Span& s, const Texture& t, Frame& f) { draw(s, t, f, texel_16_16); }
 

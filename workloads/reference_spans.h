@@ -41,9 +41,23 @@ std::vector<int32_t> lookup_table(const TriangleSetup& t, int length);
 // distortion) and offsets past the 64 KiB texture read what memory holds there, zero.
 void span_lookup(const Span& s, const std::vector<int32_t>& table, const Texture& t, Frame& f);
 
+// Sean L. Palmer's loop (section 9) as its registers compute it: edx = TTYX (texture base,
+// v whole, u whole), ebx = x0Yy (u fraction, 0, v whole, v fraction), ecx = hmVv (du
+// fraction, m, dv whole, dv fraction), ebp = 000H (du whole), all from the 24:8 values;
+// m = 0FFh when the v step is negative. Each pixel does `add ebx, ecx / adc edx, ebp /
+// mov dh, bh`. Right to left (the seed's original) starts at the last pixel and steps by
+// -du, -dv; left to right (fatmap's variant) starts at the first. Not exact 24:8: the
+// carry out of bit 31 of ebx counts v's wraps through the 0 byte and m (for a negative v
+// step m adds 2^24 - 2^16: u gains 1/256 per pixel), and a carry out of u's whole part
+// with dh = 0FFh reaches the texture base byte T. A texel outside the 64 KiB texture
+// reads what the simulated memory holds there, zero (as span_lookup).
+enum class PalmerDirection { RightToLeft, LeftToRight };
+void span_palmer(const Span& s, PalmerDirection d, const Texture& t, Frame& f);
+
 // The arithmetic a loop reproduces, named by the `; REFERENCE:` line of its file.
-enum class SpanKind { Fixed24_8, Fixed16_16, Lookup };
-std::optional<SpanKind> parse_span_kind(const std::string& name);  // "24.8", "16.16", "lookup"
+enum class SpanKind { Fixed24_8, Fixed16_16, Lookup, PalmerRightToLeft, PalmerLeftToRight };
+std::optional<SpanKind> parse_span_kind(const std::string& name);
+std::string span_kind_names();  // "24.8, 16.16, lookup, ...": what parse_span_kind accepts
 
 // Which texel a span's pixel i reads, for the accuracy measurement.
 struct TexelPos {
@@ -52,5 +66,8 @@ struct TexelPos {
 TexelPos texel_24_8(const Span& s, int i);
 TexelPos texel_16_16(const Span& s, int i);
 TexelPos texel_lookup(const Span& s, const std::vector<int32_t>& table, int i);
+// Where Palmer's edx points for pixel i (counted from the left): u and v are its low two
+// bytes, whether or not T still holds the texture's page.
+TexelPos texel_palmer(const Span& s, PalmerDirection d, int i);
 
 }  // namespace p5::workloads

@@ -33,9 +33,11 @@ TexelError texel_error(const Scene& scene, const RasterOptions& options, SpanKin
   for (const Triangle& t : scene.triangles)
     draw_texture_triangle(t, options, setup, [&](const Span& s) {
       for (int i = 0; i < s.width; ++i) {
-        const TexelPos p = kind == SpanKind::Fixed24_8    ? texel_24_8(s, i)
-                           : kind == SpanKind::Fixed16_16 ? texel_16_16(s, i)
-                                                          : texel_lookup(s, table, i);
+        const TexelPos p = kind == SpanKind::Fixed24_8           ? texel_24_8(s, i)
+                           : kind == SpanKind::Fixed16_16        ? texel_16_16(s, i)
+                           : kind == SpanKind::PalmerRightToLeft ? texel_palmer(s, PalmerDirection::RightToLeft, i)
+                           : kind == SpanKind::PalmerLeftToRight ? texel_palmer(s, PalmerDirection::LeftToRight, i)
+                                                                 : texel_lookup(s, table, i);
         const double du = wrapped(std::floor(affine(t, &Vertex::u, s.x + i, s.y)), p.u);
         const double dv = wrapped(std::floor(affine(t, &Vertex::v, s.x + i, s.y)), p.v);
         const double d = std::hypot(du, dv);

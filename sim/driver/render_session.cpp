@@ -35,7 +35,7 @@ std::variant<std::unique_ptr<RenderSession>, Diag> RenderSession::create(RenderO
     const auto parsed = workloads::parse_span_kind(kind);
     if (!parsed)
       return Diag{program.source_path(), line, fmt::format("unknown reference span '{}'", kind),
-                  {"one of: 24.8, 16.16, lookup"}};
+                  {"one of: " + workloads::span_kind_names()}};
     s->reference_kind_ = *parsed;
     break;
   }
@@ -107,6 +107,12 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
         case workloads::SpanKind::Fixed24_8: workloads::span_24_8(sp, options_.texture, reference_); break;
         case workloads::SpanKind::Fixed16_16: workloads::span_16_16(sp, options_.texture, reference_); break;
         case workloads::SpanKind::Lookup: workloads::span_lookup(sp, table, options_.texture, reference_); break;
+        case workloads::SpanKind::PalmerRightToLeft:
+          workloads::span_palmer(sp, workloads::PalmerDirection::RightToLeft, options_.texture, reference_);
+          break;
+        case workloads::SpanKind::PalmerLeftToRight:
+          workloads::span_palmer(sp, workloads::PalmerDirection::LeftToRight, options_.texture, reference_);
+          break;
       }
       const Addr dest = contract::kFrame + static_cast<Addr>(sp.y * workloads::Frame::kWidth + sp.x);
       const uint32_t vars[] = {dest,

@@ -1,6 +1,7 @@
 # Every asm/*.asm is assembled at build time as flat 32-bit code at the load address, with
 # its symbol map and listing, exactly as `p5sim` assembles a user's file at run time.
 file(GLOB P5SIM_ASM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.asm)
+file(GLOB P5SIM_ASM_INCLUDES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.inc)
 set(P5SIM_ASM_OUTPUTS)
 foreach(src ${P5SIM_ASM_SOURCES})
   get_filename_component(name ${src} NAME_WE)
@@ -11,7 +12,7 @@ foreach(src ${P5SIM_ASM_SOURCES})
     COMMAND ${NASM_EXECUTABLE} -f bin --before "bits 32" --before "org ${P5SIM_LOAD_ADDRESS}"
             --before "[map symbols ${out}.map]" -i ${CMAKE_CURRENT_SOURCE_DIR}/
             -l ${out}.lst -o ${out}.bin ${src}
-    DEPENDS ${src} ${CMAKE_CURRENT_SOURCE_DIR}/span_contract.inc
+    DEPENDS ${src} ${P5SIM_ASM_INCLUDES}
     COMMENT "nasm ${name}.asm"
     VERBATIM)
   list(APPEND P5SIM_ASM_OUTPUTS ${out}.bin)

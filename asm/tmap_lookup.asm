@@ -1,11 +1,11 @@
 ; fatmap.txt section 13: the table-lookup inner loop. Each pixel's texel offset comes from
-; a precalculated table of dwords (built by tmap_mklookup.asm), so the texture needs no
+; a precalculated table of dwords (built by lookup_table.inc), so the texture needs no
 ; alignment. Seed: "should be 4 clock ticks per pixel on a Pentium".
 ;
 ; REFERENCE: lookup
-; Contract: asm/span_contract.inc. `triangle` builds the table of texel offsets once per
-; triangle (section 13's builder, as in tmap_mklookup.asm); `span` draws a scanline from
-; it; `start` builds a table and draws one 320-pixel scanline for `p5sim analyze`.
+; Contract: asm/span_contract.inc. `triangle` (lookup_table.inc) builds the table of
+; texel offsets once per triangle; `span` draws a scanline from it; `start` builds a table
+; and draws one 320-pixel scanline for `p5sim analyze`.
 ; The seed's setup leaves ebx unset; here ebx starts as table[0] = 0 and edx points at
 ; table[1], so that pixel i reads offset table[i]. The texture needs no alignment; the
 ; scanline starts at its first pixel's whole u and v (section 14's distortion).
@@ -26,32 +26,9 @@ start:  ONE_SCANLINE
         call    span
         ret
 
-triangle:
-        xor     ebx, ebx                ; u = 0
-        xor     ecx, ecx                ; v = 0
-        mov     esi, [du]
-        mov     edi, [dv]
-        mov     edx, [table]
-        mov     ebp, [table_length]
-.mklookup:
-        mov     eax, ecx
-        add     ecx, edi                ; update v
-        mov     al, bh
-        add     ebx, esi                ; update u
-        mov     [edx], eax              ; table[i] = u + 256 * v
-        add     edx, 4
-        dec     ebp
-        jnz     .mklookup
-        ret
+%include "lookup_table.inc"
 
-span:   mov     esi, [texture]
-        xor     eax, eax
-        mov     al, [left_u+2]          ; whole parts of the first pixel's u and v
-        mov     ah, [left_v+2]
-        add     esi, eax
-        mov     edx, [table]
-        add     edx, 4
-        xor     ebx, ebx
+span:   LOOKUP_SPAN_START
         mov     edi, [span_dest]
         mov     ebp, [span_width]
 .inner: mov     al, [esi+ebx]           ; get pixel

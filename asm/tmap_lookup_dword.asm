@@ -1,10 +1,21 @@
 ; fatmap.txt section 13: the table-lookup loop unrolled to four pixels written as one
 ; dword. Seed: "9 (8 if we assume that shl and rol are pairable in the U pipeline) ticks
-; per 4 pixel".
+; per 4 pixel", and "use the other loop for very short lines or to get this one aligned
+; on dword and use this for the rest of the scanline".
 ;
-; Contract (label .inner): esi = texture base + start texel, ebx/ecx = offsets of the
-; next two texels, edx = pointer to the next table entries, edi = destination - 4,
-; ebp = dwords left (> 0).
+; REFERENCE: lookup
+; Contract: asm/span_contract.inc. `triangle` (lookup_table.inc) builds the table of
+; texel offsets once per triangle; `start` builds a table and draws one scanline of
+; 4 * 320 pixels (more dwords than `p5sim analyze` iterates). `span` draws pixel i from
+; texel esi + table[i], as tmap_lookup.asm does: the one-pixel loop (lookup_pixels) up to
+; the first dword boundary, this loop for the whole dwords after it, the one-pixel loop
+; again for the 0-3 pixels after the last. A scanline that ends before the boundary is
+; all one-pixel loop.
+; Dword loop registers (label .inner): esi = texture base + the scanline's start texel,
+; ebx/ecx = offsets of the next two texels, edx = pointer to the table entry after them,
+; edi = destination - 4, ebp = dwords left (> 0). Each pass loads the next pass's two
+; offsets, so the last pass reads the two entries after its pixels: the tail's first
+; offsets, or unused (past the table they read whatever memory holds).
 ;
 ; Prediction, all data in L1 (P5-TIMING.md): 8 clocks per 4 pixels (2 per pixel), not
 ; the seed's 9. The seed counts both SHL and ROL as unpairable; SHL by an immediate pairs
@@ -19,17 +30,52 @@
 ;   add edx,16       | mov [edi],eax                     -> 1
 ;   dec ebp          | jnz .inner                        -> 1  (flags exception 2, 3.6)
 ; No AGI: every address register is written at least two slots before its use.
-; RUN: analyze --iterations 200
-TEXTURE equ 0x00500000
-SCREEN  equ 0x00600000
-TABLE   equ 0x00700000
+%include "span_contract.inc"
 
-start:  mov     esi, TEXTURE + 0x2010
-        mov     edx, TABLE
-        mov     edi, SCREEN - 4
-        mov     ebp, 0x10000
-        xor     ebx, ebx
-        xor     ecx, ecx
+start:  ONE_SCANLINE
+        ; four rows' worth, 320 dwords: the steady state of analyze's 100 iterations
+        mov     dword [span_width], 4 * 320
+        mov     dword [table_length], 4 * 320 + 1
+        call    triangle
+        call    span
+        ret
+
+%include "lookup_table.inc"
+
+; tmap_lookup.asm's one-pixel loop for the pixels outside the dwords: ebx = offset of the
+; current texel, edx = pointer to the next table entry, edi = destination, ebp = pixels
+; (> 0). A routine, called twice, so that the dword loop stays the last backward branch
+; of the file (the loop `p5sim analyze` times).
+lookup_pixels:
+        mov     al, [esi+ebx]           ; get pixel
+        mov     ebx, [edx]              ; get offset for next pixel
+        mov     [edi], al               ; plot pixel
+        add     edx, 4
+        inc     edi
+        dec     ebp
+        jnz     lookup_pixels
+        ret
+
+span:   LOOKUP_SPAN_START
+        mov     edi, [span_dest]
+        mov     ecx, [span_width]
+        mov     ebp, edi
+        neg     ebp
+        and     ebp, 3                  ; pixels before the first dword boundary
+        jz      .dwords
+        cmp     ebp, ecx
+        jb      .head
+        mov     ebp, ecx                ; the scanline ends before it
+.head:  sub     ecx, ebp                ; pixels from the boundary on
+        call    lookup_pixels
+.dwords:
+        mov     ebp, ecx
+        shr     ebp, 2                  ; whole dwords
+        jz      .tail
+        push    ecx                     ; the loop needs every register
+        mov     ecx, [edx]              ; the second texel's offset
+        add     edx, 4
+        sub     edi, 4
 .inner: mov     al, [esi+ebx]           ; get pixel #1
         mov     ebx, [edx]
         mov     ah, [esi+ecx]           ; get pixel #2
@@ -45,4 +91,11 @@ start:  mov     esi, TEXTURE + 0x2010
         mov     [edi], eax              ; plot all 4 pixels
         dec     ebp
         jnz     .inner
-        ret
+        pop     ecx
+        add     edi, 4                  ; back to the one-pixel loop's registers
+        sub     edx, 4
+.tail:  and     ecx, 3                  ; pixels after the last dword
+        jz      .done
+        mov     ebp, ecx
+        call    lookup_pixels
+.done:  ret

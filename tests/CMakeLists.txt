@@ -32,9 +32,16 @@ target_compile_definitions(p5_diff_tests PRIVATE
   P5SIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" P5SIM_ASM_BUILD_DIR="${CMAKE_BINARY_DIR}/asm")
 add_dependencies(p5_diff_tests p5sim_asm)
 
+# Every asm/ loop with a `span` routine on every built-in scene, through RenderSession.
+add_executable(p5_render_tests workloads/render_loops_test.cpp)
+target_link_libraries(p5_render_tests PRIVATE p5_driver GTest::gtest_main)
+target_compile_definitions(p5_render_tests PRIVATE P5SIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
 include(GoogleTest)
 gtest_discover_tests(p5_unit_tests)
 gtest_discover_tests(p5_diff_tests PROPERTIES LABELS diff)
+# Listed when ctest runs, so that a loop added to asm/ after the build is tested too.
+gtest_discover_tests(p5_render_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS render)
 
 # The CLI end to end: exit codes and error messages.
 add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh

@@ -67,19 +67,20 @@ class RenderSession {
   StaticCode code_;
   std::unique_ptr<Analysis> analysis_;  // of the span routines; an iteration is a scanline
   uint32_t scanline_ = 0;
-  // Passes the span routines' records to the analysis, not the triangle routine's: each
+  // Passes the span routines' slots to the analysis, not the triangle routine's: each
   // call ends with Pipeline::finish(), so a call's records all arrive during the call.
-  struct SpanRecords : IssueListener {
+  struct SpanRecords : SlotListener {
     Analysis* analysis = nullptr;
     bool in_span = false;
-    void on_issue(const IssueRecord& r) override {
-      if (in_span) analysis->on_issue(r);
+    void on_slot(const SlotRecord& r) override {
+      if (in_span) analysis->on_slot(r);
     }
   };
   SpanRecords span_records_;
   Addr span_entry_ = 0;
   std::optional<Addr> triangle_entry_;
   workloads::SpanKind reference_kind_ = workloads::SpanKind::Fixed24_8;
+  std::vector<uint8_t> tiled_texture_;  // the texture in tiles, for a `tiled` loop
   workloads::Frame reference_;
   workloads::Frame simulated_;
 };

@@ -17,39 +17,43 @@ int Analysis::index_of(Addr a) const {
   return off < index_.size() ? index_[off] : -1;
 }
 
-// The common record (no stalls, past the kept iterations, inside the current iteration)
+// The common slot (no stalls, past the kept iterations, inside the current iteration)
 // takes no call: what is rare lives in the functions below, so that this one stays short.
-void Analysis::on_issue(const IssueRecord& r) {
-  ++instructions_;
-  if (r.partner >= 0) ++paired_;
-  if (r.stall_count > 0) count_stalls(r);
-  if (int idx = index_of(r.insn->addr); idx >= 0) {
+void Analysis::on_slot(const SlotRecord& s) {
+  const Cycle end = s.cycle + s.cycles;
+  if (s.stall_count > 0) count_stalls(s);
+  if (int idx = index_of(s.u->addr); idx >= 0) {
     PerInstruction& p = per_insn_[static_cast<size_t>(idx)];
     ++p.executed;
-    if (r.pipe == Pipe::V) {
-      ++p.in_v;
-    } else {
-      ++p.in_u;
-      if (r.partner < 0) {
-        ++p.alone;
-        ++p.refusals[static_cast<size_t>(r.verdict.rule)];
-      }
+    ++p.in_u;
+    if (!s.v) {
+      ++p.alone;
+      ++p.refusals[static_cast<size_t>(s.verdict.rule)];
     }
   }
-  if (r.iteration != end_iteration_) [[unlikely]] start_iteration(r.iteration);
-  // Records come in issue order, so an iteration's end only grows.
-  const Cycle end = r.cycle + r.cycles;
-  iteration_end_[r.iteration] = end;
+  end_iteration_at(s.u_iteration, end);
+  if (s.v) {
+    instructions_ += 2;
+    paired_ += 2;
+    if (int idx = index_of(s.v->addr); idx >= 0) {
+      PerInstruction& p = per_insn_[static_cast<size_t>(idx)];
+      ++p.executed;
+      ++p.in_v;
+    }
+    if (s.v_iteration != s.u_iteration) [[unlikely]] end_iteration_at(s.v_iteration, end);
+  } else {
+    ++instructions_;
+  }
   total_end_ = end;
-  if (r.iteration < options_.timeline_iterations || !sample_done_) [[unlikely]] keep(r);
+  if (keeping(s.u_iteration)) [[unlikely]] keep(s);
 }
 
-void Analysis::count_stalls(const IssueRecord& r) {
-  const bool steady = r.iteration >= options_.warmup;
-  for (int i = 0; i < r.stall_count; ++i) {
-    const StallEntry& s = r.stalls[static_cast<size_t>(i)];
-    stalls_total_[static_cast<size_t>(s.reason)] += s.cycles;
-    if (steady) stalls_steady_[static_cast<size_t>(s.reason)] += s.cycles;
+void Analysis::count_stalls(const SlotRecord& s) {
+  const bool steady = s.u_iteration >= options_.warmup;
+  for (int i = 0; i < s.stall_count; ++i) {
+    const StallEntry& e = s.stalls[static_cast<size_t>(i)];
+    stalls_total_[static_cast<size_t>(e.reason)] += e.cycles;
+    if (steady) stalls_steady_[static_cast<size_t>(e.reason)] += e.cycles;
   }
 }
 
@@ -59,6 +63,11 @@ void Analysis::start_iteration(uint32_t iteration) {
   while (iteration >= iteration_end_.size())
     iteration_end_.push_back(iteration_end_.empty() ? 0 : iteration_end_.back());
   end_iteration_ = iteration;
+}
+
+void Analysis::keep(const SlotRecord& s) {
+  keep(s.u_record());
+  if (s.v && keeping(s.v_iteration)) keep(s.v_record());
 }
 
 void Analysis::keep(const IssueRecord& r) {

@@ -8,9 +8,9 @@
 
 namespace p5 {
 
-// What the views show, derived from the IssueRecord stream alone (DESIGN.md rule 3).
+// What the views show, derived from the slot stream alone (DESIGN.md rule 3).
 // Steady-state figures exclude the warm-up iterations (rule 4: warm-up is subtraction).
-class Analysis : public IssueListener {
+class Analysis : public SlotListener {
  public:
   struct Options {
     uint32_t iterations = 100;
@@ -20,7 +20,7 @@ class Analysis : public IssueListener {
   // statics: every instruction of the assembled file in address order.
   Analysis(const std::vector<Insn>& statics, Options options);
 
-  void on_issue(const IssueRecord& r) override;
+  void on_slot(const SlotRecord& s) override;
   // The run is over.
   void end_of_run();
 
@@ -54,11 +54,22 @@ class Analysis : public IssueListener {
   const std::vector<IssueRecord>& last_iteration() const { return last_iteration_; }
 
  private:
-  void count_stalls(const IssueRecord& r);
+  void count_stalls(const SlotRecord& s);
   // Makes room for iteration's end clock, a new iteration starting at the last end seen.
   void start_iteration(uint32_t iteration);
-  // Copies r into the timeline and the pairs sample while they still take records.
+  // Records that an iteration has run up to clock end.
+  void end_iteration_at(uint32_t iteration, Cycle end) {
+    if (iteration != end_iteration_) [[unlikely]] start_iteration(iteration);
+    // Slots come in issue order, so an iteration's end only grows.
+    iteration_end_[iteration] = end;
+  }
+  // Copies the slot's records into the timeline and the pairs sample while they still
+  // take records.
+  void keep(const SlotRecord& s);
   void keep(const IssueRecord& r);
+  bool keeping(uint32_t iteration) const {
+    return iteration < options_.timeline_iterations || !sample_done_;
+  }
 
   const std::vector<Insn>& statics_;
   Options options_;

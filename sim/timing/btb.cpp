@@ -28,11 +28,14 @@ void Btb::update(Addr key, bool taken, Addr target) {
       e = &set[lfsr_ % ways_];
     }
     *e = {key >> set_bits_, target, 3};
+    ++version_;
     return;
   }
   if (taken) {
+    if (e->state == 3 && e->target == target) return;  // saturated: nothing changes
     if (e->state < 3) ++e->state;
     e->target = target;
+    ++version_;
   } else {
     decrement(key, *e);
   }
@@ -45,6 +48,7 @@ void Btb::weaken(Addr key) {
 // Reaching 0 drops the entry: state 0 doubles as "no entry" (8.3).
 void Btb::decrement(Addr key, Entry& e) {
   if (--e.state == 0) --live_[key & set_mask_];
+  ++version_;
 }
 
 }  // namespace p5

@@ -34,6 +34,8 @@ class Btb {
   void update(Addr key, bool taken, Addr target);
   // An entry that predicted a jump where there was none is weakened (8.7).
   void weaken(Addr key);
+  // Changes whenever an entry does: equal versions mean equal predictions for every key.
+  uint64_t version() const { return version_; }
 
  private:
   // State 0 is "no entry" (8.3), so an entry is valid exactly when its state is not 0.
@@ -59,6 +61,7 @@ class Btb {
   std::vector<Entry> entries_;
   std::vector<uint8_t> live_;  // valid entries per set
   uint16_t lfsr_ = 0xACE1;
+  uint64_t version_ = 0;
 };
 
 }  // namespace p5

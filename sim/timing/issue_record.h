@@ -18,9 +18,9 @@ struct StallEntry {
   const Insn* culprit;   // the instruction that caused it (branch, producer), may be null
 };
 
-// One dynamic instruction as the pipeline issued it. A slot is one instruction alone in U
-// or a U/V pair; its stalls are all recorded on the U member, so that summing stall cycles
-// over records counts each lost cycle once: cycles = slots + stall cycles.
+// One dynamic instruction as the pipeline issued it: the form the views and tests read.
+// A slot's stalls are all recorded on its U member, so that summing stall cycles over
+// records counts each lost cycle once: cycles = slots + stall cycles.
 struct IssueRecord {
   static constexpr int kMaxStalls = 5;
 
@@ -39,9 +39,6 @@ struct IssueRecord {
   uint32_t repeats = 1;  // REP string iterations
   bool mispredicted = false;
 
-  void add_stall(StallReason r, uint16_t n, uint8_t gpr = kNoGpr, const Insn* culprit = nullptr) {
-    if (n > 0 && stall_count < kMaxStalls) stalls[stall_count++] = {r, n, gpr, culprit};
-  }
   uint32_t stall_cycles() const {
     uint32_t n = 0;
     for (int i = 0; i < stall_count; ++i) n += stalls[static_cast<size_t>(i)].cycles;
@@ -49,11 +46,69 @@ struct IssueRecord {
   }
 };
 
-// Views and counters receive every record as it is issued.
-class IssueListener {
- public:
-  virtual ~IssueListener() = default;
-  virtual void on_issue(const IssueRecord& r) = 0;
+// One issue slot: an instruction alone in U, or a U/V pair. The pipeline emits one per
+// slot, not one per instruction: most consumers only count, and a pair's two members
+// share everything but the instruction and the iteration.
+struct SlotRecord {
+  uint64_t seq = 0;  // of the U instruction; V is seq + 1
+  const Insn* u = nullptr;
+  const Insn* v = nullptr;  // null when U ran alone
+  uint32_t u_iteration = 0;
+  uint32_t v_iteration = 0;  // a block's last instruction may pair with the next pass's first
+  Cycle cycle = 0;
+  uint16_t cycles = 1;
+  PairVerdict verdict;         // Paired when v is set
+  const Insn* next = nullptr;  // the refused V candidate when v is null
+  std::array<StallEntry, IssueRecord::kMaxStalls> stalls;  // the first stall_count are set
+  uint8_t stall_count = 0;
+  uint32_t repeats = 1;  // REP string iterations of U
+  bool mispredicted = false;  // of the slot's last instruction
+
+  void add_stall(StallReason r, uint16_t n, uint8_t gpr = kNoGpr, const Insn* culprit = nullptr) {
+    if (n > 0 && stall_count < IssueRecord::kMaxStalls) stalls[stall_count++] = {r, n, gpr, culprit};
+  }
+  // The per-instruction records of this slot.
+  IssueRecord u_record() const;
+  IssueRecord v_record() const;  // only when v is set
 };
+
+// Views and counters receive every slot as it is issued.
+class SlotListener {
+ public:
+  virtual ~SlotListener() = default;
+  virtual void on_slot(const SlotRecord& s) = 0;
+};
+
+inline IssueRecord SlotRecord::u_record() const {
+  IssueRecord r;
+  r.seq = seq;
+  r.insn = u;
+  r.iteration = u_iteration;
+  r.cycle = cycle;
+  r.cycles = cycles;
+  r.pipe = Pipe::U;
+  r.partner = v ? static_cast<int64_t>(seq + 1) : -1;
+  r.verdict = verdict;
+  r.next = next;
+  r.stalls = stalls;
+  r.stall_count = stall_count;
+  r.repeats = repeats;
+  r.mispredicted = v ? false : mispredicted;
+  return r;
+}
+
+inline IssueRecord SlotRecord::v_record() const {
+  IssueRecord r;
+  r.seq = seq + 1;
+  r.insn = v;
+  r.iteration = v_iteration;
+  r.cycle = cycle;
+  r.cycles = cycles;
+  r.pipe = Pipe::V;
+  r.partner = static_cast<int64_t>(seq);
+  r.verdict = PairVerdict{PairRule::Paired};
+  r.mispredicted = mispredicted;
+  return r;
+}
 
 }  // namespace p5

@@ -29,22 +29,18 @@ Pipeline::Pipeline(const MachineConfig& m) : m_(m), btb_(m) {}
 
 void Pipeline::finish() {
   if (!held_.active) return;
-  issue(held_, nullptr, PairVerdict{PairRule::NoNext}, nullptr);
+  issue(held_, nullptr, PairVerdict{PairRule::NoNext}, nullptr, nullptr);
   held_.active = false;
-}
-
-void Pipeline::emit(const IssueRecord& r) {
-  for (IssueListener* l : listeners_) l->on_issue(r);
 }
 
 // Prediction and BTB update for the branch that ends a slot, or the misapplied-entry check
 // for a slot without one (8.3, 8.5-8.7, 8.9-8.11). Returns the penalty clocks. Inline in
 // issue, its only caller, for the common slot that neither ends in a branch nor hits.
 inline uint16_t Pipeline::branch_penalty(const Held& last, bool in_v) {
-  if (m_.perfect_btb || !have_prev_slot_) return 0;
-  const Btb::Prediction p = btb_.lookup(prev_u_addr_);
+  if (m_.perfect_btb || !state_.have_prev_slot) return 0;
+  const Btb::Prediction p = btb_.lookup(state_.prev_u_addr);
   // While a misprediction flushes the pipeline the next branch cannot load its target.
-  const bool predicted_taken = p.taken && !prev_mispredicted_;
+  const bool predicted_taken = p.taken && !state_.prev_mispredicted;
   if (!last.insn->is_branch && !predicted_taken) return 0;  // most slots: nothing to resolve
   return resolve_branch(last, in_v, p, predicted_taken);
 }
@@ -53,9 +49,9 @@ uint16_t Pipeline::resolve_branch(const Held& last, bool in_v, Btb::Prediction p
                                   bool predicted_taken) {
   const Insn& in = *last.insn;
   if (!in.is_branch) {
-    btb_.weaken(prev_u_addr_);
-    flush_reason_ = StallReason::Misapplied;
-    flush_culprit_ = &in;
+    btb_.weaken(state_.prev_u_addr);
+    state_.flush_reason = StallReason::Misapplied;
+    state_.flush_culprit = &in;
     return m_.misapplied_penalty;
   }
   const bool taken = last.taken;
@@ -64,50 +60,56 @@ uint16_t Pipeline::resolve_branch(const Held& last, bool in_v, Btb::Prediction p
   // always mispredicted (8.9).
   const bool to_next = taken && target == in.addr + in.length;
   const bool wrong = to_next || predicted_taken != taken || (taken && p.target != target);
-  if (!to_next) btb_.update(prev_u_addr_, taken, target);
+  if (!to_next) btb_.update(state_.prev_u_addr, taken, target);
   if (!wrong) return 0;
-  flush_reason_ = StallReason::Mispredict;
-  flush_culprit_ = &in;
+  state_.flush_reason = StallReason::Mispredict;
+  state_.flush_culprit = &in;
   if (!conditional(in)) return m_.other_mispredict;
   return in_v ? m_.jcc_mispredict_v : m_.jcc_mispredict_u;
 }
 
-void Pipeline::issue(const Held& u, const Held* v, PairVerdict verdict, const Insn* next) {
+void Pipeline::compute_slot(const Held& u, const Held* v, PairVerdict verdict, const Insn* next,
+                            SlotMemo* memo) {
   const Insn& ui = *u.insn;
   const Insn* vi = v ? v->insn : nullptr;
-  IssueRecord ur;
-  ur.seq = seq_++;
-  ur.insn = &ui;
-  ur.iteration = u.iteration;
-  ur.verdict = verdict;
-  ur.next = next;
-  ur.repeats = u.repeats;
+
+  SlotRecord r;
+  r.seq = seq_;
+  r.u = &ui;
+  r.v = vi;
+  r.u_iteration = u.iteration;
+  r.v_iteration = v ? v->iteration : u.iteration;
+  r.verdict = verdict;
+  r.next = next;
+  r.repeats = u.repeats;
+  const CarriedState before = state_;
+  const uint64_t btb_before = btb_.version();
 
   Cycle start = now_;
   uint16_t agi = 0;
-  if (flush_) [[unlikely]] {
+  if (state_.flush) {
     // AGI is hidden by a flush, which refills D2 anyway.
-    ur.add_stall(flush_reason_, flush_, kNoGpr, flush_culprit_);
-    start += flush_;
+    r.add_stall(state_.flush_reason, state_.flush, kNoGpr, state_.flush_culprit);
+    start += state_.flush;
   } else if (m_.agi) {
     RegSet uses = ui.agi_uses;
     if (vi) uses |= vi->agi_uses;
-    const uint8_t agi_gpr = (uses & prev_writes_).first_gpr();
+    const uint8_t agi_gpr = (uses & state_.prev_writes).first_gpr();
     if (agi_gpr != kNoGpr) {
       agi = m_.agi_clocks;
-      ur.add_stall(StallReason::Agi, agi, agi_gpr);
+      r.add_stall(StallReason::Agi, agi, agi_gpr);
     }
   }
   // Prefix decode clocks, partly hidden by earlier multi-cycle work (7.2); prefix decode
   // and an AGI overlap (6.7).
   uint16_t prefix = static_cast<uint16_t>(ui.decode_prefixes * m_.prefix_clocks);
-  if (prefix && shadow_slots_left_ > 0) {
-    const uint16_t hidden = std::min(prefix, shadow_credit_);
+  if (prefix && state_.shadow_slots_left > 0) {
+    const uint16_t hidden = std::min(prefix, state_.shadow_credit);
     prefix = static_cast<uint16_t>(prefix - hidden);
-    shadow_credit_ = static_cast<uint16_t>(shadow_credit_ - hidden);
+    state_.shadow_credit = static_cast<uint16_t>(state_.shadow_credit - hidden);
   }
   const uint16_t front = std::max(agi, prefix);
-  ur.add_stall(StallReason::Prefix, static_cast<uint16_t>(front - agi));
+  r.add_stall(StallReason::Prefix, static_cast<uint16_t>(front - agi));
   start += front;
 
   const uint16_t u_clocks = clocks_of(ui, u.repeats);
@@ -117,48 +119,45 @@ void Pipeline::issue(const Held& u, const Held* v, PairVerdict verdict, const In
   if (vi)
     length = std::max<uint16_t>(
         slowest, kPairClocks[static_cast<int>(ui.cycle_class)][static_cast<int>(vi->cycle_class)]);
-  ur.add_stall(StallReason::MultiCycle, static_cast<uint16_t>(slowest - 1));
-  ur.add_stall(StallReason::ImperfectPair, static_cast<uint16_t>(length - slowest));
-  ur.cycle = start;
-  ur.cycles = length;
+  r.add_stall(StallReason::MultiCycle, static_cast<uint16_t>(slowest - 1));
+  r.add_stall(StallReason::ImperfectPair, static_cast<uint16_t>(length - slowest));
+  r.cycle = start;
+  r.cycles = length;
 
-  flush_ = branch_penalty(v ? *v : u, v != nullptr);
-  const bool mispredicted = flush_ > 0 && flush_reason_ == StallReason::Mispredict;
-  if (vi) {
-    IssueRecord vr;
-    vr.seq = seq_++;
-    vr.insn = vi;
-    vr.iteration = v->iteration;
-    vr.cycle = start;
-    vr.cycles = length;
-    vr.pipe = Pipe::V;
-    vr.partner = static_cast<int64_t>(ur.seq);
-    vr.verdict = PairVerdict{PairRule::Paired};
-    vr.mispredicted = mispredicted;
-    ur.partner = static_cast<int64_t>(vr.seq);
-    emit(ur);
-    emit(vr);
-  } else {
-    ur.mispredicted = mispredicted;
-    emit(ur);
-  }
+  state_.flush = branch_penalty(v ? *v : u, v != nullptr);
+  const bool mispredicted = state_.flush > 0 && state_.flush_reason == StallReason::Mispredict;
+  r.mispredicted = mispredicted;
+  emit(r);
 
+  const Cycle begin = now_;
   now_ = start + length;
+  seq_ += vi ? 2 : 1;
   ++slots_;
-  prev_mispredicted_ = mispredicted;
-  prev_writes_ = ui.agi_writes;
-  if (vi) prev_writes_ |= vi->agi_writes;
+  state_.prev_mispredicted = mispredicted;
+  state_.prev_writes = ui.agi_writes;
+  if (vi) state_.prev_writes |= vi->agi_writes;
   const uint16_t credit = static_cast<uint16_t>(length - 1 + agi);
   if (credit > 0) {
-    shadow_credit_ = credit;
-    shadow_slots_left_ = m_.prefix_shadow_slots;
-  } else if (shadow_slots_left_ > 0 && --shadow_slots_left_ == 0) {
-    shadow_credit_ = 0;
+    state_.shadow_credit = credit;
+    state_.shadow_slots_left = m_.prefix_shadow_slots;
+  } else if (state_.shadow_slots_left > 0 && --state_.shadow_slots_left == 0) {
+    state_.shadow_credit = 0;
   }
-  if (!u.marked) executed_.mark(ui.addr);
-  if (vi && !v->marked) executed_.mark(vi->addr);
-  prev_u_addr_ = ui.addr;
-  have_prev_slot_ = true;
+  state_.prev_u_addr = ui.addr;
+  state_.have_prev_slot = true;
+
+  if (!memo) return;
+  const Held& last = v ? *v : u;
+  memo->valid = btb_.version() == btb_before;
+  memo->before = before;
+  memo->btb_version = btb_before;
+  memo->repeats = u.repeats;
+  memo->last_taken = last.taken;
+  memo->last_next_eip = last.next_eip;
+  memo->start_offset = static_cast<uint32_t>(start - begin);
+  memo->advance = static_cast<uint32_t>(now_ - begin);
+  memo->after = state_;
+  memo->record = r;
 }
 
 }  // namespace p5

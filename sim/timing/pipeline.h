@@ -1,6 +1,8 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <cstring>
+#include <type_traits>
 #include <vector>
 
 #include "core/machine_config.h"
@@ -13,15 +15,15 @@
 namespace p5 {
 
 // The only owner of the clock. Takes executed steps in program order, decides pairing,
-// charges AGI, prefix decode, multi-cycle and branch penalties, and emits one IssueRecord
-// per dynamic instruction (P5-TIMING.md 1, 3, 4.1-4.2, 6, 7, 8, 16). Holds one step back:
+// charges AGI, prefix decode, multi-cycle and branch penalties, and emits one SlotRecord
+// per issue slot (P5-TIMING.md 1, 3, 4.1-4.2, 6, 7, 8, 16). Holds one step back:
 // the U candidate waits for the next step to see whether it pairs.
 // Does not model yet: caches, write buffers, bank conflicts, misalignment, the FPU.
 class Pipeline {
  public:
   explicit Pipeline(const MachineConfig& m);
 
-  void add_listener(IssueListener* l) { listeners_.push_back(l); }
+  void add_listener(SlotListener* l) { listeners_.push_back(l); }
   // Inline: called once per executed instruction, and most calls only hold the step or
   // pair it with the held one.
   void feed(const Step& s, uint32_t iteration) {
@@ -35,18 +37,17 @@ class Pipeline {
       held_ = hold(s, iteration, false);
       return;
     }
-    const PairLookup p = pair_verdict(*held_.insn, *s.insn);
-    const PairVerdict verdict = p.verdict;
-    const bool known = p.v_start_known;
+    PairMemo& e = pair_verdict(*held_.insn, *s.insn);
     // The pair was remembered when the held instruction last issued, so it is marked.
-    if (p.seen) held_.marked = true;
-    if (verdict.paired() && !s.fx.rep_continues) {
-      const Held v = hold(s, iteration, known);
-      issue(held_, &v, verdict, nullptr);
+    if (e.seen) held_.marked = true;
+    if (e.verdict.paired() && !s.fx.rep_continues) {
+      const Held v = hold(s, iteration, e.v_start_known);
+      issue(held_, &v, e.verdict, nullptr, &e.slot);
       held_.active = false;
     } else {
-      issue(held_, nullptr, verdict, s.insn);
-      held_ = hold(s, iteration, known);
+      // A REP candidate that would pair waits instead: that slot is not the memo's.
+      issue(held_, nullptr, e.verdict, s.insn, e.verdict.paired() ? nullptr : &e.slot);
+      held_ = hold(s, iteration, e.v_start_known);
     }
   }
   // Issues the held step, if any.
@@ -73,36 +74,100 @@ class Pipeline {
     return {s.insn, s.fx.next_eip, s.fx.branch_taken, s.fx.rep_continues, iteration, 1, true,
             marked};
   }
+  // What a slot's timing depends on besides its own instructions: what the slots before
+  // it left behind.
+  struct CarriedState {
+    const Insn* flush_culprit = nullptr;
+    RegSet prev_writes;          // AGI producers (6.1)
+    Addr prev_u_addr = 0;        // BTB key for this slot (8.5)
+    uint16_t flush = 0;          // penalty clocks before this slot starts
+    uint16_t shadow_credit = 0;  // clocks that can hide prefix decode (7.2)
+    uint8_t shadow_slots_left = 0;
+    StallReason flush_reason = StallReason::Mispredict;
+    bool have_prev_slot = false;
+    bool prev_mispredicted = false;  // for the consecutive-branch rule (8.6)
+    // Compared bytewise on every replay: no padding, so equal states are equal bytes.
+    bool same_as(const CarriedState& o) const { return std::memcmp(this, &o, sizeof o) == 0; }
+  };
+  static_assert(std::has_unique_object_representations_v<CarriedState>);
+  // A slot as it last issued: the same instructions from the same carried state, with the
+  // same branch outcome and an unchanged BTB, issue the same way again. A loop's steady
+  // state is made of such repeats, so the pipeline replays them instead of recomputing.
+  // Slots that change the BTB are not remembered: their replay would skip the change.
+  struct SlotMemo {
+    bool valid = false;
+    bool last_taken = false;  // how the slot's last instruction went
+    Addr last_next_eip = 0;
+    uint32_t repeats = 1;
+    uint64_t btb_version = 0;
+    CarriedState before;
+    uint32_t start_offset = 0;  // of the slot's first clock from the clock before it
+    uint32_t advance = 0;       // clocks the slot adds, its stalls included
+    CarriedState after;
+    SlotRecord record;  // seq, iterations and cycle are set at each replay
+  };
   // can_pair for a (U, V) pair of static instructions, remembered: the verdict depends
   // only on the two instructions, the machine and whether V's start is known, and that
   // only turns from false to true (marks are never lost), so a verdict found with it
   // true stays right and needs no new look at the executed code. A code cache model that
-  // evicts marks has to clear this memo with them.
+  // evicts marks has to clear this memo with them. The entry also holds the slot that U
+  // issued with this candidate.
   struct PairMemo {
     const Insn* u = nullptr;
     const Insn* v = nullptr;
     bool v_start_known = false;
+    bool seen = false;  // set by the lookup: U has issued before with this candidate
     PairVerdict verdict;
+    SlotMemo slot;
   };
-  struct PairLookup {
-    PairVerdict verdict;
-    bool v_start_known;
-    bool seen;  // the memo held this pair: U has issued before
-  };
-  PairLookup pair_verdict(const Insn& u, const Insn& v) {
+  PairMemo& pair_verdict(const Insn& u, const Insn& v) {
     // Decoded instructions lie in order, sizeof(Insn) apart: u + 2v gives consecutive
     // pairs consecutive slots.
     const uintptr_t h =
         (reinterpret_cast<uintptr_t>(&u) + 2 * reinterpret_cast<uintptr_t>(&v)) / sizeof(Insn);
     PairMemo& e = pair_memo_[h % kPairMemoSize];
     const bool same = e.u == &u && e.v == &v;
-    if (same && e.v_start_known) return {e.verdict, true, true};
+    e.seen = same;
+    if (same && e.v_start_known) return e;
     const bool known = executed_.known(v.addr);
-    if (!same || known != e.v_start_known) e = {&u, &v, known, can_pair(u, v, known, m_)};
-    return {e.verdict, known, same};
+    if (!same || known != e.v_start_known) {
+      e.u = &u;
+      e.v = &v;
+      e.v_start_known = known;
+      e.verdict = can_pair(u, v, known, m_);
+      e.slot.valid = false;
+    }
+    return e;
   }
-  void issue(const Held& u, const Held* v, PairVerdict verdict, const Insn* next);
-  void emit(const IssueRecord& r);
+  // Issues the held U alone or with v as its V; memo, when given, is the slot this pair
+  // of instructions last issued as.
+  void issue(const Held& u, const Held* v, PairVerdict verdict, const Insn* next, SlotMemo* memo) {
+    if (!u.marked) executed_.mark(u.insn->addr);
+    if (v && !v->marked) executed_.mark(v->insn->addr);
+    const Held& last = v ? *v : u;
+    if (memo && memo->valid && memo->before.same_as(state_) &&
+        memo->btb_version == btb_.version() && memo->repeats == u.repeats &&
+        memo->last_taken == last.taken && memo->last_next_eip == last.next_eip) {
+      SlotRecord& r = memo->record;
+      r.seq = seq_;
+      r.u_iteration = u.iteration;
+      r.v_iteration = last.iteration;
+      r.cycle = now_ + memo->start_offset;
+      emit(r);
+      seq_ += v ? 2 : 1;
+      now_ += memo->advance;
+      ++slots_;
+      state_ = memo->after;
+      return;
+    }
+    compute_slot(u, v, verdict, next, memo);
+  }
+  // Issues a slot from the rules, and remembers it in memo when given.
+  void compute_slot(const Held& u, const Held* v, PairVerdict verdict, const Insn* next,
+                    SlotMemo* memo);
+  void emit(const SlotRecord& r) {
+    for (SlotListener* l : listeners_) l->on_slot(r);
+  }
   uint16_t branch_penalty(const Held& last, bool in_v);
   // The part of branch_penalty for a slot that ends in a branch or was predicted taken.
   uint16_t resolve_branch(const Held& last, bool in_v, Btb::Prediction p, bool predicted_taken);
@@ -110,7 +175,7 @@ class Pipeline {
   MachineConfig m_;
   Btb btb_;
   ExecutedCode executed_;
-  std::vector<IssueListener*> listeners_;
+  std::vector<SlotListener*> listeners_;
   Held held_;
   static constexpr size_t kPairMemoSize = 256;  // direct-mapped; a loop has far fewer pairs
   std::array<PairMemo, kPairMemoSize> pair_memo_{};
@@ -118,16 +183,7 @@ class Pipeline {
   Cycle now_ = 0;
   uint64_t seq_ = 0;
   uint64_t slots_ = 0;
-  // State carried from the previous slot.
-  bool have_prev_slot_ = false;
-  Addr prev_u_addr_ = 0;       // BTB key for this slot (8.5)
-  RegSet prev_writes_;         // AGI producers (6.1)
-  uint16_t flush_ = 0;         // penalty clocks before this slot starts
-  StallReason flush_reason_ = StallReason::Mispredict;
-  const Insn* flush_culprit_ = nullptr;
-  bool prev_mispredicted_ = false;  // for the consecutive-branch rule (8.6)
-  uint16_t shadow_credit_ = 0;      // clocks that can hide prefix decode (7.2)
-  uint8_t shadow_slots_left_ = 0;
+  CarriedState state_;
 };
 
 }  // namespace p5

@@ -10,8 +10,11 @@
 namespace p5::test {
 namespace {
 
-struct Collector : IssueListener {
-  void on_issue(const IssueRecord& r) override { records.push_back(r); }
+struct Collector : SlotListener {
+  void on_slot(const SlotRecord& s) override {
+    records.push_back(s.u_record());
+    if (s.v) records.push_back(s.v_record());
+  }
   std::vector<IssueRecord> records;
 };
 

@@ -18,7 +18,7 @@ using Slots = std::vector<std::string>;
 struct IssueTrace {
   Loaded loaded;
   std::unique_ptr<Pipeline> pipeline;
-  std::unique_ptr<IssueListener> collector;
+  std::unique_ptr<SlotListener> collector;
   std::vector<IssueRecord> records;  // every record, in issue order, cycles absolute
   std::vector<size_t> run_begin;     // index of the first record of each run
 

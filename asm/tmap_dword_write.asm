@@ -5,8 +5,8 @@
 ; 9.3); one dword write per 4 pixels splits that over four pixels.
 ;
 ; REFERENCE: 24.8
-; Contract: asm/span_contract.inc (`span` per scanline; `start` draws one 320-pixel
-; scanline for `p5sim analyze`). The scanline is cut at dword boundaries: up to 3 head
+; Contract: asm/span_contract.inc (`span` per scanline; `start` draws a 3200-pixel run,
+; 800 dwords, so that `p5sim analyze` reaches its 100 iterations inside the dword loop). The scanline is cut at dword boundaries: up to 3 head
 ; pixels byte by byte up to the first boundary, whole dwords, up to 3 tail pixels after
 ; the last boundary (a scanline without a whole dword is all head and tail).
 ; Registers, in every part: ebx = texture base with bl/bh = u/v whole parts of the pixel
@@ -42,6 +42,7 @@
 %include "span_contract.inc"
 
 start:  ONE_SCANLINE
+        mov     dword [span_width], 3200
         call    span
         ret
 

@@ -8,6 +8,9 @@
 ;   [dudx]        du per pixel, 16:16                [dvdx]     dv per pixel, 16:16
 ;   [du]          du per pixel, 24:8 (dudx >> 8)     [dv]       dv per pixel, 24:8
 ;   [texture]     texture base, 256x256 bytes, aligned on 64 KiB
+;   [span_y]      the scanline's row, 0-199: a loop may draw odd rows right to left
+;                 (section 20's alternating direction) as long as every pixel gets the
+;                 texel it gets left to right
 ;
 ; A file may also define a `triangle` routine: the harness calls it once before each
 ; triangle's scanlines, with [dudx], [dvdx], [du], [dv] set for the triangle and
@@ -15,8 +18,11 @@
 ;   [table_length]  the longest scanline's width, rounded up, plus one
 ; Its cycles are reported apart from the scanlines'.
 ;
-; The first line of the form `; REFERENCE: 24.8 | 16.16 | lookup` names the C++ span
-; whose arithmetic the loop must reproduce pixel for pixel (default 24.8).
+; The first line of the form `; REFERENCE: NAME` names the C++ span whose arithmetic the
+; loop must reproduce pixel for pixel (workloads/reference_spans.h): 24.8 (the default),
+; 16.16, lookup, palmer-rtl, palmer-ltr or tiled. For `tiled` the harness stores the
+; texture in section 20's 8x4-texel tiles (asm/tiled_texture.inc) instead of row by row;
+; the loop steps u and v in 16:16, and its frame is the 16.16 loop's.
 ;
 ; Memory map: code at 0x00400000, texture at 0x00500000, frame buffer at 0x00600000
 ; (320x200 bytes), these variables at 0x00620000, tables at 0x00700000, stack below
@@ -35,6 +41,7 @@ dv              equ SPAN_VARS + 28
 texture         equ SPAN_VARS + 32
 table           equ SPAN_VARS + 36
 table_length    equ SPAN_VARS + 40
+span_y          equ SPAN_VARS + 44
 
 ; The `start` of a loop file: the variables of one 320-pixel scanline from u = 16,
 ; v = 32.5 with du = 0.75, dv = 0.25 per pixel, for `p5sim analyze` and `p5sim run`.

@@ -130,6 +130,7 @@ constexpr std::pair<const char*, SpanKind> kSpanKindNames[] = {
     {"lookup", SpanKind::Lookup},
     {"palmer-rtl", SpanKind::PalmerRightToLeft},
     {"palmer-ltr", SpanKind::PalmerLeftToRight},
+    {"tiled", SpanKind::Tiled},
 };
 
 }  // namespace
@@ -146,5 +147,25 @@ std::string span_kind_names() {
   return names;
 }
 void span_16_16(const Span& s, const Texture& t, Frame& f) { draw(s, t, f, texel_16_16); }
+
+int tiled_offset(int u, int v) {
+  u &= 0xFF;
+  v &= 0xFF;
+  return (u >> 3) << 11 | v << 3 | (u & 7);
+}
+
+std::vector<uint8_t> tiled_layout(const Texture& t) {
+  std::vector<uint8_t> tiled(t.texels.size());
+  for (int v = 0; v < 256; ++v)
+    for (int u = 0; u < 256; ++u) tiled[static_cast<size_t>(tiled_offset(u, v))] = t.at(u, v);
+  return tiled;
+}
+
+void span_tiled(const Span& s, const std::vector<uint8_t>& tiled, Frame& f) {
+  for (int i = 0; i < s.width; ++i) {
+    const TexelPos p = texel_16_16(s, i);
+    f.at(s.x + i, s.y) = tiled[static_cast<size_t>(tiled_offset(p.u, p.v))];
+  }
+}
 
 }  // namespace p5::workloads

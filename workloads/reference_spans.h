@@ -54,8 +54,17 @@ void span_lookup(const Span& s, const std::vector<int32_t>& table, const Texture
 enum class PalmerDirection { RightToLeft, LeftToRight };
 void span_palmer(const Span& s, PalmerDirection d, const Texture& t, Frame& f);
 
+// Section 20's tiled texture in Russel Simmons' reordered layout (asm/tiled_texture.inc):
+// 8x4-texel tiles, each one 32-byte cache line of 4 rows of 8 texels, stored column by
+// column, so that texel (u, v) is at u's bits 3-7, then v's 8 bits, then u's bits 0-2.
+int tiled_offset(int u, int v);
+// The texture's texels at their tiled offsets: what a `tiled` loop finds in memory.
+std::vector<uint8_t> tiled_layout(const Texture& t);
+// A 16:16 loop reading the tiled layout: the texels of span_16_16, found in their tiles.
+void span_tiled(const Span& s, const std::vector<uint8_t>& tiled, Frame& f);
+
 // The arithmetic a loop reproduces, named by the `; REFERENCE:` line of its file.
-enum class SpanKind { Fixed24_8, Fixed16_16, Lookup, PalmerRightToLeft, PalmerLeftToRight };
+enum class SpanKind { Fixed24_8, Fixed16_16, Lookup, PalmerRightToLeft, PalmerLeftToRight, Tiled };
 std::optional<SpanKind> parse_span_kind(const std::string& name);
 std::string span_kind_names();  // "24.8, 16.16, lookup, ...": what parse_span_kind accepts
 

@@ -19,6 +19,7 @@ inline constexpr uint32_t kDv = kVars + 28;
 inline constexpr uint32_t kTextureVar = kVars + 32;
 inline constexpr uint32_t kTableVar = kVars + 36;
 inline constexpr uint32_t kTableLength = kVars + 40;
+inline constexpr uint32_t kSpanY = kVars + 44;
 inline constexpr uint32_t kTable = 0x00700000;  // per-triangle tables (section 13)
 
 }  // namespace p5::workloads::contract

@@ -34,7 +34,7 @@ TexelError texel_error(const Scene& scene, const RasterOptions& options, SpanKin
     draw_texture_triangle(t, options, setup, [&](const Span& s) {
       for (int i = 0; i < s.width; ++i) {
         const TexelPos p = kind == SpanKind::Fixed24_8           ? texel_24_8(s, i)
-                           : kind == SpanKind::Fixed16_16        ? texel_16_16(s, i)
+                           : kind == SpanKind::Fixed16_16 || kind == SpanKind::Tiled ? texel_16_16(s, i)
                            : kind == SpanKind::PalmerRightToLeft ? texel_palmer(s, PalmerDirection::RightToLeft, i)
                            : kind == SpanKind::PalmerLeftToRight ? texel_palmer(s, PalmerDirection::LeftToRight, i)
                                                                  : texel_lookup(s, table, i);

@@ -46,7 +46,10 @@ std::variant<std::unique_ptr<RenderSession>, Diag> RenderSession::create(RenderO
   s->span_records_.analysis = s->analysis_.get();
   s->pipeline_->add_listener(&s->span_records_);
   s->run_->executor().set_clock(&s->pipeline_->now());
-  s->run_->memory().write_block(contract::kTexture, s->options_.texture.texels);
+  // A tiled loop finds the texture in its tiles (section 20), every other loop row by row.
+  const bool tiled = s->reference_kind_ == workloads::SpanKind::Tiled;
+  if (tiled) s->tiled_texture_ = workloads::tiled_layout(s->options_.texture);
+  s->run_->memory().write_block(contract::kTexture, tiled ? s->tiled_texture_ : s->options_.texture.texels);
   return s;
 }
 
@@ -113,6 +116,7 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
         case workloads::SpanKind::PalmerLeftToRight:
           workloads::span_palmer(sp, workloads::PalmerDirection::LeftToRight, options_.texture, reference_);
           break;
+        case workloads::SpanKind::Tiled: workloads::span_tiled(sp, tiled_texture_, reference_); break;
       }
       const Addr dest = contract::kFrame + static_cast<Addr>(sp.y * workloads::Frame::kWidth + sp.x);
       const uint32_t vars[] = {dest,
@@ -125,6 +129,7 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
                                static_cast<uint32_t>(sp.dvdx >> 8),
                                contract::kTexture};
       for (size_t i = 0; i < std::size(vars); ++i) mem.write(contract::kVars + 4 * static_cast<Addr>(i), 4, vars[i]);
+      mem.write(contract::kSpanY, 4, static_cast<uint32_t>(sp.y));
       Cycle spent = 0;
       span_records_.in_span = true;
       auto failed = call(span_entry_, spent);

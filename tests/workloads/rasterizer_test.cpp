@@ -185,5 +185,52 @@ TEST(ReferenceSpan, The24_8LoopReadsTheTexelAtTheWholeParts) {
   EXPECT_EQ(f.at(14, 3), 0);                // beyond the span
 }
 
+// Section 20: a tile of 8x4 texels is one 32-byte cache line, four rows of eight.
+TEST(TiledTexture, ATileOf8By4TexelsIsOne32ByteLine) {
+  for (int u0 : {0, 8, 248})
+    for (int v0 : {0, 4, 252}) {
+      const int line = tiled_offset(u0, v0);
+      EXPECT_EQ(line % 32, 0);
+      for (int v = 0; v < 4; ++v)
+        for (int u = 0; u < 8; ++u) EXPECT_EQ(tiled_offset(u0 + u, v0 + v), line + v * 8 + u);
+    }
+}
+
+// The reordered layout: the tiles of one 8-texel column follow each other down the texture.
+TEST(TiledTexture, TilesAreStoredColumnByColumn) {
+  EXPECT_EQ(tiled_offset(0, 4), 32);         // the tile below the first
+  EXPECT_EQ(tiled_offset(0, 252), 63 * 32);  // the column's last tile
+  EXPECT_EQ(tiled_offset(8, 0), 64 * 32);    // the next column's first
+  EXPECT_EQ(tiled_offset(256 + 3, -1), tiled_offset(3, 255));  // coordinates wrap at 256
+}
+
+TEST(TiledTexture, TheLayoutHoldsEveryTexelOnce) {
+  Texture tex;
+  for (size_t i = 0; i < tex.texels.size(); ++i) tex.texels[i] = static_cast<uint8_t>(i * 7 + (i >> 8));
+  const std::vector<uint8_t> tiled = tiled_layout(tex);
+  ASSERT_EQ(tiled.size(), tex.texels.size());
+  for (int v = 0; v < 256; ++v)
+    for (int u = 0; u < 256; ++u) ASSERT_EQ(tiled[static_cast<size_t>(tiled_offset(u, v))], tex.at(u, v));
+}
+
+// The frame of a tiled loop is the 16:16 loop's: the same texels, found in their tiles.
+TEST(TiledTexture, TheTiledSpanDrawsThe16_16SpansTexels) {
+  Texture tex;
+  std::mt19937 rng(7);
+  for (uint8_t& t : tex.texels) t = static_cast<uint8_t>(rng());
+  const std::vector<uint8_t> tiled = tiled_layout(tex);
+  Frame linear, tiles;
+  for (int y = 0; y < 200; ++y) {
+    const Span s{y, 5, 300, static_cast<int32_t>(rng() % 0x1000000), static_cast<int32_t>(rng() % 0x1000000),
+                 static_cast<int32_t>(rng() % 0x40000) - 0x20000, static_cast<int32_t>(rng() % 0x40000) - 0x20000};
+    span_16_16(s, tex, linear);
+    span_tiled(s, tiled, tiles);
+  }
+  EXPECT_EQ(tiles.pixels, linear.pixels);
+  EXPECT_NE(tiled, tex.texels);  // the layouts differ, so the test can tell them apart
+}
+
+TEST(TiledTexture, TiledIsAReferenceKind) { EXPECT_EQ(parse_span_kind("tiled"), SpanKind::Tiled); }
+
 }  // namespace
 }  // namespace p5::workloads

@@ -102,6 +102,92 @@ expect render_table 0 'tmap_lookup +0 +[0-9.]+' '' -- render --scene cube --loop
 expect render_table_fails_on_a_broken_loop 1 'tmap_6tick_broken +[1-9]' '' -- \
   render --scene quad0 --loop "$asm/tmap_6tick.asm" --loop "$scratch/tmap_6tick_broken.asm"
 
+# Section 20: the tiled texture layout and the alternating direction.
+expect render_tiled_loop_matches 0 'mismatching pixels 0' '' -- render --loop "$asm/tmap_tiled.asm" --scene quad90
+expect render_alternating_tiled_loop_matches 0 'mismatching pixels 0' '' -- \
+  render --loop "$asm/tmap_tiled_alt.asm" --scene quad0
+# A row-by-row loop that claims the tiled reference finds the texture in tiles: wrong texels.
+sed 's/^; REFERENCE: 16\.16$/; REFERENCE: tiled/' "$asm/tmap_16_16.asm" >"$scratch/tmap_16_16_as_tiled.asm"
+grep -q '^; REFERENCE: tiled$' "$scratch/tmap_16_16_as_tiled.asm" || { echo "FAIL: could not derive the 16:16 loop"; exit 1; }
+expect render_tiled_reference_stores_the_texture_in_tiles 1 'mismatching pixels [1-9]' '' -- \
+  render --loop "$scratch/tmap_16_16_as_tiled.asm" --scene quad0
+
+# Traces of one span routine on a scanline that starts and ends inside a dword and a
+# line: 100 pixels from frame offset 5 on row ROW ($2). The variables go in as a file.
+span_vars() {
+  local row="$1" v
+  for v in 0x600005 100 0x00100000 0x00208000 0xC000 0x4000 0xC0 0x40 0x500000 0x700000 321 "$row"; do
+    printf "$(printf '\\x%02x\\x%02x\\x%02x\\x%02x' $((v & 255)) $((v >> 8 & 255)) $((v >> 16 & 255)) $((v >> 24 & 255)))"
+  done >"$scratch/vars.bin"
+}
+# The frame accesses of FILE's span routine, one "r|w ADDRESS SIZE" a line.
+frame_accesses() {
+  "$p5sim" run "$1" --entry span --mem 0x620000="$scratch/vars.bin" --trace |
+    grep -oE '\[[rw] 0060[0-9a-f]{4}:[0-9]' | tr '[:' '  '
+}
+# check NAME COMMAND...: the command's exit status is the verdict, its output the reason.
+check() {
+  local name="$1"
+  shift
+  if "$@" >"$out" 2>&1; then
+    passed=$((passed + 1))
+  else
+    failed=$((failed + 1))
+    echo "FAIL $name"
+    head -20 "$out" | sed 's/^/  /'
+  fi
+}
+fails() { ! "$@"; }
+
+# Section 19: no pixel is written into a 32-byte line that the loop has not read first.
+reads_each_line_before_writing_it() {
+  local kind addr size seen=" " writes=0
+  while read -r kind addr size; do
+    local line=$((16#$addr >> 5))
+    if [ "$kind" = r ]; then
+      seen+="$line "
+    elif [[ "$seen" != *" $line "* ]]; then
+      echo "0x$addr written before its line was read"
+      return 1
+    else
+      writes=$((writes + 1))
+    fi
+  done < <(frame_accesses "$1")
+  [ "$writes" -eq 100 ] || { echo "$writes pixels written, not 100"; return 1; }
+}
+span_vars 0
+check cache_warm_reads_each_line_before_writing_it reads_each_line_before_writing_it "$asm/tmap_cache_warm.asm"
+grep -v '; read the line into the cache' "$asm/tmap_cache_warm.asm" >"$scratch/tmap_cache_cold.asm"
+check cache_warm_check_catches_a_loop_without_the_read \
+  fails reads_each_line_before_writing_it "$scratch/tmap_cache_cold.asm"
+
+# Section 19: aligned dwords between 3 head pixels (offsets 5-7) and 1 tail pixel (104).
+writes_aligned_dwords() {
+  local kind addr size bytes=0 dwords=0
+  while read -r kind addr size; do
+    [ "$kind" = w ] || continue
+    if [ "$size" = 4 ]; then
+      [ $((16#$addr % 4)) -eq 0 ] || { echo "dword at 0x$addr is not aligned"; return 1; }
+      dwords=$((dwords + 1))
+    else
+      bytes=$((bytes + 1))
+    fi
+  done < <(frame_accesses "$1")
+  [ "$bytes" -eq 4 ] && [ "$dwords" -eq 24 ] || { echo "$bytes bytes and $dwords dwords, not 4 and 24"; return 1; }
+}
+check dword_write_writes_aligned_dwords writes_aligned_dwords "$asm/tmap_dword_write.asm"
+
+# Section 20: even rows left to right, odd rows right to left.
+first_write_at() {
+  local got
+  got=$(frame_accesses "$1" | awk '$1 == "w" { print $2; exit }')
+  [ "$got" = "$2" ] || { echo "first pixel written at 0x$got, not 0x$2"; return 1; }
+}
+span_vars 0
+check tiled_alt_draws_even_rows_left_to_right first_write_at "$asm/tmap_tiled_alt.asm" 00600005
+span_vars 1
+check tiled_alt_draws_odd_rows_right_to_left first_write_at "$asm/tmap_tiled_alt.asm" 00600068
+
 expect list_names_everything 0 'quad90 +full-screen quad' '' -- list
 expect list_names_loops 0 'tmap_6tick' '' -- list
 

@@ -13,6 +13,8 @@
         shl     eax, 24                 ; x
         and     ebx, 0xFFFF             ; Yy
         or      ebx, eax                ; ebx = x0Yy
+        mov     dh, bh                  ; edx = TTYX (the seed's loop prologue, early:
+                                        ; right before the loop's load it is an AGI)
         mov     eax, ecx
         sar     eax, 31                 ; -1 for a negative v step, else 0
         and     eax, 0x00FF0000         ; m
@@ -23,5 +25,4 @@
         or      ecx, eax                ; ecx = hmVv
         shr     ebp, 8
         and     ebp, 0xFF               ; ebp = 000H
-        mov     dh, bh                  ; edx = TTYX (the seed's loop prologue)
 %endmacro

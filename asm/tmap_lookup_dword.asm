@@ -9,8 +9,10 @@
 ; 4 * 320 pixels (more dwords than `p5sim analyze` iterates). `span` draws pixel i from
 ; texel esi + table[i], as tmap_lookup.asm does: the one-pixel loop (lookup_pixels) up to
 ; the first dword boundary, this loop for the whole dwords after it, the one-pixel loop
-; again for the 0-3 pixels after the last. A scanline that ends before the boundary is
-; all one-pixel loop.
+; again for the 0-3 pixels after the last. A scanline of fewer than SHORT_LINE pixels is
+; all one-pixel loop (the seed: "use the other loop for very short lines"): it holds at
+; most one whole dword, and the branches around it cost more than the dword saves (on
+; the mesh with all data in L1, 12.6 ticks per pixel instead of 18.0).
 ; Dword loop registers (label .inner): esi = texture base + the scanline's start texel,
 ; ebx/ecx = offsets of the next two texels, edx = pointer to the table entry after them,
 ; edi = destination - 4, ebp = dwords left (> 0). Each pass loads the next pass's two
@@ -42,6 +44,8 @@ start:  ONE_SCANLINE
 
 %include "lookup_table.inc"
 
+SHORT_LINE      equ 8
+
 ; tmap_lookup.asm's one-pixel loop for the pixels outside the dwords: ebx = offset of the
 ; current texel, edx = pointer to the next table entry, edi = destination, ebp = pixels
 ; (> 0). A routine, called twice, so that the dword loop stays the last backward branch
@@ -59,7 +63,12 @@ lookup_pixels:
 span:   LOOKUP_SPAN_START
         mov     edi, [span_dest]
         mov     ecx, [span_width]
-        mov     ebp, edi
+        cmp     ecx, SHORT_LINE
+        jae     .long
+        mov     ebp, ecx
+        call    lookup_pixels
+        ret
+.long:  mov     ebp, edi
         neg     ebp
         and     ebp, 3                  ; pixels before the first dword boundary
         jz      .dwords

@@ -40,15 +40,15 @@ start:  ONE_SCANLINE
         call    span
         ret
 
-span:   mov     esi, [span_dest]        ; E: the left end
-        mov     edi, [span_width]
+span:   mov     edi, [span_width]
+        mov     esi, [span_dest]        ; E: the left end
+        mov     ebp, [du]
+        mov     edx, [left_u]           ; (a pair between edi's load and the lea: no AGI)
         lea     ecx, [edi-1]            ; steps from the first pixel to the last
         add     edi, esi                ; D: one past the right end
-        mov     ebp, [du]
         mov     eax, ebp
-        imul    eax, ecx
-        mov     edx, [left_u]
         shr     edx, 8
+        imul    eax, ecx
         add     eax, edx                ; u at the last pixel (24:8)
         mov     ebx, [dv]
         imul    ebx, ecx

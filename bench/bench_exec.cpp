@@ -53,6 +53,7 @@ void BM_P5simTiming(benchmark::State& state) {
   for (auto _ : state) {
     auto created = p5::AnalyzeSession::create(o);
     auto& session = *std::get<std::unique_ptr<p5::AnalyzeSession>>(created);
+    session.session().memory().map(0x00500000, 0x10000);  // the texture, as above
     session.run();
     instructions += session.analysis().instructions();
     benchmark::DoNotOptimize(session.analysis().cycles());

@@ -3,9 +3,6 @@
 #include <algorithm>
 
 namespace p5 {
-namespace {
-
-}  // namespace
 
 uint32_t AnalyzeSession::warmup() const {
   return options_.warmup.value_or(std::min<uint32_t>(10, options_.iterations / 4));

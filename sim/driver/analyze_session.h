@@ -33,6 +33,7 @@ class AnalyzeSession {
   const Analysis& analysis() const { return *analysis_; }
   const StaticCode& code() const { return code_; }
   const RunSession& session() const { return *session_; }
+  RunSession& session() { return *session_; }
   const AnalyzeOptions& options() const { return options_; }
   uint32_t warmup() const;
 

@@ -30,10 +30,14 @@ Step AnalyzeSession::run() {
   const Addr entry = session_->entry();
   uint32_t iteration = 0;
   const bool loop = loop_branch_.has_value();
+  // The sentinel never holds an instruction, so no step matches it in block mode.
+  const Addr loop_addr = loop_branch_.value_or(kReturnSentinel);
+  const Addr origin = program.origin();
+  const Addr code_size = program.end() - origin;
   Step last;
   while (iteration < options_.iterations) {
     const Addr eip = ex.cpu().eip;
-    if (eip != kReturnSentinel && !program.contains(eip)) [[unlikely]] {
+    if (eip - origin >= code_size && eip != kReturnSentinel) [[unlikely]] {
       // Leaving the file's code ends a block pass (and a loop run).
       if (loop) break;
       ++iteration;
@@ -50,7 +54,7 @@ Step AnalyzeSession::run() {
       break;
     }
     pipeline_->feed(s, iteration);
-    if (loop && s.insn->addr == *loop_branch_ && !s.fx.rep_continues) ++iteration;
+    if (s.insn->addr == loop_addr && !s.fx.rep_continues) ++iteration;
   }
   pipeline_->finish();
   analysis_->end_of_run();

@@ -44,7 +44,6 @@ void Analysis::on_slot(const SlotRecord& s) {
   } else {
     ++instructions_;
   }
-  total_end_ = end;
   if (keeping(s.u_iteration)) [[unlikely]] keep(s);
 }
 
@@ -58,6 +57,7 @@ void Analysis::count_stalls(const SlotRecord& s) {
 }
 
 void Analysis::start_iteration(uint32_t iteration) {
+  if (end_iteration_ != UINT32_MAX) iteration_end_[end_iteration_] = total_end_;
   // push_back, not resize: one iteration at a time is the usual step, and resize's fill
   // path costs more than the push.
   while (iteration >= iteration_end_.size())
@@ -89,6 +89,7 @@ void Analysis::keep(const IssueRecord& r) {
 // The final iteration ends the run, so its last instruction never meets a successor: an
 // earlier one is the better picture of the steady state, when there is one.
 void Analysis::end_of_run() {
+  if (end_iteration_ != UINT32_MAX) iteration_end_[end_iteration_] = total_end_;
   if (last_iteration_.empty()) last_iteration_.swap(current_iteration_);
   current_iteration_.clear();
 }

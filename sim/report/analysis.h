@@ -57,11 +57,12 @@ class Analysis : public SlotListener {
   void count_stalls(const SlotRecord& s);
   // Makes room for iteration's end clock, a new iteration starting at the last end seen.
   void start_iteration(uint32_t iteration);
-  // Records that an iteration has run up to clock end.
+  // Records that an iteration has run up to clock end. Slots come in issue order, so an
+  // iteration's end is the end of its last slot: stored when the next iteration starts
+  // (or the run ends), kept in total_end_ until then.
   void end_iteration_at(uint32_t iteration, Cycle end) {
     if (iteration != end_iteration_) [[unlikely]] start_iteration(iteration);
-    // Slots come in issue order, so an iteration's end only grows.
-    iteration_end_[iteration] = end;
+    total_end_ = end;
   }
   // Copies the slot's records into the timeline and the pairs sample while they still
   // take records.
@@ -79,7 +80,7 @@ class Analysis : public SlotListener {
   std::vector<int> index_;
   std::vector<PerInstruction> per_insn_;
   std::vector<Cycle> iteration_end_;  // end clock of each iteration seen
-  uint32_t end_iteration_ = UINT32_MAX;  // the iteration of the last record, none yet
+  uint32_t end_iteration_ = UINT32_MAX;  // the iteration of the last slot, none yet
   Cycle total_end_ = 0;
   uint64_t instructions_ = 0;
   uint64_t paired_ = 0;

@@ -45,8 +45,9 @@ TEST(Scenes, TheDenseMeshIsMostlyOneAndTwoPixelScanlines) {
     if (width <= 2) narrow += n;
   }
   // Section 16's histogram: widths 1 and 2 are the most frequent, and common.
-  for (const auto& [width, n] : h)
+  for (const auto& [width, n] : h) {
     if (width > 2) EXPECT_LT(n, std::min(h.at(1), h.at(2))) << "width " << width;
+  }
   EXPECT_GT(narrow * 10, total * 4) << narrow << " of " << total;
 }
 

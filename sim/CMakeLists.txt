@@ -28,4 +28,4 @@ target_link_libraries(p5_timing PUBLIC p5_exec p5_records)
 
 add_library(p5_report STATIC report/analysis.cpp report/text_views.cpp report/json_report.cpp)
 target_link_libraries(p5_report PUBLIC p5_records nlohmann_json::nlohmann_json)
-target_compile_definitions(p5_report PRIVATE P5SIM_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(p5_report PUBLIC P5SIM_VERSION="${PROJECT_VERSION}")

@@ -84,6 +84,7 @@ struct Outcome {
   RenderSession::Result result;
   wl::TexelError error;
   std::vector<uint8_t> frame;
+  nlohmann::json analysis;  // the span routines' analyze report (iterations are scanlines)
 };
 
 Outcome render_loop(const std::string& loop, const Inputs& in) {
@@ -106,6 +107,8 @@ Outcome render_loop(const std::string& loop, const Inputs& in) {
   out.result = std::get<RenderSession::Result>(rendered);
   out.error = wl::texel_error(o.scene, o.raster, session.reference_kind());
   out.frame = session.simulated().pixels;
+  const nlohmann::json parameters = {{"file", o.loop_file}, {"entry", "span"}};
+  out.analysis = analysis_json(session.analysis(), session.code().lines, parameters, o.machine, false);
   if (out.result.mismatched_pixels) {
     fmt::print(stderr, "error: {}: {} pixels differ from the reference rasterizer\n", loop,
                out.result.mismatched_pixels);
@@ -147,20 +150,23 @@ nlohmann::json workload_json(const Outcome& out, const RenderOptions& o) {
   for (int k = 0; k < kStallReasonCount; ++k)
     stalls[std::string(stall_info(static_cast<StallReason>(k)).key)] = r.stalls_per_pixel[static_cast<size_t>(k)];
   return {{"loop", out.loop},
+          {"scene", o.scene.name},
           {"triangles", o.scene.triangles.size()},
           {"triangle_cycles", r.triangle_cycles},
           {"scanlines", r.scanlines},
+          {"warmup_scanlines", out.analysis.empty() ? 0 : out.analysis["summary"]["warmup"].get<uint32_t>()},
           {"pixels", r.pixels},
           {"mismatched_pixels", r.mismatched_pixels},
           {"cycles", r.cycles},
           {"ticks_per_pixel", r.ticks_per_pixel},
+          {"ticks_per_pixel_cold", r.ticks_per_pixel_cold},
           {"loop_ticks_per_pixel", r.loop_ticks_per_pixel},
-          {"overhead_per_scanline", r.overhead_per_scanline},
+          {"setup_ticks_per_scanline", r.overhead_per_scanline},
           {"texel_error_mean", out.error.mean},
           {"texel_error_max", out.error.max},
           {"pair_rate", r.pair_rate},
           {"stalls_per_pixel", stalls},
-          {"scanline_widths", widths}};
+          {"scanline_width_histogram", widths}};
 }
 
 void print_detail(const Outcome& out, const RenderFlags& f, const RenderOptions& o) {
@@ -171,8 +177,9 @@ void print_detail(const Outcome& out, const RenderFlags& f, const RenderOptions&
   if (r.triangle_cycles)
     fmt::print("per-triangle setup: {} cycles over {} triangles (not in ticks per pixel)\n",
                r.triangle_cycles, r.triangles);
-  fmt::print("ticks per pixel {:.2f} (fitted: {:.2f} per pixel + {:.2f} per scanline)\n",
-             r.ticks_per_pixel, r.loop_ticks_per_pixel, r.overhead_per_scanline);
+  fmt::print("ticks per pixel {:.2f} steady, {:.2f} with the cold start (fitted: {:.2f} per pixel + "
+             "{:.2f} per scanline)\n",
+             r.ticks_per_pixel, r.ticks_per_pixel_cold, r.loop_ticks_per_pixel, r.overhead_per_scanline);
   std::string widths;
   for (size_t w = 1; w < r.width_histogram.size() && w <= 8; ++w) widths += fmt::format(" {}:{}", w, r.width_histogram[w]);
   fmt::print("scanline widths (1-8):{}\n", widths);
@@ -231,13 +238,21 @@ int render_command(const RenderFlags& f) {
       }
   }
   if (f.json) {
-    nlohmann::json loops = nlohmann::json::array();
-    for (const Outcome& out : outs) loops.push_back(workload_json(out, in.options));
-    nlohmann::json doc = {{"schema", kJsonSchemaVersion},
-                          {"parameters", {{"scene", in.options.scene.name}, {"texture", f.texture},
-                                          {"prestep", f.prestep},
-                                          {"formula", f.pursey ? "pursey" : "longest_scanline"}}},
+    const nlohmann::json parameters = {{"scene", in.options.scene.name}, {"texture", f.texture},
+                                       {"prestep", f.prestep},
+                                       {"formula", f.pursey ? "pursey" : "longest_scanline"}};
+    // One loop: the analyze report of its span routine plus `workload`; several: one
+    // `workloads` entry each, with its `summary`.
+    nlohmann::json doc = {{"schema", kJsonSchemaVersion}, {"p5sim_version", P5SIM_VERSION},
                           {"machine", machine_json(in.options.machine)}};
+    if (!table && !outs.empty() && !outs[0].analysis.empty()) doc = outs[0].analysis;
+    doc["parameters"] = parameters;
+    nlohmann::json loops = nlohmann::json::array();
+    for (const Outcome& out : outs) {
+      nlohmann::json w = workload_json(out, in.options);
+      if (table && !out.analysis.empty()) w["summary"] = out.analysis["summary"];
+      loops.push_back(w);
+    }
     if (table) doc["workloads"] = loops;
     else if (!loops.empty()) doc["workload"] = loops[0];
     std::cout << doc.dump(2) << "\n";

@@ -41,8 +41,15 @@ std::variant<std::unique_ptr<RenderSession>, Diag> RenderSession::create(RenderO
   }
   s->pipeline_ = std::make_unique<Pipeline>(s->options_.machine);
   s->code_ = static_code(program, Decoder());
-  // No timeline and no warm-up: every scanline counts; iterations are scanlines.
-  s->analysis_ = std::make_unique<Analysis>(s->code_.insns, Analysis::Options{UINT32_MAX, 0, 0});
+  // Iterations are scanlines; the first ones are the warm-up, as in `p5sim analyze`: the
+  // steady figures leave out the code's first executions and the BTB's first misses.
+  uint32_t scanlines = 0;
+  for (const workloads::Triangle& tri : s->options_.scene.triangles)
+    scanlines += static_cast<uint32_t>(
+        workloads::draw_texture_triangle(tri, s->options_.raster, [](const workloads::Span&) {}));
+  s->warmup_ = std::min<uint32_t>(10, scanlines / 4);
+  s->analysis_ =
+      std::make_unique<Analysis>(s->code_.insns, Analysis::Options{UINT32_MAX, s->warmup_, 0});
   s->span_records_.analysis = s->analysis_.get();
   s->pipeline_->add_listener(&s->span_records_);
   s->run_->executor().set_clock(&s->pipeline_->now());
@@ -81,6 +88,8 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
   Memory& mem = run_->memory();
   // Sums for the least-squares line cycles = overhead + loop * width.
   double sw = 0, sc = 0, sww = 0, swc = 0;
+  Cycle steady_cycles = 0;
+  uint64_t steady_pixels = 0;
   std::optional<Diag> error;
   std::vector<int32_t> table;
   auto on_setup = [&](const workloads::TriangleSetup& t) {
@@ -140,6 +149,10 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
         return;
       }
       r.cycles += spent;
+      if (r.scanlines >= warmup_) {
+        steady_cycles += spent;
+        steady_pixels += static_cast<uint64_t>(sp.width);
+      }
       ++r.scanlines;
       ++scanline_;
       r.pixels += static_cast<uint64_t>(sp.width);
@@ -159,10 +172,15 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
     if (simulated_.pixels[i] != reference_.pixels[i]) ++r.mismatched_pixels;
   analysis_->end_of_run();
   if (r.pixels) {
-    r.ticks_per_pixel = static_cast<double>(r.cycles) / static_cast<double>(r.pixels);
-    const double per_pixel = static_cast<double>(analysis_->iterations_done()) / static_cast<double>(r.pixels);
+    r.ticks_per_pixel_cold = static_cast<double>(r.cycles) / static_cast<double>(r.pixels);
+    r.ticks_per_pixel = steady_pixels ? static_cast<double>(steady_cycles) / static_cast<double>(steady_pixels)
+                                      : r.ticks_per_pixel_cold;
+    const double scanlines_per_pixel =
+        steady_pixels ? static_cast<double>(analysis_->steady_iterations()) / static_cast<double>(steady_pixels)
+                      : static_cast<double>(r.scanlines) / static_cast<double>(r.pixels);
     for (int k = 0; k < kStallReasonCount; ++k)
-      r.stalls_per_pixel[static_cast<size_t>(k)] = analysis_->stalls_per_iteration(static_cast<StallReason>(k)) * per_pixel;
+      r.stalls_per_pixel[static_cast<size_t>(k)] =
+          analysis_->stalls_per_iteration(static_cast<StallReason>(k)) * scanlines_per_pixel;
   }
   if (analysis_->instructions())
     r.pair_rate = static_cast<double>(analysis_->paired_instructions()) / static_cast<double>(analysis_->instructions());

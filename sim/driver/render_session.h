@@ -39,13 +39,15 @@ class RenderSession {
     uint64_t pixels = 0;
     uint64_t mismatched_pixels = 0;
     Cycle cycles = 0;                 // in the span routine, its setup included
-    double ticks_per_pixel = 0;       // cycles / pixels
+    double ticks_per_pixel = 0;       // cycles / pixels after the warm-up scanlines
+    double ticks_per_pixel_cold = 0;  // cycles / pixels over every scanline
     double loop_ticks_per_pixel = 0;  // slope of cycles against width (least squares)
     double overhead_per_scanline = 0; // intercept: the per-scanline setup
     std::vector<uint64_t> width_histogram;  // scanlines by width (index = width)
     std::vector<Cycle> cycles_per_pixel;    // per frame pixel: its scanline's cycles / width
     double pair_rate = 0;                   // of the span routines' instructions
-    // Stall cycles per pixel by reason, in the span routines (StallReason order).
+    // Stall cycles per pixel by reason, in the span routines after the warm-up
+    // (StallReason order).
     std::array<double, kStallReasonCount> stalls_per_pixel{};
   };
   // Renders the scene; a Diag when the loop aborts (fault, step limit, unsupported).
@@ -55,6 +57,11 @@ class RenderSession {
   workloads::SpanKind reference_kind() const { return reference_kind_; }
   const workloads::Frame& reference() const { return reference_; }
   const workloads::Frame& simulated() const { return simulated_; }
+  // The span routines' analysis (iterations are scanlines) and the file's instructions.
+  const Analysis& analysis() const { return *analysis_; }
+  const StaticCode& code() const { return code_; }
+  // Scanlines left out of the steady figures: min(10, scanlines / 4), as analyze does.
+  uint32_t warmup() const { return warmup_; }
 
  private:
   explicit RenderSession(RenderOptions o) : options_(std::move(o)) {}
@@ -67,6 +74,7 @@ class RenderSession {
   StaticCode code_;
   std::unique_ptr<Analysis> analysis_;  // of the span routines; an iteration is a scanline
   uint32_t scanline_ = 0;
+  uint32_t warmup_ = 0;
   // Passes the span routines' slots to the analysis, not the triangle routine's: each
   // call ends with Pipeline::finish(), so a call's records all arrive during the call.
   struct SpanRecords : SlotListener {

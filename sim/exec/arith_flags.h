@@ -9,29 +9,31 @@ struct ArithResult {
   uint32_t flags;
 };
 
+// Without branches: with a and b masked to n bits, the carry (or borrow) is bit n of the
+// 64-bit sum (or difference), OF is bit n-1 of the sign test, AF is bit 4 of a^b^r.
 inline ArithResult add_with_flags(uint32_t a, uint32_t b, uint32_t carry, unsigned size) {
+  static_assert(eflags::CF == 1 && eflags::AF == 0x10);
+  const unsigned n = 8 * size;
   const uint32_t m = size_mask(size);
   a &= m;
   b &= m;
   const uint64_t wide = static_cast<uint64_t>(a) + b + carry;
   const uint32_t r = static_cast<uint32_t>(wide) & m;
-  uint32_t f = zsp_flags(r, size);
-  if (wide > m) f |= eflags::CF;
-  if ((a ^ r) & (b ^ r) & sign_bit(size)) f |= eflags::OF;
-  if ((a ^ b ^ r) & 0x10) f |= eflags::AF;
-  return {r, f};
+  const uint32_t cf = static_cast<uint32_t>(wide >> n) & eflags::CF;
+  const uint32_t of = (((a ^ r) & (b ^ r)) >> (n - 1)) * eflags::OF;
+  return {r, zsp_flags(r, size) | cf | of | ((a ^ b ^ r) & eflags::AF)};
 }
 
 inline ArithResult sub_with_flags(uint32_t a, uint32_t b, uint32_t borrow, unsigned size) {
+  const unsigned n = 8 * size;
   const uint32_t m = size_mask(size);
   a &= m;
   b &= m;
-  const uint32_t r = (a - b - borrow) & m;
-  uint32_t f = zsp_flags(r, size);
-  if (static_cast<uint64_t>(a) < static_cast<uint64_t>(b) + borrow) f |= eflags::CF;
-  if ((a ^ b) & (a ^ r) & sign_bit(size)) f |= eflags::OF;
-  if ((a ^ b ^ r) & 0x10) f |= eflags::AF;
-  return {r, f};
+  const uint64_t wide = static_cast<uint64_t>(a) - b - borrow;
+  const uint32_t r = static_cast<uint32_t>(wide) & m;
+  const uint32_t cf = static_cast<uint32_t>(wide >> n) & eflags::CF;
+  const uint32_t of = (((a ^ b) & (a ^ r)) >> (n - 1)) * eflags::OF;
+  return {r, zsp_flags(r, size) | cf | of | ((a ^ b ^ r) & eflags::AF)};
 }
 
 // AND/OR/XOR/TEST: CF and OF cleared; AF is undefined and p5sim clears it.

@@ -1,4 +1,6 @@
 #pragma once
+#include <array>
+
 #include "decode/insn.h"
 #include "exec/cpu_state.h"
 #include "exec/effects.h"
@@ -8,8 +10,9 @@ namespace p5 {
 
 class Executor;
 
+// Sizes are 1, 2 or 4 bytes; 64-bit arithmetic makes the dword mask need no branch.
 constexpr uint32_t size_mask(unsigned size) {
-  return size >= 4 ? 0xFFFFFFFFu : (1u << (8 * size)) - 1;
+  return static_cast<uint32_t>((uint64_t{1} << (8 * size)) - 1);
 }
 constexpr uint32_t sign_bit(unsigned size) { return 1u << (8 * size - 1); }
 constexpr int32_t sign_extend(uint32_t v, unsigned size) {
@@ -17,14 +20,20 @@ constexpr int32_t sign_extend(uint32_t v, unsigned size) {
                    : static_cast<int32_t>(v << (32 - 8 * size)) >> (32 - 8 * size);
 }
 
-// ZF, SF and PF of a result.
+// PF of each low byte: set when the byte has an even number of one bits.
+inline constexpr std::array<uint8_t, 256> kParityFlag = [] {
+  std::array<uint8_t, 256> t{};
+  for (unsigned i = 0; i < 256; ++i)
+    t[i] = __builtin_parity(i) ? 0 : static_cast<uint8_t>(eflags::PF);
+  return t;
+}();
+
+// ZF, SF and PF of a result, without branches: SF is the sign bit moved to bit 7.
 inline uint32_t zsp_flags(uint32_t result, unsigned size) {
+  static_assert(eflags::SF == 0x80);
   result &= size_mask(size);
-  uint32_t f = 0;
-  if (result == 0) f |= eflags::ZF;
-  if (result & sign_bit(size)) f |= eflags::SF;
-  if (!__builtin_parity(result & 0xFF)) f |= eflags::PF;
-  return f;
+  return (result == 0 ? eflags::ZF : 0) | ((result >> (8 * size - 8)) & eflags::SF) |
+         kParityFlag[result & 0xFF];
 }
 
 // Everything a semantics body needs for one step. Faults are recorded, not thrown: after a
@@ -69,18 +78,9 @@ struct Context {
   }
 
   // Operand i, zero-extended; immediates come masked to the operand size.
-  uint32_t read(int i) {
-    const Operand& o = in.operand(i);
-    if (o.kind == OperandKind::Reg) [[likely]] return cpu.get(o.reg);
-    if (o.kind == OperandKind::Mem) return static_cast<uint32_t>(load(effective_address(o.mem), o.size));
-    return o.imm & size_mask(in.op_size);
-  }
-  void write(int i, uint32_t v) {
-    if (!ok()) return;
-    const Operand& o = in.operand(i);
-    if (o.kind == OperandKind::Reg) cpu.set(o.reg, v);
-    else if (o.kind == OperandKind::Mem) store(effective_address(o.mem), o.size, v & size_mask(o.size));
-  }
+  uint32_t read(int i);
+  // Dropped after a fault.
+  void write(int i, uint32_t v);
 
   // Sets the flags in mask to values (other bits of values are ignored).
   void set_flags(uint32_t mask, uint32_t values) {
@@ -112,6 +112,82 @@ struct Context {
     fx.next_eip = target;
   }
 };
+
+// Operand access with the kind fixed at compile time, so that a body compiled once per
+// operand form (with_operand_kinds) tests no kinds: a register form has no branches.
+struct RegOperand {
+  static constexpr bool kCanFault = false;
+  static uint32_t read(const Context& c, int i) { return c.cpu.get(c.in.operand(i).reg); }
+  static void write(Context& c, int i, uint32_t v) { c.cpu.set(c.in.operand(i).reg, v); }
+};
+struct MemOperand {
+  static constexpr bool kCanFault = true;
+  static uint32_t read(Context& c, int i) {
+    const Operand& o = c.in.operand(i);
+    return static_cast<uint32_t>(c.load(c.effective_address(o.mem), o.size));
+  }
+  static void write(Context& c, int i, uint32_t v) {
+    const Operand& o = c.in.operand(i);
+    c.store(c.effective_address(o.mem), o.size, v & size_mask(o.size));
+  }
+};
+struct ImmOperand {
+  static constexpr bool kCanFault = false;
+  static uint32_t read(const Context& c, int i) {
+    return c.in.operand(i).imm & size_mask(c.in.op_size);
+  }
+};
+// The kind looked up at run time, for forms with_operand_kinds does not list.
+struct AnyOperand {
+  static constexpr bool kCanFault = true;
+  static uint32_t read(Context& c, int i) { return c.read(i); }
+  static void write(Context& c, int i, uint32_t v) { c.write(i, v); }
+};
+
+inline uint32_t Context::read(int i) {
+  switch (in.operand(i).kind) {
+    case OperandKind::Reg: [[likely]] return RegOperand::read(*this, i);
+    case OperandKind::Mem: return MemOperand::read(*this, i);
+    default: return ImmOperand::read(*this, i);
+  }
+}
+inline void Context::write(int i, uint32_t v) {
+  if (!ok()) return;
+  switch (in.operand(i).kind) {
+    case OperandKind::Reg: RegOperand::write(*this, i, v); break;
+    case OperandKind::Mem: MemOperand::write(*this, i, v); break;
+    default: break;
+  }
+}
+
+// After the operands' reads: false when one faulted (then nothing may be written).
+template <typename... Operands>
+bool reads_ok(const Context& c) {
+  return !(Operands::kCanFault || ...) || c.ok();
+}
+
+// Calls body(dst, src) with the accessors of the instruction's two-operand form, which
+// the decoder fixed (Insn::form), so that each form compiles to a path of its own.
+template <typename Body>
+[[gnu::always_inline]] inline void with_operand_kinds(Context& c, Body&& body) {
+  switch (c.in.form) {
+    case Form::RR: return body(RegOperand{}, RegOperand{});
+    case Form::RM: return body(RegOperand{}, MemOperand{});
+    case Form::RI: return body(RegOperand{}, ImmOperand{});
+    case Form::MR: return body(MemOperand{}, RegOperand{});
+    case Form::MI: return body(MemOperand{}, ImmOperand{});
+    default: return body(AnyOperand{}, AnyOperand{});
+  }
+}
+// The same for a one-operand form.
+template <typename Body>
+[[gnu::always_inline]] inline void with_operand_kind(Context& c, Body&& body) {
+  switch (c.in.form) {
+    case Form::R: return body(RegOperand{});
+    case Form::M: return body(MemOperand{});
+    default: return body(AnyOperand{});
+  }
+}
 
 // One body per Op, in the family files (alu.cpp, shift.cpp, ...).
 #define P5_OP(name, ...) void exec_##name(Context& c);

@@ -8,24 +8,31 @@
 
 namespace p5 {
 
-// The architectural state user code can see in 32-bit flat mode.
-constexpr unsigned lane_shift(Lane l) { return l == Lane::High8 ? 8 : 0; }
-constexpr uint32_t lane_mask(Lane l) {
-  return l == Lane::Dword ? 0xFFFFFFFFu : l == Lane::Word ? 0xFFFFu : 0xFFu;
-}
+// Where each lane sits in its GPR (indexed by Lane): AH is bits 8-15, every other lane
+// starts at bit 0. A table, so that lane access takes two loads and no branches.
+struct LanePlace {
+  uint32_t shift;
+  uint32_t mask;  // in place: AH's is 0xFF00
+};
+inline constexpr std::array<LanePlace, 4> kLanePlaces{
+    {{0, 0xFFu}, {8, 0xFF00u}, {0, 0xFFFFu}, {0, 0xFFFFFFFFu}}};
+static_assert(static_cast<int>(Lane::Low8) == 0 && static_cast<int>(Lane::High8) == 1 &&
+              static_cast<int>(Lane::Word) == 2 && static_cast<int>(Lane::Dword) == 3);
 
+// The architectural state user code can see in 32-bit flat mode.
 struct CpuState {
   std::array<uint32_t, kGprCount> gpr{};
   Addr eip = 0;
   uint32_t eflags = eflags::kReserved1 | eflags::IF;
 
-  // Lane access without branches: AH is bits 8-15, every other lane starts at bit 0.
-  uint32_t get(RegRef r) const { return (gpr[r.gpr] >> lane_shift(r.lane)) & lane_mask(r.lane); }
+  uint32_t get(RegRef r) const {
+    const LanePlace& p = kLanePlaces[static_cast<size_t>(r.lane)];
+    return (gpr[r.gpr] & p.mask) >> p.shift;
+  }
   void set(RegRef r, uint32_t value) {
-    const unsigned shift = lane_shift(r.lane);
-    const uint32_t mask = lane_mask(r.lane) << shift;
+    const LanePlace& p = kLanePlaces[static_cast<size_t>(r.lane)];
     uint32_t& v = gpr[r.gpr];
-    v = (v & ~mask) | ((value << shift) & mask);
+    v = (v & ~p.mask) | ((value << p.shift) & p.mask);
   }
   uint32_t& reg(Gpr g) { return gpr[static_cast<size_t>(g)]; }
   uint32_t reg(Gpr g) const { return gpr[static_cast<size_t>(g)]; }

@@ -9,12 +9,25 @@ RegRef accumulator(unsigned size) {
   return {0, size == 1 ? Lane::Low8 : size == 2 ? Lane::Word : Lane::Dword};
 }
 
+// Writes f(source) to the destination unless the source's read faulted.
+template <typename F>
+[[gnu::always_inline]] inline void transfer(Context& c, F f) {
+  with_operand_kinds(c, [&](auto dst, auto src) {
+    using Dst = decltype(dst);
+    using Src = decltype(src);
+    const uint32_t v = Src::read(c, 1);
+    if (reads_ok<Src>(c)) Dst::write(c, 0, f(v));
+  });
+}
+
 }  // namespace
 
-void exec_Mov(Context& c) { c.write(0, c.read(1)); }
-void exec_Movzx(Context& c) { c.write(0, c.read(1)); }
+void exec_Mov(Context& c) { transfer(c, [](uint32_t v) { return v; }); }
+void exec_Movzx(Context& c) { transfer(c, [](uint32_t v) { return v; }); }
 void exec_Movsx(Context& c) {
-  c.write(0, static_cast<uint32_t>(sign_extend(c.read(1), c.in.operand(1).size)));
+  transfer(c, [&](uint32_t v) {
+    return static_cast<uint32_t>(sign_extend(v, c.in.operand(1).size));
+  });
 }
 void exec_Lea(Context& c) { c.write(0, c.effective_address(c.in.operand(1).mem)); }
 

@@ -50,3 +50,7 @@ add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh
 # Golden files of the analyze text views.
 add_test(NAME golden_views COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden_test.sh
          $<TARGET_FILE:p5sim> ${CMAKE_SOURCE_DIR})
+
+# The outputs embedded in docs/pairing.md, rerun from the source tree.
+add_test(NAME pairing_doc COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/pairing_doc_test.sh
+         $<TARGET_FILE:p5sim> ${CMAKE_SOURCE_DIR})

@@ -26,6 +26,7 @@ add_library(p5_timing STATIC timing/pairing.cpp timing/btb.cpp
                              timing/pipeline.cpp)
 target_link_libraries(p5_timing PUBLIC p5_exec p5_records)
 
-add_library(p5_report STATIC report/analysis.cpp report/text_views.cpp report/json_report.cpp)
+add_library(p5_report STATIC report/analysis.cpp report/text_views.cpp report/json_report.cpp
+                             report/checks.cpp)
 target_link_libraries(p5_report PUBLIC p5_records nlohmann_json::nlohmann_json)
 target_compile_definitions(p5_report PUBLIC P5SIM_VERSION="${PROJECT_VERSION}")

@@ -20,8 +20,9 @@ add_executable(p5_unit_tests
   workloads/scene_test.cpp
   workloads/png_io_test.cpp
   workloads/texel_error_test.cpp
-  workloads/palmer_span_test.cpp)
-target_link_libraries(p5_unit_tests PRIVATE p5_test_support p5_workloads GTest::gtest_main)
+  workloads/palmer_span_test.cpp
+  report/checks_test.cpp)
+target_link_libraries(p5_unit_tests PRIVATE p5_test_support p5_workloads p5_report GTest::gtest_main)
 target_compile_definitions(p5_unit_tests PRIVATE
   P5SIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
@@ -50,6 +51,18 @@ add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh
 # Golden files of the analyze text views.
 add_test(NAME golden_views COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden_test.sh
          $<TARGET_FILE:p5sim> ${CMAKE_SOURCE_DIR})
+
+# The cycle expectations written in every asm/ file (`; RUN:` / `; CHECK:`), one test per
+# file, so that a moved prediction names its file.
+file(GLOB_RECURSE P5SIM_CHECKED_ASM CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/asm/*.asm)
+foreach(asm_file ${P5SIM_CHECKED_ASM})
+  file(RELATIVE_PATH asm_path ${CMAKE_SOURCE_DIR} ${asm_file})
+  string(REGEX REPLACE "^asm/(.*)\\.asm$" "\\1" asm_name "${asm_path}")
+  string(REPLACE "/" "_" asm_name "${asm_name}")
+  add_test(NAME check_${asm_name} COMMAND p5sim check ${asm_path}
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(check_${asm_name} PROPERTIES LABELS check)
+endforeach()
 
 # The outputs embedded in docs/pairing.md, rerun from the source tree.
 add_test(NAME pairing_doc COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/pairing_doc_test.sh

@@ -13,6 +13,7 @@
 #include "driver/run_session.h"
 #include "report/json_report.h"
 #include "report/text_views.h"
+#include "tools/check_command.h"
 #include "tools/render_command.h"
 #include "workloads/scene.h"
 #include "workloads/textures.h"
@@ -276,6 +277,11 @@ int main(int argc, char** argv) {
   rc->add_flag("--pursey", rf.pursey, "Mark Pursey's delta formula (section 8)");
   rc->add_flag("--json", rf.json, "the report as JSON");
 
+  p5::cli::CheckFlags cf;
+  auto* ck = app.add_subcommand("check", "run the RUN lines of asm files and evaluate their CHECK lines");
+  ck->add_option("paths", cf.paths, "asm files, or directories searched for *.asm")->required();
+  ck->add_flag("--update", cf.update, "rewrite the expected values of failing checks with the results");
+
   auto* list = app.add_subcommand("list", "loops, scenes, textures and machine presets");
 
   try {
@@ -287,6 +293,7 @@ int main(int argc, char** argv) {
   if (run_cmd->parsed()) return run_command(run, regs, mems, trace, json);
   if (rc->parsed()) return p5::cli::render_command(rf);
   if (list->parsed()) return list_command();
+  if (ck->parsed()) return p5::cli::check_command(cf);
   if (an->parsed()) {
     analyze.run.machine.perfect_btb = perfect_btb;
     analyze.run.machine.agi = !no_agi;

@@ -1,0 +1,16 @@
+#pragma once
+#include <string>
+#include <vector>
+
+namespace p5::cli {
+
+struct CheckFlags {
+  std::vector<std::string> paths;  // asm files, or directories searched for *.asm
+  bool update = false;             // rewrite failing expected values with the results
+};
+
+// `p5sim check`: runs each file's RUN lines (this binary with --json), evaluates the CHECK
+// lines under them, prints `file:line: error: ...` per failure and `N passed, M failed`.
+int check_command(const CheckFlags& f);
+
+}  // namespace p5::cli

@@ -16,6 +16,16 @@
 ;   add edx,[dvdx]  | mov al,[ebx+eax+TEXTURE_BASE]      -> 2  (reg,mem is 2 clocks, 4.2)
 ;   mov [edi],al    | inc edi                            -> 1
 ;   dec ebp         | jnz .inner                         -> 1  (3.6)
+;
+; Expectations for `p5sim check` (tools/test runs them):
+; RUN: analyze
+; CHECK: summary.ticks_per_iteration == 9 +- 0
+; CHECK: summary.stalls.agi == 1 +- 0.01
+; CHECK: summary.stalls.multi_cycle == 1 +- 0.01
+; RUN: render --scene mesh
+; CHECK: workload.mismatched_pixels == 0
+; CHECK: workload.ticks_per_pixel == 14.09 +- 0.01
+; CHECK: workload.stalls_per_pixel.branch_mispredict == 2.38 +- 0.01
 %include "span_contract.inc"
 
 start:  ONE_SCANLINE

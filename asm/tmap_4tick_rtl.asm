@@ -20,6 +20,15 @@
 ;   adc bh,ah      | mov [edi+esi],al                    -> 1
 ;   dec esi        | jnz .inner                          -> 1  (a flag writer pairs with
 ;                                                              a Jcc reading it, 3.6)
+;
+; Expectations for `p5sim check` (tools/test runs them):
+; RUN: analyze
+; CHECK: summary.ticks_per_iteration == 4 +- 0
+; CHECK: summary.stalls.agi == 0 +- 0.01
+; RUN: render --scene mesh
+; CHECK: workload.mismatched_pixels == 0
+; CHECK: workload.ticks_per_pixel == 21.99 +- 0.01
+; CHECK: workload.stalls_per_pixel.multi_cycle == 6.65 +- 0.01
 %include "span_contract.inc"
 
 start:  ONE_SCANLINE

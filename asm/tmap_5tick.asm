@@ -17,6 +17,15 @@
 ;   inc edi        | dec ebp                             -> 1
 ;   jnz .inner alone in U                                -> 1
 ; No AGI: ebx is last written by adc bh,ah two slots before the next mov al,[ebx].
+;
+; Expectations for `p5sim check` (tools/test runs them):
+; RUN: analyze
+; CHECK: summary.ticks_per_iteration == 5 +- 0
+; CHECK: summary.stalls.agi == 0 +- 0.01
+; RUN: render --scene mesh
+; CHECK: workload.mismatched_pixels == 0
+; CHECK: workload.ticks_per_pixel == 11.29 +- 0.01
+; CHECK: workload.stalls_per_pixel.branch_mispredict == 2.01 +- 0.01
 %include "span_contract.inc"
 
 start:  ONE_SCANLINE

@@ -15,6 +15,16 @@
 ;   inc edi         | dec ebp                            -> 1
 ;   jnz .inner alone in U (the pair before it is full)   -> 1  (1.9, 2.3)
 ; No AGI: ebx is written two slots before the next mov al,[ebx]. The seed agrees.
+;
+; Expectations for `p5sim check` (tools/test runs them):
+; RUN: analyze
+; CHECK: summary.ticks_per_iteration == 6 +- 0
+; CHECK: summary.stalls.agi == 0 +- 0.01
+; CHECK: summary.stalls.multi_cycle == 1 +- 0.01
+; RUN: render --scene mesh
+; CHECK: workload.mismatched_pixels == 0
+; CHECK: workload.ticks_per_pixel == 11.90 +- 0.01
+; CHECK: workload.stalls_per_pixel.branch_mispredict == 2.01 +- 0.01
 %include "span_contract.inc"
 
 start:  ONE_SCANLINE

@@ -16,6 +16,16 @@
 ;   inc edi        | dec ebp                             -> 1
 ;   jnz .inner alone in U                                -> 1
 ; No AGI: bh is written three slots before the next mov al,[ebx].
+;
+; Expectations for `p5sim check` (tools/test runs them):
+; RUN: analyze
+; CHECK: summary.ticks_per_iteration == 7 +- 0
+; CHECK: summary.stalls.agi == 0 +- 0.01
+; CHECK: summary.stalls.multi_cycle == 2 +- 0.01
+; RUN: render --scene mesh
+; CHECK: workload.mismatched_pixels == 0
+; CHECK: workload.ticks_per_pixel == 12.90 +- 0.01
+; CHECK: workload.stalls_per_pixel.multi_cycle == 2.39 +- 0.01
 %include "span_contract.inc"
 
 start:  ONE_SCANLINE

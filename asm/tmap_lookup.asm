@@ -19,6 +19,15 @@
 ;   inc edi          | dec ebp                           -> 1
 ;   jnz .inner alone in U                                -> 1
 ; No AGI: ebx and edx are written two slots before their next use as addresses.
+;
+; Expectations for `p5sim check` (tools/test runs them):
+; RUN: analyze
+; CHECK: summary.ticks_per_iteration == 4 +- 0
+; CHECK: summary.stalls.agi == 0 +- 0.01
+; RUN: render --scene mesh
+; CHECK: workload.mismatched_pixels == 0
+; CHECK: workload.ticks_per_pixel == 9.98 +- 0.01
+; CHECK: workload.stalls_per_pixel.branch_mispredict == 2.10 +- 0.01
 %include "span_contract.inc"
 
 start:  ONE_SCANLINE

@@ -32,6 +32,15 @@
 ;   add edx,16       | mov [edi],eax                     -> 1
 ;   dec ebp          | jnz .inner                        -> 1  (flags exception 2, 3.6)
 ; No AGI: every address register is written at least two slots before its use.
+;
+; Expectations for `p5sim check` (tools/test runs them):
+; RUN: analyze
+; CHECK: summary.ticks_per_iteration == 8 +- 0
+; CHECK: summary.stalls.agi == 0 +- 0.01
+; RUN: render --scene mesh
+; CHECK: workload.mismatched_pixels == 0
+; CHECK: workload.ticks_per_pixel == 12.53 +- 0.01
+; CHECK: workload.stalls_per_pixel.branch_mispredict == 3.07 +- 0.01
 %include "span_contract.inc"
 
 start:  ONE_SCANLINE

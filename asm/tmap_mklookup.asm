@@ -8,6 +8,11 @@
 ;   mov al,bh      | add ebx,esi                         -> 1  (WAR on ebx)
 ;   mov [edx],eax  | add edx,4                           -> 1
 ;   dec ebp        | jnz .mklookup                       -> 1  (flags exception 2, 3.6)
+;
+; Expectations for `p5sim check` (tools/test runs them):
+; RUN: analyze
+; CHECK: summary.ticks_per_iteration == 4 +- 0
+; CHECK: summary.stalls.agi == 0 +- 0.01
 %include "span_contract.inc"
 
 start:  ONE_SCANLINE

@@ -33,6 +33,15 @@
 ;   0FFh (v whole = 255): then it reaches T and the rest of the scanline reads outside the
 ;   texture (zero in the simulator). Drawn leftwards, a u growing to the right steps by
 ;   H = 0FFh and carries out of X at almost every pixel, so the texture's last row does it.
+;
+; Expectations for `p5sim check` (tools/test runs them):
+; RUN: analyze
+; CHECK: summary.ticks_per_iteration == 4 +- 0
+; CHECK: summary.stalls.agi == 0 +- 0.01
+; RUN: render --scene mesh
+; CHECK: workload.mismatched_pixels == 0
+; CHECK: workload.ticks_per_pixel == 24.73 +- 0.01
+; CHECK: workload.stalls_per_pixel.multi_cycle == 6.65 +- 0.01
 %include "span_contract.inc"
 %include "palmer_packing.inc"
 

@@ -43,6 +43,16 @@
 ; p5sim does not charge the code cache's cost of executing code just written (about 19
 ; clocks on a P54C, 10.5) nor the refill of the patched lines: the code cache model comes
 ; later.
+;
+; Expectations for `p5sim check` (tools/test runs them):
+; RUN: analyze
+; CHECK: summary.ticks_per_iteration == 333 +- 0
+; CHECK: summary.stalls.agi == 0 +- 0.01
+; CHECK: summary.stalls.multi_cycle == 2 +- 0.01
+; RUN: render --scene mesh
+; CHECK: workload.mismatched_pixels == 0
+; CHECK: workload.ticks_per_pixel == 6.47 +- 0.01
+; CHECK: workload.stalls_per_pixel.branch_mispredict == 1.16 +- 0.01
 %include "span_contract.inc"
 
 PIXELS          equ 320                 ; the widest scanline

@@ -28,6 +28,15 @@
 ; No AGI: shr writes ebx two clocks before the next load through it. The offset takes
 ; three dependent steps (mov, and, shr) and the load a fourth, so no pixel can take
 ; fewer than 5 clocks; the 11 instructions fill 6.
+;
+; Expectations for `p5sim check` (tools/test runs them):
+; RUN: analyze
+; CHECK: summary.ticks_per_iteration == 6 +- 0
+; CHECK: summary.stalls.agi == 0 +- 0.01
+; RUN: render --scene mesh
+; CHECK: workload.mismatched_pixels == 0
+; CHECK: workload.ticks_per_pixel == 17.09 +- 0.01
+; CHECK: workload.stalls_per_pixel.branch_mispredict == 2.12 +- 0.01
 %include "span_contract.inc"
 %include "tiled_texture.inc"
 

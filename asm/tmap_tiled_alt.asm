@@ -15,6 +15,15 @@
 ; Prediction, all data in L1 (P5-TIMING.md): 6 clocks per pixel in either direction, the
 ; pairs of tmap_tiled.asm (dec edi pairs as inc edi does). The right-to-left setup adds
 ; two IMULs (9 clocks each, not pairable, 11) per odd row. The seed gives no code.
+;
+; Expectations for `p5sim check` (tools/test runs them):
+; RUN: analyze
+; CHECK: summary.ticks_per_iteration == 6 +- 0
+; CHECK: summary.stalls.agi == 0 +- 0.01
+; RUN: render --scene mesh
+; CHECK: workload.mismatched_pixels == 0
+; CHECK: workload.ticks_per_pixel == 22.68 +- 0.01
+; CHECK: workload.stalls_per_pixel.multi_cycle == 3.51 +- 0.01
 %include "span_contract.inc"
 %include "tiled_texture.inc"
 

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # End-to-end checks of the p5sim command line: results, error messages and exit codes
-# (0 success, 2 usage or input error, 3 simulation aborted).
+# (0 success, 1 a check failed or pixels differ, 2 usage or input error, 3 simulation
+# aborted).
 set -u
 p5sim="$1"
 dir="$2"
@@ -187,6 +188,43 @@ span_vars 0
 check tiled_alt_draws_even_rows_left_to_right first_write_at "$asm/tmap_tiled_alt.asm" 00600005
 span_vars 1
 check tiled_alt_draws_odd_rows_right_to_left first_write_at "$asm/tmap_tiled_alt.asm" 00600068
+
+# p5sim check: expectations in the asm, exit codes 0, 1, 2, 3 and --update.
+cat >"$scratch/checked.asm" <<'ASM'
+; RUN: analyze --iterations 20
+; CHECK: summary.ticks_per_iteration == 5 +- 0
+; CHECK: summary.stalls.agi >= 1
+start:  mov ecx, 10
+.l:     mov ebx, esi
+        mov eax, [ebx]
+        dec ecx
+        jnz .l
+        ret
+ASM
+expect check_reports_file_line_expected_and_got 1 \
+  'checked.asm:2: error: summary.ticks_per_iteration: expected 5 \+- 0, got 4\.17' '' -- check "$scratch/checked.asm"
+expect check_notes_the_main_stalls_and_their_expectation 1 \
+  'checked.asm:2: note: main stalls per iteration: agi 0\.83 \(expected >= 1, line 3\)' '' -- check "$scratch/checked.asm"
+expect check_counts_passed_and_failed 1 '^0 passed, 2 failed$' '' -- check "$scratch/checked.asm"
+cp "$scratch/checked.asm" "$scratch/updated.asm"
+expect check_update_rewrites_failing_values 0 'updated.asm:3: updated: 1 -> 0\.83' '' -- check --update "$scratch/updated.asm"
+expect check_after_update_passes 0 '^2 passed, 0 failed$' '' -- check "$scratch/updated.asm"
+diff <(sed -n 4,9p "$scratch/checked.asm") <(sed -n 4,9p "$scratch/updated.asm") >/dev/null &&
+  grep -qx '; CHECK: summary.ticks_per_iteration == 4.166666666666667 +- 0' "$scratch/updated.asm" &&
+  grep -qx '; CHECK: summary.stalls.agi >= 0.83' "$scratch/updated.asm" &&
+  { passed=$((passed + 1)); } || { echo "FAIL check_update_keeps_the_rest_of_the_file"; failed=$((failed + 1)); }
+printf '; RUN: analyze\n; CHECK: summary.cycles < 4\nstart: ret\n' >"$scratch/broken_check.asm"
+expect check_broken_line_is_an_input_error 2 "broken_check.asm:2: error: unknown operator '<'" '' -- check "$scratch/broken_check.asm"
+printf '; RUN: analyze --strict-memory\n; CHECK: summary.cycles >= 0\nstart: mov eax, [0x12345678]\n ret\n' >"$scratch/faults.asm"
+expect check_aborted_run_exits_3 3 'faults.asm:1: error: the RUN line failed \(exit code 3\)' '' -- check "$scratch/faults.asm"
+expect check_without_run_lines 2 'no .; RUN:. lines' '' -- check "$dir/add.asm"
+# A loop made slower on purpose (a 10-clock multiply where al is dead) draws the same
+# pixels; its check names the file and line of the cycle figure.
+sed 's/^\(        mov     \[edi\], al .*\)$/\1\n        imul    eax, eax/' "$asm/tmap_6tick.asm" >"$scratch/tmap_6tick_slow.asm"
+expect check_catches_a_slower_loop 1 'tmap_6tick_slow.asm:[0-9]+: error: summary.ticks_per_iteration: expected 6 \+- 0, got 1[0-9]' '' -- \
+  check "$scratch/tmap_6tick_slow.asm"
+expect check_catches_a_broken_loops_pixels 1 'tmap_6tick_broken.asm:[0-9]+: error: workload.mismatched_pixels: expected 0 \+- 0, got [1-9]' '' -- \
+  check "$scratch/tmap_6tick_broken.asm"
 
 expect list_names_everything 0 'quad90 +full-screen quad' '' -- list
 expect list_names_loops 0 'tmap_6tick' '' -- list

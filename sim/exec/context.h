@@ -1,5 +1,6 @@
 #pragma once
 #include <array>
+#include <type_traits>
 
 #include "decode/insn.h"
 #include "exec/cpu_state.h"
@@ -169,7 +170,7 @@ bool reads_ok(const Context& c) {
 // Calls body(dst, src) with the accessors of the instruction's two-operand form, which
 // the decoder fixed (Insn::form), so that each form compiles to a path of its own.
 template <typename Body>
-[[gnu::always_inline]] inline void with_operand_kinds(Context& c, Body&& body) {
+void with_operand_kinds(Context& c, Body&& body) {
   switch (c.in.form) {
     case Form::RR: return body(RegOperand{}, RegOperand{});
     case Form::RM: return body(RegOperand{}, MemOperand{});
@@ -181,11 +182,22 @@ template <typename Body>
 }
 // The same for a one-operand form.
 template <typename Body>
-[[gnu::always_inline]] inline void with_operand_kind(Context& c, Body&& body) {
+void with_operand_kind(Context& c, Body&& body) {
   switch (c.in.form) {
     case Form::R: return body(RegOperand{});
     case Form::M: return body(MemOperand{});
     default: return body(AnyOperand{});
+  }
+}
+
+// Calls body with the operand-size attribute as a constant, so that the masks and sign
+// bits of the flag computation fold away. ALU operands are 1, 2 or 4 bytes.
+template <typename Body>
+void with_operand_size(const Context& c, Body&& body) {
+  switch (c.in.op_size) {
+    case 1: return body(std::integral_constant<unsigned, 1>{});
+    case 2: return body(std::integral_constant<unsigned, 2>{});
+    default: return body(std::integral_constant<unsigned, 4>{});
   }
 }
 

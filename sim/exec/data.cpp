@@ -11,7 +11,7 @@ RegRef accumulator(unsigned size) {
 
 // Writes f(source) to the destination unless the source's read faulted.
 template <typename F>
-[[gnu::always_inline]] inline void transfer(Context& c, F f) {
+void transfer(Context& c, F f) {
   with_operand_kinds(c, [&](auto dst, auto src) {
     using Dst = decltype(dst);
     using Src = decltype(src);
@@ -22,9 +22,10 @@ template <typename F>
 
 }  // namespace
 
-void exec_Mov(Context& c) { transfer(c, [](uint32_t v) { return v; }); }
-void exec_Movzx(Context& c) { transfer(c, [](uint32_t v) { return v; }); }
-void exec_Movsx(Context& c) {
+// Flattened as the ALU bodies are (alu.cpp).
+[[gnu::flatten]] void exec_Mov(Context& c) { transfer(c, [](uint32_t v) { return v; }); }
+[[gnu::flatten]] void exec_Movzx(Context& c) { transfer(c, [](uint32_t v) { return v; }); }
+[[gnu::flatten]] void exec_Movsx(Context& c) {
   transfer(c, [&](uint32_t v) {
     return static_cast<uint32_t>(sign_extend(v, c.in.operand(1).size));
   });

@@ -64,6 +64,8 @@ foreach(asm_file ${P5SIM_CHECKED_ASM})
   set_tests_properties(check_${asm_name} PROPERTIES LABELS check)
 endforeach()
 
-# The outputs embedded in docs/pairing.md, rerun from the source tree.
-add_test(NAME pairing_doc COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/pairing_doc_test.sh
-         $<TARGET_FILE:p5sim> ${CMAKE_SOURCE_DIR})
+# The outputs embedded in the docs, rerun from the source tree.
+foreach(doc pairing json ci)
+  add_test(NAME ${doc}_doc COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_outputs_test.sh
+           $<TARGET_FILE:p5sim> ${CMAKE_SOURCE_DIR} docs/${doc}.md)
+endforeach()

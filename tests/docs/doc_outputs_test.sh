@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# The outputs embedded in docs/pairing.md: every block after a comment
-# `<!-- output: ARGS -->` must be what `p5sim ARGS` prints, run from the source tree.
-# P5SIM_UPDATE_DOCS=1 rewrites the blocks in place (review the diff).
+# The outputs embedded in a document (docs/pairing.md, docs/json.md): every block after a
+# comment `<!-- output: ARGS -->` must be what `p5sim ARGS` prints, run from the source
+# tree. P5SIM_UPDATE_DOCS=1 rewrites the blocks in place (review the diff).
+# Usage: doc_outputs_test.sh P5SIM SOURCE_DIR DOC (DOC relative to SOURCE_DIR)
 set -u
 p5sim="$1"
 root="$2"
-doc="docs/pairing.md"
+doc="$3"
 cd "$root" || exit 2
 mapfile -t lines <"$doc"
 fence='```'

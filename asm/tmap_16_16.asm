@@ -17,14 +17,27 @@
 ;   mov [edi],al    | inc edi                            -> 1
 ;   dec ebp         | jnz .inner                         -> 1  (3.6)
 ;
-; Expectations for `p5sim check` (tools/test runs them):
-; RUN: analyze
-; CHECK: summary.ticks_per_iteration == 9 +- 0
+; Expectations for `p5sim check` (tools/test runs them): all data in L1 (the figure
+; derived above), then with the p54c-120 memory system.
+; RUN: analyze --perfect-dcache
+; CHECK: summary.ticks_per_iteration == 9.133333333333333 +- 0
 ; CHECK: summary.stalls.agi == 1 +- 0.01
 ; CHECK: summary.stalls.multi_cycle == 1 +- 0.01
+; CHECK: summary.stalls.bank == 0.13 +- 0.01
+; RUN: analyze
+; CHECK: summary.ticks_per_iteration == 20.60 +- 0.01
+; CHECK: summary.stalls.dcache == 11.47 +- 0.01
+; CHECK: summary.stalls.agi == 1 +- 0.01
+; CHECK: summary.stalls.multi_cycle == 1 +- 0.01
+; RUN: render --scene mesh --perfect-dcache
+; CHECK: workload.mismatched_pixels == 0
+; CHECK: workload.ticks_per_pixel == 14.20 +- 0.01
+; CHECK: workload.stalls_per_pixel.branch_mispredict == 2.38 +- 0.01
+; CHECK: workload.stalls_per_pixel.multi_cycle == 1.39 +- 0.01
 ; RUN: render --scene mesh
 ; CHECK: workload.mismatched_pixels == 0
-; CHECK: workload.ticks_per_pixel == 14.09 +- 0.01
+; CHECK: workload.ticks_per_pixel == 17.75 +- 0.01
+; CHECK: workload.stalls_per_pixel.dcache == 3.55 +- 0.01
 ; CHECK: workload.stalls_per_pixel.branch_mispredict == 2.38 +- 0.01
 %include "span_contract.inc"
 

@@ -21,14 +21,25 @@
 ;   dec esi        | jnz .inner                          -> 1  (a flag writer pairs with
 ;                                                              a Jcc reading it, 3.6)
 ;
-; Expectations for `p5sim check` (tools/test runs them):
-; RUN: analyze
+; Expectations for `p5sim check` (tools/test runs them): all data in L1 (the figure
+; derived above), then with the p54c-120 memory system.
+; RUN: analyze --perfect-dcache
 ; CHECK: summary.ticks_per_iteration == 4 +- 0
 ; CHECK: summary.stalls.agi == 0 +- 0.01
-; RUN: render --scene mesh
+; RUN: analyze
+; CHECK: summary.ticks_per_iteration == 19.78 +- 0.01
+; CHECK: summary.stalls.dcache == 14.84 +- 0.01
+; CHECK: summary.stalls.write_buffer == 0.93 +- 0.01
+; RUN: render --scene mesh --perfect-dcache
 ; CHECK: workload.mismatched_pixels == 0
 ; CHECK: workload.ticks_per_pixel == 21.99 +- 0.01
 ; CHECK: workload.stalls_per_pixel.multi_cycle == 6.65 +- 0.01
+; CHECK: workload.stalls_per_pixel.branch_mispredict == 2.38 +- 0.01
+; RUN: render --scene mesh
+; CHECK: workload.mismatched_pixels == 0
+; CHECK: workload.ticks_per_pixel == 26.09 +- 0.01
+; CHECK: workload.stalls_per_pixel.multi_cycle == 6.65 +- 0.01
+; CHECK: workload.stalls_per_pixel.dcache == 3.71 +- 0.01
 %include "span_contract.inc"
 
 start:  ONE_SCANLINE

@@ -18,13 +18,24 @@
 ;   jnz .inner alone in U                                -> 1
 ; No AGI: ebx is last written by adc bh,ah two slots before the next mov al,[ebx].
 ;
-; Expectations for `p5sim check` (tools/test runs them):
-; RUN: analyze
+; Expectations for `p5sim check` (tools/test runs them): all data in L1 (the figure
+; derived above), then with the p54c-120 memory system.
+; RUN: analyze --perfect-dcache
 ; CHECK: summary.ticks_per_iteration == 5 +- 0
 ; CHECK: summary.stalls.agi == 0 +- 0.01
-; RUN: render --scene mesh
+; RUN: analyze
+; CHECK: summary.ticks_per_iteration == 19.79 +- 0.01
+; CHECK: summary.stalls.dcache == 14.56 +- 0.01
+; CHECK: summary.stalls.write_buffer == 0.23 +- 0.01
+; RUN: render --scene mesh --perfect-dcache
 ; CHECK: workload.mismatched_pixels == 0
 ; CHECK: workload.ticks_per_pixel == 11.29 +- 0.01
+; CHECK: workload.stalls_per_pixel.branch_mispredict == 2.01 +- 0.01
+; CHECK: workload.stalls_per_pixel.btb_misapplied == 0.76 +- 0.01
+; RUN: render --scene mesh
+; CHECK: workload.mismatched_pixels == 0
+; CHECK: workload.ticks_per_pixel == 15.13 +- 0.01
+; CHECK: workload.stalls_per_pixel.dcache == 3.70 +- 0.01
 ; CHECK: workload.stalls_per_pixel.branch_mispredict == 2.01 +- 0.01
 %include "span_contract.inc"
 

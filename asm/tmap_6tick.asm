@@ -16,14 +16,25 @@
 ;   jnz .inner alone in U (the pair before it is full)   -> 1  (1.9, 2.3)
 ; No AGI: ebx is written two slots before the next mov al,[ebx]. The seed agrees.
 ;
-; Expectations for `p5sim check` (tools/test runs them):
-; RUN: analyze
+; Expectations for `p5sim check` (tools/test runs them): all data in L1 (the figure
+; derived above), then with the p54c-120 memory system.
+; RUN: analyze --perfect-dcache
 ; CHECK: summary.ticks_per_iteration == 6 +- 0
 ; CHECK: summary.stalls.agi == 0 +- 0.01
 ; CHECK: summary.stalls.multi_cycle == 1 +- 0.01
-; RUN: render --scene mesh
+; RUN: analyze
+; CHECK: summary.ticks_per_iteration == 19.51 +- 0.01
+; CHECK: summary.stalls.dcache == 13.51 +- 0.01
+; CHECK: summary.stalls.multi_cycle == 1 +- 0.01
+; RUN: render --scene mesh --perfect-dcache
 ; CHECK: workload.mismatched_pixels == 0
 ; CHECK: workload.ticks_per_pixel == 11.90 +- 0.01
+; CHECK: workload.stalls_per_pixel.branch_mispredict == 2.01 +- 0.01
+; CHECK: workload.stalls_per_pixel.multi_cycle == 1.39 +- 0.01
+; RUN: render --scene mesh
+; CHECK: workload.mismatched_pixels == 0
+; CHECK: workload.ticks_per_pixel == 15.50 +- 0.01
+; CHECK: workload.stalls_per_pixel.dcache == 3.58 +- 0.01
 ; CHECK: workload.stalls_per_pixel.branch_mispredict == 2.01 +- 0.01
 %include "span_contract.inc"
 

@@ -45,15 +45,27 @@
 ;   jb .line alone (the pair before it is full)          -> 1
 ; 4 + 5 + 31 x 4 + 4 + 2 + 1 = 140.
 ;
-; Expectations for `p5sim check` (tools/test runs them):
-; RUN: analyze
+; Expectations for `p5sim check` (tools/test runs them): all data in L1 (the figure
+; derived above), then with the p54c-120 memory system.
+; RUN: analyze --perfect-dcache
 ; CHECK: summary.ticks_per_iteration == 140 +- 0
 ; CHECK: summary.stalls.agi == 0 +- 0.01
 ; CHECK: summary.stalls.branch_mispredict == 4 +- 0.01
 ; CHECK: summary.stalls.multi_cycle == 2 +- 0.01
-; RUN: render --scene mesh
+; RUN: analyze
+; CHECK: summary.ticks_per_iteration == 322.34 +- 0.01
+; CHECK: summary.stalls.dcache == 182.34 +- 0.01
+; CHECK: summary.stalls.branch_mispredict == 4 +- 0.01
+; CHECK: summary.stalls.multi_cycle == 2 +- 0.01
+; RUN: render --scene mesh --perfect-dcache
 ; CHECK: workload.mismatched_pixels == 0
 ; CHECK: workload.ticks_per_pixel == 14.23 +- 0.01
+; CHECK: workload.stalls_per_pixel.branch_mispredict == 1.87 +- 0.01
+; CHECK: workload.stalls_per_pixel.multi_cycle == 1.22 +- 0.01
+; RUN: render --scene mesh
+; CHECK: workload.mismatched_pixels == 0
+; CHECK: workload.ticks_per_pixel == 19.86 +- 0.01
+; CHECK: workload.stalls_per_pixel.dcache == 5.62 +- 0.01
 ; CHECK: workload.stalls_per_pixel.branch_mispredict == 1.87 +- 0.01
 %include "span_contract.inc"
 

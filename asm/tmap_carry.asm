@@ -17,14 +17,27 @@
 ;   jnz .inner alone in U                                -> 1
 ; No AGI: bh is written three slots before the next mov al,[ebx].
 ;
-; Expectations for `p5sim check` (tools/test runs them):
-; RUN: analyze
-; CHECK: summary.ticks_per_iteration == 7 +- 0
+; Expectations for `p5sim check` (tools/test runs them): all data in L1 (the figure
+; derived above), then with the p54c-120 memory system.
+; RUN: analyze --perfect-dcache
+; CHECK: summary.ticks_per_iteration == 7.133333333333334 +- 0
 ; CHECK: summary.stalls.agi == 0 +- 0.01
 ; CHECK: summary.stalls.multi_cycle == 2 +- 0.01
+; CHECK: summary.stalls.bank == 0.13 +- 0.01
+; RUN: analyze
+; CHECK: summary.ticks_per_iteration == 20.02 +- 0.01
+; CHECK: summary.stalls.dcache == 12.89 +- 0.01
+; CHECK: summary.stalls.multi_cycle == 2 +- 0.01
+; CHECK: summary.stalls.bank == 0.13 +- 0.01
+; RUN: render --scene mesh --perfect-dcache
+; CHECK: workload.mismatched_pixels == 0
+; CHECK: workload.ticks_per_pixel == 13.08 +- 0.01
+; CHECK: workload.stalls_per_pixel.multi_cycle == 2.39 +- 0.01
+; CHECK: workload.stalls_per_pixel.branch_mispredict == 2.01 +- 0.01
 ; RUN: render --scene mesh
 ; CHECK: workload.mismatched_pixels == 0
-; CHECK: workload.ticks_per_pixel == 12.90 +- 0.01
+; CHECK: workload.ticks_per_pixel == 16.73 +- 0.01
+; CHECK: workload.stalls_per_pixel.dcache == 3.66 +- 0.01
 ; CHECK: workload.stalls_per_pixel.multi_cycle == 2.39 +- 0.01
 %include "span_contract.inc"
 

@@ -40,14 +40,25 @@
 ; Head and tail pixels take 6 clocks each (mov al,[ebx] | mov bl,ch; mov bh,dh | add
 ; ecx,esi; add edx,ebp | mov [edi],al; inc edi; cmp edi,[esp] | je 2).
 ;
-; Expectations for `p5sim check` (tools/test runs them):
-; RUN: analyze
+; Expectations for `p5sim check` (tools/test runs them): all data in L1 (the figure
+; derived above), then with the p54c-120 memory system.
+; RUN: analyze --perfect-dcache
 ; CHECK: summary.ticks_per_iteration == 15 +- 0
 ; CHECK: summary.stalls.agi == 0 +- 0.01
 ; CHECK: summary.stalls.multi_cycle == 1 +- 0.01
+; RUN: analyze
+; CHECK: summary.ticks_per_iteration == 61 +- 0.01
+; CHECK: summary.stalls.dcache == 46 +- 0.01
+; CHECK: summary.stalls.multi_cycle == 1 +- 0.01
+; RUN: render --scene mesh --perfect-dcache
+; CHECK: workload.mismatched_pixels == 0
+; CHECK: workload.ticks_per_pixel == 22.36 +- 0.01
+; CHECK: workload.stalls_per_pixel.branch_mispredict == 2.65 +- 0.01
+; CHECK: workload.stalls_per_pixel.multi_cycle == 2.34 +- 0.01
 ; RUN: render --scene mesh
 ; CHECK: workload.mismatched_pixels == 0
-; CHECK: workload.ticks_per_pixel == 22.35 +- 0.01
+; CHECK: workload.ticks_per_pixel == 25.91 +- 0.01
+; CHECK: workload.stalls_per_pixel.dcache == 3.55 +- 0.01
 ; CHECK: workload.stalls_per_pixel.branch_mispredict == 2.65 +- 0.01
 %include "span_contract.inc"
 

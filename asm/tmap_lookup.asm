@@ -20,13 +20,26 @@
 ;   jnz .inner alone in U                                -> 1
 ; No AGI: ebx and edx are written two slots before their next use as addresses.
 ;
-; Expectations for `p5sim check` (tools/test runs them):
-; RUN: analyze
-; CHECK: summary.ticks_per_iteration == 4 +- 0
+; Expectations for `p5sim check` (tools/test runs them): all data in L1 (the figure
+; derived above), then with the p54c-120 memory system.
+; RUN: analyze --perfect-dcache
+; CHECK: summary.ticks_per_iteration == 4.111111111111111 +- 0
 ; CHECK: summary.stalls.agi == 0 +- 0.01
+; CHECK: summary.stalls.bank == 0.11 +- 0.01
+; RUN: analyze
+; CHECK: summary.ticks_per_iteration == 24.24 +- 0.01
+; CHECK: summary.stalls.dcache == 19.64 +- 0.01
+; CHECK: summary.stalls.write_buffer == 0.49 +- 0.01
+; CHECK: summary.stalls.bank == 0.11 +- 0.01
+; RUN: render --scene mesh --perfect-dcache
+; CHECK: workload.mismatched_pixels == 0
+; CHECK: workload.ticks_per_pixel == 10.10 +- 0.01
+; CHECK: workload.stalls_per_pixel.branch_mispredict == 2.10 +- 0.01
+; CHECK: workload.stalls_per_pixel.btb_misapplied == 0.76 +- 0.01
 ; RUN: render --scene mesh
 ; CHECK: workload.mismatched_pixels == 0
-; CHECK: workload.ticks_per_pixel == 9.98 +- 0.01
+; CHECK: workload.ticks_per_pixel == 14.12 +- 0.01
+; CHECK: workload.stalls_per_pixel.dcache == 3.68 +- 0.01
 ; CHECK: workload.stalls_per_pixel.branch_mispredict == 2.10 +- 0.01
 %include "span_contract.inc"
 

@@ -33,13 +33,25 @@
 ;   dec ebp          | jnz .inner                        -> 1  (flags exception 2, 3.6)
 ; No AGI: every address register is written at least two slots before its use.
 ;
-; Expectations for `p5sim check` (tools/test runs them):
-; RUN: analyze
-; CHECK: summary.ticks_per_iteration == 8 +- 0
+; Expectations for `p5sim check` (tools/test runs them): all data in L1 (the figure
+; derived above), then with the p54c-120 memory system.
+; RUN: analyze --perfect-dcache
+; CHECK: summary.ticks_per_iteration == 8.488888888888889 +- 0
 ; CHECK: summary.stalls.agi == 0 +- 0.01
+; CHECK: summary.stalls.bank == 0.49 +- 0.01
+; RUN: analyze
+; CHECK: summary.ticks_per_iteration == 79.29 +- 0.01
+; CHECK: summary.stalls.dcache == 70.80 +- 0.01
+; CHECK: summary.stalls.bank == 0.49 +- 0.01
+; RUN: render --scene mesh --perfect-dcache
+; CHECK: workload.mismatched_pixels == 0
+; CHECK: workload.ticks_per_pixel == 12.67 +- 0.01
+; CHECK: workload.stalls_per_pixel.branch_mispredict == 3.07 +- 0.01
+; CHECK: workload.stalls_per_pixel.multi_cycle == 0.78 +- 0.01
 ; RUN: render --scene mesh
 ; CHECK: workload.mismatched_pixels == 0
-; CHECK: workload.ticks_per_pixel == 12.53 +- 0.01
+; CHECK: workload.ticks_per_pixel == 16.67 +- 0.01
+; CHECK: workload.stalls_per_pixel.dcache == 3.67 +- 0.01
 ; CHECK: workload.stalls_per_pixel.branch_mispredict == 3.07 +- 0.01
 %include "span_contract.inc"
 

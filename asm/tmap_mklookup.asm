@@ -9,10 +9,14 @@
 ;   mov [edx],eax  | add edx,4                           -> 1
 ;   dec ebp        | jnz .mklookup                       -> 1  (flags exception 2, 3.6)
 ;
-; Expectations for `p5sim check` (tools/test runs them):
-; RUN: analyze
+; Expectations for `p5sim check` (tools/test runs them): all data in L1 (the figure
+; derived above), then with the p54c-120 memory system.
+; RUN: analyze --perfect-dcache
 ; CHECK: summary.ticks_per_iteration == 4 +- 0
 ; CHECK: summary.stalls.agi == 0 +- 0.01
+; RUN: analyze
+; CHECK: summary.ticks_per_iteration == 8 +- 0.01
+; CHECK: summary.stalls.write_buffer == 4 +- 0.01
 %include "span_contract.inc"
 
 start:  ONE_SCANLINE

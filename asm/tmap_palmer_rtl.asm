@@ -34,14 +34,25 @@
 ;   texture (zero in the simulator). Drawn leftwards, a u growing to the right steps by
 ;   H = 0FFh and carries out of X at almost every pixel, so the texture's last row does it.
 ;
-; Expectations for `p5sim check` (tools/test runs them):
-; RUN: analyze
+; Expectations for `p5sim check` (tools/test runs them): all data in L1 (the figure
+; derived above), then with the p54c-120 memory system.
+; RUN: analyze --perfect-dcache
 ; CHECK: summary.ticks_per_iteration == 4 +- 0
 ; CHECK: summary.stalls.agi == 0 +- 0.01
-; RUN: render --scene mesh
+; RUN: analyze
+; CHECK: summary.ticks_per_iteration == 20.04 +- 0.01
+; CHECK: summary.stalls.dcache == 15.11 +- 0.01
+; CHECK: summary.stalls.write_buffer == 0.93 +- 0.01
+; RUN: render --scene mesh --perfect-dcache
 ; CHECK: workload.mismatched_pixels == 0
 ; CHECK: workload.ticks_per_pixel == 24.73 +- 0.01
 ; CHECK: workload.stalls_per_pixel.multi_cycle == 6.65 +- 0.01
+; CHECK: workload.stalls_per_pixel.branch_mispredict == 2.38 +- 0.01
+; RUN: render --scene mesh
+; CHECK: workload.mismatched_pixels == 0
+; CHECK: workload.ticks_per_pixel == 28.85 +- 0.01
+; CHECK: workload.stalls_per_pixel.multi_cycle == 6.65 +- 0.01
+; CHECK: workload.stalls_per_pixel.dcache == 3.74 +- 0.01
 %include "span_contract.inc"
 %include "palmer_packing.inc"
 

@@ -44,15 +44,28 @@
 ; clocks on a P54C, 10.5) nor the refill of the patched lines: the code cache model comes
 ; later.
 ;
-; Expectations for `p5sim check` (tools/test runs them):
-; RUN: analyze
-; CHECK: summary.ticks_per_iteration == 333 +- 0
+; Expectations for `p5sim check` (tools/test runs them): all data in L1 (the figure
+; derived above), then with the p54c-120 memory system.
+; RUN: analyze --perfect-dcache
+; CHECK: summary.ticks_per_iteration == 377 +- 0
 ; CHECK: summary.stalls.agi == 0 +- 0.01
+; CHECK: summary.stalls.bank == 44 +- 0.01
 ; CHECK: summary.stalls.multi_cycle == 2 +- 0.01
+; RUN: analyze
+; CHECK: summary.ticks_per_iteration == 2570 +- 0.01
+; CHECK: summary.stalls.write_buffer == 2193 +- 0.01
+; CHECK: summary.stalls.bank == 44 +- 0.01
+; CHECK: summary.stalls.multi_cycle == 2 +- 0.01
+; RUN: render --scene mesh --perfect-dcache
+; CHECK: workload.mismatched_pixels == 0
+; CHECK: workload.ticks_per_pixel == 14.72 +- 0.01
+; CHECK: workload.stalls_per_pixel.smc == 4.14 +- 0.01
+; CHECK: workload.stalls_per_pixel.icache == 3.94 +- 0.01
 ; RUN: render --scene mesh
 ; CHECK: workload.mismatched_pixels == 0
-; CHECK: workload.ticks_per_pixel == 6.47 +- 0.01
-; CHECK: workload.stalls_per_pixel.branch_mispredict == 1.16 +- 0.01
+; CHECK: workload.ticks_per_pixel == 20.82 +- 0.01
+; CHECK: workload.stalls_per_pixel.icache == 4.21 +- 0.01
+; CHECK: workload.stalls_per_pixel.smc == 4.14 +- 0.01
 %include "span_contract.inc"
 
 PIXELS          equ 320                 ; the widest scanline

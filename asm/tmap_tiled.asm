@@ -29,13 +29,24 @@
 ; three dependent steps (mov, and, shr) and the load a fourth, so no pixel can take
 ; fewer than 5 clocks; the 11 instructions fill 6.
 ;
-; Expectations for `p5sim check` (tools/test runs them):
-; RUN: analyze
+; Expectations for `p5sim check` (tools/test runs them): all data in L1 (the figure
+; derived above), then with the p54c-120 memory system.
+; RUN: analyze --perfect-dcache
 ; CHECK: summary.ticks_per_iteration == 6 +- 0
 ; CHECK: summary.stalls.agi == 0 +- 0.01
+; RUN: analyze
+; CHECK: summary.ticks_per_iteration == 15.19 +- 0.01
+; CHECK: summary.stalls.dcache == 8.50 +- 0.01
+; CHECK: summary.stalls.write_buffer == 0.69 +- 0.01
+; RUN: render --scene mesh --perfect-dcache
+; CHECK: workload.mismatched_pixels == 0
+; CHECK: workload.ticks_per_pixel == 17.13 +- 0.01
+; CHECK: workload.stalls_per_pixel.branch_mispredict == 2.12 +- 0.01
+; CHECK: workload.stalls_per_pixel.btb_misapplied == 0.76 +- 0.01
 ; RUN: render --scene mesh
 ; CHECK: workload.mismatched_pixels == 0
-; CHECK: workload.ticks_per_pixel == 17.09 +- 0.01
+; CHECK: workload.ticks_per_pixel == 21.27 +- 0.01
+; CHECK: workload.stalls_per_pixel.dcache == 4.12 +- 0.01
 ; CHECK: workload.stalls_per_pixel.branch_mispredict == 2.12 +- 0.01
 %include "span_contract.inc"
 %include "tiled_texture.inc"

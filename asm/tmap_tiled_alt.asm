@@ -16,13 +16,24 @@
 ; pairs of tmap_tiled.asm (dec edi pairs as inc edi does). The right-to-left setup adds
 ; two IMULs (9 clocks each, not pairable, 11) per odd row. The seed gives no code.
 ;
-; Expectations for `p5sim check` (tools/test runs them):
-; RUN: analyze
+; Expectations for `p5sim check` (tools/test runs them): all data in L1 (the figure
+; derived above), then with the p54c-120 memory system.
+; RUN: analyze --perfect-dcache
 ; CHECK: summary.ticks_per_iteration == 6 +- 0
 ; CHECK: summary.stalls.agi == 0 +- 0.01
-; RUN: render --scene mesh
+; RUN: analyze
+; CHECK: summary.ticks_per_iteration == 15.19 +- 0.01
+; CHECK: summary.stalls.dcache == 8.50 +- 0.01
+; CHECK: summary.stalls.write_buffer == 0.69 +- 0.01
+; RUN: render --scene mesh --perfect-dcache
 ; CHECK: workload.mismatched_pixels == 0
 ; CHECK: workload.ticks_per_pixel == 22.68 +- 0.01
+; CHECK: workload.stalls_per_pixel.multi_cycle == 3.51 +- 0.01
+; CHECK: workload.stalls_per_pixel.branch_mispredict == 3.01 +- 0.01
+; RUN: render --scene mesh
+; CHECK: workload.mismatched_pixels == 0
+; CHECK: workload.ticks_per_pixel == 26.79 +- 0.01
+; CHECK: workload.stalls_per_pixel.dcache == 4.10 +- 0.01
 ; CHECK: workload.stalls_per_pixel.multi_cycle == 3.51 +- 0.01
 %include "span_contract.inc"
 %include "tiled_texture.inc"

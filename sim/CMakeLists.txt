@@ -22,7 +22,8 @@ target_link_libraries(p5_driver PUBLIC p5_exec p5_timing p5_report p5_workloads
 add_library(p5_records STATIC timing/stall_reason.cpp timing/pair_verdict.cpp)
 target_link_libraries(p5_records PUBLIC p5_decode)
 
-add_library(p5_timing STATIC timing/pairing.cpp timing/btb.cpp
+add_library(p5_timing STATIC timing/pairing.cpp timing/btb.cpp timing/cache_tags.cpp
+                             timing/memory_hierarchy.cpp
                              timing/pipeline.cpp)
 target_link_libraries(p5_timing PUBLIC p5_exec p5_records)
 

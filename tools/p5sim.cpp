@@ -101,6 +101,7 @@ int run_command(p5::RunOptions options, const std::vector<std::string>& regs,
 
 struct AnalyzeFlags {
   bool pairs = false, timeline = false, bottlenecks = false, ticks_only = false, json = false;
+  bool memory = false;
 };
 
 // One analysis run; a Diag (exit code in `code`) when the input or the run failed.
@@ -173,12 +174,14 @@ int analyze_command(p5::AnalyzeOptions options, const std::vector<std::string>& 
     nlohmann::json doc = p5::analysis_json(a, base.session->code().lines,
                                            parameters_json(*base.session), options.run.machine,
                                            true);
+    doc["memory"] = p5::memory_json(base.session->pipeline().memory().counters());
     if (f.bottlenecks) doc["bottlenecks"] = bottlenecks;
     if (base.error) doc["error"] = {{"message", base.error->message}, {"line", base.error->line}};
     std::cout << doc.dump(2) << "\n";
   } else {
     fmt::print("{} ({} mode)\n\n{}\n{}", options.run.file, base.session->is_loop() ? "loop" : "block",
                p5::summary_text(a), p5::instruction_info_text(a));
+    if (f.memory) fmt::print("\n{}", p5::memory_text(a, base.session->pipeline().memory().counters()));
     if (f.pairs) fmt::print("\n{}", p5::pairs_text(a));
     if (f.timeline) fmt::print("\n{}", p5::timeline_text(a));
     if (f.bottlenecks) {
@@ -208,7 +211,7 @@ int list_command() {
   fmt::print("scenes:\n");
   for (const auto& name : p5::workloads::scene_names())
     fmt::print("  {:<8} {}\n", name, p5::workloads::builtin_scene(name)->description);
-  fmt::print("textures:\n  {}\nmachine presets:\n  p54c     Pentium P54C (the default)\n",
+  fmt::print("textures:\n  {}\nmachine presets:\n  p54c-120  Pentium P54C at 120 MHz with 256 KiB L2, as in fatmap.txt sections 19-20 (the default)\n",
              fmt::join(p5::workloads::texture_names(), ", "));
   return kExitOk;
 }
@@ -237,8 +240,8 @@ int main(int argc, char** argv) {
   p5::AnalyzeOptions analyze;
   std::vector<std::string> a_regs, a_mems;
   AnalyzeFlags a_flags;
-  std::string cpu = "p54c";
-  bool perfect_btb = false, no_agi = false, no_pairing = false, perfect_dcache = false;
+  std::string cpu = "p54c-120";
+  bool perfect_btb = false, no_agi = false, no_pairing = false, perfect_dcache = false, perfect_icache = false;
   auto* an = app.add_subcommand("analyze", "predict the timing of a loop or block");
   an->add_option("file", analyze.run.file, "NASM source")->required();
   an->add_option("--entry", analyze.run.entry, "label to start at (default: start)");
@@ -250,12 +253,14 @@ int main(int argc, char** argv) {
   an->add_option("--timeline-max-iterations", analyze.timeline_iterations,
                  "iterations shown by --timeline and in --json (default 16)");
   an->add_option("--max-steps", analyze.run.max_steps, "stop with an error after this many steps");
-  an->add_option("--cpu", cpu, "machine preset")->check(CLI::IsMember({"p54c"}));
+  an->add_option("--cpu", cpu, "machine preset (p54c-120)")->check(CLI::IsMember({"p54c-120"}));
   an->add_flag("--strict-memory", analyze.run.strict_memory, "fault on unmapped memory");
   an->add_flag("--perfect-btb", perfect_btb, "every branch predicted right");
   an->add_flag("--no-agi", no_agi, "address generation interlocks cost nothing");
   an->add_flag("--no-pairing", no_pairing, "never pair (what pairing buys)");
-  an->add_flag("--perfect-dcache", perfect_dcache, "every data access hits L1 (the model has no caches yet)");
+  an->add_flag("--perfect-dcache", perfect_dcache, "every data access hits L1, writes drain at once");
+  an->add_flag("--perfect-icache", perfect_icache, "every code fetch hits the code cache");
+  an->add_flag("--memory", a_flags.memory, "per instruction: accesses, L1 misses and the clocks memory cost");
   an->add_flag("--pairs", a_flags.pairs, "one row per issue clock of a steady iteration");
   an->add_flag("--timeline", a_flags.timeline, "cycle grid of the first iterations");
   an->add_flag("--bottlenecks", a_flags.bottlenecks, "rerun with each effect free");
@@ -275,6 +280,7 @@ int main(int argc, char** argv) {
   rc->add_option("--out", rf.out_dir, "with several loops: write LOOP.png and LOOP-heatmap.png here");
   rc->add_flag("--prestep", rf.prestep, "pre-step u and v (fatmap section 15)");
   rc->add_flag("--pursey", rf.pursey, "Mark Pursey's delta formula (section 8)");
+  rc->add_flag("--perfect-dcache", rf.perfect_dcache, "every data access hits L1, writes drain at once");
   rc->add_flag("--json", rf.json, "the report as JSON");
 
   p5::cli::CheckFlags cf;
@@ -299,6 +305,7 @@ int main(int argc, char** argv) {
     analyze.run.machine.agi = !no_agi;
     analyze.run.machine.pairing = !no_pairing;
     analyze.run.machine.perfect_dcache = perfect_dcache;
+    analyze.run.machine.perfect_icache = perfect_icache;
     return analyze_command(analyze, a_regs, a_mems, a_flags);
   }
   return kExitInput;

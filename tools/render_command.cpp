@@ -73,6 +73,7 @@ int prepare(const RenderFlags& f, Inputs& in) {
     in.palette = std::get<wl::PalettedTexture>(png).palette;
   }
   o.raster.prestep = f.prestep;
+  o.machine.perfect_dcache = f.perfect_dcache;
   if (f.pursey) o.raster.formula = wl::DeltaFormula::Pursey;
   return kExitOk;
 }

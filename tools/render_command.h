@@ -15,7 +15,7 @@ struct RenderFlags {
   std::string scene = "quad0", texture = "xor", png, heatmap, out_dir;
   std::vector<double> rotate;
   double distance = 3;
-  bool json = false, prestep = false, pursey = false;
+  bool json = false, prestep = false, pursey = false, perfect_dcache = false;
 };
 
 // `p5sim render`: one loop in detail, or several as one table.

@@ -1,6 +1,6 @@
 ; AGI (P5-TIMING 6.1): an address register written in the previous clock delays the
 ; instruction (and its pair) by one clock.
-; RUN: analyze --iterations 20
+; RUN: analyze --iterations 20 --perfect-dcache --perfect-icache
 ; CHECK: summary.ticks_per_iteration == 4
 ; CHECK: summary.stalls.agi == 1
 start:  mov ecx, 1000

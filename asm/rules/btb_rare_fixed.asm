@@ -1,6 +1,6 @@
 ; No entry = not taken (P5-TIMING 8.3): the test inverted, the branch taken 7 in 8; its
 ; one not-taken run costs a single misprediction (state 3 -> 2 still predicts taken).
-; RUN: analyze --iterations 40 --warmup 8
+; RUN: analyze --iterations 40 --warmup 8 --perfect-dcache --perfect-icache
 ; CHECK: summary.ticks_per_iteration == 4.59 +- 0.01
 ; CHECK: summary.stalls.branch_mispredict == 0.59 +- 0.01
 ; CHECK: summary.stalls.btb_misapplied == 0

@@ -1,5 +1,5 @@
 ; Displacement + immediate (P5-TIMING 3.10): the constant in a register, loaded once.
-; RUN: analyze --iterations 20
+; RUN: analyze --iterations 20 --perfect-dcache --perfect-icache
 ; CHECK: summary.ticks_per_iteration == 3
 start:  mov ecx, 1000
         mov edi, 0x510000

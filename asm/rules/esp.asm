@@ -1,6 +1,6 @@
 ; ESP exception (P5-TIMING 3.8, 6.5): an explicit ESP write is an ordinary register
 ; write: the stores after SUB ESP are RAWs, and their addresses wait for an AGI.
-; RUN: analyze --iterations 20
+; RUN: analyze --iterations 20 --perfect-dcache --perfect-icache
 ; CHECK: summary.ticks_per_iteration == 9
 ; CHECK: summary.stalls.agi == 1
 ; CHECK: summary.stalls.multi_cycle == 1

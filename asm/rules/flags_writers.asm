@@ -1,6 +1,6 @@
 ; Flag exception 1 (P5-TIMING 3.5): two flag writers may pair, but only the flags are
 ; excepted: a sum in one register is a chain of RAWs.
-; RUN: analyze --iterations 20
+; RUN: analyze --iterations 20 --perfect-dcache --perfect-icache
 ; CHECK: summary.ticks_per_iteration == 5
 ; CHECK: summary.stalls.multi_cycle == 2
 start:  mov ecx, 1000

@@ -1,6 +1,6 @@
 ; Imperfect pairing (P5-TIMING 4.1, 4.2): two read/modify/write instructions pair in
 ; 5 clocks, two more than either alone.
-; RUN: analyze --iterations 20
+; RUN: analyze --iterations 20 --perfect-dcache --perfect-icache
 ; CHECK: summary.ticks_per_iteration == 7
 ; CHECK: summary.stalls.imperfect_pair == 2
 ; CHECK: summary.stalls.multi_cycle == 2

@@ -1,5 +1,5 @@
 ; Imperfect pairing (P5-TIMING 4.2, 5.1): load, add and store as 1-clock pairs.
-; RUN: analyze --iterations 20
+; RUN: analyze --iterations 20 --perfect-dcache --perfect-icache
 ; CHECK: summary.ticks_per_iteration == 5
 ; CHECK: summary.stalls.imperfect_pair == 0
 ; CHECK: summary.stalls.multi_cycle == 0

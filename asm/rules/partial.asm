@@ -1,6 +1,6 @@
 ; Partial registers (P5-TIMING 3.4): BL and BH are both EBX for RAW/WAW. fatmap's
 ; 6-tick loop with its instructions in the order one would first write them.
-; RUN: analyze --iterations 20
+; RUN: analyze --iterations 20 --perfect-dcache --perfect-icache
 ; CHECK: summary.ticks_per_iteration == 8
 ; CHECK: summary.stalls.agi == 1
 ; CHECK: summary.stalls.multi_cycle == 1

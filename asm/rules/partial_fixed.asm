@@ -1,6 +1,6 @@
 ; Partial registers (P5-TIMING 3.4, 3.3): fatmap's order: each byte write of EBX pairs
 ; with an instruction that does not touch EBX; MOV AL,[EBX] / MOV BL,CH is a WAR.
-; RUN: analyze --iterations 20
+; RUN: analyze --iterations 20 --perfect-dcache --perfect-icache
 ; CHECK: summary.ticks_per_iteration == 6
 ; CHECK: summary.stalls.agi == 0
 ; CHECK: summary.stalls.multi_cycle == 1

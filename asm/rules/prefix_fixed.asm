@@ -1,5 +1,5 @@
 ; Prefixes (P5-TIMING 7.1): two words at a time as one dword, no prefix.
-; RUN: analyze --iterations 20
+; RUN: analyze --iterations 20 --perfect-dcache --perfect-icache
 ; CHECK: summary.ticks_per_iteration == 3
 ; CHECK: summary.stalls.prefix == 0
 start:  mov ecx, 500

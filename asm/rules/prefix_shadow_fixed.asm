@@ -1,6 +1,6 @@
 ; Prefix shadowing (P5-TIMING 7.2, 15.8): the same instructions, the 2-clock pair just
 ; before ADD AX: its second clock hides the 66h decode clock.
-; RUN: analyze --iterations 20
+; RUN: analyze --iterations 20 --perfect-dcache --perfect-icache
 ; CHECK: summary.ticks_per_iteration == 7
 ; CHECK: summary.stalls.multi_cycle == 2
 ; CHECK: summary.stalls.prefix == 0

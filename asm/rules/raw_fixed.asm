@@ -1,5 +1,5 @@
 ; RAW (P5-TIMING 3.1): independent pointer updates between the dependent steps.
-; RUN: analyze --iterations 20
+; RUN: analyze --iterations 20 --perfect-dcache --perfect-icache
 ; CHECK: summary.ticks_per_iteration == 4
 start:  mov ecx, 1000
         mov esi, 0x500000

@@ -1,6 +1,6 @@
 ; WAW (P5-TIMING 3.2, 3.4): two instructions writing the same register do not pair;
 ; XOR EAX then MOV AL both write EAX.
-; RUN: analyze --iterations 20
+; RUN: analyze --iterations 20 --perfect-dcache --perfect-icache
 ; CHECK: summary.ticks_per_iteration == 6
 start:  mov ecx, 1000
         mov esi, 0x500000

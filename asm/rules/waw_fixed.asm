@@ -1,6 +1,6 @@
 ; WAW (P5-TIMING 3.2, 5.1): the upper bytes are cleared once, before the loop; the byte
 ; loads then pair with each other.
-; RUN: analyze --iterations 20
+; RUN: analyze --iterations 20 --perfect-dcache --perfect-icache
 ; CHECK: summary.ticks_per_iteration == 4
 start:  mov ecx, 1000
         mov esi, 0x500000

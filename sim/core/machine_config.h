@@ -44,10 +44,41 @@ struct MachineConfig {
   uint8_t other_mispredict = 3;  // JMP/CALL/RET/indirect/LOOP [8.11, 15.1, AFIT note e]
   uint8_t misapplied_penalty = 3;  // a BTB entry predicting a non-branch pair [8.7]
 
-  // --- Data cache (the memory model comes later; every access hits until then) ---
+  // --- Memory (sections 4.3-4.5, 9, 10), the Pentium 120 of seed sections 19-20 ---
+  // --perfect-dcache: every data access hits L1 and writes drain at once (what the
+  // loops' stated figures assume); banks and misalignment still apply.
   bool perfect_dcache = false;
+  // Every code fetch hits the code cache (the pipeline rules' tests assume hot code).
+  bool perfect_icache = false;
+  uint32_t line_bytes = 32;  // L1 and L2 lines [9.1, 10.1]
+  uint32_t l1d_bytes = 8192;  // 2-way, 128 sets, LRU, write-back, no write-allocate [9.1, 9.3]
+  uint32_t l1d_ways = 2;
+  uint32_t l1i_bytes = 8192;  // 2-way, LRU [10.1]
+  uint32_t l1i_ways = 2;
+  // The board's second-level cache: 256 KiB on the seed's machine (section 19: "Pentium
+  // 120, L1:8+8k, L2:256k"); direct mapped, as the asynchronous and pipelined-burst L2s
+  // of P5 boards were (an assumption: the seed does not say).
+  uint32_t l2_bytes = 256 * 1024;
+  uint32_t l2_ways = 1;
+  // A line fill into L1 from L2: "exactly 18 clock ticks" (seed section 20, measured with
+  // the time stamp counter on the Pentium 120).
+  uint16_t l2_fill_clocks = 18;
+  // A line fill from RAM (L2 miss): "40-45 clock ticks minimum" (seed section 20).
+  uint16_t ram_fill_clocks = 42;
+  // A write that misses L1 goes to a write buffer, which drains to the bus in this many
+  // clocks: "writing to a byte ... not present in the L1 cache takes 8 clock ticks (no
+  // matter if the byte is present in the L2 cache)" (seed section 19).
+  uint16_t bus_write_clocks = 8;
+  // Writing back a dirty line evicted from L1 occupies the bus like a fill from L2 (a
+  // 32-byte burst to the same L2; an assumption, the sources give no figure).
+  uint16_t writeback_clocks = 18;
+  uint32_t write_buffers = 2;  // one per pipe [9.4]
+  uint8_t bank_conflict_clocks = 1;  // V waits a clock when bits 2-4 match [4.3, 4.4]
+  uint8_t misaligned_clocks = 3;     // "at least 3 extra clocks" [9.8]
+  // Executing code right after writing it: "about 19 clocks on P1" [10.5].
+  uint16_t smc_clocks = 19;
 };
 
-MachineConfig p54c();
+MachineConfig p54c();  // the preset `p54c-120`, the default
 
 }  // namespace p5

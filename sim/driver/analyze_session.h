@@ -31,6 +31,7 @@ class AnalyzeSession {
 
   bool is_loop() const { return loop_branch_.has_value(); }
   const Analysis& analysis() const { return *analysis_; }
+  const Pipeline& pipeline() const { return *pipeline_; }
   const StaticCode& code() const { return code_; }
   const RunSession& session() const { return *session_; }
   RunSession& session() { return *session_; }

@@ -26,6 +26,8 @@ void Analysis::on_slot(const SlotRecord& s) {
     PerInstruction& p = per_insn_[static_cast<size_t>(idx)];
     ++p.executed;
     ++p.in_u;
+    p.accesses += s.accesses[0];
+    p.l1_misses += s.l1_misses[0];
     if (!s.v) {
       ++p.alone;
       ++p.refusals[static_cast<size_t>(s.verdict.rule)];
@@ -39,6 +41,8 @@ void Analysis::on_slot(const SlotRecord& s) {
       PerInstruction& p = per_insn_[static_cast<size_t>(idx)];
       ++p.executed;
       ++p.in_v;
+      p.accesses += s.accesses[1];
+      p.l1_misses += s.l1_misses[1];
     }
     if (s.v_iteration != s.u_iteration) [[unlikely]] end_iteration_at(s.v_iteration, end);
   } else {
@@ -53,6 +57,9 @@ void Analysis::count_stalls(const SlotRecord& s) {
     const StallEntry& e = s.stalls[static_cast<size_t>(i)];
     stalls_total_[static_cast<size_t>(e.reason)] += e.cycles;
     if (steady) stalls_steady_[static_cast<size_t>(e.reason)] += e.cycles;
+    if (e.culprit)
+      if (int idx = index_of(e.culprit->addr); idx >= 0)
+        per_insn_[static_cast<size_t>(idx)].caused[static_cast<size_t>(e.reason)] += e.cycles;
   }
 }
 

@@ -22,10 +22,34 @@ nlohmann::json machine_json(const MachineConfig& m) {
           {"jcc_mispredict_v", m.jcc_mispredict_v},
           {"other_mispredict", m.other_mispredict},
           {"misapplied_penalty", m.misapplied_penalty},
-          {"perfect_dcache", m.perfect_dcache}};
+          {"perfect_dcache", m.perfect_dcache},
+          {"perfect_icache", m.perfect_icache},
+          {"line_bytes", m.line_bytes},
+          {"l1d_bytes", m.l1d_bytes},
+          {"l1d_ways", m.l1d_ways},
+          {"l1i_bytes", m.l1i_bytes},
+          {"l1i_ways", m.l1i_ways},
+          {"l2_bytes", m.l2_bytes},
+          {"l2_ways", m.l2_ways},
+          {"l2_fill_clocks", m.l2_fill_clocks},
+          {"ram_fill_clocks", m.ram_fill_clocks},
+          {"bus_write_clocks", m.bus_write_clocks},
+          {"writeback_clocks", m.writeback_clocks},
+          {"write_buffers", m.write_buffers},
+          {"bank_conflict_clocks", m.bank_conflict_clocks},
+          {"misaligned_clocks", m.misaligned_clocks},
+          {"smc_clocks", m.smc_clocks}};
 }
 
 namespace {
+
+// The clocks an instruction's data accesses cost, by reason.
+nlohmann::json memory_stalls(const Analysis::PerInstruction& p) {
+  nlohmann::json out = nlohmann::json::object();
+  for (StallReason r : {StallReason::Dcache, StallReason::WriteBuffer, StallReason::Bank, StallReason::Misaligned})
+    out[std::string(stall_info(r).key)] = p.caused[static_cast<size_t>(r)];
+  return out;
+}
 
 nlohmann::json record_json(const Analysis& a, const IssueRecord& r) {
   nlohmann::json stalls = nlohmann::json::array();
@@ -51,6 +75,14 @@ nlohmann::json record_json(const Analysis& a, const IssueRecord& r) {
 }
 
 }  // namespace
+
+nlohmann::json memory_json(const MemoryCounters& c) {
+  return {{"l1d_reads", c.reads},         {"l1d_read_misses", c.read_misses},
+          {"l1d_writes", c.writes},       {"l1d_write_misses", c.write_misses},
+          {"l2_hits", c.l2_hits},         {"l2_misses", c.l2_misses},
+          {"writebacks", c.writebacks},   {"misaligned", c.misaligned},
+          {"code_fills", c.code_fills},   {"code_writes", c.code_writes}};
+}
 
 nlohmann::json analysis_json(const Analysis& a, const std::vector<int>& lines,
                              const nlohmann::json& parameters, const MachineConfig& m,
@@ -86,7 +118,10 @@ nlohmann::json analysis_json(const Analysis& a, const std::vector<int>& lines,
                      {"executed", p.executed},
                      {"in_u", p.in_u},
                      {"in_v", p.in_v},
-                     {"not_paired", refusals}});
+                     {"not_paired", refusals},
+                     {"accesses", p.accesses},
+                     {"l1_misses", p.l1_misses},
+                     {"memory_stalls", memory_stalls(p)}});
   }
   nlohmann::json doc = {{"schema", kJsonSchemaVersion},
                         {"p5sim_version", P5SIM_VERSION},

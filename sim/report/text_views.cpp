@@ -7,9 +7,9 @@
 namespace p5 {
 namespace {
 
-bool before_ex(StallReason r) { return r != StallReason::MultiCycle && r != StallReason::ImperfectPair; }
+bool before_ex(StallReason r) { return stall_info(r).stage == StallStage::Front; }
 
-// Stall clocks spent before the slot entered EX (flush, AGI, prefix decode).
+// Stall clocks spent before the slot entered EX (flush, AGI, prefix decode, code fetch).
 uint32_t front_stall_cycles(const IssueRecord& r) {
   uint32_t n = 0;
   for (int i = 0; i < r.stall_count; ++i)
@@ -73,6 +73,38 @@ std::string instruction_info_text(const Analysis& a) {
                        pair_class_name(in.pair), in.clocks, u, v, why, in.text);
   }
   return out;
+}
+
+std::string memory_text(const Analysis& a, const MemoryCounters& c) {
+  constexpr struct {
+    StallReason reason;
+    int width;
+  } kColumns[] = {{StallReason::Dcache, 7}, {StallReason::WriteBuffer, 12}, {StallReason::Bank, 5},
+                  {StallReason::Misaligned, 10}};
+  std::string out = fmt::format("{:>4}  {:>9} {:>9} {:>7}", "idx", "accesses", "L1 misses", "hit %");
+  for (const auto& col : kColumns) out += fmt::format(" {:>{}}", stall_info(col.reason).key, col.width);
+  out += "  asm\n";
+  for (size_t i = 0; i < a.statics().size(); ++i) {
+    const auto& p = a.per_instruction(static_cast<int>(i));
+    if (p.accesses == 0) continue;
+    const double hits = 100.0 * static_cast<double>(p.accesses - p.l1_misses) / static_cast<double>(p.accesses);
+    out += fmt::format("{:>4}  {:>9} {:>9} {:>7.1f}", i, p.accesses, p.l1_misses, hits);
+    for (const auto& col : kColumns) out += fmt::format(" {:>{}}", p.caused[static_cast<size_t>(col.reason)], col.width);
+    out += fmt::format("  {}\n", a.statics()[i].text);
+  }
+  auto rate = [](uint64_t misses, uint64_t all) { return all ? 100.0 * static_cast<double>(misses) / static_cast<double>(all) : 0.0; };
+  out += fmt::format("\nL1 data:    {} reads, {} missed ({:.1f}%); {} writes, {} missed ({:.1f}%, no write-allocate)\n",
+                     c.reads, c.read_misses, rate(c.read_misses, c.reads), c.writes, c.write_misses,
+                     rate(c.write_misses, c.writes));
+  out += fmt::format("L2:         {} line fills found in L2, {} from RAM; {} dirty lines written back\n",
+                     c.l2_hits, c.l2_misses, c.writebacks);
+  out += fmt::format("code cache: {} line fills, {} lines written while cached (self-modifying code)\n",
+                     c.code_fills, c.code_writes);
+  out += fmt::format("stall clocks per iteration (steady):");
+  for (StallReason r : {StallReason::Dcache, StallReason::WriteBuffer, StallReason::Bank, StallReason::Misaligned,
+                        StallReason::Icache, StallReason::Smc})
+    out += fmt::format(" {} {:.2f}", stall_info(r).key, a.stalls_per_iteration(r));
+  return out + "\n";
 }
 
 // One row per clock: the issue clock of each slot shows its U and V instructions and why

@@ -9,8 +9,8 @@ namespace p5 {
 
 // Where instructions have started executing: the instruction-length marks the code cache
 // holds, for the first-execution pairing rule (P5-TIMING.md 3.13). D1 finds the start of a
-// V candidate only if that instruction has executed before. Marks are never lost here: the
-// code cache model adds eviction.
+// V candidate only if that instruction has executed before. Marks go when the code cache
+// drops their line (evicted, or written by the program).
 class ExecutedCode {
  public:
   bool known(Addr a) {
@@ -18,6 +18,11 @@ class ExecutedCode {
     return c && (c->bits[(a % kChunkBytes) / 64] >> (a % 64) & 1);
   }
   void mark(Addr a) { chunk(a, true)->bits[(a % kChunkBytes) / 64] |= 1ull << (a % 64); }
+  // Drops the marks of [a, a + bytes): the code cache lost the line that held them.
+  void forget(Addr a, uint32_t bytes) {
+    for (Addr b = a; b < a + bytes; ++b)
+      if (Chunk* c = chunk(b, false)) c->bits[(b % kChunkBytes) / 64] &= ~(1ull << (b % 64));
+  }
 
  private:
   static constexpr uint32_t kChunkBytes = 4096;  // one bitmap per 4 KiB of code

@@ -22,7 +22,7 @@ struct StallEntry {
 // A slot's stalls are all recorded on its U member, so that summing stall cycles over
 // records counts each lost cycle once: cycles = slots + stall cycles.
 struct IssueRecord {
-  static constexpr int kMaxStalls = 5;
+  static constexpr int kMaxStalls = 8;
 
   uint64_t seq = 0;
   const Insn* insn = nullptr;
@@ -59,13 +59,24 @@ struct SlotRecord {
   uint16_t cycles = 1;
   PairVerdict verdict;         // Paired when v is set
   const Insn* next = nullptr;  // the refused V candidate when v is null
-  std::array<StallEntry, IssueRecord::kMaxStalls> stalls;  // the first stall_count are set
+  std::array<StallEntry, IssueRecord::kMaxStalls> stalls{};  // the first stall_count are set
   uint8_t stall_count = 0;
   uint32_t repeats = 1;  // REP string iterations of U
   bool mispredicted = false;  // of the slot's last instruction
+  // Data accesses of U and V, and how many of them missed L1.
+  uint8_t accesses[2] = {0, 0};
+  uint8_t l1_misses[2] = {0, 0};
 
+  // A second stall of a reason the slot already has adds to the first one.
   void add_stall(StallReason r, uint16_t n, uint8_t gpr = kNoGpr, const Insn* culprit = nullptr) {
-    if (n > 0 && stall_count < IssueRecord::kMaxStalls) stalls[stall_count++] = {r, n, gpr, culprit};
+    if (n == 0) return;
+    for (int i = 0; i < stall_count; ++i) {
+      if (stalls[static_cast<size_t>(i)].reason == r) {
+        stalls[static_cast<size_t>(i)].cycles = static_cast<uint16_t>(stalls[static_cast<size_t>(i)].cycles + n);
+        return;
+      }
+    }
+    if (stall_count < IssueRecord::kMaxStalls) stalls[stall_count++] = {r, n, gpr, culprit};
   }
   // The per-instruction records of this slot.
   IssueRecord u_record() const;

@@ -25,7 +25,7 @@ bool conditional(const Insn& in) {
 // D1 find the start of a V candidate exist only for instructions that have executed
 // before, so on a first run nothing pairs after a multi-byte instruction even within a
 // line that has started executing (3.13).
-Pipeline::Pipeline(const MachineConfig& m) : m_(m), btb_(m) {}
+Pipeline::Pipeline(const MachineConfig& m) : m_(m), btb_(m), memory_(m) {}
 
 void Pipeline::finish() {
   if (!held_.active) return;
@@ -127,10 +127,13 @@ void Pipeline::compute_slot(const Held& u, const Held* v, PairVerdict verdict, c
   state_.flush = branch_penalty(v ? *v : u, v != nullptr);
   const bool mispredicted = state_.flush > 0 && state_.flush_reason == StallReason::Mispredict;
   r.mispredicted = mispredicted;
+  if (memo) memo->record = r;  // the slot without its memory stalls, which are not carried
+  const MemoryCost mc = memory_cost(u, v, start);
+  apply(mc, r);
   emit(r);
 
   const Cycle begin = now_;
-  now_ = start + length;
+  now_ = start + length + mc.clocks();
   seq_ += vi ? 2 : 1;
   ++slots_;
   state_.prev_mispredicted = mispredicted;
@@ -155,9 +158,73 @@ void Pipeline::compute_slot(const Held& u, const Held* v, PairVerdict verdict, c
   memo->last_taken = last.taken;
   memo->last_next_eip = last.next_eip;
   memo->start_offset = static_cast<uint32_t>(start - begin);
-  memo->advance = static_cast<uint32_t>(now_ - begin);
+  memo->advance = static_cast<uint32_t>(start + length - begin);
   memo->after = state_;
-  memo->record = r;
+}
+
+Pipeline::MemoryCost Pipeline::memory_cost(const Held& u, const Held* v, Cycle start) {
+  MemoryCost mc;
+  const auto fetch_u = memory_.fetch(u.insn->addr, u.insn->length, start);
+  mc.icache = fetch_u.icache;
+  mc.smc = fetch_u.smc;
+  if (v) {
+    const auto fetch_v = memory_.fetch(v->insn->addr, v->insn->length, start + mc.icache + mc.smc);
+    mc.icache = static_cast<uint16_t>(mc.icache + fetch_v.icache);
+    mc.smc = static_cast<uint16_t>(mc.smc + fetch_v.smc);
+  }
+  if (memory_.code_lines_dropped()) [[unlikely]] forget_dropped_code();
+  // U's accesses first, then V's: the pipes run in lockstep.
+  Cycle t = start + mc.icache + mc.smc;
+  const Held* members[2] = {&u, v};
+  for (int k = 0; k < 2; ++k) {
+    if (!members[k]) break;
+    mc.accesses[k] = members[k]->access_count;
+    for (uint8_t i = 0; i < members[k]->access_count; ++i) {
+      const auto d = memory_.data_access(members[k]->accesses[i], t);
+      auto& sum = mc.data[static_cast<size_t>(k)];
+      sum.dcache = static_cast<uint16_t>(sum.dcache + d.dcache);
+      sum.write_buffer = static_cast<uint16_t>(sum.write_buffer + d.write_buffer);
+      sum.misaligned = static_cast<uint16_t>(sum.misaligned + d.misaligned);
+      if (!d.l1_hit) ++mc.misses[k];
+      t += d.dcache + d.write_buffer + d.misaligned;
+    }
+  }
+  // One bank per dword of a line: equal address bits 2-4 make V wait (4.3, 4.4).
+  if (v) {
+    for (uint8_t i = 0; i < u.access_count && !mc.bank; ++i)
+      for (uint8_t j = 0; j < v->access_count; ++j)
+        if (((u.accesses[i].addr ^ v->accesses[j].addr) & 0x1C) == 0) {
+          mc.bank = m_.bank_conflict_clocks;
+          break;
+        }
+  }
+  return mc;
+}
+
+void Pipeline::apply(const MemoryCost& mc, SlotRecord& r) {
+  r.add_stall(StallReason::Icache, mc.icache, kNoGpr, r.u);
+  r.add_stall(StallReason::Smc, mc.smc, kNoGpr, r.u);
+  const Insn* members[2] = {r.u, r.v};
+  uint32_t data = mc.bank;
+  for (size_t k = 0; k < 2; ++k) {
+    const auto& d = mc.data[k];
+    r.add_stall(StallReason::Dcache, d.dcache, kNoGpr, members[k]);
+    r.add_stall(StallReason::WriteBuffer, d.write_buffer, kNoGpr, members[k]);
+    r.add_stall(StallReason::Misaligned, d.misaligned, kNoGpr, members[k]);
+    r.accesses[k] = mc.accesses[k];
+    r.l1_misses[k] = mc.misses[k];
+    data += d.dcache + d.write_buffer + d.misaligned;
+  }
+  r.add_stall(StallReason::Bank, mc.bank, kNoGpr, r.v);
+  r.cycle += mc.icache + mc.smc;
+  r.cycles = static_cast<uint16_t>(r.cycles + data);
+}
+
+// The code cache dropped lines: their instructions lose their length marks, and the
+// remembered pair verdicts, which assumed those marks, go too.
+void Pipeline::forget_dropped_code() {
+  for (Addr line : memory_.take_dropped_code_lines()) executed_.forget(line, m_.line_bytes);
+  for (PairMemo& e : pair_memo_) e = PairMemo{};
 }
 
 }  // namespace p5

@@ -10,6 +10,7 @@
 #include "timing/btb.h"
 #include "timing/executed_code.h"
 #include "timing/issue_record.h"
+#include "timing/memory_hierarchy.h"
 #include "timing/pairing.h"
 
 namespace p5 {
@@ -18,7 +19,8 @@ namespace p5 {
 // charges AGI, prefix decode, multi-cycle and branch penalties, and emits one SlotRecord
 // per issue slot (P5-TIMING.md 1, 3, 4.1-4.2, 6, 7, 8, 16). Holds one step back:
 // the U candidate waits for the next step to see whether it pairs.
-// Does not model yet: caches, write buffers, bank conflicts, misalignment, the FPU.
+// The memory hierarchy (memory_hierarchy.h) adds fetch clocks before a slot and data
+// clocks to it. Does not model: the FPU.
 class Pipeline {
  public:
   explicit Pipeline(const MachineConfig& m);
@@ -56,6 +58,7 @@ class Pipeline {
   // Clocks so far: the end of the last issued slot plus any branch penalty pending.
   const Cycle& now() const { return now_; }
   uint64_t slots() const { return slots_; }
+  const MemoryHierarchy& memory() const { return memory_; }
 
  private:
   // What the pipeline keeps of a step: the U candidate waiting for its successor.
@@ -69,10 +72,14 @@ class Pipeline {
     bool active = false;
     // Its start is already marked executed: a mark is never lost, so issue need not set it.
     bool marked = false;
+    uint8_t access_count = 0;  // its data accesses, for the memory model
+    std::array<MemAccess, Effects::kMaxAccesses> accesses;
   };
   static Held hold(const Step& s, uint32_t iteration, bool marked) {
-    return {s.insn, s.fx.next_eip, s.fx.branch_taken, s.fx.rep_continues, iteration, 1, true,
-            marked};
+    Held h{s.insn, s.fx.next_eip, s.fx.branch_taken, s.fx.rep_continues, iteration, 1, true,
+           marked, s.fx.access_count, {}};
+    for (uint8_t i = 0; i < s.fx.access_count; ++i) h.accesses[i] = s.fx.accesses[i];
+    return h;
   }
   // What a slot's timing depends on besides its own instructions: what the slots before
   // it left behind.
@@ -153,15 +160,46 @@ class Pipeline {
       r.u_iteration = u.iteration;
       r.v_iteration = last.iteration;
       r.cycle = now_ + memo->start_offset;
-      emit(r);
+      const MemoryCost mc = memory_cost(u, v, r.cycle);
+      r.accesses[0] = mc.accesses[0];
+      r.accesses[1] = mc.accesses[1];
+      r.l1_misses[0] = mc.misses[0];
+      r.l1_misses[1] = mc.misses[1];
+      if (mc.clocks() == 0) [[likely]] {
+        emit(r);
+      } else {
+        SlotRecord with_memory = r;
+        apply(mc, with_memory);
+        emit(with_memory);
+      }
       seq_ += v ? 2 : 1;
-      now_ += memo->advance;
+      now_ += memo->advance + mc.clocks();
       ++slots_;
       state_ = memo->after;
       return;
     }
     compute_slot(u, v, verdict, next, memo);
   }
+  // What the memory hierarchy adds to a slot starting at `start`: fetch clocks before it
+  // (code cache, self-modifying code), then data clocks that lengthen it (fills, write
+  // buffers, misalignment, a bank conflict between U and V).
+  struct MemoryCost {
+    uint16_t icache = 0, smc = 0;
+    std::array<MemoryHierarchy::DataCost, 2> data{};  // U, V
+    uint16_t bank = 0;
+    uint8_t accesses[2] = {0, 0};
+    uint8_t misses[2] = {0, 0};
+    uint32_t clocks() const {
+      uint32_t n = icache + smc + bank;
+      for (const auto& d : data) n += d.dcache + d.write_buffer + d.misaligned;
+      return n;
+    }
+  };
+  MemoryCost memory_cost(const Held& u, const Held* v, Cycle start);
+  // Adds the memory stalls to a slot's record: its start moves past the fetch, its length
+  // grows by the data clocks.
+  static void apply(const MemoryCost& mc, SlotRecord& r);
+  void forget_dropped_code();
   // Issues a slot from the rules, and remembers it in memo when given.
   void compute_slot(const Held& u, const Held* v, PairVerdict verdict, const Insn* next,
                     SlotMemo* memo);
@@ -175,6 +213,7 @@ class Pipeline {
   MachineConfig m_;
   Btb btb_;
   ExecutedCode executed_;
+  MemoryHierarchy memory_;
   std::vector<SlotListener*> listeners_;
   Held held_;
   static constexpr size_t kPairMemoSize = 256;  // direct-mapped; a loop has far fewer pairs

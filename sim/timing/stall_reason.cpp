@@ -4,7 +4,7 @@ namespace p5 {
 
 const StallReasonInfo& stall_info(StallReason r) {
   static constexpr StallReasonInfo kInfo[] = {
-#define P5_STALL(name, glyph, key, legend) {glyph, key, legend},
+#define P5_STALL(name, where, glyph, key, legend) {glyph, key, legend, StallStage::where},
 #include "timing/stall_reasons.def"
 #undef P5_STALL
   };

@@ -5,20 +5,24 @@
 namespace p5 {
 
 enum class StallReason : uint8_t {
-#define P5_STALL(name, glyph, key, legend) name,
+#define P5_STALL(name, where, glyph, key, legend) name,
 #include "timing/stall_reasons.def"
 #undef P5_STALL
 };
 inline constexpr int kStallReasonCount = 0
-#define P5_STALL(name, glyph, key, legend) +1
+#define P5_STALL(name, where, glyph, key, legend) +1
 #include "timing/stall_reasons.def"
 #undef P5_STALL
     ;
+
+// Front stalls delay a slot's first EX clock; Ex stalls lengthen its EX stage.
+enum class StallStage : uint8_t { Front, Ex };
 
 struct StallReasonInfo {
   char glyph;
   std::string_view key;
   std::string_view legend;
+  StallStage stage;
 };
 const StallReasonInfo& stall_info(StallReason r);
 

@@ -68,11 +68,11 @@ expect bad_reg_name 2 '' "unknown register 'xyz'" -- run "$dir/add.asm" --reg xy
 # analyze
 expect analyze_loop_mode 0 '\(loop mode\)' '' -- analyze "$dir/agi.asm"
 expect analyze_block_mode 0 '\(block mode\)' '' -- analyze "$dir/block.asm" --iterations 10
-expect analyze_ticks_only 0 '^4\.00$' '' -- analyze "$dir/agi.asm" --ticks-only
-expect analyze_no_agi_is_faster 0 '^3\.00$' '' -- analyze "$dir/agi.asm" --ticks-only --no-agi
+expect analyze_ticks_only 0 '^4\.00$' '' -- analyze "$dir/agi.asm" --ticks-only --perfect-dcache
+expect analyze_no_agi_is_faster 0 '^3\.00$' '' -- analyze "$dir/agi.asm" --ticks-only --no-agi --perfect-dcache
 expect analyze_names_the_agi 0 'agi: esi written in the previous clock' '' -- analyze "$dir/agi.asm" --pairs
-expect analyze_json_schema 0 '"schema": 1' '' -- analyze "$dir/agi.asm" --json
-expect analyze_json_summary 0 '"ticks_per_iteration": 4\.0' '' -- analyze "$dir/agi.asm" --json
+expect analyze_json_schema 0 '"schema": 1' '' -- analyze "$dir/agi.asm" --json --perfect-dcache
+expect analyze_json_summary 0 '"ticks_per_iteration": 4\.0' '' -- analyze "$dir/agi.asm" --json --perfect-dcache
 expect analyze_json_stalls 0 '"agi": 1\.0' '' -- analyze "$dir/agi.asm" --json
 expect analyze_json_timeline 0 '"why_not_paired": "' '' -- analyze "$dir/agi.asm" --json
 expect analyze_bottlenecks 0 'agi +1\.00' '' -- analyze "$dir/agi.asm" --bottlenecks
@@ -86,7 +86,7 @@ expect analyze_divide_error 3 '' 'divide error' -- analyze "$dir/divide.asm"
 
 # render
 expect render_matches_reference 0 'mismatching pixels 0' '' -- render --loop "$asm/tmap_6tick.asm" --scene mesh
-expect render_ticks_per_pixel 0 'fitted: 6\.[0-9]+ per pixel' '' -- render --loop "$asm/tmap_6tick.asm" --scene quad0
+expect render_ticks_per_pixel 0 'fitted: 6\.[0-9]+ per pixel' '' -- render --loop "$asm/tmap_6tick.asm" --scene quad0 --perfect-dcache
 expect render_json 0 '"mismatched_pixels": 0' '' -- render --loop "$asm/tmap_6tick.asm" --scene cube --json
 expect render_catches_a_broken_loop 1 'mismatching pixels [1-9]' 'pixels differ from the reference' -- \
   render --loop "$scratch/tmap_6tick_broken.asm" --scene quad0
@@ -191,7 +191,7 @@ check tiled_alt_draws_odd_rows_right_to_left first_write_at "$asm/tmap_tiled_alt
 
 # p5sim check: expectations in the asm, exit codes 0, 1, 2, 3 and --update.
 cat >"$scratch/checked.asm" <<'ASM'
-; RUN: analyze --iterations 20
+; RUN: analyze --iterations 20 --perfect-dcache
 ; CHECK: summary.ticks_per_iteration == 5 +- 0
 ; CHECK: summary.stalls.agi >= 1
 start:  mov ecx, 10
@@ -225,6 +225,11 @@ expect check_catches_a_slower_loop 1 'tmap_6tick_slow.asm:[0-9]+: error: summary
   check "$scratch/tmap_6tick_slow.asm"
 expect check_catches_a_broken_loops_pixels 1 'tmap_6tick_broken.asm:[0-9]+: error: workload.mismatched_pixels: expected 0 \+- 0, got [1-9]' '' -- \
   check "$scratch/tmap_6tick_broken.asm"
+
+# The memory view and the memory object of the JSON report.
+expect analyze_memory_view 0 'L1 data: +[0-9]+ reads, [0-9]+ missed' '' -- analyze "$asm/tmap_6tick.asm" --memory
+expect analyze_json_memory 0 '"l1d_read_misses": [1-9]' '' -- analyze "$asm/tmap_6tick.asm" --json
+expect analyze_perfect_dcache_has_no_misses 0 '"l1d_read_misses": 0' '' -- analyze "$asm/tmap_6tick.asm" --json --perfect-dcache
 
 expect list_names_everything 0 'quad90 +full-screen quad' '' -- list
 expect list_names_loops 0 'tmap_6tick' '' -- list

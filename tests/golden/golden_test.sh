@@ -26,13 +26,16 @@ check() {
   fi
 }
 
-check analyze_4tick_summary_info analyze asm/tmap_4tick_rtl.asm --iterations 50
-check analyze_6tick_pairs analyze asm/tmap_6tick.asm --iterations 50 --pairs
-check analyze_lookup_dword_pairs analyze asm/tmap_lookup_dword.asm --iterations 20 --pairs
+# The pipeline's views with all data in L1 (the loops' derived figures), then the memory
+# view with the p54c-120 memory system.
+check analyze_4tick_summary_info analyze asm/tmap_4tick_rtl.asm --iterations 50 --perfect-dcache
+check analyze_6tick_pairs analyze asm/tmap_6tick.asm --iterations 50 --pairs --perfect-dcache
+check analyze_lookup_dword_pairs analyze asm/tmap_lookup_dword.asm --iterations 20 --pairs --perfect-dcache
 check analyze_palmer_timeline analyze asm/tmap_palmer_rtl.asm --iterations 8 --timeline \
-  --timeline-max-iterations 3
-check analyze_carry_bottlenecks analyze asm/tmap_carry.asm --iterations 40 --bottlenecks
-check analyze_ticks_only analyze asm/tmap_5tick.asm --ticks-only
+  --timeline-max-iterations 3 --perfect-dcache
+check analyze_carry_bottlenecks analyze asm/tmap_carry.asm --iterations 40 --bottlenecks --perfect-dcache
+check analyze_ticks_only analyze asm/tmap_5tick.asm --ticks-only --perfect-dcache
+check analyze_6tick_memory analyze asm/tmap_6tick.asm --iterations 50 --memory
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

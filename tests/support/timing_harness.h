@@ -10,6 +10,15 @@
 
 namespace p5::test {
 
+// The P54C with every data access an L1 hit and every fetch a code-cache hit: the
+// conditions of the pipeline rules (P5-TIMING 1-8), which the memory tests leave.
+inline MachineConfig l1_machine() {
+  MachineConfig m = p54c();
+  m.perfect_dcache = true;
+  m.perfect_icache = true;
+  return m;
+}
+
 // Expected rows of IssueTrace::slots(), "<cycle> <pipe> <rule>".
 using Slots = std::vector<std::string>;
 
@@ -41,7 +50,7 @@ struct IssueTrace {
 // reset, the pipeline drained between runs (Pipeline::finish) and everything else (BTB,
 // executed code, clock, data memory) carried over. Run 0 is the first execution of the
 // code (P5-TIMING 3.13), run 1 a repeated one.
-IssueTrace issue(const std::string& nasm, MachineConfig m = p54c(), int runs = 1);
+IssueTrace issue(const std::string& nasm, MachineConfig m = l1_machine(), int runs = 1);
 
 // p5::describe for a U record's verdict.
 std::string why(const IssueRecord& r);

@@ -24,7 +24,7 @@ TEST(Agi, AddressRegisterWrittenInThePreviousClockStalls) {
     start: mov ebx, 0x100
            mov ecx, 1
            mov eax, [ebx]
-           mov edx, 2)", p54c(), kTwice);
+           mov edx, 2)", test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U paired", "0 V", "2 U paired", "2 V"}));
   EXPECT_EQ(stall(r[2], StallReason::Agi), 1u);
@@ -40,7 +40,7 @@ TEST(Agi, RegisterWrittenTwoClocksEarlierDoesNotStall) {
            mov esi, 2
            mov edi, 3
            mov eax, [ebx]
-           mov edx, 2)", p54c(), kTwice);
+           mov edx, 2)", test::l1_machine(), kTwice);
   EXPECT_EQ(t.slots(kRepeat),
             (Slots{"0 U paired", "0 V", "1 U paired", "1 V", "2 U paired", "2 V"}));
 }
@@ -52,7 +52,7 @@ TEST(Agi, ConsumerInTheVSlotStallsTheWholePair) {
     start: mov ebx, 0x100
            mov ecx, 1
            mov esi, 2
-           mov eax, [ebx])", p54c(), kTwice);
+           mov eax, [ebx])", test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U paired", "0 V", "2 U paired", "2 V"}));
   EXPECT_EQ(stall(r[2], StallReason::Agi), 1u);
@@ -64,11 +64,11 @@ TEST(Agi, WritingAnyPartOfTheRegisterStalls) {
   const char* kTail = "\n mov ecx, 1\n mov eax, [ebx]\n mov edx, 2";
   for (const char* producer : {"start: mov bl, 1", "start: and ebx, ebx"}) {
     SCOPED_TRACE(producer);
-    const auto t = issue(std::string(producer) + kTail, p54c(), kTwice);
+    const auto t = issue(std::string(producer) + kTail, test::l1_machine(), kTwice);
     EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U paired", "0 V", "2 U paired", "2 V"}));
     EXPECT_EQ(t.run(kRepeat)[2].stalls[0].gpr, kEbx);
   }
-  const auto other = issue(std::string("start: mov dl, 1") + kTail, p54c(), kTwice);
+  const auto other = issue(std::string("start: mov dl, 1") + kTail, test::l1_machine(), kTwice);
   EXPECT_EQ(other.slots(kRepeat), (Slots{"0 U paired", "0 V", "1 U paired", "1 V"}));
 }
 
@@ -78,14 +78,14 @@ TEST(Agi, LeaIsSubjectToAgi) {
     start: inc esi
            mov ecx, 1
            lea eax, [ebx+4*esi]
-           mov edx, 2)", p54c(), kTwice);
+           mov edx, 2)", test::l1_machine(), kTwice);
   EXPECT_EQ(stalled.slots(kRepeat), (Slots{"0 U paired", "0 V", "2 U paired", "2 V"}));
 
   const auto other_index = issue(R"(
     start: inc esi
            mov ecx, 1
            lea eax, [ebx+4*edi]
-           mov edx, 2)", p54c(), kTwice);
+           mov edx, 2)", test::l1_machine(), kTwice);
   EXPECT_EQ(other_index.slots(kRepeat), (Slots{"0 U paired", "0 V", "1 U paired", "1 V"}));
 }
 
@@ -96,7 +96,7 @@ TEST(Agi, ExplicitEspWriteStallsAFollowingStackOperation) {
     start: sub esp, 4
            mov ecx, 1
            push eax
-           mov edx, 2)", p54c(), kTwice);
+           mov edx, 2)", test::l1_machine(), kTwice);
   const auto r = push.run(kRepeat);
   EXPECT_EQ(push.slots(kRepeat), (Slots{"0 U paired", "0 V", "2 U paired", "2 V"}));
   EXPECT_EQ(r[2].stalls[0].gpr, kEsp);
@@ -106,7 +106,7 @@ TEST(Agi, ExplicitEspWriteStallsAFollowingStackOperation) {
            mov ecx, 1
            add esp, 4
            mov edx, 2
-           pop esi)", p54c(), kTwice);
+           pop esi)", test::l1_machine(), kTwice);
   EXPECT_EQ(pop.slots(kRepeat), (Slots{"0 U paired", "0 V", "1 U paired", "1 V", "3 U no_next"}));
 }
 
@@ -122,7 +122,7 @@ TEST(Agi, PushAndPopEspChangesDoNotStall) {
            mov esi, 3
            pop edi
            mov ecx, 4
-           mov eax, [esp+8])", p54c(), kTwice);
+           mov eax, [esp+8])", test::l1_machine(), kTwice);
   EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U paired", "0 V", "1 U paired", "1 V", "2 U paired",
                                      "2 V", "3 U paired", "3 V", "4 U no_next"}));
 }
@@ -140,7 +140,7 @@ TEST(Agi, RetWithImmediateStallsAFollowingPopButPlainRetDoesNot) {
            hlt
     f:     mov eax, [esp+4]
            mov ecx, 2
-           ret)", p54c(), 3);
+           ret)", test::l1_machine(), 3);
   // push/push, call (alone: a branch is last in its pair), f's pair, ret (2 clocks), pop.
   EXPECT_EQ(plain.slots(2), (Slots{"0 U paired", "0 V", "1 U branch_in_u", "2 U paired",
                                          "2 V", "3 U u_not_pairable", "5 U no_next"}));
@@ -153,7 +153,7 @@ TEST(Agi, RetWithImmediateStallsAFollowingPopButPlainRetDoesNot) {
            hlt
     f:     mov eax, [esp+4]
            mov ecx, 2
-           ret 8)", p54c(), 3);
+           ret 8)", test::l1_machine(), 3);
   const auto r = ret_n.run(2);
   // RET n takes 3 clocks (11); the POP waits one more.
   EXPECT_EQ(ret_n.slots(2), (Slots{"0 U paired", "0 V", "1 U branch_in_u", "2 U paired",
@@ -168,7 +168,7 @@ TEST(Agi, ConsumerOfItsUPartnersWriteIssuesAloneAndStalls) {
   const auto t = issue(R"(
     start: mov esi, [0x1000]
            mov ebx, [esi]
-           mov ecx, 1)", p54c(), kTwice);
+           mov ecx, 1)", test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U raw", "2 U paired", "2 V"}));
   EXPECT_EQ(stall(r[1], StallReason::Agi), 1u);
@@ -176,7 +176,7 @@ TEST(Agi, ConsumerOfItsUPartnersWriteIssuesAloneAndStalls) {
 
 // --no-agi (MachineConfig::agi = false) removes the AGI clock, not the RAW.
 TEST(Agi, NoAgiOptionRemovesTheStall) {
-  MachineConfig m = p54c();
+  MachineConfig m = test::l1_machine();
   m.agi = false;
   const auto previous_clock = issue(R"(
     start: mov ebx, 0x100

@@ -20,7 +20,7 @@ constexpr Addr kTarget = 0x00400100;
 
 // P5-TIMING 8.3, 8.9: an entry is made only when a branch is taken.
 TEST(Btb, NotTakenBranchGetsNoEntry) {
-  Btb btb(p54c());
+  Btb btb(test::l1_machine());
   EXPECT_FALSE(btb.lookup(kKey).hit);
   btb.update(kKey, false, kTarget);
   btb.update(kKey, false, kTarget);
@@ -30,7 +30,7 @@ TEST(Btb, NotTakenBranchGetsNoEntry) {
 // P5-TIMING 8.2, 8.3: a new entry starts in state 3 (strongly taken); each not-taken
 // steps down: 2 still predicts taken, 1 predicts not taken, 0 drops the entry.
 TEST(Btb, EntryIsAllocatedStronglyTakenAndDroppedAtStateZero) {
-  Btb btb(p54c());
+  Btb btb(test::l1_machine());
   btb.update(kKey, true, kTarget);
   Btb::Prediction p = btb.lookup(kKey);
   EXPECT_TRUE(p.hit);
@@ -49,7 +49,7 @@ TEST(Btb, EntryIsAllocatedStronglyTakenAndDroppedAtStateZero) {
 
 // P5-TIMING 8.2: the counter saturates at 3 and climbs back by one per taken branch.
 TEST(Btb, CounterSaturatesAndClimbsBackOnePerTakenBranch) {
-  Btb btb(p54c());
+  Btb btb(test::l1_machine());
   for (int i = 0; i < 5; ++i) btb.update(kKey, true, kTarget);  // stays at 3
   btb.update(kKey, false, kTarget);                            // 2
   btb.update(kKey, false, kTarget);                            // 1
@@ -63,7 +63,7 @@ TEST(Btb, CounterSaturatesAndClimbsBackOnePerTakenBranch) {
 // P5-TIMING 8.10: the target is the one seen last (how RET and indirect jumps are
 // predicted).
 TEST(Btb, TargetIsTheLastOneTaken) {
-  Btb btb(p54c());
+  Btb btb(test::l1_machine());
   btb.update(kKey, true, kTarget);
   btb.update(kKey, true, kTarget + 0x40);
   EXPECT_EQ(btb.lookup(kKey).target, kTarget + 0x40);
@@ -72,7 +72,7 @@ TEST(Btb, TargetIsTheLastOneTaken) {
 // P5-TIMING 8.1, 8.5: four ways per set: four keys 64 bytes apart (same set) all stay;
 // a fifth replaces exactly one of them.
 TEST(Btb, FourWaysPerSet) {
-  Btb btb(p54c());
+  Btb btb(test::l1_machine());
   for (Addr i = 0; i < 4; ++i) btb.update(kKey + 64 * i, true, kTarget + i);
   for (Addr i = 0; i < 4; ++i) {
     const Btb::Prediction p = btb.lookup(kKey + 64 * i);
@@ -90,11 +90,11 @@ TEST(Btb, FourWaysPerSet) {
 // differ in the low 6 bits do not compete (eight of them all stay), and keys that differ
 // only above bit 5 do not alias.
 TEST(Btb, SetIndexIsTheLowSixBitsOfTheKey) {
-  Btb btb(p54c());
+  Btb btb(test::l1_machine());
   for (Addr i = 0; i < 8; ++i) btb.update(kKey + i, true, kTarget + i);
   for (Addr i = 0; i < 8; ++i) EXPECT_EQ(btb.lookup(kKey + i).target, kTarget + i) << i;
 
-  Btb other(p54c());
+  Btb other(test::l1_machine());
   other.update(kKey, true, kTarget);
   EXPECT_FALSE(other.lookup(kKey + 64).hit);
   EXPECT_FALSE(other.lookup(kKey + 0x1000).hit);
@@ -102,7 +102,7 @@ TEST(Btb, SetIndexIsTheLowSixBitsOfTheKey) {
 
 // P5-TIMING 8.7: an entry that predicted a jump where there was none is weakened.
 TEST(Btb, WeakenStepsTheEntryDown) {
-  Btb btb(p54c());
+  Btb btb(test::l1_machine());
   btb.update(kKey, true, kTarget);
   btb.weaken(kKey);  // 2
   EXPECT_TRUE(btb.lookup(kKey).taken);
@@ -142,7 +142,7 @@ constexpr const char* kLoop = R"(
 // before the branch is [add]), the second by the repeated pairing ([mov/add]); from the
 // third iteration on the branch is predicted and costs nothing.
 TEST(BtbPrediction, NewTakenBranchMispredictsUntilItsEntryIsInPlace) {
-  const auto t = issue(kLoop, p54c(), 1);
+  const auto t = issue(kLoop, test::l1_machine(), 1);
   const auto jnz = t.at("back");
   ASSERT_EQ(jnz.size(), 5u);
   EXPECT_EQ(mispredictions(jnz), (std::vector<bool>{true, true, false, false, true}));
@@ -158,7 +158,7 @@ TEST(BtbPrediction, NewTakenBranchMispredictsUntilItsEntryIsInPlace) {
 // P5-TIMING 8.2, 8.11: the loop exit is not taken while the entry says taken: a
 // misprediction, 4 clocks for a Jcc in V.
 TEST(BtbPrediction, LoopExitMispredicts) {
-  const auto t = issue(kLoop, p54c(), 1);
+  const auto t = issue(kLoop, test::l1_machine(), 1);
   const auto jnz = t.at("back");
   const auto exit = t.at("back").back();
   EXPECT_TRUE(exit.mispredicted);
@@ -178,7 +178,7 @@ TEST(BtbPrediction, JccMispredictedInUCostsThree) {
     top:   mov eax, 1
            dec ecx
     back:  jnz top
-           nop)", p54c(), 1);
+           nop)", test::l1_machine(), 1);
   const auto jnz = t.at("back");
   ASSERT_EQ(jnz.size(), 4u);
   // 1st: no entry yet, in V. 2nd, 3rd: predicted. 4th: the exit, in U.
@@ -199,7 +199,7 @@ TEST(BtbPrediction, JmpMispredictedCostsThreeInEitherPipe) {
            nop
            jmp over
            mov ebx, 2
-    over:  mov ecx, 3)", p54c(), 2);
+    over:  mov ecx, 3)", test::l1_machine(), 2);
   // First run: [mov] [nop/jmp]: the jump in V, no entry.
   EXPECT_EQ(t.slots(0), (Slots{"0 U first_execution", "1 U paired", "1 V", "5 U no_next"}));
   EXPECT_EQ(stall(t.run(0)[3], StallReason::Mispredict), 3u);
@@ -219,7 +219,7 @@ TEST(BtbPrediction, NeverTakenBranchCostsNothing) {
            mov ebx, 2
            dec ecx
     loop:  jnz top
-    out:   nop)", p54c(), 1);
+    out:   nop)", test::l1_machine(), 1);
   const auto je = t.at("never");
   ASSERT_EQ(je.size(), 6u);
   for (const IssueRecord& r : je) {
@@ -240,7 +240,7 @@ TEST(BtbPrediction, JumpToTheNextAddressIsAlwaysMispredicted) {
            mov ebx, 2
     jump:  jmp over
     over:  mov ecx, 3
-           mov edx, 4)", p54c(), 4);
+           mov edx, 4)", test::l1_machine(), 4);
   const auto jumps = next.at("jump");
   ASSERT_EQ(jumps.size(), 4u);
   for (const IssueRecord& r : jumps) EXPECT_EQ(flush_before(next, r), 3u) << r.iteration;
@@ -251,7 +251,7 @@ TEST(BtbPrediction, JumpToTheNextAddressIsAlwaysMispredicted) {
     jump:  jmp over
            nop
     over:  mov ecx, 3
-           mov edx, 4)", p54c(), 4);
+           mov edx, 4)", test::l1_machine(), 4);
   const auto j = over_one.at("jump");
   ASSERT_EQ(j.size(), 4u);
   EXPECT_EQ(flush_before(over_one, j[2]), 0u);
@@ -283,7 +283,7 @@ std::string pattern_loop(const std::string& pattern_bytes, int iterations) {
 // (state 3 -> 2) the branch is still predicted taken. Pattern T T NT T T NT T: the first
 // two are the new-branch misses (8.5), then only the not-taken ones miss.
 TEST(BtbPrediction, TwoBitCounterPredictsTakenAfterOneNotTaken) {
-  const auto t = issue(pattern_loop("1,1,0,1,1,0,1", 7), p54c(), 1);
+  const auto t = issue(pattern_loop("1,1,0,1,1,0,1", 7), test::l1_machine(), 1);
   const auto inner = t.at("inner");
   ASSERT_EQ(inner.size(), 7u);
   EXPECT_EQ(mispredictions(inner),
@@ -293,7 +293,7 @@ TEST(BtbPrediction, TwoBitCounterPredictsTakenAfterOneNotTaken) {
 // P5-TIMING 8.2, 8.3: after two not-taken in a row (3 -> 2 -> 1) the next taken branch is
 // mispredicted (state 1 predicts not taken), and the one after it (state 2) is not.
 TEST(BtbPrediction, TwoNotTakenInARowMispredictTheNextTaken) {
-  const auto t = issue(pattern_loop("1,1,0,0,1,1,1", 7), p54c(), 1);
+  const auto t = issue(pattern_loop("1,1,0,0,1,1,1", 7), test::l1_machine(), 1);
   const auto inner = t.at("inner");
   ASSERT_EQ(inner.size(), 7u);
   EXPECT_EQ(mispredictions(inner),
@@ -315,7 +315,7 @@ TEST(BtbPrediction, RetIsPredictedToItsLastTarget) {
            hlt
     f:     mov eax, 1
            mov ebx, 2
-    fret:  ret)", p54c(), 1);
+    fret:  ret)", test::l1_machine(), 1);
   const auto rets = one_site.at("fret");
   ASSERT_EQ(rets.size(), 6u);
   for (size_t i = 2; i < rets.size(); ++i) EXPECT_FALSE(rets[i].mispredicted) << i;
@@ -333,7 +333,7 @@ TEST(BtbPrediction, RetIsPredictedToItsLastTarget) {
            hlt
     f:     mov eax, 1
            mov ebx, 2
-    fret:  ret)", p54c(), 1);
+    fret:  ret)", test::l1_machine(), 1);
   const auto alternating = two_sites.at("fret");
   ASSERT_EQ(alternating.size(), 12u);
   for (size_t i = 2; i < alternating.size(); ++i) {
@@ -350,7 +350,7 @@ TEST(BtbPrediction, LoopThatJumpsToItselfMispredictsEveryIteration) {
     start: mov ecx, 5
     top:   dec ecx
     back:  jnz top
-           nop)", p54c(), 1);
+           nop)", test::l1_machine(), 1);
   const auto jnz = t.at("back");
   ASSERT_EQ(jnz.size(), 5u);
   EXPECT_EQ(mispredictions(jnz), (std::vector<bool>{true, true, true, true, false}));
@@ -358,7 +358,7 @@ TEST(BtbPrediction, LoopThatJumpsToItselfMispredictsEveryIteration) {
 
 // --perfect-btb: every branch predicted right, no flush anywhere.
 TEST(BtbPrediction, PerfectBtbRemovesAllPenalties) {
-  MachineConfig m = p54c();
+  MachineConfig m = test::l1_machine();
   m.perfect_btb = true;
   const std::string code = R"(
     start: mov ecx, 6
@@ -383,7 +383,7 @@ TEST(BtbPrediction, PerfectBtbRemovesAllPenalties) {
     EXPECT_EQ(stall(r, StallReason::Misapplied), 0u) << r.seq;
   }
   // The same code with the real BTB loses clocks to mispredictions.
-  const auto real = issue(code, p54c(), 1);
+  const auto real = issue(code, test::l1_machine(), 1);
   uint32_t flushed = 0;
   for (const IssueRecord& r : real.records) flushed += stall(r, StallReason::Mispredict);
   EXPECT_GT(flushed, 0u);

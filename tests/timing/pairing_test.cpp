@@ -26,7 +26,7 @@ TEST(PairingClasses, UvInstructionsPairInEitherOrder) {
     start: add eax, ebx
            mov ecx, 1
            mov edx, 2
-           add esi, edi)", p54c(), kTwice);
+           add esi, edi)", test::l1_machine(), kTwice);
   EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U paired", "0 V", "1 U paired", "1 V"}));
 }
 
@@ -37,7 +37,7 @@ TEST(PairingClasses, ShiftByImmediatePairsOnlyInU) {
            mov ebx, 1
            mov ecx, 1
            shl edx, 2
-           mov esi, 1)", p54c(), kTwice);
+           mov esi, 1)", test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   EXPECT_EQ(t.slots(kRepeat),
             (Slots{"0 U paired", "0 V", "1 U v_not_pairable", "2 U paired", "2 V"}));
@@ -50,7 +50,7 @@ TEST(PairingClasses, AdcPairsOnlyInU) {
     start: adc eax, ebx
            mov ecx, 1
            mov edx, 1
-           sbb esi, edi)", p54c(), kTwice);
+           sbb esi, edi)", test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U paired", "0 V", "1 U v_not_pairable", "2 U no_next"}));
   EXPECT_EQ(why(r[2]), "v_not_pairable: ADC/SBB are U-only");
@@ -62,7 +62,7 @@ TEST(PairingClasses, RotateByOnePairsOnlyInU) {
     start: rol eax, 1
            mov ecx, 1
            mov edx, 1
-           rcr esi, 1)", p54c(), kTwice);
+           rcr esi, 1)", test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   ASSERT_EQ(r[0].insn->bytes[0], 0xD1);
   EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U paired", "0 V", "1 U v_not_pairable", "2 U no_next"}));
@@ -75,7 +75,7 @@ TEST(PairingClasses, ShiftByClDoesNotPair) {
     start: shl eax, cl
            mov ebx, 1
            shl esi, cl
-           mov edx, 1)", p54c(), kTwice);
+           mov edx, 1)", test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U u_not_pairable", "4 U v_not_pairable",
                                      "5 U u_not_pairable", "9 U no_next"}));
@@ -89,7 +89,7 @@ TEST(PairingClasses, RotateByImmediateOtherThanOneDoesNotPair) {
     start: rol eax, 3
            mov ebx, 1
            rol ecx, 1
-           mov edx, 1)", p54c(), kTwice);
+           mov edx, 1)", test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   EXPECT_EQ(t.slots(kRepeat),
             (Slots{"0 U u_not_pairable", "1 U v_not_pairable", "2 U paired", "2 V"}));
@@ -101,7 +101,7 @@ TEST(PairingClasses, MovzxDoesNotPair) {
   const auto t = issue(R"(
     start: mov ecx, 1
            movzx eax, bl
-           mov edx, 1)", p54c(), kTwice);
+           mov edx, 1)", test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   ASSERT_EQ(r.size(), 3u);
   EXPECT_EQ(r[0].verdict.rule, PairRule::VNotPairable);
@@ -120,7 +120,7 @@ TEST(PairingClasses, TestRegisterImmediatePairsOnlyWithTheAccumulator) {
            test al, 1
            test edx, 1
            mov esi, 1
-           test edx, 1)", p54c(), kTwice);
+           test edx, 1)", test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U paired", "0 V", "1 U paired", "1 V",
                                      "2 U u_not_pairable", "3 U v_not_pairable", "4 U no_next"}));
@@ -133,7 +133,7 @@ TEST(PairingClasses, TestMemoryImmediateNeverPairsButTestMemoryRegisterDoes) {
     start: test dword [esi], 1
            mov ebx, 1
            test [esi], eax
-           mov ecx, 1)", p54c(), kTwice);
+           mov ecx, 1)", test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U u_not_pairable", "2 U paired", "2 V", "4 U no_next"}));
   EXPECT_EQ(why(r[0]), "u_not_pairable: TEST m,imm never pairs");
@@ -146,7 +146,7 @@ TEST(PairingClasses, PushMemoryDoesNotPairButPushRegisterDoes) {
            mov ecx, 1
            mov eax, 1
            push dword [esi]
-           mov edx, 1)", p54c(), kTwice);
+           mov edx, 1)", test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U paired", "0 V", "1 U v_not_pairable",
                                      "2 U u_not_pairable", "4 U no_next"}));
@@ -163,7 +163,7 @@ TEST(PairingClasses, BranchPairsOnlyInV) {
            jmp over
            mov ecx, 99
     over:  mov edx, 4
-           mov esi, 5)", p54c(), 3);
+           mov esi, 5)", test::l1_machine(), 3);
   EXPECT_EQ(in_u.slots(2), (Slots{"0 U paired", "0 V", "1 U branch_in_u", "2 U paired", "2 V"}));
   EXPECT_EQ(why(in_u.run(2)[2]), "branch_in_u: a branch is the last instruction of its pair");
 
@@ -174,7 +174,7 @@ TEST(PairingClasses, BranchPairsOnlyInV) {
            jmp over
            mov ecx, 99
     over:  mov edx, 4
-           mov esi, 5)", p54c(), 3);
+           mov esi, 5)", test::l1_machine(), 3);
   EXPECT_EQ(in_v.slots(2), (Slots{"0 U paired", "0 V", "1 U paired", "1 V", "2 U paired", "2 V"}));
 }
 
@@ -182,32 +182,32 @@ TEST(PairingClasses, BranchPairsOnlyInV) {
 
 // P5-TIMING 3.1: the V instruction may not read what the U instruction writes.
 TEST(PairingConditions, ReadAfterWriteDoesNotPair) {
-  const auto raw = issue("start: mov eax, 1\n add ebx, eax", p54c(), kTwice);
+  const auto raw = issue("start: mov eax, 1\n add ebx, eax", test::l1_machine(), kTwice);
   EXPECT_EQ(raw.slots(kRepeat), (Slots{"0 U raw", "1 U no_next"}));
   EXPECT_EQ(why(raw.run(kRepeat)[0]), "raw: eax written by mov eax, 1");
 
-  const auto independent = issue("start: mov eax, 1\n add ebx, ecx", p54c(), kTwice);
+  const auto independent = issue("start: mov eax, 1\n add ebx, ecx", test::l1_machine(), kTwice);
   EXPECT_EQ(independent.slots(kRepeat), (Slots{"0 U paired", "0 V"}));
 }
 
 // P5-TIMING 3.1, 6.8: an address register counts as a read; the V candidate then issues
 // alone and also takes the AGI clock.
 TEST(PairingConditions, AddressRegisterWrittenByUIsARaw) {
-  const auto raw = issue("start: mov ebx, 8\n mov eax, [ebx]", p54c(), kTwice);
+  const auto raw = issue("start: mov ebx, 8\n mov eax, [ebx]", test::l1_machine(), kTwice);
   EXPECT_EQ(raw.slots(kRepeat), (Slots{"0 U raw", "2 U no_next"}));
   EXPECT_EQ(why(raw.run(kRepeat)[0]), "raw: ebx written by mov ebx, 8");
 
-  const auto other_base = issue("start: mov ebx, 8\n mov eax, [esi]", p54c(), kTwice);
+  const auto other_base = issue("start: mov ebx, 8\n mov eax, [esi]", test::l1_machine(), kTwice);
   EXPECT_EQ(other_base.slots(kRepeat), (Slots{"0 U paired", "0 V"}));
 }
 
 // P5-TIMING 3.2: both writing the same register does not pair.
 TEST(PairingConditions, WriteAfterWriteDoesNotPair) {
-  const auto waw = issue("start: mov eax, 1\n mov eax, 2", p54c(), kTwice);
+  const auto waw = issue("start: mov eax, 1\n mov eax, 2", test::l1_machine(), kTwice);
   EXPECT_EQ(waw.slots(kRepeat), (Slots{"0 U waw", "1 U no_next"}));
   EXPECT_EQ(why(waw.run(kRepeat)[0]), "waw: eax also written by mov eax, 1");
 
-  const auto different = issue("start: mov eax, 1\n mov ebx, 2", p54c(), kTwice);
+  const auto different = issue("start: mov eax, 1\n mov ebx, 2", test::l1_machine(), kTwice);
   EXPECT_EQ(different.slots(kRepeat), (Slots{"0 U paired", "0 V"}));
 }
 
@@ -217,24 +217,24 @@ TEST(PairingConditions, WriteAfterReadPairs) {
     start: mov ebx, eax
            mov eax, 2
            mov ecx, eax
-           inc eax)", p54c(), kTwice);
+           inc eax)", test::l1_machine(), kTwice);
   EXPECT_EQ(war.slots(kRepeat), (Slots{"0 U paired", "0 V", "1 U paired", "1 V"}));
 
-  const auto raw = issue("start: mov eax, 2\n mov ebx, eax", p54c(), kTwice);
+  const auto raw = issue("start: mov eax, 2\n mov ebx, eax", test::l1_machine(), kTwice);
   EXPECT_EQ(raw.slots(kRepeat), (Slots{"0 U raw", "1 U no_next"}));
 }
 
 // P5-TIMING 3.4: AL and AH are both EAX for 3.1/3.2; a different register's byte is not.
 TEST(PairingConditions, PartialRegistersCountAsTheWholeRegister) {
-  const auto partial = issue("start: mov al, bl\n mov ah, 0", p54c(), kTwice);
+  const auto partial = issue("start: mov al, bl\n mov ah, 0", test::l1_machine(), kTwice);
   EXPECT_EQ(partial.slots(kRepeat), (Slots{"0 U partial", "1 U no_next"}));
   EXPECT_EQ(why(partial.run(kRepeat)[0]), "partial: al and ah are both eax");
 
-  const auto al_then_eax = issue("start: mov al, 1\n mov ebx, eax", p54c(), kTwice);
+  const auto al_then_eax = issue("start: mov al, 1\n mov ebx, eax", test::l1_machine(), kTwice);
   EXPECT_EQ(al_then_eax.slots(kRepeat), (Slots{"0 U raw", "1 U no_next"}));
   EXPECT_EQ(why(al_then_eax.run(kRepeat)[0]), "raw: al written by mov al, 1");
 
-  const auto other = issue("start: mov al, bl\n mov ch, 0", p54c(), kTwice);
+  const auto other = issue("start: mov al, bl\n mov ch, 0", test::l1_machine(), kTwice);
   EXPECT_EQ(other.slots(kRepeat), (Slots{"0 U paired", "0 V"}));
 }
 
@@ -242,10 +242,10 @@ TEST(PairingConditions, PartialRegistersCountAsTheWholeRegister) {
 // register still refuses (here a RAW: no flag-writing pairable instruction writes a
 // register without reading it).
 TEST(PairingConditions, TwoFlagWritersPair) {
-  const auto flags = issue("start: add eax, 1\n sub ebx, 1", p54c(), kTwice);
+  const auto flags = issue("start: add eax, 1\n sub ebx, 1", test::l1_machine(), kTwice);
   EXPECT_EQ(flags.slots(kRepeat), (Slots{"0 U paired", "0 V"}));
 
-  const auto same_reg = issue("start: add eax, 1\n sub eax, 1", p54c(), kTwice);
+  const auto same_reg = issue("start: add eax, 1\n sub eax, 1", test::l1_machine(), kTwice);
   EXPECT_EQ(same_reg.slots(kRepeat), (Slots{"0 U raw", "1 U no_next"}));
 }
 
@@ -259,7 +259,7 @@ TEST(PairingConditions, FlagWriterPairsWithAFollowingJcc) {
            dec ecx
            jnz out
            nop
-    out:)", p54c(), kTwice);
+    out:)", test::l1_machine(), kTwice);
   EXPECT_EQ(t.slots(kRepeat),
             (Slots{"0 U paired", "0 V", "1 U raw", "2 U paired", "2 V", "3 U no_next"}));
 }
@@ -268,7 +268,7 @@ TEST(PairingConditions, FlagWriterPairsWithAFollowingJcc) {
 // The only flag readers that are pairable at all are U-only (ADC/SBB), so the refusal
 // shows as v_not_pairable (3.7: "moot").
 TEST(PairingConditions, FlagReaderOtherThanJccDoesNotPair) {
-  const auto t = issue("start: cmp eax, 2\n adc ebx, 0", p54c(), kTwice);
+  const auto t = issue("start: cmp eax, 2\n adc ebx, 0", test::l1_machine(), kTwice);
   EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U v_not_pairable", "1 U no_next"}));
   EXPECT_EQ(why(t.run(kRepeat)[0]), "v_not_pairable: ADC/SBB are U-only");
 }
@@ -285,7 +285,7 @@ TEST(PairingConditions, StackOperationsPairDespiteSharingEsp) {
            pop ebx
            pop eax
            hlt
-    f:     ret)", p54c(), kTwice);
+    f:     ret)", test::l1_machine(), kTwice);
   EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U paired", "0 V", "1 U paired", "1 V",
                                      "2 U u_not_pairable", "4 U paired", "4 V", "5 U no_next"}));
 }
@@ -293,7 +293,7 @@ TEST(PairingConditions, StackOperationsPairDespiteSharingEsp) {
 // P5-TIMING 3.8, 6.5: an ordinary ESP write is not covered by the exception: RAW on ESP,
 // and the PUSH then also waits for the AGI.
 TEST(PairingConditions, ExplicitEspWriteDoesNotPairWithPush) {
-  const auto t = issue("start: sub esp, 4\n push eax", p54c(), kTwice);
+  const auto t = issue("start: sub esp, 4\n push eax", test::l1_machine(), kTwice);
   EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U raw", "2 U no_next"}));
   EXPECT_EQ(why(t.run(kRepeat)[0]), "raw: esp written by sub esp, 4");
 }
@@ -301,26 +301,26 @@ TEST(PairingConditions, ExplicitEspWriteDoesNotPairWithPush) {
 // P5-TIMING 3.9: PUSH then an instruction naming ESP is register contention (and, 6.5,
 // no AGI); naming ESP in U before a PUSH in V is a WAR and pairs (Abrash Fig. 20.3).
 TEST(PairingConditions, ExplicitEspAfterPushDoesNotPair) {
-  const auto after = issue("start: push eax\n mov ebx, [esp+4]", p54c(), kTwice);
+  const auto after = issue("start: push eax\n mov ebx, [esp+4]", test::l1_machine(), kTwice);
   EXPECT_EQ(after.slots(kRepeat), (Slots{"0 U raw", "1 U no_next"}));
   EXPECT_EQ(why(after.run(kRepeat)[0]), "raw: esp written by push eax");
 
-  const auto before = issue("start: mov eax, [esp+16]\n push ebx", p54c(), kTwice);
+  const auto before = issue("start: mov eax, [esp+16]\n push ebx", test::l1_machine(), kTwice);
   EXPECT_EQ(before.slots(kRepeat), (Slots{"0 U paired", "0 V"}));
 }
 
 // P5-TIMING 3.10: displacement and immediate together never pair on P1, in either pipe;
 // without the displacement (or without the immediate) the same store pairs.
 TEST(PairingConditions, DisplacementAndImmediateNeverPair) {
-  const auto as_u = issue("start: mov dword [ebx+8], 1\n mov eax, 1", p54c(), kTwice);
+  const auto as_u = issue("start: mov dword [ebx+8], 1\n mov eax, 1", test::l1_machine(), kTwice);
   EXPECT_EQ(as_u.slots(kRepeat), (Slots{"0 U u_not_pairable", "1 U no_next"}));
   EXPECT_EQ(why(as_u.run(kRepeat)[0]),
             "u_not_pairable: displacement and immediate together never pair");
 
-  const auto as_v = issue("start: mov eax, 1\n mov dword [ebx+8], 1", p54c(), kTwice);
+  const auto as_v = issue("start: mov eax, 1\n mov dword [ebx+8], 1", test::l1_machine(), kTwice);
   EXPECT_EQ(as_v.slots(kRepeat), (Slots{"0 U v_not_pairable", "1 U no_next"}));
 
-  const auto no_disp = issue("start: mov dword [ebx], 1\n mov eax, 1", p54c(), kTwice);
+  const auto no_disp = issue("start: mov dword [ebx], 1\n mov eax, 1", test::l1_machine(), kTwice);
   EXPECT_EQ(no_disp.slots(kRepeat), (Slots{"0 U paired", "0 V"}));
 
   // cmp byte [ebx],1 and cmp byte [ebx+8],al pair (each 2 clocks: a 2-clock pair).
@@ -328,14 +328,14 @@ TEST(PairingConditions, DisplacementAndImmediateNeverPair) {
     start: cmp byte [ebx], 1
            mov eax, 1
            cmp byte [ebx+8], al
-           mov ecx, 1)", p54c(), kTwice);
+           mov ecx, 1)", test::l1_machine(), kTwice);
   EXPECT_EQ(cmps.slots(kRepeat), (Slots{"0 U paired", "0 V", "2 U paired", "2 V"}));
 }
 
 // P5-TIMING 3.15: MOV [abs],EAX in its A3 encoding counts as writing EAX; the general
 // 89 05 encoding of the same store does not.
 TEST(PairingConditions, ShortFormAccumulatorStoreCountsAsWritingTheAccumulator) {
-  const auto short_form = issue("start: mov [0x1000], eax\n mov ebx, eax", p54c(), kTwice);
+  const auto short_form = issue("start: mov [0x1000], eax\n mov ebx, eax", test::l1_machine(), kTwice);
   const auto r = short_form.run(kRepeat);
   ASSERT_EQ(r[0].insn->bytes[0], 0xA3);
   EXPECT_EQ(short_form.slots(kRepeat), (Slots{"0 U raw", "1 U no_next"}));
@@ -344,7 +344,7 @@ TEST(PairingConditions, ShortFormAccumulatorStoreCountsAsWritingTheAccumulator) 
   const auto general = issue(R"(
     start: db 0x89, 0x05
            dd 0x1000
-           mov ebx, eax)", p54c(), kTwice);
+           mov ebx, eax)", test::l1_machine(), kTwice);
   ASSERT_EQ(general.run(kRepeat)[0].insn->op, Op::Mov);
   EXPECT_EQ(general.slots(kRepeat), (Slots{"0 U paired", "0 V"}));
 }
@@ -358,11 +358,11 @@ TEST(PairingConditions, InstructionsLongerThanTheLengthLimitDoNotPair) {
            mov ecx, 1
            mov edx, 1
            lea edi, [ebx+esi*4+0x12345678])";
-  const auto seven = issue(code, p54c(), kTwice);
+  const auto seven = issue(code, test::l1_machine(), kTwice);
   ASSERT_EQ(seven.run(kRepeat)[0].insn->length, 7);
   EXPECT_EQ(seven.slots(kRepeat), (Slots{"0 U paired", "0 V", "1 U paired", "1 V"}));
 
-  MachineConfig six = p54c();
+  MachineConfig six = test::l1_machine();
   six.max_pair_length = 6;
   const auto limited = issue(code, six, kTwice);
   EXPECT_EQ(limited.slots(kRepeat), (Slots{"0 U length", "1 U paired", "1 V", "2 U no_next"}));
@@ -378,7 +378,7 @@ TEST(PairingConditions, InstructionsLongerThanTheLengthLimitDoNotPair) {
 TEST(PairingConditions, PrefixBytesDoNotCountTowardsTheLengthLimit) {
   const auto t = issue(R"(
     start: mov word [ebx+esi*4+0x12345678], ax
-           mov ecx, 1)", p54c(), kTwice);
+           mov ecx, 1)", test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   ASSERT_EQ(r[0].insn->length, 8);
   EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U paired", "0 V"}));
@@ -392,7 +392,7 @@ TEST(PairingPrefixes, OperandSizePrefixCostsADecodeClockAndGoesToUOnly) {
   const auto prefixed = issue(R"(
     start: mov ebx, 1
            mov ax, 1
-           mov ecx, 2)", p54c(), kTwice);
+           mov ecx, 2)", test::l1_machine(), kTwice);
   const auto r = prefixed.run(kRepeat);
   EXPECT_EQ(prefixed.slots(kRepeat), (Slots{"0 U prefix", "2 U paired", "2 V"}));
   EXPECT_EQ(why(r[0]), "prefix: prefixed instructions are U-only");
@@ -401,7 +401,7 @@ TEST(PairingPrefixes, OperandSizePrefixCostsADecodeClockAndGoesToUOnly) {
   const auto plain = issue(R"(
     start: mov ebx, 1
            mov eax, 1
-           mov ecx, 2)", p54c(), kTwice);
+           mov ecx, 2)", test::l1_machine(), kTwice);
   EXPECT_EQ(plain.slots(kRepeat), (Slots{"0 U paired", "0 V", "1 U no_next"}));
 }
 
@@ -412,7 +412,7 @@ TEST(PairingPrefixes, NearJccEscapeIsFreeAndPairsInV) {
     start: cmp eax, 0
            jne near out
            mov ebx, 1
-    out:)", p54c(), kTwice);
+    out:)", test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   ASSERT_EQ(r.size(), 3u);
   ASSERT_EQ(r[1].insn->bytes[0], 0x0F);
@@ -420,7 +420,7 @@ TEST(PairingPrefixes, NearJccEscapeIsFreeAndPairsInV) {
   EXPECT_EQ(r[2].stall_count, 0);
 
   // The 0Fh of any other instruction (SETcc here) costs its decode clock (7.1).
-  const auto setcc = issue("start: cmp eax, 0\n setne bl", p54c(), kTwice);
+  const auto setcc = issue("start: cmp eax, 0\n setne bl", test::l1_machine(), kTwice);
   const auto c = setcc.run(kRepeat);
   EXPECT_EQ(setcc.slots(kRepeat), (Slots{"0 U v_not_pairable", "2 U no_next"}));
   EXPECT_EQ(stall(c[1], StallReason::Prefix), 1u);
@@ -432,7 +432,7 @@ TEST(PairingPrefixes, MultiClockInstructionHidesTheNextPrefix) {
   const auto shadowed = issue(R"(
     start: add eax, [esi]
            mov cx, 1
-           mov edx, 2)", p54c(), kTwice);
+           mov edx, 2)", test::l1_machine(), kTwice);
   const auto s = shadowed.run(kRepeat);
   EXPECT_EQ(shadowed.slots(kRepeat), (Slots{"0 U prefix", "2 U paired", "2 V"}));
   EXPECT_EQ(s[0].cycles, 2);
@@ -441,7 +441,7 @@ TEST(PairingPrefixes, MultiClockInstructionHidesTheNextPrefix) {
   const auto exposed = issue(R"(
     start: add eax, esi
            mov cx, 1
-           mov edx, 2)", p54c(), kTwice);
+           mov edx, 2)", test::l1_machine(), kTwice);
   const auto e = exposed.run(kRepeat);
   EXPECT_EQ(exposed.slots(kRepeat), (Slots{"0 U prefix", "2 U paired", "2 V"}));
   EXPECT_EQ(e[0].cycles, 1);
@@ -456,7 +456,7 @@ TEST(PairingPrefixes, CldHidesTheRepPrefixOfAFollowingStos) {
     start: mov ecx, 1
            mov edi, 0x1000
            cld
-           rep stosd)", p54c(), kTwice);
+           rep stosd)", test::l1_machine(), kTwice);
   const auto s = shadowed.run(kRepeat);
   ASSERT_EQ(s.size(), 4u);
   EXPECT_EQ(s[2].cycle, 1u);
@@ -467,7 +467,7 @@ TEST(PairingPrefixes, CldHidesTheRepPrefixOfAFollowingStos) {
     start: mov ecx, 1
            mov edi, 0x1000
            nop
-           rep stosd)", p54c(), kTwice);
+           rep stosd)", test::l1_machine(), kTwice);
   const auto e = exposed.run(kRepeat);
   ASSERT_EQ(e.size(), 4u);
   EXPECT_EQ(e[3].cycle, 3u);  // nop at 1, prefix clock at 2
@@ -483,7 +483,7 @@ TEST(PairingFirstExecution, FirstRunPairsNothingAfterAMultiByteInstruction) {
     start: mov eax, 1
            mov ebx, 2
            mov ecx, 3
-           mov edx, 4)", p54c(), kTwice);
+           mov edx, 4)", test::l1_machine(), kTwice);
   EXPECT_EQ(t.slots(0), (Slots{"0 U first_execution", "1 U first_execution",
                                "2 U first_execution", "3 U no_next"}));
   EXPECT_EQ(why(t.run(0)[0]),
@@ -500,14 +500,14 @@ TEST(PairingFirstExecution, OneByteInstructionPairsOnTheFirstRun) {
            push ecx
            mov edx, 4
            mov esi, 5
-           nop)", p54c(), 1);
+           nop)", test::l1_machine(), 1);
   EXPECT_EQ(t.slots(0), (Slots{"0 U paired", "0 V", "1 U paired", "1 V",
                                "2 U first_execution", "3 U no_next"}));
 }
 
 // P5-TIMING 3.13: MachineConfig::first_execution_rule = false pairs the first run too.
 TEST(PairingFirstExecution, RuleCanBeSwitchedOff) {
-  MachineConfig m = p54c();
+  MachineConfig m = test::l1_machine();
   m.first_execution_rule = false;
   const auto t = issue("start: mov eax, 1\n mov ebx, 2", m, 1);
   EXPECT_EQ(t.slots(0), (Slots{"0 U paired", "0 V"}));

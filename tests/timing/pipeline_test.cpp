@@ -35,7 +35,7 @@ class PipelinePairCost : public testing::TestWithParam<PairCost> {};
 // the next slot starts after it.
 TEST_P(PipelinePairCost, PairTakesTheClocksOfTheCostTable) {
   const PairCost& c = GetParam();
-  const auto t = issue(fmt::format("start: {}\n {}\n nop", c.u, c.v), p54c(), kTwice);
+  const auto t = issue(fmt::format("start: {}\n {}\n nop", c.u, c.v), test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U paired", "0 V", fmt::format("{} U no_next", c.clocks)}));
   EXPECT_EQ(r[0].cycles, c.clocks);
@@ -46,8 +46,9 @@ constexpr const char* kUReg = "mov ecx, edx";
 constexpr const char* kURm = "add eax, [0x1000]";
 constexpr const char* kURmw = "add [0x1000], ebx";
 constexpr const char* kVReg = "mov esi, edi";
-constexpr const char* kVRm = "add ebp, [0x2000]";
-constexpr const char* kVRmw = "add [0x2000], edx";
+// V's operand in another bank than U's (bits 2-4 differ): no bank conflict (4.4).
+constexpr const char* kVRm = "add ebp, [0x2004]";
+constexpr const char* kVRmw = "add [0x2004], edx";
 
 INSTANTIATE_TEST_SUITE_P(Table, PipelinePairCost,
                          testing::Values(PairCost{kUReg, kVReg, 1}, PairCost{kUReg, kVRm, 2},
@@ -60,14 +61,14 @@ INSTANTIATE_TEST_SUITE_P(Table, PipelinePairCost,
 // clocks are imperfect-pairing stalls: two read/modify/write instructions take 5, two
 // more than either alone.
 TEST(PipelineTiming, TwoReadModifyWritePairsWaitTwoClocksForTheSequencing) {
-  const auto t = issue("start: add [0x1000], ebx\n add [0x2000], edx", p54c(), kTwice);
+  const auto t = issue("start: add [0x1000], ebx\n add [0x2004], edx", test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   ASSERT_EQ(r.size(), 2u);
   EXPECT_EQ(r[0].cycles, 5);
   EXPECT_EQ(stall(r[0], StallReason::MultiCycle), 2u);
   EXPECT_EQ(stall(r[0], StallReason::ImperfectPair), 2u);
 
-  const auto balanced = issue("start: add eax, [0x1000]\n add ebp, [0x2000]", p54c(), kTwice);
+  const auto balanced = issue("start: add eax, [0x1000]\n add ebp, [0x2004]", test::l1_machine(), kTwice);
   EXPECT_EQ(stall(balanced.run(kRepeat)[0], StallReason::ImperfectPair), 0u);
 }
 
@@ -95,7 +96,7 @@ TEST_P(PipelineNpClocks, InstructionTakesItsClocks) {
            nop
            nop
            {}
-           nop)", c.insn), p54c(), kTwice);
+           nop)", c.insn), test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   const unsigned at = 2 + c.prefix_clocks;
   EXPECT_EQ(t.slots(kRepeat),
@@ -131,7 +132,7 @@ TEST_P(PipelineRepStos, RepStosTakesTenPlusNClocks) {
            nop
            nop
            rep stosd
-           nop)", n), p54c(), kTwice);
+           nop)", n), test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U paired", "0 V", "1 U paired", "1 V", "3 U u_not_pairable",
                                      fmt::format("{} U no_next", 3 + 10 + n)}));
@@ -159,21 +160,26 @@ constexpr const char* kEverything = R"(
            jnz top
            nop)";
 
-// Total clocks = issue slots + the sum of all stall cycles.
+// Total clocks = issue slots + the sum of all stall cycles, with memory in L1 and with the
+// p54c-120 memory system (whose misses add stalls of their own).
 TEST(PipelineTiming, TotalCyclesAreSlotsPlusStalls) {
-  const auto t = issue(kEverything, p54c(), kTwice);
-  uint64_t slots = 0;
-  for (const IssueRecord& r : t.records) slots += r.pipe == Pipe::U ? 1 : 0;
-  EXPECT_EQ(slots, t.pipeline->slots());
-  EXPECT_GT(t.stall_cycles(), 0u);
-  EXPECT_EQ(t.pipeline->now(), t.pipeline->slots() + t.stall_cycles());
+  for (const MachineConfig& m : {test::l1_machine(), p54c()}) {
+    const auto t = issue(kEverything, m, kTwice);
+    uint64_t slots = 0;
+    for (const IssueRecord& r : t.records) slots += r.pipe == Pipe::U ? 1 : 0;
+    EXPECT_EQ(slots, t.pipeline->slots());
+    EXPECT_GT(t.stall_cycles(), 0u);
+    EXPECT_EQ(t.pipeline->now(), t.pipeline->slots() + t.stall_cycles());
+  }
 }
 
 // Each slot starts where the previous one ended plus its own front-end stalls (flush,
-// AGI, prefix) and lasts 1 clock plus its multi-cycle and imperfect-pair stalls; a V
-// record shares its U partner's cycle.
-TEST(PipelineTiming, EachSlotStartsWhenThePreviousEndsPlusItsStalls) {
-  const auto t = issue(kEverything, p54c(), kTwice);
+// AGI, prefix, code fetch) and lasts 1 clock plus its multi-cycle, imperfect-pair and data
+// memory stalls; a V record shares its U partner's cycle. With all memory in L1 and with
+// the p54c-120 memory system.
+class PipelineSlots : public testing::TestWithParam<bool> {};
+TEST_P(PipelineSlots, EachSlotStartsWhenThePreviousEndsPlusItsStalls) {
+  const auto t = issue(kEverything, GetParam() ? p54c() : test::l1_machine(), kTwice);
   Cycle end = 0;
   const IssueRecord* u = nullptr;
   for (const IssueRecord& r : t.records) {
@@ -185,8 +191,11 @@ TEST(PipelineTiming, EachSlotStartsWhenThePreviousEndsPlusItsStalls) {
       continue;
     }
     const uint32_t front = stall(r, StallReason::Mispredict) + stall(r, StallReason::Misapplied) +
-                           stall(r, StallReason::Agi) + stall(r, StallReason::Prefix);
-    const uint32_t body = stall(r, StallReason::MultiCycle) + stall(r, StallReason::ImperfectPair);
+                           stall(r, StallReason::Agi) + stall(r, StallReason::Prefix) +
+                           stall(r, StallReason::Icache) + stall(r, StallReason::Smc);
+    const uint32_t body = stall(r, StallReason::MultiCycle) + stall(r, StallReason::ImperfectPair) +
+                          stall(r, StallReason::Dcache) + stall(r, StallReason::WriteBuffer) +
+                          stall(r, StallReason::Bank) + stall(r, StallReason::Misaligned);
     EXPECT_EQ(r.cycle, end + front) << r.insn->text;
     EXPECT_EQ(r.cycles, 1 + body) << r.insn->text;
     end = r.cycle + r.cycles;
@@ -194,13 +203,15 @@ TEST(PipelineTiming, EachSlotStartsWhenThePreviousEndsPlusItsStalls) {
   }
   EXPECT_EQ(end, t.pipeline->now());
 }
+INSTANTIATE_TEST_SUITE_P(Memory, PipelineSlots, testing::Values(false, true),
+                         [](const auto& p) { return p.param ? "p54c_120" : "all_in_l1"; });
 
 // RDTSC reads the pipeline's clock when the executor's clock is bound to Pipeline::now():
 // the clocks of the slots issued before it executes (mov 1 + imul 9, 11), not the step
 // count.
 TEST(PipelineTiming, RdtscReadsThePipelineClock) {
   auto l = test::load_snippet("start: mov ecx, 3\n imul ecx\n nop\n rdtsc\n hlt");
-  Pipeline pipeline(p54c());
+  Pipeline pipeline(test::l1_machine());
   l.executor->set_clock(&pipeline.now());
   bool seen = false;
   for (;;) {

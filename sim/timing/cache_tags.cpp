@@ -1,0 +1,53 @@
+#include "timing/cache_tags.h"
+
+namespace p5 {
+
+CacheTags::CacheTags(uint32_t size_bytes, uint32_t ways, uint32_t line_bytes)
+    : line_bytes_(line_bytes),
+      sets_(size_bytes / line_bytes / ways),
+      ways_per_set_(ways),
+      ways_(static_cast<size_t>(sets_) * ways) {}
+
+int CacheTags::find(Addr a) const {
+  const Addr line = line_of(a);
+  const size_t first = static_cast<size_t>(set_of(a)) * ways_per_set_;
+  for (size_t w = first; w < first + ways_per_set_; ++w)
+    if (ways_[w].valid && ways_[w].line == line) return static_cast<int>(w);
+  return -1;
+}
+
+bool CacheTags::access(Addr a, bool write) {
+  const int w = find(a);
+  if (w < 0) return false;
+  Way& way = ways_[static_cast<size_t>(w)];
+  way.used = ++clock_;
+  if (write) way.dirty = true;
+  return true;
+}
+
+std::optional<CacheTags::Evicted> CacheTags::fill(Addr a) {
+  if (access(a, false)) return std::nullopt;
+  const size_t first = static_cast<size_t>(set_of(a)) * ways_per_set_;
+  size_t victim = first;
+  for (size_t w = first; w < first + ways_per_set_; ++w) {
+    if (!ways_[w].valid) {
+      victim = w;
+      break;
+    }
+    if (ways_[w].used < ways_[victim].used) victim = w;
+  }
+  Way& way = ways_[victim];
+  std::optional<Evicted> evicted;
+  if (way.valid) evicted = Evicted{way.line, way.dirty};
+  way = {line_of(a), true, false, ++clock_};
+  return evicted;
+}
+
+bool CacheTags::invalidate(Addr a) {
+  const int w = find(a);
+  if (w < 0) return false;
+  ways_[static_cast<size_t>(w)].valid = false;
+  return true;
+}
+
+}  // namespace p5

@@ -1,0 +1,45 @@
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "core/types.h"
+
+namespace p5 {
+
+// The tags of a set-associative cache with LRU replacement and dirty bits: which lines it
+// holds, never their data (the executor's memory holds that). The set index is the line
+// address modulo the number of sets (P5-TIMING.md 9.1, 9.2: bits 5-11 for the P5 L1).
+class CacheTags {
+ public:
+  CacheTags(uint32_t size_bytes, uint32_t ways, uint32_t line_bytes);
+
+  Addr line_of(Addr a) const { return a & ~(line_bytes_ - 1); }
+  uint32_t set_of(Addr a) const { return (a / line_bytes_) & (sets_ - 1); }
+  bool contains(Addr a) const { return find(a) >= 0; }
+  // A hit makes the line the most recently used; a write hit also makes it dirty.
+  bool access(Addr a, bool write);
+  // Brings in the line holding a (after a miss), evicting the least recently used way.
+  struct Evicted {
+    Addr line;
+    bool dirty;
+  };
+  std::optional<Evicted> fill(Addr a);
+  // Drops the line holding a, if present; true if it was.
+  bool invalidate(Addr a);
+
+ private:
+  struct Way {
+    Addr line = 0;
+    bool valid = false;
+    bool dirty = false;
+    uint64_t used = 0;  // last use, for LRU
+  };
+  int find(Addr a) const;  // index into ways_, -1 when absent
+
+  uint32_t line_bytes_, sets_, ways_per_set_;
+  std::vector<Way> ways_;
+  uint64_t clock_ = 0;  // counts uses: the LRU order
+};
+
+}  // namespace p5

@@ -1,0 +1,68 @@
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "core/machine_config.h"
+#include "exec/effects.h"
+#include "timing/cache_tags.h"
+#include "timing/memory_counters.h"
+
+namespace p5 {
+
+// Models: the P54C's L1 data cache (8 KiB, 2-way, LRU, write-back, no write-allocate),
+// its two write buffers draining to the bus in program order, the board's L2 and RAM as
+// line-fill latencies, the 8 KiB code cache, misalignment and the code cache's snooping of
+// writes (P5-TIMING.md 4.4, 9.1-9.4, 9.8, 10.1, 10.4, 10.5). Tags only: the data stays in
+// the executor's memory. Times are absolute clocks of the pipeline.
+// Does not model: the TLBs (9.10), the line fill's critical-chunk order (9.6), DRAM pages,
+// MESI states beyond dirty, the prefetch buffers (10.2).
+class MemoryHierarchy {
+ public:
+  explicit MemoryHierarchy(const MachineConfig& m);
+
+  // Clocks one data access adds to its instruction when it starts at `now`.
+  struct DataCost {
+    uint16_t dcache = 0;        // waiting for a line fill (and for the write buffers before it)
+    uint16_t write_buffer = 0;  // a write waiting for a free buffer, or a hit behind a miss
+    uint16_t misaligned = 0;
+    bool l1_hit = true;
+  };
+  DataCost data_access(const MemAccess& a, Cycle now);
+
+  // Clocks before the instruction at [addr, addr + length) can be fetched at `now`: fills
+  // of its lines not in the code cache, and the cost of running code just written.
+  struct FetchCost {
+    uint16_t icache = 0;
+    uint16_t smc = 0;
+  };
+  FetchCost fetch(Addr addr, uint32_t length, Cycle now);
+  // Code lines dropped from the code cache since the last call (evicted or written):
+  // their instruction-length marks go with them (3.13).
+  std::vector<Addr> take_dropped_code_lines();
+  bool code_lines_dropped() const { return !dropped_code_.empty(); }
+
+  const MemoryCounters& counters() const { return counters_; }
+
+ private:
+  // Clocks from t until the line holding a is in L1, the bus permitting; fills L1 and L2.
+  Cycle fill_data_line(Addr a, Cycle t);
+  Cycle fill_from_below(Addr a, Cycle t);  // through L2 or from RAM; returns arrival
+  Cycle buffers_empty_at() const;
+  void snoop_code(Addr a);
+
+  MachineConfig m_;
+  CacheTags l1d_, l1i_, l2_;
+  std::vector<Cycle> buffer_free_at_;  // one per write buffer
+  Cycle bus_free_at_ = 0;
+  std::vector<Addr> written_code_;  // lines written while in the code cache (10.5)
+  std::vector<Addr> dropped_code_;
+  MemoryCounters counters_;
+  // The lines touched last, for the common repeat access (no line starts at this address).
+  static constexpr Addr kNoLine = 1;
+  Addr last_code_line_ = kNoLine;
+  Addr last_data_line_ = kNoLine;
+  bool last_data_dirty_ = false;
+};
+
+}  // namespace p5

@@ -86,6 +86,10 @@ struct Outcome {
   wl::TexelError error;
   std::vector<uint8_t> frame;
   nlohmann::json analysis;  // the span routines' analyze report (iterations are scanlines)
+  nlohmann::json memory;    // the memory hierarchy's counters
+  // Steady ticks per pixel with every data access an L1 hit: the figure the loops' headers
+  // derive, beside the memory system's.
+  double ticks_per_pixel_all_in_l1 = 0;
 };
 
 Outcome render_loop(const std::string& loop, const Inputs& in) {
@@ -108,6 +112,7 @@ Outcome render_loop(const std::string& loop, const Inputs& in) {
   out.result = std::get<RenderSession::Result>(rendered);
   out.error = wl::texel_error(o.scene, o.raster, session.reference_kind());
   out.frame = session.simulated().pixels;
+  out.memory = memory_json(session.pipeline().memory().counters());
   const nlohmann::json parameters = {{"file", o.loop_file}, {"entry", "span"}};
   out.analysis = analysis_json(session.analysis(), session.code().lines, parameters, o.machine, false);
   if (out.result.mismatched_pixels) {
@@ -143,6 +148,18 @@ std::string main_stall(const RenderSession::Result& r) {
   return fmt::format("{} {:.2f}", stall_info(static_cast<StallReason>(best)).key, r.stalls_per_pixel[best]);
 }
 
+// The loop's steady ticks per pixel with all data in L1 (the loop ran fine once already).
+double ticks_per_pixel_all_in_l1(const std::string& loop, const Inputs& in) {
+  RenderOptions o = in.options;
+  o.loop_file = loop_path(loop);
+  o.machine.perfect_dcache = true;
+  auto created = RenderSession::create(o);
+  if (!std::holds_alternative<std::unique_ptr<RenderSession>>(created)) return 0;
+  auto rendered = std::get<std::unique_ptr<RenderSession>>(created)->render();
+  auto* r = std::get_if<RenderSession::Result>(&rendered);
+  return r ? r->ticks_per_pixel : 0;
+}
+
 nlohmann::json workload_json(const Outcome& out, const RenderOptions& o) {
   const auto& r = out.result;
   nlohmann::json widths = nlohmann::json::object(), stalls = nlohmann::json::object();
@@ -161,13 +178,15 @@ nlohmann::json workload_json(const Outcome& out, const RenderOptions& o) {
           {"cycles", r.cycles},
           {"ticks_per_pixel", r.ticks_per_pixel},
           {"ticks_per_pixel_cold", r.ticks_per_pixel_cold},
+          {"ticks_per_pixel_all_in_l1", out.ticks_per_pixel_all_in_l1},
           {"loop_ticks_per_pixel", r.loop_ticks_per_pixel},
           {"setup_ticks_per_scanline", r.overhead_per_scanline},
           {"texel_error_mean", out.error.mean},
           {"texel_error_max", out.error.max},
           {"pair_rate", r.pair_rate},
           {"stalls_per_pixel", stalls},
-          {"scanline_width_histogram", widths}};
+          {"scanline_width_histogram", widths},
+          {"memory", out.memory}};
 }
 
 void print_detail(const Outcome& out, const RenderFlags& f, const RenderOptions& o) {
@@ -181,6 +200,8 @@ void print_detail(const Outcome& out, const RenderFlags& f, const RenderOptions&
   fmt::print("ticks per pixel {:.2f} steady, {:.2f} with the cold start (fitted: {:.2f} per pixel + "
              "{:.2f} per scanline)\n",
              r.ticks_per_pixel, r.ticks_per_pixel_cold, r.loop_ticks_per_pixel, r.overhead_per_scanline);
+  if (!o.machine.perfect_dcache)
+    fmt::print("ticks per pixel with every data access an L1 hit: {:.2f}\n", out.ticks_per_pixel_all_in_l1);
   std::string widths;
   for (size_t w = 1; w < r.width_histogram.size() && w <= 8; ++w) widths += fmt::format(" {}:{}", w, r.width_histogram[w]);
   fmt::print("scanline widths (1-8):{}\n", widths);
@@ -199,17 +220,17 @@ void print_detail(const Outcome& out, const RenderFlags& f, const RenderOptions&
 void print_table(const std::vector<Outcome>& outs, const RenderOptions& o) {
   fmt::print("scene {} ({} triangles), {} pixels drawn per loop\n", o.scene.name, o.scene.triangles.size(),
              outs.empty() ? 0 : outs.front().result.pixels);
-  fmt::print("{:<22} {:>10} {:>11} {:>9} {:>9} {:<24} {:>11}\n", "loop", "mismatched", "ticks/pixel",
-             "in loop", "pair rate", "main stall per pixel", "texel error");
+  fmt::print("{:<22} {:>10} {:>11} {:>9} {:>9} {:>9} {:<24} {:>11}\n", "loop", "mismatched", "ticks/pixel",
+             "all in L1", "in loop", "pair rate", "main stall per pixel", "texel error");
   for (const Outcome& out : outs) {
     if (out.code == kExitInput || out.code == kExitAborted) {
       fmt::print("{:<22} {}\n", out.loop, "(failed, see above)");
       continue;
     }
     const auto& r = out.result;
-    fmt::print("{:<22} {:>10} {:>11.2f} {:>9.2f} {:>8.1f}% {:<24} {:>11.3f}\n",
+    fmt::print("{:<22} {:>10} {:>11.2f} {:>9.2f} {:>9.2f} {:>8.1f}% {:<24} {:>11.3f}\n",
                std::filesystem::path(out.loop).stem().string(), r.mismatched_pixels, r.ticks_per_pixel,
-               r.loop_ticks_per_pixel, 100 * r.pair_rate, main_stall(r), out.error.mean);
+               out.ticks_per_pixel_all_in_l1, r.loop_ticks_per_pixel, 100 * r.pair_rate, main_stall(r), out.error.mean);
   }
 }
 
@@ -222,6 +243,10 @@ int render_command(const RenderFlags& f) {
   int code = kExitOk;
   for (const std::string& loop : f.loops) {
     outs.push_back(render_loop(loop, in));
+    Outcome& out = outs.back();
+    out.ticks_per_pixel_all_in_l1 = in.options.machine.perfect_dcache || out.frame.empty()
+                                        ? out.result.ticks_per_pixel
+                                        : ticks_per_pixel_all_in_l1(loop, in);
     code = std::max(code, outs.back().code);
   }
   const bool table = f.loops.size() > 1;

@@ -60,6 +60,7 @@ class RenderSession {
   // The span routines' analysis (iterations are scanlines) and the file's instructions.
   const Analysis& analysis() const { return *analysis_; }
   const StaticCode& code() const { return code_; }
+  const Pipeline& pipeline() const { return *pipeline_; }
   // Scanlines left out of the steady figures: min(10, scanlines / 4), as analyze does.
   uint32_t warmup() const { return warmup_; }
 

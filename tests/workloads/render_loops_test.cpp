@@ -44,19 +44,22 @@ std::vector<std::string> render_loops() {
 struct Rendered {
   std::string error;  // a Diag, formatted, when the session could not be made or aborted
   RenderSession::Result result;
+  MemoryCounters memory;
 };
 
-// The scene with the CLI's default texture, xor.
-Rendered render(const fs::path& loop, const std::string& scene) {
+// The scene with the CLI's default texture, xor, on the p54c-120 (or the given machine).
+Rendered render(const fs::path& loop, const std::string& scene, MachineConfig machine = p54c()) {
   RenderOptions o;
   o.loop_file = loop.string();
   o.scene = *workloads::builtin_scene(scene);
   o.texture = *workloads::builtin_texture("xor");
+  o.machine = machine;
   auto created = RenderSession::create(std::move(o));
-  if (auto* d = std::get_if<Diag>(&created)) return {d->format(), {}};
-  auto rendered = std::get<std::unique_ptr<RenderSession>>(created)->render();
-  if (auto* d = std::get_if<Diag>(&rendered)) return {d->format(), {}};
-  return {"", std::get<RenderSession::Result>(rendered)};
+  if (auto* d = std::get_if<Diag>(&created)) return {d->format(), {}, {}};
+  auto& session = *std::get<std::unique_ptr<RenderSession>>(created);
+  auto rendered = session.render();
+  if (auto* d = std::get_if<Diag>(&rendered)) return {d->format(), {}, {}};
+  return {"", std::get<RenderSession::Result>(rendered), session.pipeline().memory().counters()};
 }
 
 using LoopAndScene = std::tuple<std::string, std::string>;
@@ -103,6 +106,61 @@ TEST(RenderLoops, ALoopThatDropsACarryMismatches) {
   const Rendered r = render(broken, "quad0");
   ASSERT_EQ(r.error, "");
   EXPECT_GT(r.result.mismatched_pixels, 1000u);
+}
+
+// --- The seed's cache claims (sections 19-20), as relations on the p54c-120 ---
+
+MachineConfig all_in_l1() {
+  MachineConfig m = p54c();
+  m.perfect_dcache = true;
+  return m;
+}
+
+// What the memory system adds to a loop's ticks per pixel on a scene.
+double memory_cost(const std::string& loop, const std::string& scene) {
+  const Rendered real = render(kAsmDir / (loop + ".asm"), scene);
+  const Rendered ideal = render(kAsmDir / (loop + ".asm"), scene, all_in_l1());
+  EXPECT_EQ(real.error, "");
+  EXPECT_EQ(ideal.error, "");
+  return real.result.ticks_per_pixel - ideal.result.ticks_per_pixel;
+}
+
+double ticks_per_pixel(const std::string& loop, const std::string& scene) {
+  const Rendered r = render(kAsmDir / (loop + ".asm"), scene);
+  EXPECT_EQ(r.error, "");
+  return r.result.ticks_per_pixel;
+}
+
+// Section 20: walking the texture vertically (the 90-degree quad) fills a line for nearly
+// every texel of a linear texture; 8x4 tiles keep a column's texels in few lines. Same
+// arithmetic (16:16) in both loops.
+TEST(MemoryClaims, OnTheNinetyDegreeQuadTheTiledTextureBeatsTheLinearOne) {
+  EXPECT_LT(ticks_per_pixel("tmap_tiled", "quad90"), 0.5 * ticks_per_pixel("tmap_16_16", "quad90"));
+  // Walked horizontally the linear layout is the better one: a tile row holds 8 texels.
+  EXPECT_GT(memory_cost("tmap_tiled", "quad0"), memory_cost("tmap_16_16", "quad0"));
+}
+
+// Section 19: reading each destination line before writing it makes the writes L1 hits.
+// On long scanlines that saves more than the line reads cost; on the mesh's 1-2 pixel
+// scanlines it does not.
+TEST(MemoryClaims, CacheWarmingPaysOffOnLongScanlinesOnly) {
+  EXPECT_LT(memory_cost("tmap_cache_warm", "quad0"), memory_cost("tmap_6tick", "quad0"));
+  EXPECT_GT(memory_cost("tmap_cache_warm", "mesh"), memory_cost("tmap_6tick", "mesh"));
+}
+
+// Section 19: four pixels in one aligned dword make one write miss instead of four, and the
+// write buffers keep up: the write-miss cost per pixel falls to a quarter or less.
+TEST(MemoryClaims, DwordWritesCutTheWriteMissesPerPixelToAQuarter) {
+  const Rendered bytes = render(kAsmDir / "tmap_6tick.asm", "quad0");
+  const Rendered dwords = render(kAsmDir / "tmap_dword_write.asm", "quad0");
+  ASSERT_EQ(bytes.error, "");
+  ASSERT_EQ(dwords.error, "");
+  const double byte_misses = static_cast<double>(bytes.memory.write_misses) / bytes.result.pixels;
+  const double dword_misses = static_cast<double>(dwords.memory.write_misses) / dwords.result.pixels;
+  EXPECT_NEAR(dword_misses, byte_misses / 4, 0.02);
+  const size_t wb = static_cast<size_t>(StallReason::WriteBuffer);
+  EXPECT_GT(bytes.result.stalls_per_pixel[wb], 0.5);
+  EXPECT_LE(dwords.result.stalls_per_pixel[wb], bytes.result.stalls_per_pixel[wb] / 4);
 }
 
 }  // namespace

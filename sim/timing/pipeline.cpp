@@ -172,7 +172,6 @@ Pipeline::MemoryCost Pipeline::memory_cost(const Held& u, const Held* v, Cycle s
     mc.icache = static_cast<uint16_t>(mc.icache + fetch_v.icache);
     mc.smc = static_cast<uint16_t>(mc.smc + fetch_v.smc);
   }
-  if (memory_.code_lines_dropped()) [[unlikely]] forget_dropped_code();
   // U's accesses first, then V's: the pipes run in lockstep.
   Cycle t = start + mc.icache + mc.smc;
   const Held* members[2] = {&u, v};

@@ -176,9 +176,12 @@ class Pipeline {
       now_ += memo->advance + mc.clocks();
       ++slots_;
       state_ = memo->after;
-      return;
+    } else {
+      compute_slot(u, v, verdict, next, memo);
     }
-    compute_slot(u, v, verdict, next, memo);
+    // Only once the slot is done with its memo: forgetting clears every memo (the
+    // slot's own included), and the next slot's verdict must see the lost marks.
+    if (memory_.code_lines_dropped()) [[unlikely]] forget_dropped_code();
   }
   // What the memory hierarchy adds to a slot starting at `start`: fetch clocks before it
   // (code cache, self-modifying code), then data clocks that lengthen it (fills, write

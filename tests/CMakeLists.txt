@@ -16,6 +16,7 @@ add_executable(p5_unit_tests
   timing/agi_test.cpp
   timing/btb_test.cpp
   timing/pipeline_test.cpp
+  timing/memory_test.cpp
   workloads/rasterizer_test.cpp
   workloads/scene_test.cpp
   workloads/png_io_test.cpp

@@ -4,9 +4,16 @@ namespace p5 {
 
 CacheTags::CacheTags(uint32_t size_bytes, uint32_t ways, uint32_t line_bytes)
     : line_bytes_(line_bytes),
+      line_shift_(static_cast<uint32_t>(__builtin_ctz(line_bytes))),
       sets_(size_bytes / line_bytes / ways),
       ways_per_set_(ways),
-      ways_(static_cast<size_t>(sets_) * ways) {}
+      ways_(static_cast<size_t>(sets_) * ways),
+      mru_(sets_, 0) {}
+
+void CacheTags::make_mru(size_t way) {
+  ways_[way].used = ++clock_;
+  mru_[way / ways_per_set_] = static_cast<uint32_t>(way % ways_per_set_);
+}
 
 int CacheTags::find(Addr a) const {
   const Addr line = line_of(a);
@@ -16,12 +23,11 @@ int CacheTags::find(Addr a) const {
   return -1;
 }
 
-bool CacheTags::access(Addr a, bool write) {
+bool CacheTags::access_other_way(Addr a, bool write) {
   const int w = find(a);
   if (w < 0) return false;
-  Way& way = ways_[static_cast<size_t>(w)];
-  way.used = ++clock_;
-  if (write) way.dirty = true;
+  make_mru(static_cast<size_t>(w));
+  if (write) ways_[static_cast<size_t>(w)].dirty = true;
   return true;
 }
 
@@ -39,7 +45,8 @@ std::optional<CacheTags::Evicted> CacheTags::fill(Addr a) {
   Way& way = ways_[victim];
   std::optional<Evicted> evicted;
   if (way.valid) evicted = Evicted{way.line, way.dirty};
-  way = {line_of(a), true, false, ++clock_};
+  way = {line_of(a), true, false, 0};
+  make_mru(victim);
   return evicted;
 }
 

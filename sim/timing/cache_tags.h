@@ -14,11 +14,21 @@ class CacheTags {
  public:
   CacheTags(uint32_t size_bytes, uint32_t ways, uint32_t line_bytes);
 
+  // Sizes are powers of two: shifts and masks, not divisions, on every access.
   Addr line_of(Addr a) const { return a & ~(line_bytes_ - 1); }
-  uint32_t set_of(Addr a) const { return (a / line_bytes_) & (sets_ - 1); }
+  uint32_t set_of(Addr a) const { return (a >> line_shift_) & (sets_ - 1); }
   bool contains(Addr a) const { return find(a) >= 0; }
-  // A hit makes the line the most recently used; a write hit also makes it dirty.
-  bool access(Addr a, bool write);
+  // A hit makes the line the most recently used; a write hit also makes it dirty. Inline
+  // for the common repeat: the line is already its set's most recently used.
+  bool access(Addr a, bool write) {
+    const uint32_t set = set_of(a);
+    Way& mru = ways_[static_cast<size_t>(set) * ways_per_set_ + mru_[set]];
+    if (mru.valid && mru.line == line_of(a)) {
+      mru.dirty = mru.dirty || write;
+      return true;
+    }
+    return access_other_way(a, write);
+  }
   // Brings in the line holding a (after a miss), evicting the least recently used way.
   struct Evicted {
     Addr line;
@@ -36,9 +46,12 @@ class CacheTags {
     uint64_t used = 0;  // last use, for LRU
   };
   int find(Addr a) const;  // index into ways_, -1 when absent
+  bool access_other_way(Addr a, bool write);
+  void make_mru(size_t way);
 
-  uint32_t line_bytes_, sets_, ways_per_set_;
+  uint32_t line_bytes_, line_shift_, sets_, ways_per_set_;
   std::vector<Way> ways_;
+  std::vector<uint32_t> mru_;  // per set: the way used last
   uint64_t clock_ = 0;  // counts uses: the LRU order
 };
 

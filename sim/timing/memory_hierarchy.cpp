@@ -25,7 +25,9 @@ MemoryHierarchy::MemoryHierarchy(const MachineConfig& m)
       l1d_(m.l1d_bytes, m.l1d_ways, m.line_bytes),
       l1i_(m.l1i_bytes, m.l1i_ways, m.line_bytes),
       l2_(m.l2_bytes, m.l2_ways, m.line_bytes),
-      buffer_free_at_(m.write_buffers, 0) {}
+      buffer_free_at_(m.write_buffers, 0) {
+  forget_hot_reads();
+}
 
 Cycle MemoryHierarchy::buffers_empty_at() const {
   return *std::max_element(buffer_free_at_.begin(), buffer_free_at_.end());
@@ -45,6 +47,7 @@ Cycle MemoryHierarchy::fill_from_below(Addr a, Cycle t) {
 }
 
 Cycle MemoryHierarchy::fill_data_line(Addr a, Cycle t) {
+  forget_hot_reads();
   // No read miss goes to the bus ahead of the buffered writes (9.4).
   const Cycle arrived = fill_from_below(a, std::max(t, buffers_empty_at()));
   if (auto evicted = l1d_.fill(a); evicted && evicted->dirty) {
@@ -54,7 +57,7 @@ Cycle MemoryHierarchy::fill_data_line(Addr a, Cycle t) {
   return arrived;
 }
 
-MemoryHierarchy::DataCost MemoryHierarchy::data_access(const MemAccess& a, Cycle now) {
+MemoryHierarchy::DataCost MemoryHierarchy::data_access_slow(const MemAccess& a, Cycle now) {
   DataCost c;
   if (misaligned(a)) {
     ++counters_.misaligned;
@@ -70,12 +73,6 @@ MemoryHierarchy::DataCost MemoryHierarchy::data_access(const MemAccess& a, Cycle
   if (m_.perfect_dcache) return c;
   // An access crossing a line touches both.
   const Addr last = a.addr + a.size - 1;
-  // A read of the line touched last hits and changes no LRU order (nor does a write once
-  // the line is dirty and no buffer is busy).
-  const Addr first_line = l1d_.line_of(a.addr);
-  if (first_line == last_data_line_ && first_line == l1d_.line_of(last) &&
-      (!a.write || (last_data_dirty_ && buffers_empty_at() <= now)))
-    return c;
   Cycle t = now;
   for (Addr line = l1d_.line_of(a.addr);; line += m_.line_bytes) {
     const bool hit = l1d_.access(line, a.write);
@@ -103,28 +100,25 @@ MemoryHierarchy::DataCost MemoryHierarchy::data_access(const MemAccess& a, Cycle
     }
     if (line == l1d_.line_of(last)) break;
   }
-  // Remember the line only when it is in L1 now (a write miss leaves it out).
-  last_data_line_ = l1d_.contains(l1d_.line_of(last)) ? l1d_.line_of(last) : kNoLine;
-  last_data_dirty_ = a.write;
+  // The line is now its set's most recently used if it is in L1 (a write miss leaves it
+  // out): an entry of another set of the same class may stand, one of this set must go.
+  const Addr line = l1d_.line_of(last);
+  Addr& hot = hot_read_line_[l1d_.set_of(line) & (kHotReadLines - 1)];
+  hot = l1d_.contains(line) ? line : kNoLine;
   return c;
 }
 
 void MemoryHierarchy::snoop_code(Addr a) {
   if (!l1i_.invalidate(a)) return;
-  if (l1i_.line_of(a) == last_code_line_) last_code_line_ = kNoLine;
+  hot_code_line_ = {kNoLine, kNoLine};
   ++counters_.code_writes;
   written_code_.push_back(l1i_.line_of(a));
   dropped_code_.push_back(l1i_.line_of(a));
 }
 
-MemoryHierarchy::FetchCost MemoryHierarchy::fetch(Addr addr, uint32_t length, Cycle now) {
+MemoryHierarchy::FetchCost MemoryHierarchy::fetch_lines(Addr addr, uint32_t length, Cycle now) {
   FetchCost c;
-  if (m_.perfect_icache) return c;
   const Addr last = addr + length - 1;
-  // Most instructions lie in the line fetched last: it is there, and already the most
-  // recently used of its set.
-  if (l1i_.line_of(addr) == last_code_line_ && l1i_.line_of(last) == last_code_line_) return c;
-  last_code_line_ = l1i_.line_of(last);
   Cycle t = now;
   for (Addr line = l1i_.line_of(addr);; line += m_.line_bytes) {
     if (!l1i_.access(line, false)) {
@@ -140,6 +134,14 @@ MemoryHierarchy::FetchCost MemoryHierarchy::fetch(Addr addr, uint32_t length, Cy
       if (auto evicted = l1i_.fill(line)) dropped_code_.push_back(evicted->line);
     }
     if (line == l1i_.line_of(last)) break;
+  }
+  // The newest line goes first; the other stays only if it is of another set (and so
+  // still its set's most recently used).
+  const Addr newest = l1i_.line_of(last);
+  if (hot_code_line_[0] != newest) {
+    const Addr other = hot_code_line_[0];
+    hot_code_line_[0] = newest;
+    hot_code_line_[1] = other != kNoLine && l1i_.set_of(other) != l1i_.set_of(newest) && l1i_.contains(other) ? other : kNoLine;
   }
   return c;
 }

@@ -28,7 +28,16 @@ class MemoryHierarchy {
     uint16_t misaligned = 0;
     bool l1_hit = true;
   };
-  DataCost data_access(const MemAccess& a, Cycle now);
+  // Inline for the common aligned read of a line read recently (present and the most
+  // recently used of its set: nothing to update).
+  DataCost data_access(const MemAccess& a, Cycle now) {
+    if (!a.write && (a.addr & (a.size - 1)) == 0 && !m_.perfect_dcache &&
+        l1d_.line_of(a.addr) == hot_read_line_[l1d_.set_of(a.addr) & (kHotReadLines - 1)]) {
+      ++counters_.reads;
+      return {};
+    }
+    return data_access_slow(a, now);
+  }
 
   // Clocks before the instruction at [addr, addr + length) can be fetched at `now`: fills
   // of its lines not in the code cache, and the cost of running code just written.
@@ -36,7 +45,15 @@ class MemoryHierarchy {
     uint16_t icache = 0;
     uint16_t smc = 0;
   };
-  FetchCost fetch(Addr addr, uint32_t length, Cycle now);
+  // Inline for the common case: the instruction lies in a line fetched last (present and
+  // the most recently used of its set).
+  FetchCost fetch(Addr addr, uint32_t length, Cycle now) {
+    const Addr line = l1i_.line_of(addr);
+    if (m_.perfect_icache ||
+        ((line == hot_code_line_[0] || line == hot_code_line_[1]) && line == l1i_.line_of(addr + length - 1)))
+      return {};
+    return fetch_lines(addr, length, now);
+  }
   // Code lines dropped from the code cache since the last call (evicted or written):
   // their instruction-length marks go with them (3.13).
   std::vector<Addr> take_dropped_code_lines();
@@ -45,6 +62,8 @@ class MemoryHierarchy {
   const MemoryCounters& counters() const { return counters_; }
 
  private:
+  DataCost data_access_slow(const MemAccess& a, Cycle now);
+  FetchCost fetch_lines(Addr addr, uint32_t length, Cycle now);
   // Clocks from t until the line holding a is in L1, the bus permitting; fills L1 and L2.
   Cycle fill_data_line(Addr a, Cycle t);
   Cycle fill_from_below(Addr a, Cycle t);  // through L2 or from RAM; returns arrival
@@ -58,11 +77,14 @@ class MemoryHierarchy {
   std::vector<Addr> written_code_;  // lines written while in the code cache (10.5)
   std::vector<Addr> dropped_code_;
   MemoryCounters counters_;
-  // The lines touched last, for the common repeat access (no line starts at this address).
+  // Lines known to be present and their set's most recently used, for the common repeat
+  // access (no line starts at kNoLine). Reads: one slot per set class, so that two
+  // entries are never of one set; any data fill clears them. Code: the last two lines.
   static constexpr Addr kNoLine = 1;
-  Addr last_code_line_ = kNoLine;
-  Addr last_data_line_ = kNoLine;
-  bool last_data_dirty_ = false;
+  static constexpr uint32_t kHotReadLines = 8;
+  std::array<Addr, kHotReadLines> hot_read_line_;
+  std::array<Addr, 2> hot_code_line_{kNoLine, kNoLine};
+  void forget_hot_reads() { hot_read_line_.fill(kNoLine); }
 };
 
 }  // namespace p5

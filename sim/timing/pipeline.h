@@ -75,9 +75,17 @@ class Pipeline {
     uint8_t access_count = 0;  // its data accesses, for the memory model
     std::array<MemAccess, Effects::kMaxAccesses> accesses;
   };
+  // Only the step's accesses are copied: the rest of the array is never read.
   static Held hold(const Step& s, uint32_t iteration, bool marked) {
-    Held h{s.insn, s.fx.next_eip, s.fx.branch_taken, s.fx.rep_continues, iteration, 1, true,
-           marked, s.fx.access_count, {}};
+    Held h;
+    h.insn = s.insn;
+    h.next_eip = s.fx.next_eip;
+    h.taken = s.fx.branch_taken;
+    h.rep_continues = s.fx.rep_continues;
+    h.iteration = iteration;
+    h.active = true;
+    h.marked = marked;
+    h.access_count = s.fx.access_count;
     for (uint8_t i = 0; i < s.fx.access_count; ++i) h.accesses[i] = s.fx.accesses[i];
     return h;
   }

@@ -25,8 +25,8 @@
 ; CHECK: summary.stalls.multi_cycle == 1 +- 0.01
 ; CHECK: summary.stalls.bank == 0.13 +- 0.01
 ; RUN: analyze
-; CHECK: summary.ticks_per_iteration == 20.60 +- 0.01
-; CHECK: summary.stalls.dcache == 11.47 +- 0.01
+; CHECK: summary.ticks_per_iteration == 21.76 +- 0.01
+; CHECK: summary.stalls.dcache == 12.62 +- 0.01
 ; CHECK: summary.stalls.agi == 1 +- 0.01
 ; CHECK: summary.stalls.multi_cycle == 1 +- 0.01
 ; RUN: render --scene mesh --perfect-dcache
@@ -36,8 +36,8 @@
 ; CHECK: workload.stalls_per_pixel.multi_cycle == 1.39 +- 0.01
 ; RUN: render --scene mesh
 ; CHECK: workload.mismatched_pixels == 0
-; CHECK: workload.ticks_per_pixel == 17.75 +- 0.01
-; CHECK: workload.stalls_per_pixel.dcache == 3.55 +- 0.01
+; CHECK: workload.ticks_per_pixel == 17.78 +- 0.01
+; CHECK: workload.stalls_per_pixel.dcache == 3.58 +- 0.01
 ; CHECK: workload.stalls_per_pixel.branch_mispredict == 2.38 +- 0.01
 %include "span_contract.inc"
 

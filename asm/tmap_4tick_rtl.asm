@@ -27,9 +27,9 @@
 ; CHECK: summary.ticks_per_iteration == 4 +- 0
 ; CHECK: summary.stalls.agi == 0 +- 0.01
 ; RUN: analyze
-; CHECK: summary.ticks_per_iteration == 19.78 +- 0.01
-; CHECK: summary.stalls.dcache == 14.84 +- 0.01
-; CHECK: summary.stalls.write_buffer == 0.93 +- 0.01
+; CHECK: summary.ticks_per_iteration == 21.78 +- 0.01
+; CHECK: summary.stalls.dcache == 15.89 +- 0.01
+; CHECK: summary.stalls.write_buffer == 1.89 +- 0.01
 ; RUN: render --scene mesh --perfect-dcache
 ; CHECK: workload.mismatched_pixels == 0
 ; CHECK: workload.ticks_per_pixel == 21.99 +- 0.01
@@ -37,9 +37,9 @@
 ; CHECK: workload.stalls_per_pixel.branch_mispredict == 2.38 +- 0.01
 ; RUN: render --scene mesh
 ; CHECK: workload.mismatched_pixels == 0
-; CHECK: workload.ticks_per_pixel == 26.09 +- 0.01
+; CHECK: workload.ticks_per_pixel == 26.65 +- 0.01
 ; CHECK: workload.stalls_per_pixel.multi_cycle == 6.65 +- 0.01
-; CHECK: workload.stalls_per_pixel.dcache == 3.71 +- 0.01
+; CHECK: workload.stalls_per_pixel.dcache == 3.79 +- 0.01
 %include "span_contract.inc"
 
 start:  ONE_SCANLINE

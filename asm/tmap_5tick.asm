@@ -24,9 +24,9 @@
 ; CHECK: summary.ticks_per_iteration == 5 +- 0
 ; CHECK: summary.stalls.agi == 0 +- 0.01
 ; RUN: analyze
-; CHECK: summary.ticks_per_iteration == 19.79 +- 0.01
-; CHECK: summary.stalls.dcache == 14.56 +- 0.01
-; CHECK: summary.stalls.write_buffer == 0.23 +- 0.01
+; CHECK: summary.ticks_per_iteration == 21.79 +- 0.01
+; CHECK: summary.stalls.dcache == 15.62 +- 0.01
+; CHECK: summary.stalls.write_buffer == 1.17 +- 0.01
 ; RUN: render --scene mesh --perfect-dcache
 ; CHECK: workload.mismatched_pixels == 0
 ; CHECK: workload.ticks_per_pixel == 11.29 +- 0.01
@@ -34,8 +34,8 @@
 ; CHECK: workload.stalls_per_pixel.btb_misapplied == 0.76 +- 0.01
 ; RUN: render --scene mesh
 ; CHECK: workload.mismatched_pixels == 0
-; CHECK: workload.ticks_per_pixel == 15.13 +- 0.01
-; CHECK: workload.stalls_per_pixel.dcache == 3.70 +- 0.01
+; CHECK: workload.ticks_per_pixel == 15.65 +- 0.01
+; CHECK: workload.stalls_per_pixel.dcache == 3.82 +- 0.01
 ; CHECK: workload.stalls_per_pixel.branch_mispredict == 2.01 +- 0.01
 %include "span_contract.inc"
 

@@ -23,8 +23,8 @@
 ; CHECK: summary.stalls.agi == 0 +- 0.01
 ; CHECK: summary.stalls.multi_cycle == 1 +- 0.01
 ; RUN: analyze
-; CHECK: summary.ticks_per_iteration == 19.51 +- 0.01
-; CHECK: summary.stalls.dcache == 13.51 +- 0.01
+; CHECK: summary.ticks_per_iteration == 21.53 +- 0.01
+; CHECK: summary.stalls.dcache == 15.07 +- 0.01
 ; CHECK: summary.stalls.multi_cycle == 1 +- 0.01
 ; RUN: render --scene mesh --perfect-dcache
 ; CHECK: workload.mismatched_pixels == 0
@@ -33,8 +33,8 @@
 ; CHECK: workload.stalls_per_pixel.multi_cycle == 1.39 +- 0.01
 ; RUN: render --scene mesh
 ; CHECK: workload.mismatched_pixels == 0
-; CHECK: workload.ticks_per_pixel == 15.50 +- 0.01
-; CHECK: workload.stalls_per_pixel.dcache == 3.58 +- 0.01
+; CHECK: workload.ticks_per_pixel == 15.83 +- 0.01
+; CHECK: workload.stalls_per_pixel.dcache == 3.68 +- 0.01
 ; CHECK: workload.stalls_per_pixel.branch_mispredict == 2.01 +- 0.01
 %include "span_contract.inc"
 

@@ -25,8 +25,8 @@
 ; CHECK: summary.stalls.multi_cycle == 2 +- 0.01
 ; CHECK: summary.stalls.bank == 0.13 +- 0.01
 ; RUN: analyze
-; CHECK: summary.ticks_per_iteration == 20.02 +- 0.01
-; CHECK: summary.stalls.dcache == 12.89 +- 0.01
+; CHECK: summary.ticks_per_iteration == 22.07 +- 0.01
+; CHECK: summary.stalls.dcache == 14.93 +- 0.01
 ; CHECK: summary.stalls.multi_cycle == 2 +- 0.01
 ; CHECK: summary.stalls.bank == 0.13 +- 0.01
 ; RUN: render --scene mesh --perfect-dcache
@@ -36,8 +36,8 @@
 ; CHECK: workload.stalls_per_pixel.branch_mispredict == 2.01 +- 0.01
 ; RUN: render --scene mesh
 ; CHECK: workload.mismatched_pixels == 0
-; CHECK: workload.ticks_per_pixel == 16.73 +- 0.01
-; CHECK: workload.stalls_per_pixel.dcache == 3.66 +- 0.01
+; CHECK: workload.ticks_per_pixel == 16.89 +- 0.01
+; CHECK: workload.stalls_per_pixel.dcache == 3.75 +- 0.01
 ; CHECK: workload.stalls_per_pixel.multi_cycle == 2.39 +- 0.01
 %include "span_contract.inc"
 

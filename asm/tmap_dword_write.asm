@@ -47,8 +47,8 @@
 ; CHECK: summary.stalls.agi == 0 +- 0.01
 ; CHECK: summary.stalls.multi_cycle == 1 +- 0.01
 ; RUN: analyze
-; CHECK: summary.ticks_per_iteration == 61 +- 0.01
-; CHECK: summary.stalls.dcache == 46 +- 0.01
+; CHECK: summary.ticks_per_iteration == 63 +- 0.01
+; CHECK: summary.stalls.dcache == 48 +- 0.01
 ; CHECK: summary.stalls.multi_cycle == 1 +- 0.01
 ; RUN: render --scene mesh --perfect-dcache
 ; CHECK: workload.mismatched_pixels == 0
@@ -57,8 +57,8 @@
 ; CHECK: workload.stalls_per_pixel.multi_cycle == 2.34 +- 0.01
 ; RUN: render --scene mesh
 ; CHECK: workload.mismatched_pixels == 0
-; CHECK: workload.ticks_per_pixel == 25.91 +- 0.01
-; CHECK: workload.stalls_per_pixel.dcache == 3.55 +- 0.01
+; CHECK: workload.ticks_per_pixel == 25.96 +- 0.01
+; CHECK: workload.stalls_per_pixel.dcache == 3.60 +- 0.01
 ; CHECK: workload.stalls_per_pixel.branch_mispredict == 2.65 +- 0.01
 %include "span_contract.inc"
 

@@ -27,9 +27,9 @@
 ; CHECK: summary.stalls.agi == 0 +- 0.01
 ; CHECK: summary.stalls.bank == 0.11 +- 0.01
 ; RUN: analyze
-; CHECK: summary.ticks_per_iteration == 24.24 +- 0.01
-; CHECK: summary.stalls.dcache == 19.64 +- 0.01
-; CHECK: summary.stalls.write_buffer == 0.49 +- 0.01
+; CHECK: summary.ticks_per_iteration == 26.24 +- 0.01
+; CHECK: summary.stalls.dcache == 20.91 +- 0.01
+; CHECK: summary.stalls.write_buffer == 1.22 +- 0.01
 ; CHECK: summary.stalls.bank == 0.11 +- 0.01
 ; RUN: render --scene mesh --perfect-dcache
 ; CHECK: workload.mismatched_pixels == 0
@@ -38,8 +38,8 @@
 ; CHECK: workload.stalls_per_pixel.btb_misapplied == 0.76 +- 0.01
 ; RUN: render --scene mesh
 ; CHECK: workload.mismatched_pixels == 0
-; CHECK: workload.ticks_per_pixel == 14.12 +- 0.01
-; CHECK: workload.stalls_per_pixel.dcache == 3.68 +- 0.01
+; CHECK: workload.ticks_per_pixel == 14.82 +- 0.01
+; CHECK: workload.stalls_per_pixel.dcache == 3.80 +- 0.01
 ; CHECK: workload.stalls_per_pixel.branch_mispredict == 2.10 +- 0.01
 %include "span_contract.inc"
 

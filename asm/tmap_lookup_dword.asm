@@ -40,8 +40,8 @@
 ; CHECK: summary.stalls.agi == 0 +- 0.01
 ; CHECK: summary.stalls.bank == 0.49 +- 0.01
 ; RUN: analyze
-; CHECK: summary.ticks_per_iteration == 79.29 +- 0.01
-; CHECK: summary.stalls.dcache == 70.80 +- 0.01
+; CHECK: summary.ticks_per_iteration == 81.27 +- 0.01
+; CHECK: summary.stalls.dcache == 72.78 +- 0.01
 ; CHECK: summary.stalls.bank == 0.49 +- 0.01
 ; RUN: render --scene mesh --perfect-dcache
 ; CHECK: workload.mismatched_pixels == 0
@@ -50,8 +50,8 @@
 ; CHECK: workload.stalls_per_pixel.multi_cycle == 0.78 +- 0.01
 ; RUN: render --scene mesh
 ; CHECK: workload.mismatched_pixels == 0
-; CHECK: workload.ticks_per_pixel == 16.67 +- 0.01
-; CHECK: workload.stalls_per_pixel.dcache == 3.67 +- 0.01
+; CHECK: workload.ticks_per_pixel == 17.22 +- 0.01
+; CHECK: workload.stalls_per_pixel.dcache == 3.76 +- 0.01
 ; CHECK: workload.stalls_per_pixel.branch_mispredict == 3.07 +- 0.01
 %include "span_contract.inc"
 

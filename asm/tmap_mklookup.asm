@@ -15,8 +15,8 @@
 ; CHECK: summary.ticks_per_iteration == 4 +- 0
 ; CHECK: summary.stalls.agi == 0 +- 0.01
 ; RUN: analyze
-; CHECK: summary.ticks_per_iteration == 8 +- 0.01
-; CHECK: summary.stalls.write_buffer == 4 +- 0.01
+; CHECK: summary.ticks_per_iteration == 10 +- 0.01
+; CHECK: summary.stalls.write_buffer == 6 +- 0.01
 %include "span_contract.inc"
 
 start:  ONE_SCANLINE

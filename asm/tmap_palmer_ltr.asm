@@ -37,9 +37,9 @@
 ; CHECK: summary.ticks_per_iteration == 4 +- 0
 ; CHECK: summary.stalls.agi == 0 +- 0.01
 ; RUN: analyze
-; CHECK: summary.ticks_per_iteration == 20.04 +- 0.01
-; CHECK: summary.stalls.dcache == 15.11 +- 0.01
-; CHECK: summary.stalls.write_buffer == 0.93 +- 0.01
+; CHECK: summary.ticks_per_iteration == 22.04 +- 0.01
+; CHECK: summary.stalls.dcache == 16.18 +- 0.01
+; CHECK: summary.stalls.write_buffer == 1.87 +- 0.01
 ; RUN: render --scene mesh --perfect-dcache
 ; CHECK: workload.mismatched_pixels == 0
 ; CHECK: workload.ticks_per_pixel == 14.17 +- 0.01
@@ -47,8 +47,8 @@
 ; CHECK: workload.stalls_per_pixel.btb_misapplied == 0.76 +- 0.01
 ; RUN: render --scene mesh
 ; CHECK: workload.mismatched_pixels == 0
-; CHECK: workload.ticks_per_pixel == 18.33 +- 0.01
-; CHECK: workload.stalls_per_pixel.dcache == 3.78 +- 0.01
+; CHECK: workload.ticks_per_pixel == 18.91 +- 0.01
+; CHECK: workload.stalls_per_pixel.dcache == 3.87 +- 0.01
 ; CHECK: workload.stalls_per_pixel.branch_mispredict == 2.38 +- 0.01
 %include "span_contract.inc"
 %include "palmer_packing.inc"

@@ -40,9 +40,9 @@
 ; CHECK: summary.ticks_per_iteration == 4 +- 0
 ; CHECK: summary.stalls.agi == 0 +- 0.01
 ; RUN: analyze
-; CHECK: summary.ticks_per_iteration == 20.04 +- 0.01
-; CHECK: summary.stalls.dcache == 15.11 +- 0.01
-; CHECK: summary.stalls.write_buffer == 0.93 +- 0.01
+; CHECK: summary.ticks_per_iteration == 22.04 +- 0.01
+; CHECK: summary.stalls.dcache == 16.16 +- 0.01
+; CHECK: summary.stalls.write_buffer == 1.89 +- 0.01
 ; RUN: render --scene mesh --perfect-dcache
 ; CHECK: workload.mismatched_pixels == 0
 ; CHECK: workload.ticks_per_pixel == 24.73 +- 0.01
@@ -50,9 +50,9 @@
 ; CHECK: workload.stalls_per_pixel.branch_mispredict == 2.38 +- 0.01
 ; RUN: render --scene mesh
 ; CHECK: workload.mismatched_pixels == 0
-; CHECK: workload.ticks_per_pixel == 28.85 +- 0.01
+; CHECK: workload.ticks_per_pixel == 29.42 +- 0.01
 ; CHECK: workload.stalls_per_pixel.multi_cycle == 6.65 +- 0.01
-; CHECK: workload.stalls_per_pixel.dcache == 3.74 +- 0.01
+; CHECK: workload.stalls_per_pixel.dcache == 3.81 +- 0.01
 %include "span_contract.inc"
 %include "palmer_packing.inc"
 

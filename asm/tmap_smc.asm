@@ -52,8 +52,8 @@
 ; CHECK: summary.stalls.bank == 44 +- 0.01
 ; CHECK: summary.stalls.multi_cycle == 2 +- 0.01
 ; RUN: analyze
-; CHECK: summary.ticks_per_iteration == 2570 +- 0.01
-; CHECK: summary.stalls.write_buffer == 2193 +- 0.01
+; CHECK: summary.ticks_per_iteration == 3210 +- 0.01
+; CHECK: summary.stalls.write_buffer == 2833 +- 0.01
 ; CHECK: summary.stalls.bank == 44 +- 0.01
 ; CHECK: summary.stalls.multi_cycle == 2 +- 0.01
 ; RUN: render --scene mesh --perfect-dcache
@@ -63,8 +63,8 @@
 ; CHECK: workload.stalls_per_pixel.icache == 3.94 +- 0.01
 ; RUN: render --scene mesh
 ; CHECK: workload.mismatched_pixels == 0
-; CHECK: workload.ticks_per_pixel == 20.82 +- 0.01
-; CHECK: workload.stalls_per_pixel.icache == 4.21 +- 0.01
+; CHECK: workload.ticks_per_pixel == 22.59 +- 0.01
+; CHECK: workload.stalls_per_pixel.icache == 4.80 +- 0.01
 ; CHECK: workload.stalls_per_pixel.smc == 4.14 +- 0.01
 %include "span_contract.inc"
 

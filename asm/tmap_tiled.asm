@@ -35,9 +35,9 @@
 ; CHECK: summary.ticks_per_iteration == 6 +- 0
 ; CHECK: summary.stalls.agi == 0 +- 0.01
 ; RUN: analyze
-; CHECK: summary.ticks_per_iteration == 15.19 +- 0.01
-; CHECK: summary.stalls.dcache == 8.50 +- 0.01
-; CHECK: summary.stalls.write_buffer == 0.69 +- 0.01
+; CHECK: summary.ticks_per_iteration == 17.17 +- 0.01
+; CHECK: summary.stalls.dcache == 9.23 +- 0.01
+; CHECK: summary.stalls.write_buffer == 1.93 +- 0.01
 ; RUN: render --scene mesh --perfect-dcache
 ; CHECK: workload.mismatched_pixels == 0
 ; CHECK: workload.ticks_per_pixel == 17.13 +- 0.01
@@ -45,8 +45,8 @@
 ; CHECK: workload.stalls_per_pixel.btb_misapplied == 0.76 +- 0.01
 ; RUN: render --scene mesh
 ; CHECK: workload.mismatched_pixels == 0
-; CHECK: workload.ticks_per_pixel == 21.27 +- 0.01
-; CHECK: workload.stalls_per_pixel.dcache == 4.12 +- 0.01
+; CHECK: workload.ticks_per_pixel == 21.54 +- 0.01
+; CHECK: workload.stalls_per_pixel.dcache == 4.22 +- 0.01
 ; CHECK: workload.stalls_per_pixel.branch_mispredict == 2.12 +- 0.01
 %include "span_contract.inc"
 %include "tiled_texture.inc"

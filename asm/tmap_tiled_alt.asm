@@ -22,9 +22,9 @@
 ; CHECK: summary.ticks_per_iteration == 6 +- 0
 ; CHECK: summary.stalls.agi == 0 +- 0.01
 ; RUN: analyze
-; CHECK: summary.ticks_per_iteration == 15.19 +- 0.01
-; CHECK: summary.stalls.dcache == 8.50 +- 0.01
-; CHECK: summary.stalls.write_buffer == 0.69 +- 0.01
+; CHECK: summary.ticks_per_iteration == 17.17 +- 0.01
+; CHECK: summary.stalls.dcache == 9.23 +- 0.01
+; CHECK: summary.stalls.write_buffer == 1.93 +- 0.01
 ; RUN: render --scene mesh --perfect-dcache
 ; CHECK: workload.mismatched_pixels == 0
 ; CHECK: workload.ticks_per_pixel == 22.68 +- 0.01
@@ -32,8 +32,8 @@
 ; CHECK: workload.stalls_per_pixel.branch_mispredict == 3.01 +- 0.01
 ; RUN: render --scene mesh
 ; CHECK: workload.mismatched_pixels == 0
-; CHECK: workload.ticks_per_pixel == 26.79 +- 0.01
-; CHECK: workload.stalls_per_pixel.dcache == 4.10 +- 0.01
+; CHECK: workload.ticks_per_pixel == 27.09 +- 0.01
+; CHECK: workload.stalls_per_pixel.dcache == 4.19 +- 0.01
 ; CHECK: workload.stalls_per_pixel.multi_cycle == 3.51 +- 0.01
 %include "span_contract.inc"
 %include "tiled_texture.inc"

@@ -44,10 +44,12 @@ void BM_P5simExecutor(benchmark::State& state) {
 BENCHMARK(BM_P5simExecutor)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 // The same run as `p5sim analyze` does it: executor, timing model and analysis, one
-// iteration per pass of the inner loop (320 pixels x 10,000 scanlines).
-void BM_P5simTiming(benchmark::State& state) {
+// iteration per pass of the inner loop (320 pixels x 10,000 scanlines); with the p54c-120
+// memory system, or with every data access an L1 hit (the pipeline model alone).
+void run_timing(benchmark::State& state, bool perfect_dcache) {
   p5::AnalyzeOptions o;
   o.run.file = P5SIM_BENCH_LOOP;
+  o.run.machine.perfect_dcache = perfect_dcache;
   o.iterations = 320 * 10'000;
   uint64_t instructions = 0;
   for (auto _ : state) {
@@ -60,7 +62,10 @@ void BM_P5simTiming(benchmark::State& state) {
   }
   state.SetItemsProcessed(static_cast<int64_t>(instructions));
 }
+void BM_P5simTiming(benchmark::State& state) { run_timing(state, false); }
+void BM_P5simTimingAllInL1(benchmark::State& state) { run_timing(state, true); }
 BENCHMARK(BM_P5simTiming)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_P5simTimingAllInL1)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 void BM_Unicorn(benchmark::State& state) {
   const p5::Program& p = program();
@@ -109,12 +114,13 @@ class RatioReporter : public benchmark::ConsoleReporter {
   void Finalize() override {
     ConsoleReporter::Finalize();
     auto p = rates_.find("BM_P5simExecutor"), t = rates_.find("BM_P5simTiming"),
-         u = rates_.find("BM_Unicorn");
-    if (p == rates_.end() || t == rates_.end() || u == rates_.end()) return;
-    fmt::print("p5sim functional: {:.1f} M instructions/s, with timing: {:.1f} M/s, Unicorn: "
-               "{:.1f} M/s; functional/Unicorn = {:.2f}, timing/Unicorn = {:.2f}\n",
-               p->second / 1e6, t->second / 1e6, u->second / 1e6, p->second / u->second,
-               t->second / u->second);
+         l = rates_.find("BM_P5simTimingAllInL1"), u = rates_.find("BM_Unicorn");
+    if (p == rates_.end() || t == rates_.end() || l == rates_.end() || u == rates_.end()) return;
+    fmt::print("p5sim functional: {:.1f} M instructions/s, with the pipeline model (all data in L1): "
+               "{:.1f} M/s, with the memory system too: {:.1f} M/s, Unicorn: {:.1f} M/s; "
+               "functional/Unicorn = {:.2f}, pipeline/Unicorn = {:.2f}, memory/Unicorn = {:.2f}\n",
+               p->second / 1e6, l->second / 1e6, t->second / 1e6, u->second / 1e6,
+               p->second / u->second, l->second / u->second, t->second / u->second);
   }
 
  private:

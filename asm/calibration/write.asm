@@ -9,26 +9,21 @@
 ; written at ofs 1 into L1. Store cost = the turn minus read_overhead.asm's 2 clocks.
 ;
 ; Model: L1 does not allocate on a write miss (P5-TIMING 9.3), so every store misses
-; until its line is read; the two write buffers (9.4) drain one store per bus_write_clocks
-; (8), so the loop settles at one store per 8 clocks whatever the stride and wherever the
-; line is below L1: 8 a turn, a store cost of 6. A store that hits L1 pairs and costs
-; nothing: 2 a turn.
-;
-; Where the seed differs: it quotes the mov's own time, a hit being "the theoretical
-; 0.5" (the half of a 2-clock pair, see read_stride.asm). On that reckoning (turn - 1.5)
-; the model's miss is 6.5 against the seed's 8: bus_write_clocks is the seed's 8 taken as
-; the bus time of a write, while the loop's throughput at 8 clocks per write shows the
-; store at 6.5. A bus write of about 9.5 clocks would give the seed's figure; the seed
-; does not show its loop, so the parameter keeps the seed's number.
+; until its line is read; the two write buffers (9.4) drain one store per
+; bus_write_clocks, so the loop settles at one store per bus_write_clocks whatever the
+; stride and wherever the line is below L1. The profile takes bus_write_clocks = 10 from
+; this very measurement (the seed's 8 plus the loop's 2): a store cost of 8, as the seed
+; found. A store that hits L1 pairs and costs nothing: 2 a turn (the seed's "theoretical
+; 0.5" is the store's half of a 2-clock pair, which the subtraction removes).
 ; RUN: analyze --iterations 1000 --warmup 8 --reg ebp=1 --reg edx=0
-; CHECK: summary.ticks_per_iteration == 8 +- 0.01
-; CHECK: summary.stalls.write_buffer == 6 +- 0.01
+; CHECK: summary.ticks_per_iteration == 10 +- 0.01
+; CHECK: summary.stalls.write_buffer == 8 +- 0.01
 ; RUN: analyze --iterations 1000 --warmup 8 --reg ebp=32 --reg edx=0
-; CHECK: summary.ticks_per_iteration == 8 +- 0.01
-; CHECK: summary.stalls.write_buffer == 6 +- 0.01
+; CHECK: summary.ticks_per_iteration == 10 +- 0.01
+; CHECK: summary.stalls.write_buffer == 8 +- 0.01
 ; RUN: analyze --iterations 1000 --warmup 8 --reg ebp=1 --reg edx=4096
-; CHECK: summary.ticks_per_iteration == 8 +- 0.01
-; CHECK: summary.stalls.write_buffer == 6 +- 0.01
+; CHECK: summary.ticks_per_iteration == 10 +- 0.01
+; CHECK: summary.stalls.write_buffer == 8 +- 0.01
 ; RUN: analyze --iterations 1000 --warmup 8 --reg ebp=1 --reg edx=32
 ; CHECK: summary.ticks_per_iteration == 2 +- 0.01
 ; CHECK: summary.stalls.write_buffer == 0 +- 0.01

@@ -66,9 +66,12 @@ struct MachineConfig {
   // A line fill from RAM (L2 miss): "40-45 clock ticks minimum" (seed section 20).
   uint16_t ram_fill_clocks = 42;
   // A write that misses L1 goes to a write buffer, which drains to the bus in this many
-  // clocks: "writing to a byte ... not present in the L1 cache takes 8 clock ticks (no
-  // matter if the byte is present in the L2 cache)" (seed section 19).
-  uint16_t bus_write_clocks = 8;
+  // clocks. Seed section 19: "writing to a byte ... not present in the L1 cache takes 8
+  // clock ticks (no matter if the byte is present in the L2 cache)", measured as in its
+  // section 20 (a loop's time minus that of the same loop without the access, 2 clocks a
+  // turn): back-to-back missing stores then run at 10 clocks a turn, one drained write per
+  // 10 clocks (asm/calibration/write.asm).
+  uint16_t bus_write_clocks = 10;
   // Writing back a dirty line evicted from L1 occupies the bus like a fill from L2 (a
   // 32-byte burst to the same L2; an assumption, the sources give no figure).
   uint16_t writeback_clocks = 18;

@@ -27,6 +27,9 @@ struct Effects {
   // Flags this step left undefined beyond the instruction's static set (the OF of a
   // multi-bit shift, say).
   FlagSet undefined_flags;
+  // The step wrote into a page holding decoded code: only such writes can hit the code
+  // cache, so only they are snooped (P5-TIMING 10.4).
+  bool wrote_code = false;
 };
 
 enum class StopReason : uint8_t {

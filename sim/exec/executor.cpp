@@ -73,6 +73,7 @@ Step Executor::step() {
   cpu_.eip = s.fx.next_eip;
   ++steps_;
   if (!mem_.code_writes().empty()) [[unlikely]] {
+    s.fx.wrote_code = true;
     for (const auto& w : mem_.code_writes()) cache_.invalidate(w.addr, w.size);
     mem_.clear_code_writes();
   }

@@ -57,7 +57,8 @@ Cycle MemoryHierarchy::fill_data_line(Addr a, Cycle t) {
   return arrived;
 }
 
-MemoryHierarchy::DataCost MemoryHierarchy::data_access_slow(const MemAccess& a, Cycle now) {
+MemoryHierarchy::DataCost MemoryHierarchy::data_access_slow(const MemAccess& a, Cycle now,
+                                                            bool may_touch_code) {
   DataCost c;
   if (misaligned(a)) {
     ++counters_.misaligned;
@@ -65,8 +66,10 @@ MemoryHierarchy::DataCost MemoryHierarchy::data_access_slow(const MemAccess& a, 
   }
   if (a.write) {
     ++counters_.writes;
-    snoop_code(a.addr);
-    if (a.size > 1) snoop_code(a.addr + a.size - 1);
+    if (may_touch_code) [[unlikely]] {
+      snoop_code(a.addr);
+      if (a.size > 1) snoop_code(a.addr + a.size - 1);
+    }
   } else {
     ++counters_.reads;
   }

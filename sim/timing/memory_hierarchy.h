@@ -30,13 +30,16 @@ class MemoryHierarchy {
   };
   // Inline for the common aligned read of a line read recently (present and the most
   // recently used of its set: nothing to update).
-  DataCost data_access(const MemAccess& a, Cycle now) {
-    if (!a.write && (a.addr & (a.size - 1)) == 0 && !m_.perfect_dcache &&
-        l1d_.line_of(a.addr) == hot_read_line_[l1d_.set_of(a.addr) & (kHotReadLines - 1)]) {
+  // A write that may touch code (its step wrote a page holding decoded code) is snooped
+  // by the code cache.
+  DataCost data_access(const MemAccess& a, Cycle now, bool may_touch_code) {
+    if (!a.write && (a.addr & (a.size - 1)) == 0 &&
+        (m_.perfect_dcache ||
+         l1d_.line_of(a.addr) == hot_read_line_[l1d_.set_of(a.addr) & (kHotReadLines - 1)])) {
       ++counters_.reads;
       return {};
     }
-    return data_access_slow(a, now);
+    return data_access_slow(a, now, may_touch_code);
   }
 
   // Clocks before the instruction at [addr, addr + length) can be fetched at `now`: fills
@@ -62,7 +65,7 @@ class MemoryHierarchy {
   const MemoryCounters& counters() const { return counters_; }
 
  private:
-  DataCost data_access_slow(const MemAccess& a, Cycle now);
+  DataCost data_access_slow(const MemAccess& a, Cycle now, bool may_touch_code);
   FetchCost fetch_lines(Addr addr, uint32_t length, Cycle now);
   // Clocks from t until the line holding a is in L1, the bus permitting; fills L1 and L2.
   Cycle fill_data_line(Addr a, Cycle t);

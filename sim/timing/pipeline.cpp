@@ -172,28 +172,34 @@ Pipeline::MemoryCost Pipeline::memory_cost(const Held& u, const Held* v, Cycle s
     mc.icache = static_cast<uint16_t>(mc.icache + fetch_v.icache);
     mc.smc = static_cast<uint16_t>(mc.smc + fetch_v.smc);
   }
+  mc.total = mc.icache + mc.smc;
+  const uint8_t v_accesses = v ? v->access_count : 0;
+  if (u.access_count == 0 && v_accesses == 0) return mc;
   // U's accesses first, then V's: the pipes run in lockstep.
-  Cycle t = start + mc.icache + mc.smc;
+  Cycle t = start + mc.total;
   const Held* members[2] = {&u, v};
   for (int k = 0; k < 2; ++k) {
     if (!members[k]) break;
     mc.accesses[k] = members[k]->access_count;
     for (uint8_t i = 0; i < members[k]->access_count; ++i) {
-      const auto d = memory_.data_access(members[k]->accesses[i], t);
+      const auto d = memory_.data_access(members[k]->accesses[i], t, members[k]->wrote_code);
       auto& sum = mc.data[static_cast<size_t>(k)];
       sum.dcache = static_cast<uint16_t>(sum.dcache + d.dcache);
       sum.write_buffer = static_cast<uint16_t>(sum.write_buffer + d.write_buffer);
       sum.misaligned = static_cast<uint16_t>(sum.misaligned + d.misaligned);
       if (!d.l1_hit) ++mc.misses[k];
-      t += d.dcache + d.write_buffer + d.misaligned;
+      const uint32_t spent = d.dcache + d.write_buffer + d.misaligned;
+      t += spent;
+      mc.total += spent;
     }
   }
   // One bank per dword of a line: equal address bits 2-4 make V wait (4.3, 4.4).
-  if (v) {
+  if (u.access_count && v_accesses) {
     for (uint8_t i = 0; i < u.access_count && !mc.bank; ++i)
       for (uint8_t j = 0; j < v->access_count; ++j)
         if (((u.accesses[i].addr ^ v->accesses[j].addr) & 0x1C) == 0) {
           mc.bank = m_.bank_conflict_clocks;
+          mc.total += mc.bank;
           break;
         }
   }

@@ -36,20 +36,20 @@ class Pipeline {
       return;
     }
     if (!held_.active) {
-      held_ = hold(s, iteration, false);
+      hold(held_, s, iteration, false);
       return;
     }
     PairMemo& e = pair_verdict(*held_.insn, *s.insn);
     // The pair was remembered when the held instruction last issued, so it is marked.
     if (e.seen) held_.marked = true;
     if (e.verdict.paired() && !s.fx.rep_continues) {
-      const Held v = hold(s, iteration, e.v_start_known);
-      issue(held_, &v, e.verdict, nullptr, &e.slot);
+      hold(v_, s, iteration, e.v_start_known);
+      issue(held_, &v_, e.verdict, nullptr, &e.slot);
       held_.active = false;
     } else {
       // A REP candidate that would pair waits instead: that slot is not the memo's.
       issue(held_, nullptr, e.verdict, s.insn, e.verdict.paired() ? nullptr : &e.slot);
-      held_ = hold(s, iteration, e.v_start_known);
+      hold(held_, s, iteration, e.v_start_known);
     }
   }
   // Issues the held step, if any.
@@ -72,12 +72,13 @@ class Pipeline {
     bool active = false;
     // Its start is already marked executed: a mark is never lost, so issue need not set it.
     bool marked = false;
+    bool wrote_code = false;   // it wrote a page holding decoded code
     uint8_t access_count = 0;  // its data accesses, for the memory model
     std::array<MemAccess, Effects::kMaxAccesses> accesses;
   };
-  // Only the step's accesses are copied: the rest of the array is never read.
-  static Held hold(const Step& s, uint32_t iteration, bool marked) {
-    Held h;
+  // Fills h in place from the step; only the step's accesses are copied, the rest of the
+  // array is never read.
+  static void hold(Held& h, const Step& s, uint32_t iteration, bool marked) {
     h.insn = s.insn;
     h.next_eip = s.fx.next_eip;
     h.taken = s.fx.branch_taken;
@@ -85,9 +86,10 @@ class Pipeline {
     h.iteration = iteration;
     h.active = true;
     h.marked = marked;
+    h.wrote_code = s.fx.wrote_code;
     h.access_count = s.fx.access_count;
+    h.repeats = 1;
     for (uint8_t i = 0; i < s.fx.access_count; ++i) h.accesses[i] = s.fx.accesses[i];
-    return h;
   }
   // What a slot's timing depends on besides its own instructions: what the slots before
   // it left behind.
@@ -200,11 +202,8 @@ class Pipeline {
     uint16_t bank = 0;
     uint8_t accesses[2] = {0, 0};
     uint8_t misses[2] = {0, 0};
-    uint32_t clocks() const {
-      uint32_t n = icache + smc + bank;
-      for (const auto& d : data) n += d.dcache + d.write_buffer + d.misaligned;
-      return n;
-    }
+    uint32_t total = 0;  // every clock above
+    uint32_t clocks() const { return total; }
   };
   MemoryCost memory_cost(const Held& u, const Held* v, Cycle start);
   // Adds the memory stalls to a slot's record: its start moves past the fetch, its length
@@ -227,6 +226,7 @@ class Pipeline {
   MemoryHierarchy memory_;
   std::vector<SlotListener*> listeners_;
   Held held_;
+  Held v_;  // the V member of the slot being issued
   static constexpr size_t kPairMemoSize = 256;  // direct-mapped; a loop has far fewer pairs
   std::array<PairMemo, kPairMemoSize> pair_memo_{};
 

@@ -40,7 +40,7 @@ MemAccess wr(Addr a, uint8_t size = 1) { return {a, size, true}; }
 struct Accesses {
   explicit Accesses(const MachineConfig& m = data_machine()) : mem(m), cfg(m) {}
   MemoryHierarchy::DataCost at(const MemAccess& a, Cycle t) {
-    const auto c = mem.data_access(a, t);
+    const auto c = mem.data_access(a, t, false);
     now = t + 1 + c.dcache + c.write_buffer + c.misaligned;
     return c;
   }

@@ -178,9 +178,11 @@ TEST(WriteBuffers, ThirdWriteMissStallsInThePipeline) {
   EXPECT_EQ(stall(r[0], StallReason::WriteBuffer), 0u);
   EXPECT_EQ(stall(r[1], StallReason::WriteBuffer), 0u);
   EXPECT_EQ(r[2].cycle, 2u);
-  EXPECT_EQ(stall(r[2], StallReason::WriteBuffer), 6u);  // buffer 1 drains at clock 8
-  EXPECT_EQ(r[2].cycles, 7);
-  EXPECT_EQ(r[2].stall_cycles(), 6u);
+  // Buffer 1 took the first write at clock 0 and drains bus_write_clocks later.
+  const uint32_t wait = data_machine().bus_write_clocks - 2u;
+  EXPECT_EQ(stall(r[2], StallReason::WriteBuffer), wait);
+  EXPECT_EQ(r[2].cycles, 1 + wait);
+  EXPECT_EQ(r[2].stall_cycles(), wait);
 
   const auto two = issue(R"(
     start: mov [0x100000], eax

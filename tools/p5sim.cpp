@@ -277,7 +277,8 @@ int main(int argc, char** argv) {
   rc->add_option("--texture", rf.texture, "checker, xor, noise, or a 256x256 8-bit PNG (default xor)");
   rc->add_option("--png", rf.png, "write the simulated frame");
   rc->add_option("--heatmap", rf.heatmap, "write the cycles spent per pixel");
-  rc->add_option("--out", rf.out_dir, "with several loops: write LOOP.png and LOOP-heatmap.png here");
+  rc->add_option("--memory-heatmap", rf.memory_heatmap, "write the memory stall cycles per pixel (misses, write buffers)");
+  rc->add_option("--out", rf.out_dir, "with several loops: write LOOP.png, LOOP-heatmap.png and LOOP-memory.png here");
   rc->add_flag("--prestep", rf.prestep, "pre-step u and v (fatmap section 15)");
   rc->add_flag("--pursey", rf.pursey, "Mark Pursey's delta formula (section 8)");
   rc->add_flag("--perfect-dcache", rf.perfect_dcache, "every data access hits L1, writes drain at once");

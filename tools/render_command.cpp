@@ -123,18 +123,18 @@ Outcome render_loop(const std::string& loop, const Inputs& in) {
   return out;
 }
 
-Cycle hottest(const RenderSession::Result& r) {
+Cycle hottest(const std::vector<Cycle>& per_pixel) {
   Cycle h = 1;
-  for (Cycle c : r.cycles_per_pixel) h = std::max(h, c);
+  for (Cycle c : per_pixel) h = std::max(h, c);
   return h;
 }
 
 // The frame, then a 12-row legend strip from 0 (left) to the hottest pixel (right).
-std::string write_heatmap(const std::string& path, const RenderSession::Result& r) {
-  const Cycle top = hottest(r);
+std::string write_heatmap(const std::string& path, const std::vector<Cycle>& per_pixel) {
+  const Cycle top = hottest(per_pixel);
   std::vector<uint8_t> heat(320 * 212, 0);
-  for (size_t i = 0; i < r.cycles_per_pixel.size(); ++i)
-    heat[i] = static_cast<uint8_t>(std::min<Cycle>(255, r.cycles_per_pixel[i] * 255 / top));
+  for (size_t i = 0; i < per_pixel.size(); ++i)
+    heat[i] = static_cast<uint8_t>(std::min<Cycle>(255, per_pixel[i] * 255 / top));
   for (int y = 200; y < 212; ++y)
     for (int x = 0; x < 320; ++x) heat[static_cast<size_t>(y * 320 + x)] = static_cast<uint8_t>(x * 255 / 319);
   return wl::write_indexed_png(path, 320, 212, heat, heat_palette());
@@ -214,7 +214,10 @@ void print_detail(const Outcome& out, const RenderFlags& f, const RenderOptions&
                             r.stalls_per_pixel[static_cast<size_t>(k)]);
   fmt::print("pair rate {:.1f}%, stall cycles per pixel:{}\n", 100 * r.pair_rate, stalls.empty() ? " none" : stalls);
   if (!f.heatmap.empty())
-    fmt::print("heatmap {}: blue = 0 up to yellow = {} cycles per pixel\n", f.heatmap, hottest(r));
+    fmt::print("heatmap {}: blue = 0 up to yellow = {} cycles per pixel\n", f.heatmap, hottest(r.cycles_per_pixel));
+  if (!f.memory_heatmap.empty())
+    fmt::print("memory heatmap {}: blue = 0 up to yellow = {} memory stall cycles per pixel\n", f.memory_heatmap,
+               hottest(r.memory_cycles_per_pixel));
 }
 
 void print_table(const std::vector<Outcome>& outs, const RenderOptions& o) {
@@ -256,8 +259,11 @@ int render_command(const RenderFlags& f) {
     const std::string stem = std::filesystem::path(out.loop).stem().string();
     const std::string png = !f.out_dir.empty() ? f.out_dir + "/" + stem + ".png" : table ? "" : f.png;
     const std::string heat = !f.out_dir.empty() ? f.out_dir + "/" + stem + "-heatmap.png" : table ? "" : f.heatmap;
-    for (const std::string& e : {png.empty() ? std::string() : wl::write_indexed_png(png, 320, 200, out.frame, in.palette),
-                                 heat.empty() ? std::string() : write_heatmap(heat, out.result)})
+    const std::string memory = !f.out_dir.empty() ? f.out_dir + "/" + stem + "-memory.png" : table ? "" : f.memory_heatmap;
+    for (const std::string& e :
+         {png.empty() ? std::string() : wl::write_indexed_png(png, 320, 200, out.frame, in.palette),
+          heat.empty() ? std::string() : write_heatmap(heat, out.result.cycles_per_pixel),
+          memory.empty() ? std::string() : write_heatmap(memory, out.result.memory_cycles_per_pixel)})
       if (!e.empty()) {
         fmt::print(stderr, "error: {}\n", e);
         code = std::max(code, kExitInput);

@@ -12,7 +12,7 @@ inline constexpr int kExitAborted = 3;
 
 struct RenderFlags {
   std::vector<std::string> loops;
-  std::string scene = "quad0", texture = "xor", png, heatmap, out_dir;
+  std::string scene = "quad0", texture = "xor", png, heatmap, memory_heatmap, out_dir;
   std::vector<double> rotate;
   double distance = 3;
   bool json = false, prestep = false, pursey = false, perfect_dcache = false;

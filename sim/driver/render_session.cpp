@@ -85,6 +85,7 @@ std::optional<Diag> RenderSession::call(Addr entry, Cycle& spent) {
 std::variant<RenderSession::Result, Diag> RenderSession::render() {
   Result r;
   r.cycles_per_pixel.assign(workloads::Frame::kWidth * workloads::Frame::kHeight, 0);
+  r.memory_cycles_per_pixel.assign(r.cycles_per_pixel.size(), 0);
   Memory& mem = run_->memory();
   // Sums for the least-squares line cycles = overhead + loop * width.
   double sw = 0, sc = 0, sww = 0, swc = 0;
@@ -140,6 +141,7 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
       for (size_t i = 0; i < std::size(vars); ++i) mem.write(contract::kVars + 4 * static_cast<Addr>(i), 4, vars[i]);
       mem.write(contract::kSpanY, 4, static_cast<uint32_t>(sp.y));
       Cycle spent = 0;
+      const Cycle memory_before = span_records_.memory_cycles;
       span_records_.in_span = true;
       auto failed = call(span_entry_, spent);
       span_records_.in_span = false;
@@ -158,8 +160,12 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
       r.pixels += static_cast<uint64_t>(sp.width);
       if (r.width_histogram.size() <= static_cast<size_t>(sp.width)) r.width_histogram.resize(static_cast<size_t>(sp.width) + 1, 0);
       ++r.width_histogram[static_cast<size_t>(sp.width)];
-      for (int i = 0; i < sp.width; ++i)
-        r.cycles_per_pixel[static_cast<size_t>(sp.y * workloads::Frame::kWidth + sp.x + i)] = spent / static_cast<Cycle>(sp.width);
+      const Cycle memory = span_records_.memory_cycles - memory_before;
+      for (int i = 0; i < sp.width; ++i) {
+        const size_t at = static_cast<size_t>(sp.y * workloads::Frame::kWidth + sp.x + i);
+        r.cycles_per_pixel[at] = spent / static_cast<Cycle>(sp.width);
+        r.memory_cycles_per_pixel[at] = memory / static_cast<Cycle>(sp.width);
+      }
       sw += sp.width;
       sc += static_cast<double>(spent);
       sww += static_cast<double>(sp.width) * sp.width;

@@ -45,6 +45,9 @@ class RenderSession {
     double overhead_per_scanline = 0; // intercept: the per-scanline setup
     std::vector<uint64_t> width_histogram;  // scanlines by width (index = width)
     std::vector<Cycle> cycles_per_pixel;    // per frame pixel: its scanline's cycles / width
+    // Per frame pixel: its scanline's memory stall clocks (fills, write buffers, banks,
+    // misalignment, code fetch) / width, to show where the misses fall.
+    std::vector<Cycle> memory_cycles_per_pixel;
     double pair_rate = 0;                   // of the span routines' instructions
     // Stall cycles per pixel by reason, in the span routines after the warm-up
     // (StallReason order).
@@ -81,8 +84,12 @@ class RenderSession {
   struct SpanRecords : SlotListener {
     Analysis* analysis = nullptr;
     bool in_span = false;
+    Cycle memory_cycles = 0;  // the span routines' memory stall clocks so far
     void on_slot(const SlotRecord& r) override {
-      if (in_span) analysis->on_slot(r);
+      if (!in_span) return;
+      analysis->on_slot(r);
+      for (int i = 0; i < r.stall_count; ++i)
+        if (is_memory_stall(r.stalls[static_cast<size_t>(i)].reason)) memory_cycles += r.stalls[static_cast<size_t>(i)].cycles;
     }
   };
   SpanRecords span_records_;

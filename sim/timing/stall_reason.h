@@ -25,5 +25,13 @@ struct StallReasonInfo {
   StallStage stage;
 };
 const StallReasonInfo& stall_info(StallReason r);
+// The reasons the memory hierarchy adds (code fetch, fills, write buffers, banks, alignment).
+constexpr bool is_memory_stall(StallReason r) {
+  switch (r) {
+    case StallReason::Icache: case StallReason::Smc: case StallReason::Dcache:
+    case StallReason::WriteBuffer: case StallReason::Bank: case StallReason::Misaligned: return true;
+    default: return false;
+  }
+}
 
 }  // namespace p5

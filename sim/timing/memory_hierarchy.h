@@ -28,19 +28,25 @@ class MemoryHierarchy {
     uint16_t misaligned = 0;
     bool l1_hit = true;
   };
-  // Inline for the common aligned read of a line read recently (present and the most
-  // recently used of its set: nothing to update).
   // A write that may touch code (its step wrote a page holding decoded code) is snooped
   // by the code cache.
   DataCost data_access(const MemAccess& a, Cycle now, bool may_touch_code) {
-    if (!a.write && (a.addr & (a.size - 1)) == 0 &&
-        (m_.perfect_dcache ||
-         l1d_.line_of(a.addr) == hot_read_line_[l1d_.set_of(a.addr) & (kHotReadLines - 1)])) {
-      ++counters_.reads;
+    if (free_access(a, may_touch_code)) {
+      count_free_access(a);
       return {};
     }
     return data_access_slow(a, now, may_touch_code);
   }
+  // The common access costs nothing and changes only a counter: an aligned read of a line
+  // read recently (present and the most recently used of its set), or, with
+  // --perfect-dcache, any aligned access that no code cache snoop sees.
+  bool free_access(const MemAccess& a, bool may_touch_code) const {
+    if ((a.addr & (a.size - 1)) != 0) return false;
+    if (m_.perfect_dcache) return !a.write || !may_touch_code;
+    return !a.write && l1d_.line_of(a.addr) == hot_read_line_[l1d_.set_of(a.addr) & (kHotReadLines - 1)];
+  }
+  // What data_access counts of a free access.
+  void count_free_access(const MemAccess& a) { ++(a.write ? counters_.writes : counters_.reads); }
 
   // Clocks before the instruction at [addr, addr + length) can be fetched at `now`: fills
   // of its lines not in the code cache, and the cost of running code just written.
@@ -48,14 +54,16 @@ class MemoryHierarchy {
     uint16_t icache = 0;
     uint16_t smc = 0;
   };
-  // Inline for the common case: the instruction lies in a line fetched last (present and
-  // the most recently used of its set).
   FetchCost fetch(Addr addr, uint32_t length, Cycle now) {
-    const Addr line = l1i_.line_of(addr);
-    if (m_.perfect_icache ||
-        ((line == hot_code_line_[0] || line == hot_code_line_[1]) && line == l1i_.line_of(addr + length - 1)))
-      return {};
+    if (free_fetch(addr, length)) return {};
     return fetch_lines(addr, length, now);
+  }
+  // The common fetch costs nothing and changes nothing: the instruction lies in a line
+  // fetched last (present and the most recently used of its set).
+  bool free_fetch(Addr addr, uint32_t length) const {
+    const Addr line = l1i_.line_of(addr);
+    return m_.perfect_icache ||
+           ((line == hot_code_line_[0] || line == hot_code_line_[1]) && line == l1i_.line_of(addr + length - 1));
   }
   // Code lines dropped from the code cache since the last call (evicted or written):
   // their instruction-length marks go with them (3.13).

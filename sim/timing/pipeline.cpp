@@ -193,15 +193,9 @@ Pipeline::MemoryCost Pipeline::memory_cost(const Held& u, const Held* v, Cycle s
       mc.total += spent;
     }
   }
-  // One bank per dword of a line: equal address bits 2-4 make V wait (4.3, 4.4).
-  if (u.access_count && v_accesses) {
-    for (uint8_t i = 0; i < u.access_count && !mc.bank; ++i)
-      for (uint8_t j = 0; j < v->access_count; ++j)
-        if (((u.accesses[i].addr ^ v->accesses[j].addr) & 0x1C) == 0) {
-          mc.bank = m_.bank_conflict_clocks;
-          mc.total += mc.bank;
-          break;
-        }
+  if (v && bank_conflict(u, *v)) {
+    mc.bank = m_.bank_conflict_clocks;
+    mc.total += mc.bank;
   }
   return mc;
 }

@@ -1,4 +1,5 @@
 #pragma once
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <cstring>
@@ -121,7 +122,7 @@ class Pipeline {
     uint32_t start_offset = 0;  // of the slot's first clock from the clock before it
     uint32_t advance = 0;       // clocks the slot adds, its stalls included
     CarriedState after;
-    SlotRecord record;  // seq, iterations and cycle are set at each replay
+    SlotRecord record;  // seq, iterations, cycle and accesses are set at each replay
   };
   // can_pair for a (U, V) pair of static instructions, remembered: the verdict depends
   // only on the two instructions, the machine and whether V's start is known, and that
@@ -170,20 +171,19 @@ class Pipeline {
       r.u_iteration = u.iteration;
       r.v_iteration = last.iteration;
       r.cycle = now_ + memo->start_offset;
-      const MemoryCost mc = memory_cost(u, v, r.cycle);
-      r.accesses[0] = mc.accesses[0];
-      r.accesses[1] = mc.accesses[1];
-      r.l1_misses[0] = mc.misses[0];
-      r.l1_misses[1] = mc.misses[1];
-      if (mc.clocks() == 0) [[likely]] {
+      uint32_t memory_clocks = 0;
+      if (memory_is_free(u, v)) [[likely]] {
+        count_free_accesses(u, v);
+        r.accesses[0] = u.access_count;
+        r.accesses[1] = v ? v->access_count : 0;
         emit(r);
       } else {
-        SlotRecord with_memory = r;
-        apply(mc, with_memory);
-        emit(with_memory);
+        const MemoryCost mc = memory_cost(u, v, r.cycle);
+        memory_clocks = mc.clocks();
+        emit_with_memory(mc, r);
       }
       seq_ += v ? 2 : 1;
-      now_ += memo->advance + mc.clocks();
+      now_ += memo->advance + memory_clocks;
       ++slots_;
       state_ = memo->after;
     } else {
@@ -206,9 +206,47 @@ class Pipeline {
     uint32_t clocks() const { return total; }
   };
   MemoryCost memory_cost(const Held& u, const Held* v, Cycle start);
+  // The common slot, which the memory model charges nothing: both members fetch and access
+  // memory free of charge, and they meet no bank conflict. Its memory cost is then only
+  // the counting of its accesses.
+  bool memory_is_free(const Held& u, const Held* v) const {
+    if (!memory_.free_fetch(u.insn->addr, u.insn->length)) return false;
+    for (uint8_t i = 0; i < u.access_count; ++i)
+      if (!memory_.free_access(u.accesses[i], u.wrote_code)) return false;
+    if (!v) return true;
+    if (!memory_.free_fetch(v->insn->addr, v->insn->length)) return false;
+    for (uint8_t i = 0; i < v->access_count; ++i)
+      if (!memory_.free_access(v->accesses[i], v->wrote_code)) return false;
+    return !bank_conflict(u, *v);
+  }
+  void count_free_accesses(const Held& u, const Held* v) {
+    for (uint8_t i = 0; i < u.access_count; ++i) memory_.count_free_access(u.accesses[i]);
+    if (v)
+      for (uint8_t i = 0; i < v->access_count; ++i) memory_.count_free_access(v->accesses[i]);
+  }
+  // One bank per dword of a line: equal address bits 2-4 make V wait (4.3, 4.4).
+  static bool bank_conflict(const Held& u, const Held& v) {
+    for (uint8_t i = 0; i < u.access_count; ++i)
+      for (uint8_t j = 0; j < v.access_count; ++j)
+        if (((u.accesses[i].addr ^ v.accesses[j].addr) & 0x1C) == 0) return true;
+    return false;
+  }
   // Adds the memory stalls to a slot's record: its start moves past the fetch, its length
   // grows by the data clocks.
   static void apply(const MemoryCost& mc, SlotRecord& r);
+  // Emits a memo's record with the memory stalls, then takes them out again, which costs
+  // less than a copy of the record: they are not carried. The record's own stalls are of
+  // other reasons, so apply only appends entries.
+  void emit_with_memory(const MemoryCost& mc, SlotRecord& r) {
+    const uint16_t cycles = r.cycles;
+    const uint8_t stall_count = r.stall_count;
+    apply(mc, r);
+    emit(r);
+    r.cycles = cycles;
+    std::fill(r.stalls.begin() + stall_count, r.stalls.begin() + r.stall_count, StallEntry{});
+    r.stall_count = stall_count;
+    r.l1_misses[0] = r.l1_misses[1] = 0;
+  }
   void forget_dropped_code();
   // Issues a slot from the rules, and remembers it in memo when given.
   void compute_slot(const Held& u, const Held* v, PairVerdict verdict, const Insn* next,

@@ -101,13 +101,12 @@ MemoryHierarchy::DataCost MemoryHierarchy::data_access_slow(const MemAccess& a, 
       *buffer = std::max(t, bus_free_at_) + m_.bus_write_clocks;
       bus_free_at_ = *buffer;
     }
+    // Each line touched is now its set's most recently used if it is in L1: an entry of
+    // another set of the same class may stand, one of this set must go. A write miss
+    // leaves L1 as it was, and the entry with it.
+    if (l1d_.contains(line)) hot_read_line_[l1d_.set_of(line) & (kHotReadLines - 1)] = line;
     if (line == l1d_.line_of(last)) break;
   }
-  // The line is now its set's most recently used if it is in L1: an entry of another set
-  // of the same class may stand, one of this set must go. A write miss leaves L1 as it
-  // was, and the entry with it.
-  const Addr line = l1d_.line_of(last);
-  if (l1d_.contains(line)) hot_read_line_[l1d_.set_of(line) & (kHotReadLines - 1)] = line;
   return c;
 }
 

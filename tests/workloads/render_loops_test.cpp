@@ -42,7 +42,7 @@ std::vector<std::string> render_loops() {
 }
 
 struct Rendered {
-  std::string error;  // a Diag, formatted, when the session could not be made or aborted
+  std::string error;  // a Diag, formatted, when the render could not start or aborted
   RenderSession::Result result;
   MemoryCounters memory;
 };

@@ -22,7 +22,8 @@ struct StallEntry {
 // A slot's stalls are all recorded on its U member, so that summing stall cycles over
 // records counts each lost cycle once: cycles = slots + stall cycles.
 struct IssueRecord {
-  static constexpr int kMaxStalls = 8;
+  // Each reason appears at most once in a slot (add_stall merges), so this never drops one.
+  static constexpr int kMaxStalls = kStallReasonCount;
 
   uint64_t seq = 0;
   const Insn* insn = nullptr;

@@ -40,9 +40,11 @@
 ;   ret alone                                                         -> 2
 ; 6 + 2 + 1 + (w - 1) + 1 + 2 = w + 11. When the width differs from the last scanline's
 ; the jump mispredicts: 3 clocks more (8.11).
-; p5sim does not charge the code cache's cost of executing code just written (about 19
-; clocks on a P54C, 10.5) nor the refill of the patched lines: the code cache model comes
-; later.
+; The figure above is the pipeline's. The code cache adds, once per triangle, the cost
+; of executing code just written (19 clocks per patched line, 10.5), the refill of the
+; patched lines, and their first-execution pairing (3.13): the seed's warning of section
+; 11 that self-modifying code can make the loop slower. With --perfect-dcache the
+; `start` run below also shows bank conflicts between a texel read and its pair's write.
 ;
 ; Expectations for `p5sim check` (tools/test runs them): all data in L1 (the figure
 ; derived above), then with the p54c-120 memory system.

@@ -126,10 +126,10 @@ class Pipeline {
   };
   // can_pair for a (U, V) pair of static instructions, remembered: the verdict depends
   // only on the two instructions, the machine and whether V's start is known, and that
-  // only turns from false to true (marks are never lost), so a verdict found with it
-  // true stays right and needs no new look at the executed code. A code cache model that
-  // evicts marks has to clear this memo with them. The entry also holds the slot that U
-  // issued with this candidate.
+  // only turns from false to true while the code cache keeps its lines, so a verdict
+  // found with it true stays right and needs no new look at the executed code; when the
+  // code cache drops lines, forget_dropped_code clears this memo with their marks. The
+  // entry also holds the slot that U issued with this candidate.
   struct PairMemo {
     const Insn* u = nullptr;
     const Insn* v = nullptr;

@@ -46,7 +46,7 @@ namespace {
 // The clocks an instruction's data accesses cost, by reason.
 nlohmann::json memory_stalls(const Analysis::PerInstruction& p) {
   nlohmann::json out = nlohmann::json::object();
-  for (StallReason r : {StallReason::Dcache, StallReason::WriteBuffer, StallReason::Bank, StallReason::Misaligned})
+  for (StallReason r : kDataAccessStalls)
     out[std::string(stall_info(r).key)] = p.caused[static_cast<size_t>(r)];
   return out;
 }

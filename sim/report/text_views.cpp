@@ -101,9 +101,9 @@ std::string memory_text(const Analysis& a, const MemoryCounters& c) {
   out += fmt::format("code cache: {} line fills, {} lines written while cached (self-modifying code)\n",
                      c.code_fills, c.code_writes);
   out += fmt::format("stall clocks per iteration (steady):");
-  for (StallReason r : {StallReason::Dcache, StallReason::WriteBuffer, StallReason::Bank, StallReason::Misaligned,
-                        StallReason::Icache, StallReason::Smc})
-    out += fmt::format(" {} {:.2f}", stall_info(r).key, a.stalls_per_iteration(r));
+  const auto add = [&](StallReason r) { out += fmt::format(" {} {:.2f}", stall_info(r).key, a.stalls_per_iteration(r)); };
+  for (StallReason r : kDataAccessStalls) add(r);
+  for (StallReason r : kFetchStalls) add(r);
   return out + "\n";
 }
 

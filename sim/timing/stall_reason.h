@@ -25,13 +25,17 @@ struct StallReasonInfo {
   StallStage stage;
 };
 const StallReasonInfo& stall_info(StallReason r);
-// The reasons the memory hierarchy adds (code fetch, fills, write buffers, banks, alignment).
+// The reasons the memory hierarchy adds: those charged to a data access, in the order the
+// memory views list them, and those of the code fetch.
+inline constexpr StallReason kDataAccessStalls[] = {StallReason::Dcache, StallReason::WriteBuffer,
+                                                   StallReason::Bank, StallReason::Misaligned};
+inline constexpr StallReason kFetchStalls[] = {StallReason::Icache, StallReason::Smc};
 constexpr bool is_memory_stall(StallReason r) {
-  switch (r) {
-    case StallReason::Icache: case StallReason::Smc: case StallReason::Dcache:
-    case StallReason::WriteBuffer: case StallReason::Bank: case StallReason::Misaligned: return true;
-    default: return false;
-  }
+  for (StallReason m : kDataAccessStalls)
+    if (m == r) return true;
+  for (StallReason m : kFetchStalls)
+    if (m == r) return true;
+  return false;
 }
 
 }  // namespace p5

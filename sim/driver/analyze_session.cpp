@@ -19,7 +19,7 @@ std::variant<std::unique_ptr<AnalyzeSession>, Diag> AnalyzeSession::create(const
   a->pipeline_ = std::make_unique<Pipeline>(o.run.machine);
   a->analysis_ = std::make_unique<Analysis>(
       a->code_.insns, Analysis::Options{o.iterations, a->warmup(), o.timeline_iterations});
-  a->pipeline_->add_listener(a->analysis_.get());
+  a->pipeline_->set_listener(a->analysis_.get());
   a->session_->executor().set_clock(&a->pipeline_->now());
   return a;
 }

@@ -91,6 +91,14 @@ class RenderSession {
       for (int i = 0; i < r.stall_count; ++i)
         if (is_memory_stall(r.stalls[static_cast<size_t>(i)].reason)) memory_cycles += r.stalls[static_cast<size_t>(i)].cycles;
     }
+    // Bulk slots carry no memory stalls: the pipeline replays only slots it charges none.
+    uint32_t bulk_from_iteration() const override { return analysis->bulk_from_iteration(); }
+    void on_repeats(const SlotRecord& r, uint64_t times) override {
+      if (in_span) analysis->on_repeats(r, times);
+    }
+    void on_progress(uint32_t scanline, Cycle end) override {
+      if (in_span) analysis->on_progress(scanline, end);
+    }
   };
   SpanRecords span_records_;
   Addr span_entry_ = 0;

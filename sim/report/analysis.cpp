@@ -17,49 +17,57 @@ int Analysis::index_of(Addr a) const {
   return off < index_.size() ? index_[off] : -1;
 }
 
-// The common slot (no stalls, past the kept iterations, inside the current iteration)
-// takes no call: what is rare lives in the functions below, so that this one stays short.
 void Analysis::on_slot(const SlotRecord& s) {
+  count(s, 1, s.u_iteration >= options_.warmup);
   const Cycle end = s.cycle + s.cycles;
-  if (s.stall_count > 0) count_stalls(s);
-  if (int idx = index_of(s.u->addr); idx >= 0) {
-    PerInstruction& p = per_insn_[static_cast<size_t>(idx)];
-    ++p.executed;
-    ++p.in_u;
-    p.accesses += s.accesses[0];
-    p.l1_misses += s.l1_misses[0];
-    if (!s.v) {
-      ++p.alone;
-      ++p.refusals[static_cast<size_t>(s.verdict.rule)];
-    }
-  }
   end_iteration_at(s.u_iteration, end);
-  if (s.v) {
-    instructions_ += 2;
-    paired_ += 2;
-    if (int idx = index_of(s.v->addr); idx >= 0) {
-      PerInstruction& p = per_insn_[static_cast<size_t>(idx)];
-      ++p.executed;
-      ++p.in_v;
-      p.accesses += s.accesses[1];
-      p.l1_misses += s.l1_misses[1];
-    }
-    if (s.v_iteration != s.u_iteration) [[unlikely]] end_iteration_at(s.v_iteration, end);
-  } else {
-    ++instructions_;
-  }
+  if (s.v && s.v_iteration != s.u_iteration) [[unlikely]] end_iteration_at(s.v_iteration, end);
   if (keeping(s.u_iteration)) [[unlikely]] keep(s);
 }
 
-void Analysis::count_stalls(const SlotRecord& s) {
-  const bool steady = s.u_iteration >= options_.warmup;
+// The slots of iteration warmup + 1 complete the pairs sample (keep), so they must come
+// one by one; so must the kept iterations'. Every bulk slot is then a steady one.
+uint32_t Analysis::bulk_from_iteration() const {
+  const uint64_t after_sample = static_cast<uint64_t>(options_.warmup) + 2;
+  return static_cast<uint32_t>(
+      std::min<uint64_t>(UINT32_MAX, std::max<uint64_t>(options_.timeline_iterations, after_sample)));
+}
+
+void Analysis::on_repeats(const SlotRecord& s, uint64_t times) { count(s, times, true); }
+
+void Analysis::count(const SlotRecord& s, uint64_t times, bool steady) {
   for (int i = 0; i < s.stall_count; ++i) {
     const StallEntry& e = s.stalls[static_cast<size_t>(i)];
-    stalls_total_[static_cast<size_t>(e.reason)] += e.cycles;
-    if (steady) stalls_steady_[static_cast<size_t>(e.reason)] += e.cycles;
+    const uint64_t cycles = e.cycles * times;
+    stalls_total_[static_cast<size_t>(e.reason)] += cycles;
+    if (steady) stalls_steady_[static_cast<size_t>(e.reason)] += cycles;
     if (e.culprit)
       if (int idx = index_of(e.culprit->addr); idx >= 0)
-        per_insn_[static_cast<size_t>(idx)].caused[static_cast<size_t>(e.reason)] += e.cycles;
+        per_insn_[static_cast<size_t>(idx)].caused[static_cast<size_t>(e.reason)] += cycles;
+  }
+  if (int idx = index_of(s.u->addr); idx >= 0) {
+    PerInstruction& p = per_insn_[static_cast<size_t>(idx)];
+    p.executed += times;
+    p.in_u += times;
+    p.accesses += s.accesses[0] * times;
+    p.l1_misses += s.l1_misses[0] * times;
+    if (!s.v) {
+      p.alone += times;
+      p.refusals[static_cast<size_t>(s.verdict.rule)] += times;
+    }
+  }
+  if (!s.v) {
+    instructions_ += times;
+    return;
+  }
+  instructions_ += 2 * times;
+  paired_ += 2 * times;
+  if (int idx = index_of(s.v->addr); idx >= 0) {
+    PerInstruction& p = per_insn_[static_cast<size_t>(idx)];
+    p.executed += times;
+    p.in_v += times;
+    p.accesses += s.accesses[1] * times;
+    p.l1_misses += s.l1_misses[1] * times;
   }
 }
 

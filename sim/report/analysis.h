@@ -21,6 +21,10 @@ class Analysis : public SlotListener {
   Analysis(const std::vector<Insn>& statics, Options options);
 
   void on_slot(const SlotRecord& s) override;
+  // Past the kept iterations and the warm-up, with the pairs sample complete.
+  uint32_t bulk_from_iteration() const override;
+  void on_repeats(const SlotRecord& s, uint64_t times) override;
+  void on_progress(uint32_t iteration, Cycle end) override { end_iteration_at(iteration, end); }
   // The run is over.
   void end_of_run();
 
@@ -58,7 +62,8 @@ class Analysis : public SlotListener {
   const std::vector<IssueRecord>& last_iteration() const { return last_iteration_; }
 
  private:
-  void count_stalls(const SlotRecord& s);
+  // Counts `times` slots like s; their stalls are steady ones when `steady`.
+  void count(const SlotRecord& s, uint64_t times, bool steady);
   // Makes room for iteration's end clock, a new iteration starting at the last end seen.
   void start_iteration(uint32_t iteration);
   // Records that an iteration has run up to clock end. Slots come in issue order, so an

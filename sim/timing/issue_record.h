@@ -84,11 +84,21 @@ struct SlotRecord {
   IssueRecord v_record() const;  // only when v is set
 };
 
-// Views and counters receive every slot as it is issued.
+// Views and counters receive every slot as it is issued, or, past the iteration the
+// listener names, the slots that repeat a remembered one in bulk: a loop's steady state
+// is mostly such repeats, and counting them one by one would cost more than simulating.
 class SlotListener {
  public:
   virtual ~SlotListener() = default;
   virtual void on_slot(const SlotRecord& s) = 0;
+  // Slots whose U belongs to this iteration or a later one may come in bulk.
+  virtual uint32_t bulk_from_iteration() const { return UINT32_MAX; }
+  // `times` slots issued as s was (its seq, cycle and iterations are those of an earlier
+  // one), in any order with the other calls: they only count.
+  virtual void on_repeats(const SlotRecord& s, uint64_t times) = 0;
+  // The slots of `iteration` issued so far, bulk ones included, end at clock `end`: sent
+  // before the next on_slot and when a bulk slot starts another iteration.
+  virtual void on_progress(uint32_t iteration, Cycle end) = 0;
 };
 
 inline IssueRecord SlotRecord::u_record() const {

@@ -28,9 +28,20 @@ bool conditional(const Insn& in) {
 Pipeline::Pipeline(const MachineConfig& m) : m_(m), btb_(m), memory_(m) {}
 
 void Pipeline::finish() {
-  if (!held_.active) return;
-  issue(held_, nullptr, PairVerdict{PairRule::NoNext}, nullptr, nullptr);
-  held_.active = false;
+  if (held_.active) {
+    issue(held_, nullptr, PairVerdict{PairRule::NoNext}, nullptr, nullptr);
+    held_.active = false;
+  }
+  tell_repeats();
+  if (progress_untold_) tell_progress();
+}
+
+void Pipeline::tell_repeats() {
+  for (SlotMemo* memo : untold_memos_) {
+    listener_->on_repeats(memo->record, memo->untold);
+    memo->untold = 0;
+  }
+  untold_memos_.clear();
 }
 
 // Prediction and BTB update for the branch that ends a slot, or the misapplied-entry check
@@ -70,6 +81,7 @@ uint16_t Pipeline::resolve_branch(const Held& last, bool in_v, Btb::Prediction p
 
 void Pipeline::compute_slot(const Held& u, const Held* v, PairVerdict verdict, const Insn* next,
                             SlotMemo* memo) {
+  if (memo && memo->untold) tell_repeats();
   const Insn& ui = *u.insn;
   const Insn* vi = v ? v->insn : nullptr;
 
@@ -222,6 +234,7 @@ void Pipeline::apply(const MemoryCost& mc, SlotRecord& r) {
 // The code cache dropped lines: their instructions lose their length marks, and the
 // remembered pair verdicts, which assumed those marks, go too.
 void Pipeline::forget_dropped_code() {
+  tell_repeats();
   for (Addr line : memory_.take_dropped_code_lines()) executed_.forget(line, m_.line_bytes);
   for (PairMemo& e : pair_memo_) e = PairMemo{};
 }

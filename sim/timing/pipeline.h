@@ -26,7 +26,11 @@ class Pipeline {
  public:
   explicit Pipeline(const MachineConfig& m);
 
-  void add_listener(SlotListener* l) { listeners_.push_back(l); }
+  // The one listener of the slots (none: nobody listens).
+  void set_listener(SlotListener* l) {
+    listener_ = l;
+    bulk_from_ = l ? l->bulk_from_iteration() : UINT32_MAX;
+  }
   // Inline: called once per executed instruction, and most calls only hold the step or
   // pair it with the held one.
   void feed(const Step& s, uint32_t iteration) {
@@ -122,6 +126,7 @@ class Pipeline {
     uint32_t start_offset = 0;  // of the slot's first clock from the clock before it
     uint32_t advance = 0;       // clocks the slot adds, its stalls included
     CarriedState after;
+    uint64_t untold = 0;  // bulk replays not yet passed to the listener
     SlotRecord record;  // seq, iterations, cycle and accesses are set at each replay
   };
   // can_pair for a (U, V) pair of static instructions, remembered: the verdict depends
@@ -176,7 +181,10 @@ class Pipeline {
         count_free_accesses(u, v);
         r.accesses[0] = u.access_count;
         r.accesses[1] = v ? v->access_count : 0;
-        emit(r);
+        if (u.iteration >= bulk_from_) [[likely]]
+          count_in_bulk(*memo, u.iteration, last.iteration, r.cycle + r.cycles);
+        else
+          emit(r);
       } else {
         const MemoryCost mc = memory_cost(u, v, r.cycle);
         memory_clocks = mc.clocks();
@@ -252,8 +260,26 @@ class Pipeline {
   void compute_slot(const Held& u, const Held* v, PairVerdict verdict, const Insn* next,
                     SlotMemo* memo);
   void emit(const SlotRecord& r) {
-    for (SlotListener* l : listeners_) l->on_slot(r);
+    if (!listener_) return;
+    if (progress_untold_) tell_progress();
+    listener_->on_slot(r);
   }
+  // A replayed slot the listener takes in bulk: counted in its memo, and the clock it
+  // reached kept until the listener must hear it.
+  void count_in_bulk(SlotMemo& memo, uint32_t u_iteration, uint32_t v_iteration, Cycle end) {
+    if (memo.untold++ == 0) untold_memos_.push_back(&memo);
+    if (progress_untold_ && u_iteration != progress_iteration_) tell_progress();
+    if (v_iteration != u_iteration) [[unlikely]] listener_->on_progress(u_iteration, end);
+    progress_iteration_ = v_iteration;
+    progress_end_ = end;
+    progress_untold_ = true;
+  }
+  void tell_progress() {
+    listener_->on_progress(progress_iteration_, progress_end_);
+    progress_untold_ = false;
+  }
+  // Passes the bulk replays counted so far to the listener; before a memo changes.
+  void tell_repeats();
   uint16_t branch_penalty(const Held& last, bool in_v);
   // The part of branch_penalty for a slot that ends in a branch or was predicted taken.
   uint16_t resolve_branch(const Held& last, bool in_v, Btb::Prediction p, bool predicted_taken);
@@ -262,7 +288,12 @@ class Pipeline {
   Btb btb_;
   ExecutedCode executed_;
   MemoryHierarchy memory_;
-  std::vector<SlotListener*> listeners_;
+  SlotListener* listener_ = nullptr;
+  uint32_t bulk_from_ = UINT32_MAX;  // the listener's first bulk iteration
+  std::vector<SlotMemo*> untold_memos_;  // those with bulk replays untold
+  bool progress_untold_ = false;  // a bulk slot ended at progress_end_, not yet told
+  uint32_t progress_iteration_ = 0;
+  Cycle progress_end_ = 0;
   Held held_;
   Held v_;  // the V member of the slot being issued
   static constexpr size_t kPairMemoSize = 256;  // direct-mapped; a loop has far fewer pairs

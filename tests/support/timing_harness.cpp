@@ -15,6 +15,9 @@ struct Collector : SlotListener {
     records.push_back(s.u_record());
     if (s.v) records.push_back(s.v_record());
   }
+  // Takes every slot one by one (bulk_from_iteration is left at never).
+  void on_repeats(const SlotRecord&, uint64_t) override { ADD_FAILURE() << "a bulk slot"; }
+  void on_progress(uint32_t, Cycle) override { ADD_FAILURE() << "a bulk slot"; }
   std::vector<IssueRecord> records;
 };
 
@@ -29,7 +32,7 @@ IssueTrace issue(const std::string& nasm, MachineConfig m, int runs) {
   auto collector = std::make_unique<Collector>();
   Collector& c = *collector;
   t.collector = std::move(collector);
-  t.pipeline->add_listener(t.collector.get());
+  t.pipeline->set_listener(t.collector.get());
   Executor& ex = *t.loaded.executor;
   ex.set_clock(&t.pipeline->now());
   ex.set_step_limit(kStepLimit);

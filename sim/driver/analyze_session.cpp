@@ -44,7 +44,8 @@ Step AnalyzeSession::run() {
       ex.cpu().eip = entry;
       continue;
     }
-    const Step s = ex.step();
+    Step& s = pipeline_->next_step();
+    ex.step(s);
     if (s.stop != StopReason::None) [[unlikely]] {
       last = s;
       if (s.stop == StopReason::Returned && !loop) {

@@ -67,7 +67,8 @@ std::optional<Diag> RenderSession::call(Addr entry, Cycle& spent) {
   const Cycle before = pipeline_->now();
   const uint64_t steps_before = ex.steps();
   for (;;) {
-    const Step st = ex.step();
+    Step& st = pipeline_->next_step();
+    ex.step(st);
     if (st.stop == StopReason::Returned) break;
     if (st.stop != StopReason::None) return run_->abort_diag(st);
     pipeline_->feed(st, scanline_);

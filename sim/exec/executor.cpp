@@ -37,18 +37,26 @@ void Executor::enter(Addr entry) {
   cpu_.eip = entry;
 }
 
-Step Executor::step() {
-  Step s;
+void Executor::step(Step& s) {
+  s.insn = nullptr;
+  s.fx.access_count = 0;
+  s.fx.next_eip = 0;
+  s.fx.branch_taken = false;
+  s.fx.rep_continues = false;
+  s.fx.undefined_flags = FlagSet();
+  s.fx.wrote_code = false;
+  s.stop = StopReason::None;
+  s.fault_addr = 0;
   if (steps_ >= step_limit_) [[unlikely]] {
     s.stop = StopReason::StepLimit;
-    return s;
+    return;
   }
   const Insn* cached = cache_.cached(cpu_.eip);
   if (!cached) [[unlikely]] {
     // The sentinel is never decoded, so only a cache miss can be a return to it.
     if (cpu_.eip == kReturnSentinel) {
       s.stop = StopReason::Returned;
-      return s;
+      return;
     }
     cached = &cache_.decode(cpu_.eip);
   }
@@ -56,7 +64,7 @@ Step Executor::step() {
   s.insn = &in;
   if (!in.executable()) [[unlikely]] {
     s.stop = in.op == Op::Invalid ? StopReason::InvalidOpcode : StopReason::Unsupported;
-    return s;
+    return;
   }
   s.fx.next_eip = in.addr + in.length;
   Context c{cpu_, mem_, in, s.fx, *this};
@@ -68,7 +76,7 @@ Step Executor::step() {
       cpu_.eip = s.fx.next_eip;
       ++steps_;
     }
-    return s;
+    return;
   }
   cpu_.eip = s.fx.next_eip;
   ++steps_;
@@ -77,7 +85,6 @@ Step Executor::step() {
     for (const auto& w : mem_.code_writes()) cache_.invalidate(w.addr, w.size);
     mem_.clear_code_writes();
   }
-  return s;
 }
 
 Step Executor::run() {

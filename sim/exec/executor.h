@@ -38,7 +38,13 @@ class Executor {
   // Pushes the sentinel return address and points EIP at entry.
   void enter(Addr entry);
 
-  Step step();
+  Step step() {
+    Step s;
+    step(s);
+    return s;
+  }
+  // The same into a step the caller keeps (the pipeline holds one back without a copy).
+  void step(Step& s);
   // Steps until a stop; returns the last step.
   Step run();
 

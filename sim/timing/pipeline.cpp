@@ -65,7 +65,7 @@ uint16_t Pipeline::resolve_branch(const Held& last, bool in_v, Btb::Prediction p
     state_.flush_culprit = &in;
     return m_.misapplied_penalty;
   }
-  const bool taken = last.taken;
+  const bool taken = last.taken();
   const Addr target = last.next_eip;
   // A jump to the immediately following address never gets an entry and is therefore
   // always mispredicted (8.9).
@@ -167,7 +167,7 @@ void Pipeline::compute_slot(const Held& u, const Held* v, PairVerdict verdict, c
   memo->before = before;
   memo->btb_version = btb_before;
   memo->repeats = u.repeats;
-  memo->last_taken = last.taken;
+  memo->last_taken = last.taken();
   memo->last_next_eip = last.next_eip;
   memo->start_offset = static_cast<uint32_t>(start - begin);
   memo->advance = static_cast<uint32_t>(start + length - begin);
@@ -185,16 +185,16 @@ Pipeline::MemoryCost Pipeline::memory_cost(const Held& u, const Held* v, Cycle s
     mc.smc = static_cast<uint16_t>(mc.smc + fetch_v.smc);
   }
   mc.total = mc.icache + mc.smc;
-  const uint8_t v_accesses = v ? v->access_count : 0;
-  if (u.access_count == 0 && v_accesses == 0) return mc;
+  const uint8_t v_accesses = v ? v->access_count() : 0;
+  if (u.access_count() == 0 && v_accesses == 0) return mc;
   // U's accesses first, then V's: the pipes run in lockstep.
   Cycle t = start + mc.total;
   const Held* members[2] = {&u, v};
   for (int k = 0; k < 2; ++k) {
     if (!members[k]) break;
-    mc.accesses[k] = members[k]->access_count;
-    for (uint8_t i = 0; i < members[k]->access_count; ++i) {
-      const auto d = memory_.data_access(members[k]->accesses[i], t, members[k]->wrote_code);
+    mc.accesses[k] = members[k]->access_count();
+    for (uint8_t i = 0; i < members[k]->access_count(); ++i) {
+      const auto d = memory_.data_access(members[k]->access(i), t, members[k]->wrote_code());
       auto& sum = mc.data[static_cast<size_t>(k)];
       sum.dcache = static_cast<uint16_t>(sum.dcache + d.dcache);
       sum.write_buffer = static_cast<uint16_t>(sum.write_buffer + d.write_buffer);

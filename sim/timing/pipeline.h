@@ -31,29 +31,32 @@ class Pipeline {
     listener_ = l;
     bulk_from_ = l ? l->bulk_from_iteration() : UINT32_MAX;
   }
-  // Inline: called once per executed instruction, and most calls only hold the step or
-  // pair it with the held one.
+  // The step to execute into before the next feed: the pipeline holds the last one back
+  // as the U candidate, so it may not be overwritten (it is not copied).
+  Step& next_step() { return held_.step == &steps_[0] ? steps_[1] : steps_[0]; }
+  // Takes the step filled through next_step(). Inline: called once per executed
+  // instruction, and most calls only hold the step or replay a remembered slot.
   void feed(const Step& s, uint32_t iteration) {
-    if (held_.active && held_.insn == s.insn && held_.rep_continues) {
-      ++held_.repeats;  // the next iteration of a REP string instruction
-      held_.next_eip = s.fx.next_eip;
-      held_.rep_continues = s.fx.rep_continues;
-      return;
-    }
     if (!held_.active) {
       hold(held_, s, iteration, false);
+      return;
+    }
+    if (held_.insn == s.insn && held_.rep_continues) [[unlikely]] {
+      add_repeat(s);
       return;
     }
     PairMemo& e = pair_verdict(*held_.insn, *s.insn);
     // The pair was remembered when the held instruction last issued, so it is marked.
     if (e.seen) held_.marked = true;
     if (e.verdict.paired() && !s.fx.rep_continues) {
-      hold(v_, s, iteration, e.v_start_known);
-      issue(held_, &v_, e.verdict, nullptr, &e.slot);
+      Held v;
+      hold(v, s, iteration, e.v_start_known);
+      if (!replay_in_bulk(held_, &v, e.slot)) issue(held_, &v, e.verdict, nullptr, &e.slot);
       held_.active = false;
     } else {
       // A REP candidate that would pair waits instead: that slot is not the memo's.
-      issue(held_, nullptr, e.verdict, s.insn, e.verdict.paired() ? nullptr : &e.slot);
+      SlotMemo* memo = e.verdict.paired() ? nullptr : &e.slot;
+      if (!memo || !replay_in_bulk(held_, nullptr, *memo)) issue(held_, nullptr, e.verdict, s.insn, memo);
       hold(held_, s, iteration, e.v_start_known);
     }
   }
@@ -66,35 +69,44 @@ class Pipeline {
   const MemoryHierarchy& memory() const { return memory_; }
 
  private:
-  // What the pipeline keeps of a step: the U candidate waiting for its successor.
+  // What the pipeline keeps of a step: the U candidate waiting for its successor, or
+  // the V member of the slot being issued.
   struct Held {
+    const Step* step = nullptr;  // its effects: accesses, branch outcome
     const Insn* insn = nullptr;
-    Addr next_eip = 0;
-    bool taken = false;
-    bool rep_continues = false;
+    Addr next_eip = 0;  // after its last REP iteration
     uint32_t iteration = 0;
     uint32_t repeats = 1;
+    bool rep_continues = false;
     bool active = false;
     // Its start is already marked executed: a mark is never lost, so issue need not set it.
     bool marked = false;
-    bool wrote_code = false;   // it wrote a page holding decoded code
-    uint8_t access_count = 0;  // its data accesses, for the memory model
-    std::array<MemAccess, Effects::kMaxAccesses> accesses;
+    bool taken() const { return step->fx.branch_taken; }
+    uint8_t access_count() const { return step->fx.access_count; }
+    const MemAccess& access(uint8_t i) const { return step->fx.accesses[i]; }
+    bool wrote_code() const { return step->fx.wrote_code; }  // a page holding decoded code
   };
-  // Fills h in place from the step; only the step's accesses are copied, the rest of the
-  // array is never read.
   static void hold(Held& h, const Step& s, uint32_t iteration, bool marked) {
+    h.step = &s;
     h.insn = s.insn;
     h.next_eip = s.fx.next_eip;
-    h.taken = s.fx.branch_taken;
-    h.rep_continues = s.fx.rep_continues;
     h.iteration = iteration;
+    h.repeats = 1;
+    h.rep_continues = s.fx.rep_continues;
     h.active = true;
     h.marked = marked;
-    h.wrote_code = s.fx.wrote_code;
-    h.access_count = s.fx.access_count;
-    h.repeats = 1;
-    for (uint8_t i = 0; i < s.fx.access_count; ++i) h.accesses[i] = s.fx.accesses[i];
+  }
+  // The next iteration of the held REP string instruction. The slot keeps the accesses
+  // of the first: they move to a step of the pipeline's own, as the caller's buffers
+  // take the next steps.
+  void add_repeat(const Step& s) {
+    if (held_.step != &rep_first_) {
+      rep_first_ = *held_.step;
+      held_.step = &rep_first_;
+    }
+    ++held_.repeats;
+    held_.next_eip = s.fx.next_eip;
+    held_.rep_continues = s.fx.rep_continues;
   }
   // What a slot's timing depends on besides its own instructions: what the slots before
   // it left behind.
@@ -170,7 +182,7 @@ class Pipeline {
     const Held& last = v ? *v : u;
     if (memo && memo->valid && memo->before.same_as(state_) &&
         memo->btb_version == btb_.version() && memo->repeats == u.repeats &&
-        memo->last_taken == last.taken && memo->last_next_eip == last.next_eip) {
+        memo->last_taken == last.taken() && memo->last_next_eip == last.next_eip) {
       SlotRecord& r = memo->record;
       r.seq = seq_;
       r.u_iteration = u.iteration;
@@ -179,12 +191,9 @@ class Pipeline {
       uint32_t memory_clocks = 0;
       if (memory_is_free(u, v)) [[likely]] {
         count_free_accesses(u, v);
-        r.accesses[0] = u.access_count;
-        r.accesses[1] = v ? v->access_count : 0;
-        if (u.iteration >= bulk_from_) [[likely]]
-          count_in_bulk(*memo, u.iteration, last.iteration, r.cycle + r.cycles);
-        else
-          emit(r);
+        r.accesses[0] = u.access_count();
+        r.accesses[1] = v ? v->access_count() : 0;
+        emit(r);
       } else {
         const MemoryCost mc = memory_cost(u, v, r.cycle);
         memory_clocks = mc.clocks();
@@ -219,25 +228,44 @@ class Pipeline {
   // the counting of its accesses.
   bool memory_is_free(const Held& u, const Held* v) const {
     if (!memory_.free_fetch(u.insn->addr, u.insn->length)) return false;
-    for (uint8_t i = 0; i < u.access_count; ++i)
-      if (!memory_.free_access(u.accesses[i], u.wrote_code)) return false;
+    for (uint8_t i = 0; i < u.access_count(); ++i)
+      if (!memory_.free_access(u.access(i), u.wrote_code())) return false;
     if (!v) return true;
     if (!memory_.free_fetch(v->insn->addr, v->insn->length)) return false;
-    for (uint8_t i = 0; i < v->access_count; ++i)
-      if (!memory_.free_access(v->accesses[i], v->wrote_code)) return false;
+    for (uint8_t i = 0; i < v->access_count(); ++i)
+      if (!memory_.free_access(v->access(i), v->wrote_code())) return false;
     return !bank_conflict(u, *v);
   }
   void count_free_accesses(const Held& u, const Held* v) {
-    for (uint8_t i = 0; i < u.access_count; ++i) memory_.count_free_access(u.accesses[i]);
+    for (uint8_t i = 0; i < u.access_count(); ++i) memory_.count_free_access(u.access(i));
     if (v)
-      for (uint8_t i = 0; i < v->access_count; ++i) memory_.count_free_access(v->accesses[i]);
+      for (uint8_t i = 0; i < v->access_count(); ++i) memory_.count_free_access(v->access(i));
   }
   // One bank per dword of a line: equal address bits 2-4 make V wait (4.3, 4.4).
   static bool bank_conflict(const Held& u, const Held& v) {
-    for (uint8_t i = 0; i < u.access_count; ++i)
-      for (uint8_t j = 0; j < v.access_count; ++j)
-        if (((u.accesses[i].addr ^ v.accesses[j].addr) & 0x1C) == 0) return true;
+    for (uint8_t i = 0; i < u.access_count(); ++i)
+      for (uint8_t j = 0; j < v.access_count(); ++j)
+        if (((u.access(i).addr ^ v.access(j).addr) & 0x1C) == 0) return true;
     return false;
+  }
+  // The common slot of a loop's steady state: marked, remembered, free of memory stalls
+  // and taken by the listener in bulk. Issued as its memo says, without a record; false
+  // when any of that fails, and issue decides.
+  bool replay_in_bulk(const Held& u, const Held* v, SlotMemo& memo) {
+    const Held& last = v ? *v : u;
+    if (u.iteration < bulk_from_ || !u.marked || (v && !v->marked) || !memo.valid ||
+        memo.repeats != u.repeats || memo.last_taken != last.taken() ||
+        memo.last_next_eip != last.next_eip || memo.btb_version != btb_.version() ||
+        !memo.before.same_as(state_) || !memory_is_free(u, v))
+      return false;
+    count_free_accesses(u, v);
+    const Cycle end = now_ + memo.advance;  // a replay's memo has no memory stalls
+    count_in_bulk(memo, u.iteration, last.iteration, end);
+    seq_ += v ? 2 : 1;
+    now_ = end;
+    ++slots_;
+    state_ = memo.after;
+    return true;
   }
   // Adds the memory stalls to a slot's record: its start moves past the fetch, its length
   // grows by the data clocks.
@@ -295,7 +323,8 @@ class Pipeline {
   uint32_t progress_iteration_ = 0;
   Cycle progress_end_ = 0;
   Held held_;
-  Held v_;  // the V member of the slot being issued
+  std::array<Step, 2> steps_;  // next_step's buffers
+  Step rep_first_;  // the first iteration of a held REP instruction
   static constexpr size_t kPairMemoSize = 256;  // direct-mapped; a loop has far fewer pairs
   std::array<PairMemo, kPairMemoSize> pair_memo_{};
 

@@ -45,7 +45,8 @@ IssueTrace issue(const std::string& nasm, MachineConfig m, int runs) {
     }
     t.run_begin.push_back(c.records.size());
     for (;;) {
-      const Step s = ex.step();
+      Step& s = t.pipeline->next_step();
+      ex.step(s);
       if (s.stop != StopReason::None) {
         if (is_abort(s.stop)) {
           ADD_FAILURE() << "run " << k << " stopped: " << stop_reason_name(s.stop);

@@ -88,10 +88,17 @@ class RenderSession {
     void on_slot(const SlotRecord& r) override {
       if (!in_span) return;
       analysis->on_slot(r);
+      count_memory_stalls(r);
+    }
+    void on_memory_stalls(const SlotRecord& r) override {
+      if (!in_span) return;
+      analysis->on_memory_stalls(r);
+      count_memory_stalls(r);
+    }
+    void count_memory_stalls(const SlotRecord& r) {
       for (int i = 0; i < r.stall_count; ++i)
         if (is_memory_stall(r.stalls[static_cast<size_t>(i)].reason)) memory_cycles += r.stalls[static_cast<size_t>(i)].cycles;
     }
-    // Bulk slots carry no memory stalls: the pipeline replays only slots it charges none.
     uint32_t bulk_from_iteration() const override { return analysis->bulk_from_iteration(); }
     void on_repeats(const SlotRecord& r, uint64_t times) override {
       if (in_span) analysis->on_repeats(r, times);

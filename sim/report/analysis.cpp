@@ -35,7 +35,15 @@ uint32_t Analysis::bulk_from_iteration() const {
 
 void Analysis::on_repeats(const SlotRecord& s, uint64_t times) { count(s, times, true); }
 
-void Analysis::count(const SlotRecord& s, uint64_t times, bool steady) {
+void Analysis::on_memory_stalls(const SlotRecord& s) {
+  count_stalls(s, 1, true);
+  if (s.l1_misses[0])
+    if (int idx = index_of(s.u->addr); idx >= 0) per_insn_[static_cast<size_t>(idx)].l1_misses += s.l1_misses[0];
+  if (s.l1_misses[1])
+    if (int idx = index_of(s.v->addr); idx >= 0) per_insn_[static_cast<size_t>(idx)].l1_misses += s.l1_misses[1];
+}
+
+void Analysis::count_stalls(const SlotRecord& s, uint64_t times, bool steady) {
   for (int i = 0; i < s.stall_count; ++i) {
     const StallEntry& e = s.stalls[static_cast<size_t>(i)];
     const uint64_t cycles = e.cycles * times;
@@ -45,6 +53,10 @@ void Analysis::count(const SlotRecord& s, uint64_t times, bool steady) {
       if (int idx = index_of(e.culprit->addr); idx >= 0)
         per_insn_[static_cast<size_t>(idx)].caused[static_cast<size_t>(e.reason)] += cycles;
   }
+}
+
+void Analysis::count(const SlotRecord& s, uint64_t times, bool steady) {
+  count_stalls(s, times, steady);
   if (int idx = index_of(s.u->addr); idx >= 0) {
     PerInstruction& p = per_insn_[static_cast<size_t>(idx)];
     p.executed += times;

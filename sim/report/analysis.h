@@ -25,6 +25,7 @@ class Analysis : public SlotListener {
   uint32_t bulk_from_iteration() const override;
   void on_repeats(const SlotRecord& s, uint64_t times) override;
   void on_progress(uint32_t iteration, Cycle end) override { end_iteration_at(iteration, end); }
+  void on_memory_stalls(const SlotRecord& s) override;
   // The run is over.
   void end_of_run();
 
@@ -64,6 +65,7 @@ class Analysis : public SlotListener {
  private:
   // Counts `times` slots like s; their stalls are steady ones when `steady`.
   void count(const SlotRecord& s, uint64_t times, bool steady);
+  void count_stalls(const SlotRecord& s, uint64_t times, bool steady);
   // Makes room for iteration's end clock, a new iteration starting at the last end seen.
   void start_iteration(uint32_t iteration);
   // Records that an iteration has run up to clock end. Slots come in issue order, so an

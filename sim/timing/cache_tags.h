@@ -18,11 +18,16 @@ class CacheTags {
   Addr line_of(Addr a) const { return a & ~(line_bytes_ - 1); }
   uint32_t set_of(Addr a) const { return (a >> line_shift_) & (sets_ - 1); }
   bool contains(Addr a) const { return find(a) >= 0; }
+  // The line holding a is present and its set's most recently used: an access to it
+  // changes nothing but its dirty bit.
+  bool is_mru(Addr a) const {
+    const Way& mru = ways_[mru_way(a)];
+    return mru.valid && mru.line == line_of(a);
+  }
   // A hit makes the line the most recently used; a write hit also makes it dirty. Inline
   // for the common repeat: the line is already its set's most recently used.
   bool access(Addr a, bool write) {
-    const uint32_t set = set_of(a);
-    Way& mru = ways_[static_cast<size_t>(set) * ways_per_set_ + mru_[set]];
+    Way& mru = ways_[mru_way(a)];
     if (mru.valid && mru.line == line_of(a)) {
       mru.dirty = mru.dirty || write;
       return true;
@@ -46,6 +51,10 @@ class CacheTags {
     uint64_t used = 0;  // last use, for LRU
   };
   int find(Addr a) const;  // index into ways_, -1 when absent
+  size_t mru_way(Addr a) const {  // index into ways_ of the set's most recently used
+    const uint32_t set = set_of(a);
+    return static_cast<size_t>(set) * ways_per_set_ + mru_[set];
+  }
   bool access_other_way(Addr a, bool write);
   void make_mru(size_t way);
 

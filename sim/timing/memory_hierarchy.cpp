@@ -25,9 +25,7 @@ MemoryHierarchy::MemoryHierarchy(const MachineConfig& m)
       l1d_(m.l1d_bytes, m.l1d_ways, m.line_bytes),
       l1i_(m.l1i_bytes, m.l1i_ways, m.line_bytes),
       l2_(m.l2_bytes, m.l2_ways, m.line_bytes),
-      buffer_free_at_(m.write_buffers, 0) {
-  forget_hot_reads();
-}
+      buffer_free_at_(m.write_buffers, 0) {}
 
 Cycle MemoryHierarchy::buffers_empty_at() const {
   return *std::max_element(buffer_free_at_.begin(), buffer_free_at_.end());
@@ -47,7 +45,6 @@ Cycle MemoryHierarchy::fill_from_below(Addr a, Cycle t) {
 }
 
 Cycle MemoryHierarchy::fill_data_line(Addr a, Cycle t) {
-  forget_hot_reads();
   // No read miss goes to the bus ahead of the buffered writes (9.4).
   const Cycle arrived = fill_from_below(a, std::max(t, buffers_empty_at()));
   if (auto evicted = l1d_.fill(a); evicted && evicted->dirty) {
@@ -101,10 +98,6 @@ MemoryHierarchy::DataCost MemoryHierarchy::data_access_slow(const MemAccess& a, 
       *buffer = std::max(t, bus_free_at_) + m_.bus_write_clocks;
       bus_free_at_ = *buffer;
     }
-    // Each line touched is now its set's most recently used if it is in L1: an entry of
-    // another set of the same class may stand, one of this set must go. A write miss
-    // leaves L1 as it was, and the entry with it.
-    if (l1d_.contains(line)) hot_read_line_[l1d_.set_of(line) & (kHotReadLines - 1)] = line;
     if (line == l1d_.line_of(last)) break;
   }
   return c;

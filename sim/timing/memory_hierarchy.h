@@ -38,12 +38,12 @@ class MemoryHierarchy {
     return data_access_slow(a, now, may_touch_code);
   }
   // The common access costs nothing and changes only a counter: an aligned read of a line
-  // read recently (present and the most recently used of its set), or, with
-  // --perfect-dcache, any aligned access that no code cache snoop sees.
+  // present and the most recently used of its set, or, with --perfect-dcache, any aligned
+  // access that no code cache snoop sees.
   bool free_access(const MemAccess& a, bool may_touch_code) const {
     if ((a.addr & (a.size - 1)) != 0) return false;
     if (m_.perfect_dcache) return !a.write || !may_touch_code;
-    return !a.write && l1d_.line_of(a.addr) == hot_read_line_[l1d_.set_of(a.addr) & (kHotReadLines - 1)];
+    return !a.write && l1d_.is_mru(a.addr);
   }
   // What data_access counts of a free access.
   void count_free_access(const MemAccess& a) { ++(a.write ? counters_.writes : counters_.reads); }
@@ -88,14 +88,10 @@ class MemoryHierarchy {
   std::vector<Addr> written_code_;  // lines written while in the code cache (10.5)
   std::vector<Addr> dropped_code_;
   MemoryCounters counters_;
-  // Lines known to be present and their set's most recently used, for the common repeat
-  // access (no line starts at kNoLine). Reads: one slot per set class, so that two
-  // entries are never of one set; any data fill clears them. Code: the last two lines.
+  // Code lines known to be present and their set's most recently used, for the common
+  // repeat fetch: the last two lines (no line starts at kNoLine).
   static constexpr Addr kNoLine = 1;
-  static constexpr uint32_t kHotReadLines = 8;
-  std::array<Addr, kHotReadLines> hot_read_line_;
   std::array<Addr, 2> hot_code_line_{kNoLine, kNoLine};
-  void forget_hot_reads() { hot_read_line_.fill(kNoLine); }
 };
 
 }  // namespace p5

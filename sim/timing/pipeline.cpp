@@ -139,6 +139,8 @@ void Pipeline::compute_slot(const Held& u, const Held* v, PairVerdict verdict, c
   state_.flush = branch_penalty(v ? *v : u, v != nullptr);
   const bool mispredicted = state_.flush > 0 && state_.flush_reason == StallReason::Mispredict;
   r.mispredicted = mispredicted;
+  r.accesses[0] = u.access_count();
+  r.accesses[1] = v ? v->access_count() : 0;
   if (memo) memo->record = r;  // the slot without its memory stalls, which are not carried
   const MemoryCost mc = memory_cost(u, v, start);
   apply(mc, r);
@@ -210,6 +212,20 @@ Pipeline::MemoryCost Pipeline::memory_cost(const Held& u, const Held* v, Cycle s
     mc.total += mc.bank;
   }
   return mc;
+}
+
+uint32_t Pipeline::memory_in_bulk(const Held& u, const Held* v, const SlotMemo& memo) {
+  const MemoryCost mc = memory_cost(u, v, now_ + memo.start_offset);
+  SlotRecord& m = memory_stalls_;
+  m.u = u.insn;
+  m.v = v ? v->insn : nullptr;
+  m.u_iteration = u.iteration;
+  m.v_iteration = v ? v->iteration : u.iteration;
+  m.stall_count = 0;
+  m.cycles = 0;
+  apply(mc, m);
+  listener_->on_memory_stalls(m);
+  return mc.clocks();
 }
 
 void Pipeline::apply(const MemoryCost& mc, SlotRecord& r) {

@@ -191,8 +191,6 @@ class Pipeline {
       uint32_t memory_clocks = 0;
       if (memory_is_free(u, v)) [[likely]] {
         count_free_accesses(u, v);
-        r.accesses[0] = u.access_count();
-        r.accesses[1] = v ? v->access_count() : 0;
         emit(r);
       } else {
         const MemoryCost mc = memory_cost(u, v, r.cycle);
@@ -248,25 +246,34 @@ class Pipeline {
         if (((u.access(i).addr ^ v.access(j).addr) & 0x1C) == 0) return true;
     return false;
   }
-  // The common slot of a loop's steady state: marked, remembered, free of memory stalls
-  // and taken by the listener in bulk. Issued as its memo says, without a record; false
-  // when any of that fails, and issue decides.
+  // The common slot of a loop's steady state: marked, remembered and taken by the
+  // listener in bulk. Issued as its memo says, without a record, plus what the memory
+  // model charges; false when any of that fails, and issue decides.
   bool replay_in_bulk(const Held& u, const Held* v, SlotMemo& memo) {
     const Held& last = v ? *v : u;
     if (u.iteration < bulk_from_ || !u.marked || (v && !v->marked) || !memo.valid ||
         memo.repeats != u.repeats || memo.last_taken != last.taken() ||
         memo.last_next_eip != last.next_eip || memo.btb_version != btb_.version() ||
-        !memo.before.same_as(state_) || !memory_is_free(u, v))
+        !memo.before.same_as(state_))
       return false;
-    count_free_accesses(u, v);
-    const Cycle end = now_ + memo.advance;  // a replay's memo has no memory stalls
+    Cycle end = now_ + memo.advance;  // the memo's clocks hold no memory stalls
+    const bool memory_free = memory_is_free(u, v);
+    if (memory_free) [[likely]]
+      count_free_accesses(u, v);
+    else
+      end += memory_in_bulk(u, v, memo);
     count_in_bulk(memo, u.iteration, last.iteration, end);
     seq_ += v ? 2 : 1;
     now_ = end;
     ++slots_;
     state_ = memo.after;
+    // Only once the slot is done with its memo, which forgetting clears.
+    if (!memory_free && memory_.code_lines_dropped()) [[unlikely]] forget_dropped_code();
     return true;
   }
+  // The memory model's part of a bulk slot: its clocks, and its stalls and misses told to
+  // the listener in a record of their own.
+  uint32_t memory_in_bulk(const Held& u, const Held* v, const SlotMemo& memo);
   // Adds the memory stalls to a slot's record: its start moves past the fetch, its length
   // grows by the data clocks.
   static void apply(const MemoryCost& mc, SlotRecord& r);
@@ -325,6 +332,7 @@ class Pipeline {
   Held held_;
   std::array<Step, 2> steps_;  // next_step's buffers
   Step rep_first_;  // the first iteration of a held REP instruction
+  SlotRecord memory_stalls_;  // memory_in_bulk's record
   static constexpr size_t kPairMemoSize = 256;  // direct-mapped; a loop has far fewer pairs
   std::array<PairMemo, kPairMemoSize> pair_memo_{};
 

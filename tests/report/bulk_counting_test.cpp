@@ -1,0 +1,102 @@
+// The analysis takes a loop's steady slots in bulk (SlotListener::on_repeats and
+// on_memory_stalls) instead of one by one. That is a shortcut, not a model: every figure
+// must come out as it does when each slot is passed on its own, which keeping every
+// iteration for the timeline forces.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "driver/analyze_session.h"
+
+namespace p5 {
+namespace {
+
+struct Figures {
+  uint32_t iterations = 0;
+  Cycle cycles = 0;
+  double ticks = 0, ticks_cold = 0;
+  uint64_t instructions = 0, paired = 0, slots = 0;
+  std::vector<double> stalls;
+  std::vector<Analysis::PerInstruction> per_insn;
+  MemoryCounters memory;
+};
+
+Figures analyze(const std::string& file, bool perfect_dcache, uint32_t timeline_iterations) {
+  AnalyzeOptions o;
+  o.run.file = file;
+  o.run.machine.perfect_dcache = perfect_dcache;
+  o.iterations = 120;
+  o.timeline_iterations = timeline_iterations;
+  auto created = AnalyzeSession::create(o);
+  auto* session = std::get_if<std::unique_ptr<AnalyzeSession>>(&created);
+  if (!session) {
+    ADD_FAILURE() << file << ": " << std::get<Diag>(created).format();
+    return {};
+  }
+  (*session)->run();
+  const Analysis& a = (*session)->analysis();
+  Figures f;
+  f.iterations = a.iterations_done();
+  f.cycles = a.cycles();
+  f.ticks = a.ticks_per_iteration();
+  f.ticks_cold = a.ticks_per_iteration_cold();
+  f.instructions = a.instructions();
+  f.paired = a.paired_instructions();
+  f.slots = (*session)->pipeline().slots();
+  for (int r = 0; r < kStallReasonCount; ++r) f.stalls.push_back(a.stalls_per_iteration(static_cast<StallReason>(r)));
+  for (size_t i = 0; i < a.statics().size(); ++i) f.per_insn.push_back(a.per_instruction(static_cast<int>(i)));
+  f.memory = (*session)->pipeline().memory().counters();
+  return f;
+}
+
+void expect_same(const Figures& bulk, const Figures& each, const std::string& what) {
+  SCOPED_TRACE(what);
+  EXPECT_EQ(bulk.iterations, each.iterations);
+  EXPECT_EQ(bulk.cycles, each.cycles);
+  EXPECT_EQ(bulk.ticks, each.ticks);
+  EXPECT_EQ(bulk.ticks_cold, each.ticks_cold);
+  EXPECT_EQ(bulk.instructions, each.instructions);
+  EXPECT_EQ(bulk.paired, each.paired);
+  EXPECT_EQ(bulk.slots, each.slots);
+  EXPECT_EQ(bulk.stalls, each.stalls);
+  ASSERT_EQ(bulk.per_insn.size(), each.per_insn.size());
+  for (size_t i = 0; i < bulk.per_insn.size(); ++i) {
+    const auto& b = bulk.per_insn[i];
+    const auto& e = each.per_insn[i];
+    SCOPED_TRACE("static instruction " + std::to_string(i));
+    EXPECT_EQ(b.executed, e.executed);
+    EXPECT_EQ(b.in_u, e.in_u);
+    EXPECT_EQ(b.in_v, e.in_v);
+    EXPECT_EQ(b.alone, e.alone);
+    EXPECT_EQ(b.refusals, e.refusals);
+    EXPECT_EQ(b.accesses, e.accesses);
+    EXPECT_EQ(b.l1_misses, e.l1_misses);
+    EXPECT_EQ(b.caused, e.caused);
+  }
+  EXPECT_EQ(bulk.memory.reads, each.memory.reads);
+  EXPECT_EQ(bulk.memory.writes, each.memory.writes);
+  EXPECT_EQ(bulk.memory.read_misses, each.memory.read_misses);
+  EXPECT_EQ(bulk.memory.write_misses, each.memory.write_misses);
+}
+
+// Every loop and tutorial file of asm/, with all data in L1 and with the memory system:
+// the loops' steady state is where the bulk path runs, with and without memory stalls.
+TEST(BulkCounting, EveryFigureMatchesSlotBySlotCounting) {
+  int files = 0;
+  for (const char* dir : {"/asm", "/asm/rules"}) {
+    for (const auto& entry : std::filesystem::directory_iterator(std::string(P5SIM_SOURCE_DIR) + dir)) {
+      if (entry.path().extension() != ".asm") continue;
+      ++files;
+      for (bool perfect : {true, false}) {
+        const std::string file = entry.path().string();
+        const Figures bulk = analyze(file, perfect, 16);
+        const Figures each = analyze(file, perfect, UINT32_MAX);
+        expect_same(bulk, each, file + (perfect ? " all in L1" : " with memory"));
+      }
+    }
+  }
+  EXPECT_GT(files, 40);
+}
+
+}  // namespace
+}  // namespace p5

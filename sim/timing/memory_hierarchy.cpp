@@ -106,6 +106,7 @@ MemoryHierarchy::DataCost MemoryHierarchy::data_access_slow(const MemAccess& a, 
 void MemoryHierarchy::snoop_code(Addr a) {
   if (!l1i_.invalidate(a)) return;
   hot_code_line_ = {kNoLine, kNoLine};
+  ++code_epoch_;
   ++counters_.code_writes;
   written_code_.push_back(l1i_.line_of(a));
   dropped_code_.push_back(l1i_.line_of(a));
@@ -134,6 +135,7 @@ MemoryHierarchy::FetchCost MemoryHierarchy::fetch_lines(Addr addr, uint32_t leng
   // still its set's most recently used).
   const Addr newest = l1i_.line_of(last);
   if (hot_code_line_[0] != newest) {
+    ++code_epoch_;
     const Addr other = hot_code_line_[0];
     hot_code_line_[0] = newest;
     hot_code_line_[1] = other != kNoLine && l1i_.set_of(other) != l1i_.set_of(newest) && l1i_.contains(other) ? other : kNoLine;

@@ -47,6 +47,10 @@ class MemoryHierarchy {
   }
   // What data_access counts of a free access.
   void count_free_access(const MemAccess& a) { ++(a.write ? counters_.writes : counters_.reads); }
+  void count_free_accesses(uint32_t reads, uint32_t writes) {
+    counters_.reads += reads;
+    counters_.writes += writes;
+  }
 
   // Clocks before the instruction at [addr, addr + length) can be fetched at `now`: fills
   // of its lines not in the code cache, and the cost of running code just written.
@@ -65,6 +69,9 @@ class MemoryHierarchy {
     return m_.perfect_icache ||
            ((line == hot_code_line_[0] || line == hot_code_line_[1]) && line == l1i_.line_of(addr + length - 1));
   }
+  // Changes whenever the lines free_fetch finds change: a fetch found free stays free
+  // while this stays the same.
+  uint64_t code_epoch() const { return code_epoch_; }
   // Code lines dropped from the code cache since the last call (evicted or written):
   // their instruction-length marks go with them (3.13).
   std::vector<Addr> take_dropped_code_lines();
@@ -92,6 +99,7 @@ class MemoryHierarchy {
   // repeat fetch: the last two lines (no line starts at kNoLine).
   static constexpr Addr kNoLine = 1;
   std::array<Addr, 2> hot_code_line_{kNoLine, kNoLine};
+  uint64_t code_epoch_ = 1;
 };
 
 }  // namespace p5

@@ -173,6 +173,7 @@ void Pipeline::compute_slot(const Held& u, const Held* v, PairVerdict verdict, c
   memo->last_next_eip = last.next_eip;
   memo->start_offset = static_cast<uint32_t>(start - begin);
   memo->advance = static_cast<uint32_t>(start + length - begin);
+  memo->free_fetch_epoch = 0;
   memo->after = state_;
 }
 

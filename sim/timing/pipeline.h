@@ -139,6 +139,7 @@ class Pipeline {
     uint32_t advance = 0;       // clocks the slot adds, its stalls included
     CarriedState after;
     uint64_t untold = 0;  // bulk replays not yet passed to the listener
+    uint64_t free_fetch_epoch = 0;  // the code epoch its fetches were last found free at
     SlotRecord record;  // seq, iterations, cycle and accesses are set at each replay
   };
   // can_pair for a (U, V) pair of static instructions, remembered: the verdict depends
@@ -189,8 +190,7 @@ class Pipeline {
       r.v_iteration = last.iteration;
       r.cycle = now_ + memo->start_offset;
       uint32_t memory_clocks = 0;
-      if (memory_is_free(u, v)) [[likely]] {
-        count_free_accesses(u, v);
+      if (fetch_is_free(u, v, *memo) && count_if_data_free(u, v)) [[likely]] {
         emit(r);
       } else {
         const MemoryCost mc = memory_cost(u, v, r.cycle);
@@ -224,20 +224,33 @@ class Pipeline {
   // The common slot, which the memory model charges nothing: both members fetch and access
   // memory free of charge, and they meet no bank conflict. Its memory cost is then only
   // the counting of its accesses.
-  bool memory_is_free(const Held& u, const Held* v) const {
+  // The fetches: found free by the memo at the current code epoch, or looked up now.
+  bool fetch_is_free(const Held& u, const Held* v, SlotMemo& memo) {
+    const uint64_t epoch = memory_.code_epoch();
+    if (memo.free_fetch_epoch == epoch) return true;
     if (!memory_.free_fetch(u.insn->addr, u.insn->length)) return false;
-    for (uint8_t i = 0; i < u.access_count(); ++i)
-      if (!memory_.free_access(u.access(i), u.wrote_code())) return false;
-    if (!v) return true;
-    if (!memory_.free_fetch(v->insn->addr, v->insn->length)) return false;
-    for (uint8_t i = 0; i < v->access_count(); ++i)
-      if (!memory_.free_access(v->access(i), v->wrote_code())) return false;
-    return !bank_conflict(u, *v);
+    if (v && !memory_.free_fetch(v->insn->addr, v->insn->length)) return false;
+    memo.free_fetch_epoch = epoch;
+    return true;
   }
-  void count_free_accesses(const Held& u, const Held* v) {
-    for (uint8_t i = 0; i < u.access_count(); ++i) memory_.count_free_access(u.access(i));
-    if (v)
-      for (uint8_t i = 0; i < v->access_count(); ++i) memory_.count_free_access(v->access(i));
+  // The data accesses: counted, and true, when all are free.
+  bool count_if_data_free(const Held& u, const Held* v) {
+    uint32_t accesses = 0, writes = 0;
+    for (uint8_t i = 0; i < u.access_count(); ++i) {
+      if (!memory_.free_access(u.access(i), u.wrote_code())) return false;
+      writes += u.access(i).write;
+    }
+    accesses += u.access_count();
+    if (v) {
+      for (uint8_t i = 0; i < v->access_count(); ++i) {
+        if (!memory_.free_access(v->access(i), v->wrote_code())) return false;
+        writes += v->access(i).write;
+      }
+      accesses += v->access_count();
+      if (bank_conflict(u, *v)) return false;
+    }
+    memory_.count_free_accesses(accesses - writes, writes);
+    return true;
   }
   // One bank per dword of a line: equal address bits 2-4 make V wait (4.3, 4.4).
   static bool bank_conflict(const Held& u, const Held& v) {
@@ -257,11 +270,8 @@ class Pipeline {
         !memo.before.same_as(state_))
       return false;
     Cycle end = now_ + memo.advance;  // the memo's clocks hold no memory stalls
-    const bool memory_free = memory_is_free(u, v);
-    if (memory_free) [[likely]]
-      count_free_accesses(u, v);
-    else
-      end += memory_in_bulk(u, v, memo);
+    const bool memory_free = fetch_is_free(u, v, memo) && count_if_data_free(u, v);
+    if (!memory_free) [[unlikely]] end += memory_in_bulk(u, v, memo);
     count_in_bulk(memo, u.iteration, last.iteration, end);
     seq_ += v ? 2 : 1;
     now_ = end;

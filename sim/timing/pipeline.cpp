@@ -28,12 +28,47 @@ bool conditional(const Insn& in) {
 Pipeline::Pipeline(const MachineConfig& m) : m_(m), btb_(m), memory_(m) {}
 
 void Pipeline::finish() {
+  if (in_trace_) leave_trace();
   if (held_.active) {
     issue(held_, nullptr, PairVerdict{PairRule::NoNext}, nullptr, nullptr);
     held_.active = false;
   }
   tell_repeats();
   if (progress_untold_) tell_progress();
+}
+
+bool Pipeline::record(const TraceSlot& slot) {
+  if (slot.memo->repeats != 1) {
+    recording_.clear();
+    return false;
+  }
+  if (recording_.empty() || recording_.front().memo != slot.memo) {
+    if (recording_.size() == kMaxTraceSlots) recording_.clear();
+    recording_.push_back(slot);
+    return false;
+  }
+  // The cycle is closed: every slot of it was fetched free at the current epoch, and each
+  // memo is in it once.
+  clear_trace();
+  const uint64_t epoch = memory_.code_epoch();
+  for (size_t i = 0; i < recording_.size(); ++i) {
+    SlotMemo& memo = *recording_[i].memo;
+    if (memo.free_fetch_epoch != epoch || memo.trace_index >= 0) {
+      clear_trace();
+      recording_.clear();
+      return false;
+    }
+    memo.trace_index = static_cast<int32_t>(i);
+    trace_.push_back(recording_[i]);
+  }
+  trace_epoch_ = epoch;
+  recording_.clear();
+  return true;
+}
+
+void Pipeline::clear_trace() {
+  for (const TraceSlot& t : trace_) t.memo->trace_index = -1;
+  trace_.clear();
 }
 
 void Pipeline::tell_repeats() {
@@ -82,6 +117,9 @@ uint16_t Pipeline::resolve_branch(const Held& last, bool in_v, Btb::Prediction p
 void Pipeline::compute_slot(const Held& u, const Held* v, PairVerdict verdict, const Insn* next,
                             SlotMemo* memo) {
   if (memo && memo->untold) tell_repeats();
+  // A memo changes: the trace may hold it.
+  clear_trace();
+  recording_.clear();
   const Insn& ui = *u.insn;
   const Insn* vi = v ? v->insn : nullptr;
 
@@ -208,7 +246,7 @@ Pipeline::MemoryCost Pipeline::memory_cost(const Held& u, const Held* v, Cycle s
       mc.total += spent;
     }
   }
-  if (v && bank_conflict(u, *v)) {
+  if (v && bank_conflict(u.step->fx, v->step->fx)) {
     mc.bank = m_.bank_conflict_clocks;
     mc.total += mc.bank;
   }
@@ -252,6 +290,8 @@ void Pipeline::apply(const MemoryCost& mc, SlotRecord& r) {
 // remembered pair verdicts, which assumed those marks, go too.
 void Pipeline::forget_dropped_code() {
   tell_repeats();
+  clear_trace();
+  recording_.clear();
   for (Addr line : memory_.take_dropped_code_lines()) executed_.forget(line, m_.line_bytes);
   for (PairMemo& e : pair_memo_) e = PairMemo{};
 }

@@ -37,6 +37,8 @@ class Pipeline {
   // Takes the step filled through next_step(). Inline: called once per executed
   // instruction, and most calls only hold the step or replay a remembered slot.
   void feed(const Step& s, uint32_t iteration) {
+    if (in_trace_ && feed_trace(s, iteration)) [[likely]]
+      return;
     if (!held_.active) {
       hold(held_, s, iteration, false);
       return;
@@ -51,12 +53,20 @@ class Pipeline {
     if (e.verdict.paired() && !s.fx.rep_continues) {
       Held v;
       hold(v, s, iteration, e.v_start_known);
-      if (!replay_in_bulk(held_, &v, e.slot)) issue(held_, &v, e.verdict, nullptr, &e.slot);
       held_.active = false;
+      if (!replay_in_bulk(held_, &v, e.slot))
+        issue(held_, &v, e.verdict, nullptr, &e.slot);
+      else
+        enter_trace_after(e.slot, {&e.slot, held_.insn, s.insn, nullptr}, s, iteration);
     } else {
       // A REP candidate that would pair waits instead: that slot is not the memo's.
       SlotMemo* memo = e.verdict.paired() ? nullptr : &e.slot;
-      if (!memo || !replay_in_bulk(held_, nullptr, *memo)) issue(held_, nullptr, e.verdict, s.insn, memo);
+      if (!memo || !replay_in_bulk(held_, nullptr, *memo)) {
+        issue(held_, nullptr, e.verdict, s.insn, memo);
+      } else if (enter_trace_after(*memo, {memo, held_.insn, nullptr, s.insn}, s, iteration)) {
+        held_.active = false;
+        return;
+      }
       hold(held_, s, iteration, e.v_start_known);
     }
   }
@@ -140,6 +150,7 @@ class Pipeline {
     CarriedState after;
     uint64_t untold = 0;  // bulk replays not yet passed to the listener
     uint64_t free_fetch_epoch = 0;  // the code epoch its fetches were last found free at
+    int32_t trace_index = -1;  // its place in the trace, if it is in it
     SlotRecord record;  // seq, iterations, cycle and accesses are set at each replay
   };
   // can_pair for a (U, V) pair of static instructions, remembered: the verdict depends
@@ -178,6 +189,7 @@ class Pipeline {
   // Issues the held U alone or with v as its V; memo, when given, is the slot this pair
   // of instructions last issued as.
   void issue(const Held& u, const Held* v, PairVerdict verdict, const Insn* next, SlotMemo* memo) {
+    recording_.clear();  // the bulk slots in a row end here
     if (!u.marked) executed_.mark(u.insn->addr);
     if (v && !v->marked) executed_.mark(v->insn->addr);
     const Held& last = v ? *v : u;
@@ -190,7 +202,7 @@ class Pipeline {
       r.v_iteration = last.iteration;
       r.cycle = now_ + memo->start_offset;
       uint32_t memory_clocks = 0;
-      if (fetch_is_free(u, v, *memo) && count_if_data_free(u, v)) [[likely]] {
+      if (fetch_is_free(u, v, *memo) && count_if_data_free(u.step->fx, v ? &v->step->fx : nullptr)) [[likely]] {
         emit(r);
       } else {
         const MemoryCost mc = memory_cost(u, v, r.cycle);
@@ -233,30 +245,30 @@ class Pipeline {
     memo.free_fetch_epoch = epoch;
     return true;
   }
-  // The data accesses: counted, and true, when all are free.
-  bool count_if_data_free(const Held& u, const Held* v) {
-    uint32_t accesses = 0, writes = 0;
-    for (uint8_t i = 0; i < u.access_count(); ++i) {
-      if (!memory_.free_access(u.access(i), u.wrote_code())) return false;
-      writes += u.access(i).write;
+  // The data accesses of U's and V's effects: counted, and true, when all are free.
+  bool count_if_data_free(const Effects& u, const Effects* v) {
+    uint32_t writes = 0;
+    for (uint8_t i = 0; i < u.access_count; ++i) {
+      if (!memory_.free_access(u.accesses[i], u.wrote_code)) return false;
+      writes += u.accesses[i].write;
     }
-    accesses += u.access_count();
+    uint32_t accesses = u.access_count;
     if (v) {
-      for (uint8_t i = 0; i < v->access_count(); ++i) {
-        if (!memory_.free_access(v->access(i), v->wrote_code())) return false;
-        writes += v->access(i).write;
+      for (uint8_t i = 0; i < v->access_count; ++i) {
+        if (!memory_.free_access(v->accesses[i], v->wrote_code)) return false;
+        writes += v->accesses[i].write;
       }
-      accesses += v->access_count();
+      accesses += v->access_count;
       if (bank_conflict(u, *v)) return false;
     }
     memory_.count_free_accesses(accesses - writes, writes);
     return true;
   }
   // One bank per dword of a line: equal address bits 2-4 make V wait (4.3, 4.4).
-  static bool bank_conflict(const Held& u, const Held& v) {
-    for (uint8_t i = 0; i < u.access_count(); ++i)
-      for (uint8_t j = 0; j < v.access_count(); ++j)
-        if (((u.access(i).addr ^ v.access(j).addr) & 0x1C) == 0) return true;
+  static bool bank_conflict(const Effects& u, const Effects& v) {
+    for (uint8_t i = 0; i < u.access_count; ++i)
+      for (uint8_t j = 0; j < v.access_count; ++j)
+        if (((u.accesses[i].addr ^ v.accesses[j].addr) & 0x1C) == 0) return true;
     return false;
   }
   // The common slot of a loop's steady state: marked, remembered and taken by the
@@ -270,7 +282,8 @@ class Pipeline {
         !memo.before.same_as(state_))
       return false;
     Cycle end = now_ + memo.advance;  // the memo's clocks hold no memory stalls
-    const bool memory_free = fetch_is_free(u, v, memo) && count_if_data_free(u, v);
+    const bool memory_free =
+        fetch_is_free(u, v, memo) && count_if_data_free(u.step->fx, v ? &v->step->fx : nullptr);
     if (!memory_free) [[unlikely]] end += memory_in_bulk(u, v, memo);
     count_in_bulk(memo, u.iteration, last.iteration, end);
     seq_ += v ? 2 : 1;
@@ -325,6 +338,104 @@ class Pipeline {
   }
   // Passes the bulk replays counted so far to the listener; before a memo changes.
   void tell_repeats();
+
+  // A loop's steady state as the cycle of slots it issues, each a bulk replay right after
+  // the one before. While the steps come as the cycle says, feed_trace issues each slot
+  // from its memo without the lookups: the memos' instructions, carried states and BTB
+  // version were checked when the cycle was recorded, and the code epoch is checked on
+  // entry, so only the branch outcomes and the data accesses remain to be looked at.
+  struct TraceSlot {
+    SlotMemo* memo;
+    const Insn* u;
+    const Insn* v;     // null when U issues alone
+    const Insn* next;  // when alone: the refused candidate, the next slot's U
+  };
+  static constexpr size_t kMaxTraceSlots = 64;
+  // After a bulk replay of memo: records the slot, and enters the trace at the next slot
+  // when the memo is in it (s is the step fed last, the next U when the slot was alone).
+  bool enter_trace_after(SlotMemo& memo, const TraceSlot& slot, const Step& s, uint32_t iteration) {
+    if ((memo.trace_index < 0 || memory_.code_epoch() != trace_epoch_) && !record(slot)) return false;
+    const size_t pos = (static_cast<size_t>(memo.trace_index) + 1) % trace_.size();
+    if (slot.next && (s.fx.rep_continues || trace_[pos].u != s.insn)) return false;
+    trace_pos_ = pos;
+    trace_iteration_ = iteration;
+    trace_u_ = slot.next ? &s : nullptr;
+    held_.step = &s;  // next_step's other buffer is then free
+    in_trace_ = true;
+    recording_.clear();  // the trace's slots are not recorded
+    return true;
+  }
+  // Adds a bulk slot to the recording; true when it closes the cycle and the trace is made.
+  bool record(const TraceSlot& slot);
+  void clear_trace();
+  // Takes a step in the trace; false when the trace does not go on with it (the trace is
+  // then left, and feed takes the step as usual).
+  bool feed_trace(const Step& s, uint32_t iteration) {
+    const TraceSlot& t = trace_[trace_pos_];
+    if (iteration == trace_iteration_ && !s.fx.rep_continues) [[likely]] {
+      if (!trace_u_) {
+        if (s.insn == t.u) [[likely]] {
+          trace_u_ = &s;
+          held_.step = &s;
+          return true;
+        }
+      } else if (s.insn == (t.v ? t.v : t.next)) [[likely]] {
+        const TraceIssue done = issue_trace_slot(t, *trace_u_, t.v ? &s : nullptr);
+        if (done != TraceIssue::Refused) [[likely]] {
+          trace_u_ = t.v ? nullptr : &s;
+          held_.step = &s;
+          if (done == TraceIssue::Leaves) [[unlikely]] {
+            leave_trace();
+            if (memory_.code_lines_dropped()) forget_dropped_code();
+          }
+          return true;
+        }
+      }
+    }
+    leave_trace();
+    return false;
+  }
+  enum class TraceIssue : uint8_t { Stays, Leaves, Refused };
+  // Issues the trace's current slot from its memo; Refused (before any change) when the
+  // last member's branch went otherwise, Leaves when the memory model changed the code
+  // cache's lines.
+  TraceIssue issue_trace_slot(const TraceSlot& t, const Step& u, const Step* v) {
+    SlotMemo& memo = *t.memo;
+    const Step& last = v ? *v : u;
+    if (last.fx.branch_taken != memo.last_taken || last.fx.next_eip != memo.last_next_eip) [[unlikely]]
+      return TraceIssue::Refused;
+    Cycle end = now_ + memo.advance;
+    TraceIssue done = TraceIssue::Stays;
+    if (!count_if_data_free(u.fx, v ? &v->fx : nullptr)) [[unlikely]] {
+      Held hu, hv;
+      hold(hu, u, trace_iteration_, true);
+      if (v) hold(hv, *v, trace_iteration_, true);
+      end += memory_in_bulk(hu, v ? &hv : nullptr, memo);
+      if (memory_.code_epoch() != trace_epoch_ || memory_.code_lines_dropped()) done = TraceIssue::Leaves;
+    }
+    if (memo.untold++ == 0) untold_memos_.push_back(&memo);
+    if (progress_iteration_ != trace_iteration_) [[unlikely]] {
+      if (progress_untold_) tell_progress();
+      progress_iteration_ = trace_iteration_;
+    }
+    progress_end_ = end;
+    progress_untold_ = true;
+    seq_ += v ? 2 : 1;
+    now_ = end;
+    ++slots_;
+    trace_state_after_ = &memo;
+    trace_pos_ = trace_pos_ + 1 == trace_.size() ? 0 : trace_pos_ + 1;
+    return done;
+  }
+  // Back to issuing slot by slot: the carried state of the last slot issued, and the U
+  // that arrived, held.
+  void leave_trace() {
+    if (trace_state_after_) state_ = trace_state_after_->after;
+    trace_state_after_ = nullptr;
+    in_trace_ = false;
+    if (trace_u_) hold(held_, *trace_u_, trace_iteration_, true);
+    trace_u_ = nullptr;
+  }
   uint16_t branch_penalty(const Held& last, bool in_v);
   // The part of branch_penalty for a slot that ends in a branch or was predicted taken.
   uint16_t resolve_branch(const Held& last, bool in_v, Btb::Prediction p, bool predicted_taken);
@@ -343,6 +454,14 @@ class Pipeline {
   std::array<Step, 2> steps_;  // next_step's buffers
   Step rep_first_;  // the first iteration of a held REP instruction
   SlotRecord memory_stalls_;  // memory_in_bulk's record
+  std::vector<TraceSlot> trace_;      // the cycle, once found
+  std::vector<TraceSlot> recording_;  // the bulk slots issued in a row, up to kMaxTraceSlots
+  uint64_t trace_epoch_ = 0;          // the code epoch its fetches were all free at
+  bool in_trace_ = false;
+  size_t trace_pos_ = 0;              // the slot the next steps are for
+  const Step* trace_u_ = nullptr;     // its U, once arrived
+  uint32_t trace_iteration_ = 0;      // of every step in the trace
+  const SlotMemo* trace_state_after_ = nullptr;  // the last slot issued in it, if any
   static constexpr size_t kPairMemoSize = 256;  // direct-mapped; a loop has far fewer pairs
   std::array<PairMemo, kPairMemoSize> pair_memo_{};
 

@@ -35,12 +35,17 @@ uint32_t Analysis::bulk_from_iteration() const {
 
 void Analysis::on_repeats(const SlotRecord& s, uint64_t times) { count(s, times, true); }
 
+Analysis::PerInstruction* Analysis::per_instruction_of(const Insn* in) {
+  const int idx = in ? index_of(in->addr) : -1;
+  return idx >= 0 ? &per_insn_[static_cast<size_t>(idx)] : nullptr;
+}
+
 void Analysis::on_memory_stalls(const SlotRecord& s) {
   count_stalls(s, 1, true);
-  if (s.l1_misses[0])
-    if (int idx = index_of(s.u->addr); idx >= 0) per_insn_[static_cast<size_t>(idx)].l1_misses += s.l1_misses[0];
-  if (s.l1_misses[1])
-    if (int idx = index_of(s.v->addr); idx >= 0) per_insn_[static_cast<size_t>(idx)].l1_misses += s.l1_misses[1];
+  const Insn* members[2] = {s.u, s.v};
+  for (size_t k = 0; k < 2; ++k)
+    if (s.l1_misses[k])
+      if (PerInstruction* p = per_instruction_of(members[k])) p->l1_misses += s.l1_misses[k];
 }
 
 void Analysis::count_stalls(const SlotRecord& s, uint64_t times, bool steady) {
@@ -49,38 +54,27 @@ void Analysis::count_stalls(const SlotRecord& s, uint64_t times, bool steady) {
     const uint64_t cycles = e.cycles * times;
     stalls_total_[static_cast<size_t>(e.reason)] += cycles;
     if (steady) stalls_steady_[static_cast<size_t>(e.reason)] += cycles;
-    if (e.culprit)
-      if (int idx = index_of(e.culprit->addr); idx >= 0)
-        per_insn_[static_cast<size_t>(idx)].caused[static_cast<size_t>(e.reason)] += cycles;
+    if (PerInstruction* p = per_instruction_of(e.culprit)) p->caused[static_cast<size_t>(e.reason)] += cycles;
   }
 }
 
 void Analysis::count(const SlotRecord& s, uint64_t times, bool steady) {
   count_stalls(s, times, steady);
-  if (int idx = index_of(s.u->addr); idx >= 0) {
-    PerInstruction& p = per_insn_[static_cast<size_t>(idx)];
-    p.executed += times;
-    p.in_u += times;
-    p.accesses += s.accesses[0] * times;
-    p.l1_misses += s.l1_misses[0] * times;
+  const Insn* members[2] = {s.u, s.v};
+  for (size_t k = 0; k < 2; ++k) {
+    PerInstruction* p = per_instruction_of(members[k]);
+    if (!p) continue;
+    p->executed += times;
+    (k == 0 ? p->in_u : p->in_v) += times;
+    p->accesses += s.accesses[k] * times;
+    p->l1_misses += s.l1_misses[k] * times;
     if (!s.v) {
-      p.alone += times;
-      p.refusals[static_cast<size_t>(s.verdict.rule)] += times;
+      p->alone += times;
+      p->refusals[static_cast<size_t>(s.verdict.rule)] += times;
     }
   }
-  if (!s.v) {
-    instructions_ += times;
-    return;
-  }
-  instructions_ += 2 * times;
-  paired_ += 2 * times;
-  if (int idx = index_of(s.v->addr); idx >= 0) {
-    PerInstruction& p = per_insn_[static_cast<size_t>(idx)];
-    p.executed += times;
-    p.in_v += times;
-    p.accesses += s.accesses[1] * times;
-    p.l1_misses += s.l1_misses[1] * times;
-  }
+  instructions_ += (s.v ? 2 : 1) * times;
+  if (s.v) paired_ += 2 * times;
 }
 
 void Analysis::start_iteration(uint32_t iteration) {

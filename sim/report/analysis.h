@@ -66,6 +66,7 @@ class Analysis : public SlotListener {
   // Counts `times` slots like s; their stalls are steady ones when `steady`.
   void count(const SlotRecord& s, uint64_t times, bool steady);
   void count_stalls(const SlotRecord& s, uint64_t times, bool steady);
+  PerInstruction* per_instruction_of(const Insn* in);  // null: none, or not in the file
   // Makes room for iteration's end clock, a new iteration starting at the last end seen.
   void start_iteration(uint32_t iteration);
   // Records that an iteration has run up to clock end. Slots come in issue order, so an

@@ -180,12 +180,11 @@ void Pipeline::compute_slot(const Held& u, const Held* v, PairVerdict verdict, c
   r.accesses[0] = u.access_count();
   r.accesses[1] = v ? v->access_count() : 0;
   if (memo) memo->record = r;  // the slot without its memory stalls, which are not carried
-  const MemoryCost mc = memory_cost(u, v, start);
-  apply(mc, r);
+  const uint32_t memory_clocks = charge_memory(u, v, start, r);
   emit(r);
 
   const Cycle begin = now_;
-  now_ = start + length + mc.clocks();
+  now_ = start + length + memory_clocks;
   seq_ += vi ? 2 : 1;
   ++slots_;
   state_.prev_mispredicted = mispredicted;
@@ -215,75 +214,60 @@ void Pipeline::compute_slot(const Held& u, const Held* v, PairVerdict verdict, c
   memo->after = state_;
 }
 
-Pipeline::MemoryCost Pipeline::memory_cost(const Held& u, const Held* v, Cycle start) {
-  MemoryCost mc;
+uint32_t Pipeline::charge_memory(const Held& u, const Held* v, Cycle start, SlotRecord& r) {
   const auto fetch_u = memory_.fetch(u.insn->addr, u.insn->length, start);
-  mc.icache = fetch_u.icache;
-  mc.smc = fetch_u.smc;
+  uint32_t icache = fetch_u.icache, smc = fetch_u.smc;
   if (v) {
-    const auto fetch_v = memory_.fetch(v->insn->addr, v->insn->length, start + mc.icache + mc.smc);
-    mc.icache = static_cast<uint16_t>(mc.icache + fetch_v.icache);
-    mc.smc = static_cast<uint16_t>(mc.smc + fetch_v.smc);
+    const auto fetch_v = memory_.fetch(v->insn->addr, v->insn->length, start + icache + smc);
+    icache += fetch_v.icache;
+    smc += fetch_v.smc;
   }
-  mc.total = mc.icache + mc.smc;
-  const uint8_t v_accesses = v ? v->access_count() : 0;
-  if (u.access_count() == 0 && v_accesses == 0) return mc;
+  r.add_stall(StallReason::Icache, static_cast<uint16_t>(icache), kNoGpr, r.u);
+  r.add_stall(StallReason::Smc, static_cast<uint16_t>(smc), kNoGpr, r.u);
+  const uint32_t fetch = icache + smc;
   // U's accesses first, then V's: the pipes run in lockstep.
-  Cycle t = start + mc.total;
+  Cycle t = start + fetch;
   const Held* members[2] = {&u, v};
-  for (int k = 0; k < 2; ++k) {
-    if (!members[k]) break;
-    mc.accesses[k] = members[k]->access_count();
-    for (uint8_t i = 0; i < members[k]->access_count(); ++i) {
-      const auto d = memory_.data_access(members[k]->access(i), t, members[k]->wrote_code());
-      auto& sum = mc.data[static_cast<size_t>(k)];
-      sum.dcache = static_cast<uint16_t>(sum.dcache + d.dcache);
-      sum.write_buffer = static_cast<uint16_t>(sum.write_buffer + d.write_buffer);
-      sum.misaligned = static_cast<uint16_t>(sum.misaligned + d.misaligned);
-      if (!d.l1_hit) ++mc.misses[k];
-      const uint32_t spent = d.dcache + d.write_buffer + d.misaligned;
-      t += spent;
-      mc.total += spent;
+  for (size_t k = 0; k < 2; ++k) {
+    r.accesses[k] = r.l1_misses[k] = 0;
+    if (!members[k]) continue;
+    const Held& h = *members[k];
+    uint32_t dcache = 0, write_buffer = 0, misaligned = 0;
+    for (uint8_t i = 0; i < h.access_count(); ++i) {
+      const auto d = memory_.data_access(h.access(i), t, h.wrote_code());
+      dcache += d.dcache;
+      write_buffer += d.write_buffer;
+      misaligned += d.misaligned;
+      if (!d.l1_hit) ++r.l1_misses[k];
+      t += d.dcache + d.write_buffer + d.misaligned;
     }
+    r.accesses[k] = h.access_count();
+    r.add_stall(StallReason::Dcache, static_cast<uint16_t>(dcache), kNoGpr, h.insn);
+    r.add_stall(StallReason::WriteBuffer, static_cast<uint16_t>(write_buffer), kNoGpr, h.insn);
+    r.add_stall(StallReason::Misaligned, static_cast<uint16_t>(misaligned), kNoGpr, h.insn);
   }
   if (v && bank_conflict(u.step->fx, v->step->fx)) {
-    mc.bank = m_.bank_conflict_clocks;
-    mc.total += mc.bank;
+    r.add_stall(StallReason::Bank, m_.bank_conflict_clocks, kNoGpr, r.v);
+    t += m_.bank_conflict_clocks;
   }
-  return mc;
+  const uint32_t data = static_cast<uint32_t>(t - start) - fetch;
+  r.cycle += fetch;
+  r.cycles = static_cast<uint16_t>(r.cycles + data);
+  return fetch + data;
 }
 
 uint32_t Pipeline::memory_in_bulk(const Held& u, const Held* v, const SlotMemo& memo) {
-  const MemoryCost mc = memory_cost(u, v, now_ + memo.start_offset);
   SlotRecord& m = memory_stalls_;
   m.u = u.insn;
   m.v = v ? v->insn : nullptr;
   m.u_iteration = u.iteration;
   m.v_iteration = v ? v->iteration : u.iteration;
   m.stall_count = 0;
+  m.cycle = 0;
   m.cycles = 0;
-  apply(mc, m);
+  const uint32_t clocks = charge_memory(u, v, now_ + memo.start_offset, m);
   listener_->on_memory_stalls(m);
-  return mc.clocks();
-}
-
-void Pipeline::apply(const MemoryCost& mc, SlotRecord& r) {
-  r.add_stall(StallReason::Icache, mc.icache, kNoGpr, r.u);
-  r.add_stall(StallReason::Smc, mc.smc, kNoGpr, r.u);
-  const Insn* members[2] = {r.u, r.v};
-  uint32_t data = mc.bank;
-  for (size_t k = 0; k < 2; ++k) {
-    const auto& d = mc.data[k];
-    r.add_stall(StallReason::Dcache, d.dcache, kNoGpr, members[k]);
-    r.add_stall(StallReason::WriteBuffer, d.write_buffer, kNoGpr, members[k]);
-    r.add_stall(StallReason::Misaligned, d.misaligned, kNoGpr, members[k]);
-    r.accesses[k] = mc.accesses[k];
-    r.l1_misses[k] = mc.misses[k];
-    data += d.dcache + d.write_buffer + d.misaligned;
-  }
-  r.add_stall(StallReason::Bank, mc.bank, kNoGpr, r.v);
-  r.cycle += mc.icache + mc.smc;
-  r.cycles = static_cast<uint16_t>(r.cycles + data);
+  return clocks;
 }
 
 // The code cache dropped lines: their instructions lose their length marks, and the

@@ -205,9 +205,7 @@ class Pipeline {
       if (fetch_is_free(u, v, *memo) && count_if_data_free(u.step->fx, v ? &v->step->fx : nullptr)) [[likely]] {
         emit(r);
       } else {
-        const MemoryCost mc = memory_cost(u, v, r.cycle);
-        memory_clocks = mc.clocks();
-        emit_with_memory(mc, r);
+        memory_clocks = emit_with_memory(u, v, r);
       }
       seq_ += v ? 2 : 1;
       now_ += memo->advance + memory_clocks;
@@ -220,19 +218,10 @@ class Pipeline {
     // slot's own included), and the next slot's verdict must see the lost marks.
     if (memory_.code_lines_dropped()) [[unlikely]] forget_dropped_code();
   }
-  // What the memory hierarchy adds to a slot starting at `start`: fetch clocks before it
-  // (code cache, self-modifying code), then data clocks that lengthen it (fills, write
-  // buffers, misalignment, a bank conflict between U and V).
-  struct MemoryCost {
-    uint16_t icache = 0, smc = 0;
-    std::array<MemoryHierarchy::DataCost, 2> data{};  // U, V
-    uint16_t bank = 0;
-    uint8_t accesses[2] = {0, 0};
-    uint8_t misses[2] = {0, 0};
-    uint32_t total = 0;  // every clock above
-    uint32_t clocks() const { return total; }
-  };
-  MemoryCost memory_cost(const Held& u, const Held* v, Cycle start);
+  // Adds to r what the memory hierarchy charges the slot starting at `start`: fetch clocks
+  // before it (code cache, self-modifying code) move its start, data clocks (fills, write
+  // buffers, misalignment, a bank conflict between U and V) lengthen it. Returns them all.
+  uint32_t charge_memory(const Held& u, const Held* v, Cycle start, SlotRecord& r);
   // The common slot, which the memory model charges nothing: both members fetch and access
   // memory free of charge, and they meet no bank conflict. Its memory cost is then only
   // the counting of its accesses.
@@ -297,21 +286,19 @@ class Pipeline {
   // The memory model's part of a bulk slot: its clocks, and its stalls and misses told to
   // the listener in a record of their own.
   uint32_t memory_in_bulk(const Held& u, const Held* v, const SlotMemo& memo);
-  // Adds the memory stalls to a slot's record: its start moves past the fetch, its length
-  // grows by the data clocks.
-  static void apply(const MemoryCost& mc, SlotRecord& r);
   // Emits a memo's record with the memory stalls, then takes them out again, which costs
   // less than a copy of the record: they are not carried. The record's own stalls are of
-  // other reasons, so apply only appends entries.
-  void emit_with_memory(const MemoryCost& mc, SlotRecord& r) {
+  // other reasons, so charge_memory only appends entries. Returns the memory clocks.
+  uint32_t emit_with_memory(const Held& u, const Held* v, SlotRecord& r) {
     const uint16_t cycles = r.cycles;
     const uint8_t stall_count = r.stall_count;
-    apply(mc, r);
+    const uint32_t clocks = charge_memory(u, v, r.cycle, r);
     emit(r);
     r.cycles = cycles;
     std::fill(r.stalls.begin() + stall_count, r.stalls.begin() + r.stall_count, StallEntry{});
     r.stall_count = stall_count;
     r.l1_misses[0] = r.l1_misses[1] = 0;
+    return clocks;
   }
   void forget_dropped_code();
   // Issues a slot from the rules, and remembers it in memo when given.

@@ -75,7 +75,7 @@ struct MachineConfig {
   // Writing back a dirty line evicted from L1 occupies the bus like a fill from L2 (a
   // 32-byte burst to the same L2; an assumption, the sources give no figure).
   uint16_t writeback_clocks = 18;
-  uint32_t write_buffers = 2;  // one per pipe [9.4]
+  static constexpr uint32_t write_buffers = 2;  // one per pipe [9.4]
   uint8_t bank_conflict_clocks = 1;  // V waits a clock when bits 2-4 match [4.3, 4.4]
   uint8_t misaligned_clocks = 3;     // "at least 3 extra clocks" [9.8]
   // Executing code right after writing it: "about 19 clocks on P1" [10.5].

@@ -88,16 +88,16 @@ class RenderSession {
     void on_slot(const SlotRecord& r) override {
       if (!in_span) return;
       analysis->on_slot(r);
-      count_memory_stalls(r);
+      count_memory_stalls(r, 1);
     }
-    void on_memory_stalls(const SlotRecord& r) override {
+    void on_memory_stalls(const SlotRecord& r, uint64_t times) override {
       if (!in_span) return;
-      analysis->on_memory_stalls(r);
-      count_memory_stalls(r);
+      analysis->on_memory_stalls(r, times);
+      count_memory_stalls(r, times);
     }
-    void count_memory_stalls(const SlotRecord& r) {
+    void count_memory_stalls(const SlotRecord& r, uint64_t times) {
       for (int i = 0; i < r.stall_count; ++i)
-        if (is_memory_stall(r.stalls[static_cast<size_t>(i)].reason)) memory_cycles += r.stalls[static_cast<size_t>(i)].cycles;
+        if (is_memory_stall(r.stalls[static_cast<size_t>(i)].reason)) memory_cycles += r.stalls[static_cast<size_t>(i)].cycles * times;
     }
     uint32_t bulk_from_iteration() const override { return analysis->bulk_from_iteration(); }
     void on_repeats(const SlotRecord& r, uint64_t times) override {

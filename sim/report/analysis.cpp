@@ -40,12 +40,12 @@ Analysis::PerInstruction* Analysis::per_instruction_of(const Insn* in) {
   return idx >= 0 ? &per_insn_[static_cast<size_t>(idx)] : nullptr;
 }
 
-void Analysis::on_memory_stalls(const SlotRecord& s) {
-  count_stalls(s, 1, true);
+void Analysis::on_memory_stalls(const SlotRecord& s, uint64_t times) {
+  count_stalls(s, times, true);
   const Insn* members[2] = {s.u, s.v};
   for (size_t k = 0; k < 2; ++k)
     if (s.l1_misses[k])
-      if (PerInstruction* p = per_instruction_of(members[k])) p->l1_misses += s.l1_misses[k];
+      if (PerInstruction* p = per_instruction_of(members[k])) p->l1_misses += s.l1_misses[k] * times;
 }
 
 void Analysis::count_stalls(const SlotRecord& s, uint64_t times, bool steady) {

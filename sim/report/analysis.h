@@ -25,7 +25,7 @@ class Analysis : public SlotListener {
   uint32_t bulk_from_iteration() const override;
   void on_repeats(const SlotRecord& s, uint64_t times) override;
   void on_progress(uint32_t iteration, Cycle end) override { end_iteration_at(iteration, end); }
-  void on_memory_stalls(const SlotRecord& s) override;
+  void on_memory_stalls(const SlotRecord& s, uint64_t times) override;
   // The run is over.
   void end_of_run();
 

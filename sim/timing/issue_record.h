@@ -99,9 +99,9 @@ class SlotListener {
   // The slots of `iteration` issued so far, bulk ones included, end at clock `end`: sent
   // before the next on_slot and when a bulk slot starts another iteration.
   virtual void on_progress(uint32_t iteration, Cycle end) = 0;
-  // The memory stalls and L1 misses of a bulk slot, the only stalls s holds: they vary
-  // from one repeat to the next, so they come apart from the slot's count.
-  virtual void on_memory_stalls(const SlotRecord& s) = 0;
+  // The memory stalls and L1 misses of `times` bulk slots, the only stalls s holds: they
+  // vary from one repeat to the next, so they come apart from the slots' count.
+  virtual void on_memory_stalls(const SlotRecord& s, uint64_t times) = 0;
 };
 
 inline IssueRecord SlotRecord::u_record() const {

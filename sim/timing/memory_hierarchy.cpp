@@ -16,19 +16,20 @@ bool misaligned(const MemAccess& a) {
   }
 }
 
-uint16_t clocks(Cycle from, Cycle to) { return static_cast<uint16_t>(to > from ? to - from : 0); }
-
 }  // namespace
 
 MemoryHierarchy::MemoryHierarchy(const MachineConfig& m)
     : m_(m),
       l1d_(m.l1d_bytes, m.l1d_ways, m.line_bytes),
       l1i_(m.l1i_bytes, m.l1i_ways, m.line_bytes),
-      l2_(m.l2_bytes, m.l2_ways, m.line_bytes),
-      buffer_free_at_(m.write_buffers, 0) {}
+      l2_(m.l2_bytes, m.l2_ways, m.line_bytes) {}
 
 Cycle MemoryHierarchy::buffers_empty_at() const {
   return *std::max_element(buffer_free_at_.begin(), buffer_free_at_.end());
+}
+
+Cycle* MemoryHierarchy::first_free_buffer() {
+  return std::min_element(buffer_free_at_.begin(), buffer_free_at_.end());
 }
 
 Cycle MemoryHierarchy::fill_from_below(Addr a, Cycle t) {
@@ -81,19 +82,19 @@ MemoryHierarchy::DataCost MemoryHierarchy::data_access_slow(const MemAccess& a, 
       if (!hit) {
         ++counters_.read_misses;
         const Cycle arrived = fill_data_line(line, t);
-        c.dcache = static_cast<uint16_t>(c.dcache + clocks(t, arrived));
+        c.dcache = static_cast<uint16_t>(c.dcache + clocks_after(t, arrived));
         t = std::max(t, arrived);
       }
     } else if (hit) {
       // No write to an E/M line while a write buffer is occupied (9.4).
       const Cycle empty = buffers_empty_at();
-      c.write_buffer = static_cast<uint16_t>(c.write_buffer + clocks(t, empty));
+      c.write_buffer = static_cast<uint16_t>(c.write_buffer + clocks_after(t, empty));
       t = std::max(t, empty);
     } else {
       // No write-allocate: the write waits for a free buffer, then the buffer drains.
       ++counters_.write_misses;
-      auto buffer = std::min_element(buffer_free_at_.begin(), buffer_free_at_.end());
-      c.write_buffer = static_cast<uint16_t>(c.write_buffer + clocks(t, *buffer));
+      Cycle* buffer = first_free_buffer();
+      c.write_buffer = static_cast<uint16_t>(c.write_buffer + clocks_after(t, *buffer));
       t = std::max(t, *buffer);
       *buffer = std::max(t, bus_free_at_) + m_.bus_write_clocks;
       bus_free_at_ = *buffer;
@@ -125,7 +126,7 @@ MemoryHierarchy::FetchCost MemoryHierarchy::fetch_lines(Addr addr, uint32_t leng
       // Code fills cost even with --perfect-dcache: it is about data.
       ++counters_.code_fills;
       const Cycle arrived = fill_from_below(line, t);
-      c.icache = static_cast<uint16_t>(c.icache + clocks(t, arrived));
+      c.icache = static_cast<uint16_t>(c.icache + clocks_after(t, arrived));
       t = std::max(t, arrived);
       if (auto evicted = l1i_.fill(line)) dropped_code_.push_back(evicted->line);
     }

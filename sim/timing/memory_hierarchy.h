@@ -1,6 +1,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "core/machine_config.h"
@@ -31,25 +32,52 @@ class MemoryHierarchy {
   // A write that may touch code (its step wrote a page holding decoded code) is snooped
   // by the code cache.
   DataCost data_access(const MemAccess& a, Cycle now, bool may_touch_code) {
-    if (free_access(a, may_touch_code)) {
-      count_free_access(a);
+    if (access_kind(a, may_touch_code) == AccessKind::Free) {
+      count_free_accesses(a.write ? 0 : 1, a.write ? 1 : 0);
       return {};
     }
     return data_access_slow(a, now, may_touch_code);
   }
-  // The common access costs nothing and changes only a counter: an aligned read of a line
-  // present and the most recently used of its set, or, with --perfect-dcache, any aligned
-  // access that no code cache snoop sees.
-  bool free_access(const MemAccess& a, bool may_touch_code) const {
-    if ((a.addr & (a.size - 1)) != 0) return false;
-    if (m_.perfect_dcache) return !a.write || !may_touch_code;
-    return !a.write && l1d_.is_mru(a.addr);
+  // Free: the common access, which costs nothing and changes only a counter: an aligned
+  // read of a line present and the most recently used of its set, or, with
+  // --perfect-dcache, any aligned access that no code cache snoop sees.
+  // PlainWriteMiss: an aligned write to a line not in L1 that no snoop sees, which changes
+  // nothing but the write buffers, the bus and the counters.
+  enum class AccessKind : uint8_t { Free, PlainWriteMiss, Other };
+  AccessKind access_kind(const MemAccess& a, bool may_touch_code) const {
+    if ((a.addr & (a.size - 1)) != 0) return AccessKind::Other;
+    if (m_.perfect_dcache) return a.write && may_touch_code ? AccessKind::Other : AccessKind::Free;
+    if (!a.write) return l1d_.is_mru(a.addr) ? AccessKind::Free : AccessKind::Other;
+    return may_touch_code || l1d_.contains(a.addr) ? AccessKind::Other : AccessKind::PlainWriteMiss;
   }
-  // What data_access counts of a free access.
-  void count_free_access(const MemAccess& a) { ++(a.write ? counters_.writes : counters_.reads); }
+  // What data_access counts of free accesses and of plain write misses.
   void count_free_accesses(uint32_t reads, uint32_t writes) {
     counters_.reads += reads;
     counters_.writes += writes;
+  }
+  void count_plain_write_misses(uint32_t n) {
+    counters_.writes += n;
+    counters_.write_misses += n;
+  }
+  // The write buffers and the bus as seen from clock `from`: the clocks until each is
+  // free, none for a past time (every later access comes at `from` or after, so past
+  // times are all alike), the buffers in order (they are interchangeable). Plain write
+  // misses from equal queues cost the same and leave equal queues.
+  struct WriteQueue {
+    std::array<uint32_t, MachineConfig::write_buffers> buffers{};
+    uint32_t bus = 0;
+    bool operator==(const WriteQueue&) const = default;
+  };
+  WriteQueue write_queue(Cycle from) const {
+    static_assert(MachineConfig::write_buffers == 2, "the queue's order is one comparison");
+    WriteQueue q{{clocks_after(from, buffer_free_at_[0]), clocks_after(from, buffer_free_at_[1])},
+                 clocks_after(from, bus_free_at_)};
+    if (q.buffers[0] > q.buffers[1]) std::swap(q.buffers[0], q.buffers[1]);
+    return q;
+  }
+  void set_write_queue(Cycle from, const WriteQueue& q) {
+    for (size_t i = 0; i < q.buffers.size(); ++i) buffer_free_at_[i] = from + q.buffers[i];
+    bus_free_at_ = from + q.bus;
   }
 
   // Clocks before the instruction at [addr, addr + length) can be fetched at `now`: fills
@@ -80,17 +108,19 @@ class MemoryHierarchy {
   const MemoryCounters& counters() const { return counters_; }
 
  private:
+  static uint32_t clocks_after(Cycle from, Cycle to) { return static_cast<uint32_t>(to > from ? to - from : 0); }
   DataCost data_access_slow(const MemAccess& a, Cycle now, bool may_touch_code);
   FetchCost fetch_lines(Addr addr, uint32_t length, Cycle now);
   // Clocks from t until the line holding a is in L1, the bus permitting; fills L1 and L2.
   Cycle fill_data_line(Addr a, Cycle t);
   Cycle fill_from_below(Addr a, Cycle t);  // through L2 or from RAM; returns arrival
   Cycle buffers_empty_at() const;
+  Cycle* first_free_buffer();
   void snoop_code(Addr a);
 
   MachineConfig m_;
   CacheTags l1d_, l1i_, l2_;
-  std::vector<Cycle> buffer_free_at_;  // one per write buffer
+  std::array<Cycle, MachineConfig::write_buffers> buffer_free_at_{};
   Cycle bus_free_at_ = 0;
   std::vector<Addr> written_code_;  // lines written while in the code cache (10.5)
   std::vector<Addr> dropped_code_;

@@ -75,6 +75,7 @@ void Pipeline::tell_repeats() {
   for (SlotMemo* memo : untold_memos_) {
     listener_->on_repeats(memo->record, memo->untold);
     memo->untold = 0;
+    tell_charges(memo->charge);
   }
   untold_memos_.clear();
 }
@@ -117,6 +118,8 @@ uint16_t Pipeline::resolve_branch(const Held& last, bool in_v, Btb::Prediction p
 void Pipeline::compute_slot(const Held& u, const Held* v, PairVerdict verdict, const Insn* next,
                             SlotMemo* memo) {
   if (memo && memo->untold) tell_repeats();
+  // Its charge was of the slot as it was: the pair may be another now.
+  if (memo) memo->charge.valid = false;
   // A memo changes: the trace may hold it.
   clear_trace();
   recording_.clear();
@@ -256,8 +259,21 @@ uint32_t Pipeline::charge_memory(const Held& u, const Held* v, Cycle start, Slot
   return fetch + data;
 }
 
-uint32_t Pipeline::memory_in_bulk(const Held& u, const Held* v, const SlotMemo& memo) {
-  SlotRecord& m = memory_stalls_;
+uint32_t Pipeline::memory_in_bulk(const Held& u, const Held* v, SlotMemo& memo, bool fetch_free) {
+  const Cycle start = now_ + memo.start_offset;
+  ChargeMemo& c = memo.charge;
+  SortedAccesses p;
+  const bool plain = fetch_free && sort_accesses(u.step->fx, v ? &v->step->fx : nullptr, p);
+  const MemoryHierarchy::WriteQueue queue = plain ? memory_.write_queue(start) : MemoryHierarchy::WriteQueue{};
+  if (plain && c.valid && c.misses == p.misses && c.bank_conflict == p.bank_conflict && c.before == queue) {
+    memory_.count_free_accesses(p.free_reads(), p.free_writes);
+    memory_.count_plain_write_misses(p.miss_count);
+    memory_.set_write_queue(start, c.after);
+    ++c.untold;
+    return c.clocks;
+  }
+  tell_charges(c);
+  SlotRecord& m = c.stalls;
   m.u = u.insn;
   m.v = v ? v->insn : nullptr;
   m.u_iteration = u.iteration;
@@ -265,9 +281,16 @@ uint32_t Pipeline::memory_in_bulk(const Held& u, const Held* v, const SlotMemo& 
   m.stall_count = 0;
   m.cycle = 0;
   m.cycles = 0;
-  const uint32_t clocks = charge_memory(u, v, now_ + memo.start_offset, m);
-  listener_->on_memory_stalls(m);
-  return clocks;
+  c.clocks = charge_memory(u, v, start, m);
+  c.untold = 1;
+  c.valid = plain;
+  if (plain) {
+    c.misses = p.misses;
+    c.bank_conflict = p.bank_conflict;
+    c.before = queue;
+    c.after = memory_.write_queue(start);
+  }
+  return c.clocks;
 }
 
 // The code cache dropped lines: their instructions lose their length marks, and the

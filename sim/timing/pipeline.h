@@ -134,6 +134,19 @@ class Pipeline {
     bool same_as(const CarriedState& o) const { return std::memcmp(this, &o, sizeof o) == 0; }
   };
   static_assert(std::has_unique_object_representations_v<CarriedState>);
+  // The memory charge of a bulk slot whose only costly accesses are plain write misses (a
+  // span's stores to the frame, say): it then depends only on which accesses miss, on a
+  // bank conflict and on the write queue, so the same again costs the same. The stalls of
+  // the last charge are told to the listener once per repeat count.
+  struct ChargeMemo {
+    bool valid = false;    // a plain charge is remembered
+    uint16_t misses = 0;   // bit i: access i (U's, then V's) is a plain write miss
+    bool bank_conflict = false;
+    MemoryHierarchy::WriteQueue before, after;
+    uint32_t clocks = 0;
+    uint64_t untold = 0;   // charges like the last one whose stalls the listener has not had
+    SlotRecord stalls;     // of the last charge, the only stalls it holds
+  };
   // A slot as it last issued: the same instructions from the same carried state, with the
   // same branch outcome and an unchanged BTB, issue the same way again. A loop's steady
   // state is made of such repeats, so the pipeline replays them instead of recomputing.
@@ -152,6 +165,7 @@ class Pipeline {
     uint64_t free_fetch_epoch = 0;  // the code epoch its fetches were last found free at
     int32_t trace_index = -1;  // its place in the trace, if it is in it
     SlotRecord record;  // seq, iterations, cycle and accesses are set at each replay
+    ChargeMemo charge;  // of its bulk replays
   };
   // can_pair for a (U, V) pair of static instructions, remembered: the verdict depends
   // only on the two instructions, the machine and whether V's start is known, and that
@@ -234,17 +248,50 @@ class Pipeline {
     memo.free_fetch_epoch = epoch;
     return true;
   }
-  // The data accesses of U's and V's effects: counted, and true, when all are free.
+  // The data accesses of U's and V's effects, sorted: the free ones counted, the plain
+  // write misses marked by their place (U's first); false when one is neither. The key
+  // of a charge memo.
+  struct SortedAccesses {
+    uint32_t free = 0, free_writes = 0;
+    uint16_t misses = 0;  // bit i: access i is a plain write miss
+    uint8_t miss_count = 0;
+    bool bank_conflict = false;
+    uint32_t free_reads() const { return free - free_writes; }
+  };
+  bool sort_accesses(const Effects& u, const Effects* v, SortedAccesses& p) const {
+    if (!sort_member(u, 0, p)) return false;
+    if (!v) return true;
+    if (!sort_member(*v, u.access_count, p)) return false;
+    p.bank_conflict = bank_conflict(u, *v);
+    return true;
+  }
+  bool sort_member(const Effects& fx, unsigned first, SortedAccesses& p) const {
+    for (uint8_t i = 0; i < fx.access_count; ++i) {
+      const MemAccess& a = fx.accesses[i];
+      const MemoryHierarchy::AccessKind kind = memory_.access_kind(a, fx.wrote_code);
+      if (kind == MemoryHierarchy::AccessKind::Free) [[likely]] {
+        ++p.free;
+        p.free_writes += a.write;
+      } else if (kind == MemoryHierarchy::AccessKind::PlainWriteMiss) {
+        p.misses = static_cast<uint16_t>(p.misses | 1u << (first + i));
+        ++p.miss_count;
+      } else {
+        return false;
+      }
+    }
+    return true;
+  }
+  // Counted, and true, when all are free (the common case, so not sorted).
   bool count_if_data_free(const Effects& u, const Effects* v) {
     uint32_t writes = 0;
     for (uint8_t i = 0; i < u.access_count; ++i) {
-      if (!memory_.free_access(u.accesses[i], u.wrote_code)) return false;
+      if (memory_.access_kind(u.accesses[i], u.wrote_code) != MemoryHierarchy::AccessKind::Free) return false;
       writes += u.accesses[i].write;
     }
     uint32_t accesses = u.access_count;
     if (v) {
       for (uint8_t i = 0; i < v->access_count; ++i) {
-        if (!memory_.free_access(v->accesses[i], v->wrote_code)) return false;
+        if (memory_.access_kind(v->accesses[i], v->wrote_code) != MemoryHierarchy::AccessKind::Free) return false;
         writes += v->accesses[i].write;
       }
       accesses += v->access_count;
@@ -271,9 +318,9 @@ class Pipeline {
         !memo.before.same_as(state_))
       return false;
     Cycle end = now_ + memo.advance;  // the memo's clocks hold no memory stalls
-    const bool memory_free =
-        fetch_is_free(u, v, memo) && count_if_data_free(u.step->fx, v ? &v->step->fx : nullptr);
-    if (!memory_free) [[unlikely]] end += memory_in_bulk(u, v, memo);
+    const bool fetch_free = fetch_is_free(u, v, memo);
+    const bool memory_free = fetch_free && count_if_data_free(u.step->fx, v ? &v->step->fx : nullptr);
+    if (!memory_free) [[unlikely]] end += memory_in_bulk(u, v, memo, fetch_free);
     count_in_bulk(memo, u.iteration, last.iteration, end);
     seq_ += v ? 2 : 1;
     now_ = end;
@@ -285,7 +332,12 @@ class Pipeline {
   }
   // The memory model's part of a bulk slot: its clocks, and its stalls and misses told to
   // the listener in a record of their own.
-  uint32_t memory_in_bulk(const Held& u, const Held* v, const SlotMemo& memo);
+  uint32_t memory_in_bulk(const Held& u, const Held* v, SlotMemo& memo, bool fetch_free);
+  void tell_charges(ChargeMemo& c) {
+    if (c.untold == 0) return;
+    listener_->on_memory_stalls(c.stalls, c.untold);
+    c.untold = 0;
+  }
   // Emits a memo's record with the memory stalls, then takes them out again, which costs
   // less than a copy of the record: they are not carried. The record's own stalls are of
   // other reasons, so charge_memory only appends entries. Returns the memory clocks.
@@ -397,7 +449,7 @@ class Pipeline {
       Held hu, hv;
       hold(hu, u, trace_iteration_, true);
       if (v) hold(hv, *v, trace_iteration_, true);
-      end += memory_in_bulk(hu, v ? &hv : nullptr, memo);
+      end += memory_in_bulk(hu, v ? &hv : nullptr, memo, true);  // the trace's fetches are free
       if (memory_.code_epoch() != trace_epoch_ || memory_.code_lines_dropped()) done = TraceIssue::Leaves;
     }
     if (memo.untold++ == 0) untold_memos_.push_back(&memo);
@@ -440,7 +492,6 @@ class Pipeline {
   Held held_;
   std::array<Step, 2> steps_;  // next_step's buffers
   Step rep_first_;  // the first iteration of a held REP instruction
-  SlotRecord memory_stalls_;  // memory_in_bulk's record
   std::vector<TraceSlot> trace_;      // the cycle, once found
   std::vector<TraceSlot> recording_;  // the bulk slots issued in a row, up to kMaxTraceSlots
   uint64_t trace_epoch_ = 0;          // the code epoch its fetches were all free at

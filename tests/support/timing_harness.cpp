@@ -18,7 +18,7 @@ struct Collector : SlotListener {
   // Takes every slot one by one (bulk_from_iteration is left at never).
   void on_repeats(const SlotRecord&, uint64_t) override { ADD_FAILURE() << "a bulk slot"; }
   void on_progress(uint32_t, Cycle) override { ADD_FAILURE() << "a bulk slot"; }
-  void on_memory_stalls(const SlotRecord&) override { ADD_FAILURE() << "a bulk slot"; }
+  void on_memory_stalls(const SlotRecord&, uint64_t) override { ADD_FAILURE() << "a bulk slot"; }
   std::vector<IssueRecord> records;
 };
 

@@ -10,10 +10,10 @@ using eflags::kArith;
 
 // Reads both operands, then, unless a read faulted, writes f's result (when store) and the
 // flags in mask. f(a, b, size) gets the operand size as a constant.
-template <typename F>
+template <typename S, typename F>
 void binary(Context& c, uint32_t mask, bool store, F f) {
-  with_operand_size(c, [&](auto size) {
-    with_operand_kinds(c, [&](auto dst, auto src) {
+  with_operand_size<S>(c, [&](auto size) {
+    with_operand_kinds<S>(c, [&](auto dst, auto src) {
       using Dst = decltype(dst);
       using Src = decltype(src);
       const uint32_t a = Dst::read(c, 0), b = Src::read(c, 1);
@@ -25,10 +25,10 @@ void binary(Context& c, uint32_t mask, bool store, F f) {
   });
 }
 
-template <typename F>
+template <typename S, typename F>
 void unary(Context& c, uint32_t mask, F f) {
-  with_operand_size(c, [&](auto size) {
-    with_operand_kind(c, [&](auto target) {
+  with_operand_size<S>(c, [&](auto size) {
+    with_operand_kind<S>(c, [&](auto target) {
       using Target = decltype(target);
       const uint32_t a = Target::read(c, 0);
       if (!reads_ok<Target>(c)) return;
@@ -39,61 +39,95 @@ void unary(Context& c, uint32_t mask, F f) {
   });
 }
 
-void add_family(Context& c, uint32_t carry, bool store) {
-  binary(c, kArith, store, [&](uint32_t a, uint32_t b, unsigned size) {
-    return add_with_flags(a, b, carry, size);
-  });
-}
-
-void sub_family(Context& c, uint32_t borrow, bool store) {
-  binary(c, kArith, store, [&](uint32_t a, uint32_t b, unsigned size) {
-    return sub_with_flags(a, b, borrow, size);
-  });
-}
-
-template <typename F>
-void logic(Context& c, F f, bool store) {
-  binary(c, kArith, store, [&](uint32_t a, uint32_t b, unsigned size) {
-    const uint32_t r = f(a, b) & size_mask(size);
-    return ArithResult{r, logic_flags(r, size)};
-  });
-}
-
 uint32_t carry_in(const Context& c) { return c.cpu.flag(eflags::CF) ? 1 : 0; }
+
+// The adder with a carry (or borrow) of In: none, or CF.
+enum class CarryIn : uint8_t { None, Cf };
+template <CarryIn In>
+uint32_t carry_of(const Context& c) { return In == CarryIn::Cf ? carry_in(c) : 0; }
+
+// Flattened, so that each instantiation's path is inlined into it: one indirect call per
+// step does the work.
+template <CarryIn In, bool Store>
+struct AddOp {
+  template <typename S>
+  [[gnu::flatten]] static void run(Context& c) {
+    const uint32_t carry = carry_of<In>(c);
+    binary<S>(c, kArith, Store, [&](uint32_t a, uint32_t b, unsigned size) {
+      return add_with_flags(a, b, carry, size);
+    });
+  }
+};
+template <CarryIn In, bool Store>
+struct SubOp {
+  template <typename S>
+  [[gnu::flatten]] static void run(Context& c) {
+    const uint32_t borrow = carry_of<In>(c);
+    binary<S>(c, kArith, Store, [&](uint32_t a, uint32_t b, unsigned size) {
+      return sub_with_flags(a, b, borrow, size);
+    });
+  }
+};
+template <typename F, bool Store>
+struct LogicOp {
+  template <typename S>
+  [[gnu::flatten]] static void run(Context& c) {
+    binary<S>(c, kArith, Store, [](uint32_t a, uint32_t b, unsigned size) {
+      const uint32_t r = F{}(a, b) & size_mask(size);
+      return ArithResult{r, logic_flags(r, size)};
+    });
+  }
+};
+struct IncOp {
+  template <typename S>
+  [[gnu::flatten]] static void run(Context& c) {
+    unary<S>(c, kArith & ~eflags::CF, [](uint32_t a, unsigned size) { return add_with_flags(a, 1, 0, size); });
+  }
+};
+struct DecOp {
+  template <typename S>
+  [[gnu::flatten]] static void run(Context& c) {
+    unary<S>(c, kArith & ~eflags::CF, [](uint32_t a, unsigned size) { return sub_with_flags(a, 1, 0, size); });
+  }
+};
+struct NegOp {
+  template <typename S>
+  [[gnu::flatten]] static void run(Context& c) {
+    unary<S>(c, kArith, [](uint32_t a, unsigned size) { return sub_with_flags(0, a, 0, size); });
+  }
+};
+// NOT changes no flags.
+struct NotOp {
+  template <typename S>
+  [[gnu::flatten]] static void run(Context& c) {
+    unary<S>(c, 0, [](uint32_t a, unsigned) { return ArithResult{~a, 0}; });
+  }
+};
+
+using AddBody = AddOp<CarryIn::None, true>;
+using AdcBody = AddOp<CarryIn::Cf, true>;
+using SubBody = SubOp<CarryIn::None, true>;
+using SbbBody = SubOp<CarryIn::Cf, true>;
+using CmpBody = SubOp<CarryIn::None, false>;
+using AndBody = LogicOp<std::bit_and<uint32_t>, true>;
+using OrBody = LogicOp<std::bit_or<uint32_t>, true>;
+using XorBody = LogicOp<std::bit_xor<uint32_t>, true>;
+using TestBody = LogicOp<std::bit_and<uint32_t>, false>;
 
 }  // namespace
 
-// Flattened, so that each body's paths per operand form and size are inlined into it:
-// one indirect call per step does the work.
-[[gnu::flatten]] void exec_Add(Context& c) { add_family(c, 0, true); }
-[[gnu::flatten]] void exec_Adc(Context& c) { add_family(c, carry_in(c), true); }
-[[gnu::flatten]] void exec_Sub(Context& c) { sub_family(c, 0, true); }
-[[gnu::flatten]] void exec_Sbb(Context& c) { sub_family(c, carry_in(c), true); }
-[[gnu::flatten]] void exec_Cmp(Context& c) { sub_family(c, 0, false); }
-[[gnu::flatten]] void exec_And(Context& c) { logic(c, std::bit_and<uint32_t>{}, true); }
-[[gnu::flatten]] void exec_Or(Context& c) { logic(c, std::bit_or<uint32_t>{}, true); }
-[[gnu::flatten]] void exec_Xor(Context& c) { logic(c, std::bit_xor<uint32_t>{}, true); }
-[[gnu::flatten]] void exec_Test(Context& c) { logic(c, std::bit_and<uint32_t>{}, false); }
-
-[[gnu::flatten]] void exec_Inc(Context& c) {
-  unary(c, kArith & ~eflags::CF, [](uint32_t a, unsigned size) {
-    return add_with_flags(a, 1, 0, size);
-  });
-}
-
-[[gnu::flatten]] void exec_Dec(Context& c) {
-  unary(c, kArith & ~eflags::CF, [](uint32_t a, unsigned size) {
-    return sub_with_flags(a, 1, 0, size);
-  });
-}
-
-[[gnu::flatten]] void exec_Neg(Context& c) {
-  unary(c, kArith, [](uint32_t a, unsigned size) { return sub_with_flags(0, a, 0, size); });
-}
-
-// NOT changes no flags.
-[[gnu::flatten]] void exec_Not(Context& c) {
-  unary(c, 0, [](uint32_t a, unsigned) { return ArithResult{~a, 0}; });
-}
+P5_SHAPED_OP(Add, AddBody, BinaryForms)
+P5_SHAPED_OP(Adc, AdcBody, BinaryForms)
+P5_SHAPED_OP(Sub, SubBody, BinaryForms)
+P5_SHAPED_OP(Sbb, SbbBody, BinaryForms)
+P5_SHAPED_OP(Cmp, CmpBody, BinaryForms)
+P5_SHAPED_OP(And, AndBody, BinaryForms)
+P5_SHAPED_OP(Or, OrBody, BinaryForms)
+P5_SHAPED_OP(Xor, XorBody, BinaryForms)
+P5_SHAPED_OP(Test, TestBody, BinaryForms)
+P5_SHAPED_OP(Inc, IncOp, UnaryForms)
+P5_SHAPED_OP(Dec, DecOp, UnaryForms)
+P5_SHAPED_OP(Neg, NegOp, UnaryForms)
+P5_SHAPED_OP(Not, NotOp, UnaryForms)
 
 }  // namespace p5

@@ -5,6 +5,7 @@
 #include "decode/insn.h"
 #include "exec/cpu_state.h"
 #include "exec/effects.h"
+#include "exec/handler.h"
 #include "exec/memory.h"
 
 namespace p5 {
@@ -167,43 +168,118 @@ bool reads_ok(const Context& c) {
   return !(Operands::kCanFault || ...) || c.ok();
 }
 
-// Calls body(dst, src) with the accessors of the instruction's two-operand form, which
-// the decoder fixed (Insn::form), so that each form compiles to a path of its own.
-template <typename Body>
+// What a body was compiled for: Shape<form, size> fixes the operand form and size, so that
+// its with_operand_* calls are resolved at compile time and a step runs no dispatch;
+// AnyShape reads them from the instruction. The decoder fixed both (Insn::form, op_size).
+struct AnyShape {};
+template <Form F, unsigned Size>
+struct Shape {
+  static constexpr Form form = F;
+  static constexpr unsigned size = Size;  // 0: the body does not depend on it
+};
+
+// Calls body with the accessors of form F: (dst, src) for two operands, (target) for one.
+template <Form F>
+inline constexpr bool kListedForm = F == Form::RR || F == Form::RM || F == Form::RI ||
+                                    F == Form::MR || F == Form::MI || F == Form::R || F == Form::M;
+template <Form F, typename Body>
+void with_kinds(Body&& body) {
+  if constexpr (F == Form::RR) return body(RegOperand{}, RegOperand{});
+  else if constexpr (F == Form::RM) return body(RegOperand{}, MemOperand{});
+  else if constexpr (F == Form::RI) return body(RegOperand{}, ImmOperand{});
+  else if constexpr (F == Form::MR) return body(MemOperand{}, RegOperand{});
+  else if constexpr (F == Form::MI) return body(MemOperand{}, ImmOperand{});
+  else if constexpr (F == Form::R) return body(RegOperand{});
+  else if constexpr (F == Form::M) return body(MemOperand{});
+  else static_assert(kListedForm<F>, "a form with_operand_kind(s) lists");
+}
+
+// The same with the form of the shape, or, for AnyShape, of the instruction.
+template <typename S, typename Body>
 void with_operand_kinds(Context& c, Body&& body) {
-  switch (c.in.form) {
-    case Form::RR: return body(RegOperand{}, RegOperand{});
-    case Form::RM: return body(RegOperand{}, MemOperand{});
-    case Form::RI: return body(RegOperand{}, ImmOperand{});
-    case Form::MR: return body(MemOperand{}, RegOperand{});
-    case Form::MI: return body(MemOperand{}, ImmOperand{});
-    default: return body(AnyOperand{}, AnyOperand{});
+  if constexpr (!std::is_same_v<S, AnyShape>) {
+    return with_kinds<S::form>(body);
+  } else {
+    switch (c.in.form) {
+      case Form::RR: return with_kinds<Form::RR>(body);
+      case Form::RM: return with_kinds<Form::RM>(body);
+      case Form::RI: return with_kinds<Form::RI>(body);
+      case Form::MR: return with_kinds<Form::MR>(body);
+      case Form::MI: return with_kinds<Form::MI>(body);
+      default: return body(AnyOperand{}, AnyOperand{});
+    }
   }
 }
 // The same for a one-operand form.
-template <typename Body>
+template <typename S, typename Body>
 void with_operand_kind(Context& c, Body&& body) {
-  switch (c.in.form) {
-    case Form::R: return body(RegOperand{});
-    case Form::M: return body(MemOperand{});
-    default: return body(AnyOperand{});
+  if constexpr (!std::is_same_v<S, AnyShape>) {
+    return with_kinds<S::form>(body);
+  } else {
+    switch (c.in.form) {
+      case Form::R: return with_kinds<Form::R>(body);
+      case Form::M: return with_kinds<Form::M>(body);
+      default: return body(AnyOperand{});
+    }
   }
 }
 
 // Calls body with the operand-size attribute as a constant, so that the masks and sign
 // bits of the flag computation fold away. ALU operands are 1, 2 or 4 bytes.
-template <typename Body>
+template <typename S, typename Body>
 void with_operand_size(const Context& c, Body&& body) {
-  switch (c.in.op_size) {
-    case 1: return body(std::integral_constant<unsigned, 1>{});
-    case 2: return body(std::integral_constant<unsigned, 2>{});
-    default: return body(std::integral_constant<unsigned, 4>{});
+  if constexpr (!std::is_same_v<S, AnyShape>) {
+    static_assert(S::size != 0, "a body that reads the size is shaped by it");
+    return body(std::integral_constant<unsigned, S::size>{});
+  } else {
+    switch (c.in.op_size) {
+      case 1: return body(std::integral_constant<unsigned, 1>{});
+      case 2: return body(std::integral_constant<unsigned, 2>{});
+      default: return body(std::integral_constant<unsigned, 4>{});
+    }
   }
 }
+
+// The forms a shaped body has an instantiation for, and whether the size shapes it too.
+template <bool Sized, Form... F>
+struct Forms {};
+using BinaryForms = Forms<true, Form::RR, Form::RM, Form::RI, Form::MR, Form::MI>;
+using UnaryForms = Forms<true, Form::R, Form::M>;
+using TransferForms = Forms<false, Form::RR, Form::RM, Form::RI, Form::MR, Form::MI>;
+
+template <typename Body, Form F, bool Sized>
+Handler sized_handler(unsigned size) {
+  if constexpr (!Sized) {
+    return &Body::template run<Shape<F, 0>>;
+  } else {
+    switch (size) {
+      case 1: return &Body::template run<Shape<F, 1>>;
+      case 2: return &Body::template run<Shape<F, 2>>;
+      default: return &Body::template run<Shape<F, 4>>;
+    }
+  }
+}
+// Body::run's instantiation for in's form and size, or null when the form is not one of
+// the list (the op's exec_ function, which dispatches at run time, serves it then).
+template <typename Body, bool Sized, Form... F>
+Handler shaped_handler(const Insn& in, Forms<Sized, F...>) {
+  Handler h = nullptr;
+  ((in.form == F ? (void)(h = sized_handler<Body, F, Sized>(in.op_size)) : void()), ...);
+  return h;
+}
+// Defines an op's two entry points from its body: exec_<name> for any form, and
+// shaped_<name>, the handler for an instruction of a common form.
+#define P5_SHAPED_OP(name, Body, forms)                                     \
+  void exec_##name(Context& c) { Body::run<AnyShape>(c); }                  \
+  Handler shaped_##name(const Insn& in) { return shaped_handler<Body>(in, forms{}); }
 
 // One body per Op, in the family files (alu.cpp, shift.cpp, ...).
 #define P5_OP(name, ...) void exec_##name(Context& c);
 #include "decode/op_table.def"
 #undef P5_OP
+// The ops with shaped bodies: their handler is chosen once per decoded instruction.
+#define P5_SHAPED(name) Handler shaped_##name(const Insn& in);
+#include "exec/shaped_ops.def"
+#undef P5_SHAPED
 
 }  // namespace p5

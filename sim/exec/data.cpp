@@ -10,9 +10,9 @@ RegRef accumulator(unsigned size) {
 }
 
 // Writes f(source) to the destination unless the source's read faulted.
-template <typename F>
+template <typename S, typename F>
 void transfer(Context& c, F f) {
-  with_operand_kinds(c, [&](auto dst, auto src) {
+  with_operand_kinds<S>(c, [&](auto dst, auto src) {
     using Dst = decltype(dst);
     using Src = decltype(src);
     const uint32_t v = Src::read(c, 1);
@@ -20,13 +20,18 @@ void transfer(Context& c, F f) {
   });
 }
 
+// Flattened as the ALU bodies are (alu.cpp).
+struct MovOp {
+  template <typename S>
+  [[gnu::flatten]] static void run(Context& c) { transfer<S>(c, [](uint32_t v) { return v; }); }
+};
+
 }  // namespace
 
-// Flattened as the ALU bodies are (alu.cpp).
-[[gnu::flatten]] void exec_Mov(Context& c) { transfer(c, [](uint32_t v) { return v; }); }
-[[gnu::flatten]] void exec_Movzx(Context& c) { transfer(c, [](uint32_t v) { return v; }); }
+P5_SHAPED_OP(Mov, MovOp, TransferForms)
+[[gnu::flatten]] void exec_Movzx(Context& c) { transfer<AnyShape>(c, [](uint32_t v) { return v; }); }
 [[gnu::flatten]] void exec_Movsx(Context& c) {
-  transfer(c, [&](uint32_t v) {
+  transfer<AnyShape>(c, [&](uint32_t v) {
     return static_cast<uint32_t>(sign_extend(v, c.in.operand(1).size));
   });
 }

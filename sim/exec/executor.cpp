@@ -5,7 +5,6 @@
 namespace p5 {
 namespace {
 
-using Handler = void (*)(Context&);
 constexpr Handler kHandlers[] = {
 #define P5_OP(name, ...) &exec_##name,
 #include "decode/op_table.def"
@@ -13,6 +12,19 @@ constexpr Handler kHandlers[] = {
 };
 
 }  // namespace
+
+Handler handler_for(const Insn& in) {
+  switch (in.op) {
+#define P5_SHAPED(name) \
+  case Op::name:        \
+    if (Handler h = shaped_##name(in)) return h; \
+    break;
+#include "exec/shaped_ops.def"
+#undef P5_SHAPED
+    default: break;
+  }
+  return kHandlers[static_cast<int>(in.op)];
+}
 
 std::string_view stop_reason_name(StopReason r) {
   switch (r) {
@@ -51,7 +63,7 @@ void Executor::step(Step& s) {
     s.stop = StopReason::StepLimit;
     return;
   }
-  const Insn* cached = cache_.cached(cpu_.eip);
+  const PredecodeCache::Entry* cached = cache_.cached(cpu_.eip);
   if (!cached) [[unlikely]] {
     // The sentinel is never decoded, so only a cache miss can be a return to it.
     if (cpu_.eip == kReturnSentinel) {
@@ -60,15 +72,15 @@ void Executor::step(Step& s) {
     }
     cached = &cache_.decode(cpu_.eip);
   }
-  const Insn& in = *cached;
+  const Insn& in = cached->insn;
   s.insn = &in;
-  if (!in.executable()) [[unlikely]] {
+  if (!cached->handler) [[unlikely]] {
     s.stop = in.op == Op::Invalid ? StopReason::InvalidOpcode : StopReason::Unsupported;
     return;
   }
   s.fx.next_eip = in.addr + in.length;
   Context c{cpu_, mem_, in, s.fx, *this};
-  kHandlers[static_cast<int>(in.op)](c);
+  cached->handler(c);
   if (!c.ok()) [[unlikely]] {
     s.stop = c.stop;
     s.fault_addr = c.fault_addr;

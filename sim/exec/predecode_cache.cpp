@@ -2,7 +2,7 @@
 
 namespace p5 {
 
-const Insn*& PredecodeCache::slot_for(Addr addr) {
+const PredecodeCache::Entry*& PredecodeCache::slot_for(Addr addr) {
   auto& dir = dirs_[addr >> 22];
   if (!dir) dir = std::make_unique<std::array<std::unique_ptr<PageSlots>, 1024>>();
   auto& page = (*dir)[(addr >> kPageBits) & 1023];
@@ -10,22 +10,23 @@ const Insn*& PredecodeCache::slot_for(Addr addr) {
   return (*page)[addr & ((1u << kPageBits) - 1)];
 }
 
-const Insn& PredecodeCache::decode(Addr addr) {
+const PredecodeCache::Entry& PredecodeCache::decode(Addr addr) {
   std::array<uint8_t, 15> bytes{};
   mem_.read_block(addr, bytes);
-  decodes_.push_back(decoder_.decode(addr, bytes));
-  const Insn& in = decodes_.back();
-  for (unsigned i = 0; i < in.length; ++i) mem_.mark_code(addr + i);
-  slot_for(addr) = &in;
-  return in;
+  Insn in = decoder_.decode(addr, bytes);
+  const Handler handler = in.executable() ? handler_for(in) : nullptr;
+  const Entry& e = decodes_.emplace_back(Entry{std::move(in), handler});
+  for (unsigned i = 0; i < e.insn.length; ++i) mem_.mark_code(addr + i);
+  slot_for(addr) = &e;
+  return e;
 }
 
 void PredecodeCache::invalidate(Addr addr, unsigned size) {
   // An instruction is at most 15 bytes, so only starts up to 14 bytes before can overlap.
   for (Addr start = addr - 14; start != addr + size; ++start) {
-    const Insn* const* slot = lookup(start);
+    const Entry* const* slot = lookup(start);
     if (!slot || !*slot) continue;
-    const Insn& in = **slot;
+    const Insn& in = (*slot)->insn;
     if (start + in.length > addr) slot_for(start) = nullptr;
   }
 }

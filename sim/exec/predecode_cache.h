@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "decode/decoder.h"
+#include "exec/handler.h"
 #include "exec/memory.h"
 
 namespace p5 {
@@ -16,22 +17,26 @@ class PredecodeCache {
  public:
   explicit PredecodeCache(Memory& mem) : mem_(mem) {}
 
+  struct Entry {
+    Insn insn;
+    Handler handler;  // null when the instruction is not executable
+  };
   // The decoded instruction at addr, or null when it has not been decoded (or was dropped).
-  const Insn* cached(Addr addr) {
+  const Entry* cached(Addr addr) {
     // Loops run within one page: remember the last page's slots.
     if ((addr >> kPageBits) == hot_page_ && hot_slots_) [[likely]]
       return (*hot_slots_)[addr & ((1u << kPageBits) - 1)];
-    const Insn* const* slot = lookup(addr);
+    const Entry* const* slot = lookup(addr);
     if (!slot) return nullptr;
     hot_page_ = addr >> kPageBits;
     hot_slots_ = page_slots(addr);
     return *slot;
   }
   // Decodes the bytes now in memory at addr and caches the result.
-  const Insn& decode(Addr addr);
+  const Entry& decode(Addr addr);
   const Insn& at(Addr addr) {
-    const Insn* in = cached(addr);
-    return in ? *in : decode(addr);
+    const Entry* e = cached(addr);
+    return e ? e->insn : decode(addr).insn;
   }
   // Drops the instructions that overlap [addr, addr+size).
   void invalidate(Addr addr, unsigned size);
@@ -40,9 +45,9 @@ class PredecodeCache {
 
  private:
   static constexpr uint32_t kPageBits = Memory::kPageBits;
-  using PageSlots = std::array<const Insn*, 1u << kPageBits>;
+  using PageSlots = std::array<const Entry*, 1u << kPageBits>;
 
-  const Insn* const* lookup(Addr addr) const {
+  const Entry* const* lookup(Addr addr) const {
     const auto& dir = dirs_[addr >> 22];
     if (!dir) return nullptr;
     const auto& page = (*dir)[(addr >> kPageBits) & 1023];
@@ -52,11 +57,11 @@ class PredecodeCache {
     const auto& dir = dirs_[addr >> 22];
     return dir ? (*dir)[(addr >> kPageBits) & 1023].get() : nullptr;
   }
-  const Insn*& slot_for(Addr addr);
+  const Entry*& slot_for(Addr addr);
 
   Memory& mem_;
   Decoder decoder_;
-  std::deque<Insn> decodes_;
+  std::deque<Entry> decodes_;
   uint32_t hot_page_ = 0;
   const PageSlots* hot_slots_ = nullptr;
   std::array<std::unique_ptr<std::array<std::unique_ptr<PageSlots>, 1024>>, 1024> dirs_;

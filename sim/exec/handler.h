@@ -1,0 +1,12 @@
+#pragma once
+#include "decode/insn.h"
+
+namespace p5 {
+
+struct Context;
+// Executes one decoded instruction (exec/context.h has the bodies).
+using Handler = void (*)(Context&);
+// The handler for a decoded instruction: chosen once, when it is decoded.
+Handler handler_for(const Insn& in);
+
+}  // namespace p5

@@ -117,10 +117,21 @@ struct Context {
 
 // Operand access with the kind fixed at compile time, so that a body compiled once per
 // operand form (with_operand_kinds) tests no kinds: a register form has no branches.
+// A register of Size bytes: a dword register is its whole GPR, so it needs no lane; 0 when
+// the size is not known.
+template <unsigned Size = 0>
 struct RegOperand {
   static constexpr bool kCanFault = false;
-  static uint32_t read(const Context& c, int i) { return c.cpu.get(c.in.operand(i).reg); }
-  static void write(Context& c, int i, uint32_t v) { c.cpu.set(c.in.operand(i).reg, v); }
+  static uint32_t read(const Context& c, int i) {
+    const RegRef r = c.in.operand(i).reg;
+    if constexpr (Size == 4) return c.cpu.gpr[r.gpr];
+    else return c.cpu.get(r);
+  }
+  static void write(Context& c, int i, uint32_t v) {
+    const RegRef r = c.in.operand(i).reg;
+    if constexpr (Size == 4) c.cpu.gpr[r.gpr] = v;
+    else c.cpu.set(r, v);
+  }
 };
 struct MemOperand {
   static constexpr bool kCanFault = true;
@@ -148,7 +159,7 @@ struct AnyOperand {
 
 inline uint32_t Context::read(int i) {
   switch (in.operand(i).kind) {
-    case OperandKind::Reg: [[likely]] return RegOperand::read(*this, i);
+    case OperandKind::Reg: [[likely]] return RegOperand<>::read(*this, i);
     case OperandKind::Mem: return MemOperand::read(*this, i);
     default: return ImmOperand::read(*this, i);
   }
@@ -156,7 +167,7 @@ inline uint32_t Context::read(int i) {
 inline void Context::write(int i, uint32_t v) {
   if (!ok()) return;
   switch (in.operand(i).kind) {
-    case OperandKind::Reg: RegOperand::write(*this, i, v); break;
+    case OperandKind::Reg: RegOperand<>::write(*this, i, v); break;
     case OperandKind::Mem: MemOperand::write(*this, i, v); break;
     default: break;
   }
@@ -175,21 +186,23 @@ struct AnyShape {};
 template <Form F, unsigned Size>
 struct Shape {
   static constexpr Form form = F;
-  static constexpr unsigned size = Size;  // 0: the body does not depend on it
+  static constexpr unsigned size = Size;
 };
 
-// Calls body with the accessors of form F: (dst, src) for two operands, (target) for one.
+// Calls body with the accessors of form F: (dst, src) for two operands, (target) for one;
+// the registers' accessors know their size when Size does (0: not known).
 template <Form F>
 inline constexpr bool kListedForm = F == Form::RR || F == Form::RM || F == Form::RI ||
                                     F == Form::MR || F == Form::MI || F == Form::R || F == Form::M;
-template <Form F, typename Body>
+template <Form F, unsigned Size, typename Body>
 void with_kinds(Body&& body) {
-  if constexpr (F == Form::RR) return body(RegOperand{}, RegOperand{});
-  else if constexpr (F == Form::RM) return body(RegOperand{}, MemOperand{});
-  else if constexpr (F == Form::RI) return body(RegOperand{}, ImmOperand{});
-  else if constexpr (F == Form::MR) return body(MemOperand{}, RegOperand{});
+  using Reg = RegOperand<Size>;
+  if constexpr (F == Form::RR) return body(Reg{}, Reg{});
+  else if constexpr (F == Form::RM) return body(Reg{}, MemOperand{});
+  else if constexpr (F == Form::RI) return body(Reg{}, ImmOperand{});
+  else if constexpr (F == Form::MR) return body(MemOperand{}, Reg{});
   else if constexpr (F == Form::MI) return body(MemOperand{}, ImmOperand{});
-  else if constexpr (F == Form::R) return body(RegOperand{});
+  else if constexpr (F == Form::R) return body(Reg{});
   else if constexpr (F == Form::M) return body(MemOperand{});
   else static_assert(kListedForm<F>, "a form with_operand_kind(s) lists");
 }
@@ -198,14 +211,14 @@ void with_kinds(Body&& body) {
 template <typename S, typename Body>
 void with_operand_kinds(Context& c, Body&& body) {
   if constexpr (!std::is_same_v<S, AnyShape>) {
-    return with_kinds<S::form>(body);
+    return with_kinds<S::form, S::size>(body);
   } else {
     switch (c.in.form) {
-      case Form::RR: return with_kinds<Form::RR>(body);
-      case Form::RM: return with_kinds<Form::RM>(body);
-      case Form::RI: return with_kinds<Form::RI>(body);
-      case Form::MR: return with_kinds<Form::MR>(body);
-      case Form::MI: return with_kinds<Form::MI>(body);
+      case Form::RR: return with_kinds<Form::RR, 0>(body);
+      case Form::RM: return with_kinds<Form::RM, 0>(body);
+      case Form::RI: return with_kinds<Form::RI, 0>(body);
+      case Form::MR: return with_kinds<Form::MR, 0>(body);
+      case Form::MI: return with_kinds<Form::MI, 0>(body);
       default: return body(AnyOperand{}, AnyOperand{});
     }
   }
@@ -214,11 +227,11 @@ void with_operand_kinds(Context& c, Body&& body) {
 template <typename S, typename Body>
 void with_operand_kind(Context& c, Body&& body) {
   if constexpr (!std::is_same_v<S, AnyShape>) {
-    return with_kinds<S::form>(body);
+    return with_kinds<S::form, S::size>(body);
   } else {
     switch (c.in.form) {
-      case Form::R: return with_kinds<Form::R>(body);
-      case Form::M: return with_kinds<Form::M>(body);
+      case Form::R: return with_kinds<Form::R, 0>(body);
+      case Form::M: return with_kinds<Form::M, 0>(body);
       default: return body(AnyOperand{});
     }
   }
@@ -229,7 +242,6 @@ void with_operand_kind(Context& c, Body&& body) {
 template <typename S, typename Body>
 void with_operand_size(const Context& c, Body&& body) {
   if constexpr (!std::is_same_v<S, AnyShape>) {
-    static_assert(S::size != 0, "a body that reads the size is shaped by it");
     return body(std::integral_constant<unsigned, S::size>{});
   } else {
     switch (c.in.op_size) {
@@ -240,31 +252,26 @@ void with_operand_size(const Context& c, Body&& body) {
   }
 }
 
-// The forms a shaped body has an instantiation for, and whether the size shapes it too.
-template <bool Sized, Form... F>
+// The forms a shaped body has an instantiation for, each in the three sizes.
+template <Form... F>
 struct Forms {};
-using BinaryForms = Forms<true, Form::RR, Form::RM, Form::RI, Form::MR, Form::MI>;
-using UnaryForms = Forms<true, Form::R, Form::M>;
-using TransferForms = Forms<false, Form::RR, Form::RM, Form::RI, Form::MR, Form::MI>;
+using BinaryForms = Forms<Form::RR, Form::RM, Form::RI, Form::MR, Form::MI>;
+using UnaryForms = Forms<Form::R, Form::M>;
 
-template <typename Body, Form F, bool Sized>
+template <typename Body, Form F>
 Handler sized_handler(unsigned size) {
-  if constexpr (!Sized) {
-    return &Body::template run<Shape<F, 0>>;
-  } else {
-    switch (size) {
-      case 1: return &Body::template run<Shape<F, 1>>;
-      case 2: return &Body::template run<Shape<F, 2>>;
-      default: return &Body::template run<Shape<F, 4>>;
-    }
+  switch (size) {
+    case 1: return &Body::template run<Shape<F, 1>>;
+    case 2: return &Body::template run<Shape<F, 2>>;
+    default: return &Body::template run<Shape<F, 4>>;
   }
 }
 // Body::run's instantiation for in's form and size, or null when the form is not one of
 // the list (the op's exec_ function, which dispatches at run time, serves it then).
-template <typename Body, bool Sized, Form... F>
-Handler shaped_handler(const Insn& in, Forms<Sized, F...>) {
+template <typename Body, Form... F>
+Handler shaped_handler(const Insn& in, Forms<F...>) {
   Handler h = nullptr;
-  ((in.form == F ? (void)(h = sized_handler<Body, F, Sized>(in.op_size)) : void()), ...);
+  ((in.form == F ? (void)(h = sized_handler<Body, F>(in.op_size)) : void()), ...);
   return h;
 }
 // Defines an op's two entry points from its body: exec_<name> for any form, and

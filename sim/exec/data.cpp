@@ -28,7 +28,7 @@ struct MovOp {
 
 }  // namespace
 
-P5_SHAPED_OP(Mov, MovOp, TransferForms)
+P5_SHAPED_OP(Mov, MovOp, BinaryForms)
 [[gnu::flatten]] void exec_Movzx(Context& c) { transfer<AnyShape>(c, [](uint32_t v) { return v; }); }
 [[gnu::flatten]] void exec_Movsx(Context& c) {
   transfer<AnyShape>(c, [&](uint32_t v) {

@@ -1,7 +1,5 @@
 #include "exec/executor.h"
 
-#include "exec/context.h"
-
 namespace p5 {
 namespace {
 
@@ -49,54 +47,40 @@ void Executor::enter(Addr entry) {
   cpu_.eip = entry;
 }
 
-void Executor::step(Step& s) {
-  s.insn = nullptr;
-  s.fx.access_count = 0;
-  s.fx.next_eip = 0;
-  s.fx.branch_taken = false;
-  s.fx.rep_continues = false;
-  s.fx.undefined_flags = FlagSet();
-  s.fx.wrote_code = false;
-  s.stop = StopReason::None;
-  s.fault_addr = 0;
-  if (steps_ >= step_limit_) [[unlikely]] {
+const PredecodeCache::Entry* Executor::start_rarely(Step& s, const PredecodeCache::Entry* e) {
+  if (steps_ >= step_limit_) {
     s.stop = StopReason::StepLimit;
-    return;
+    return nullptr;
   }
-  const PredecodeCache::Entry* cached = cache_.cached(cpu_.eip);
-  if (!cached) [[unlikely]] {
+  if (!e) {
     // The sentinel is never decoded, so only a cache miss can be a return to it.
     if (cpu_.eip == kReturnSentinel) {
       s.stop = StopReason::Returned;
-      return;
+      return nullptr;
     }
-    cached = &cache_.decode(cpu_.eip);
+    e = &cache_.decode(cpu_.eip);
   }
-  const Insn& in = cached->insn;
-  s.insn = &in;
-  if (!cached->handler) [[unlikely]] {
-    s.stop = in.op == Op::Invalid ? StopReason::InvalidOpcode : StopReason::Unsupported;
-    return;
+  if (!e->handler) {
+    s.insn = &e->insn;
+    s.stop = e->insn.op == Op::Invalid ? StopReason::InvalidOpcode : StopReason::Unsupported;
+    return nullptr;
   }
-  s.fx.next_eip = in.addr + in.length;
-  Context c{cpu_, mem_, in, s.fx, *this};
-  cached->handler(c);
-  if (!c.ok()) [[unlikely]] {
-    s.stop = c.stop;
-    s.fault_addr = c.fault_addr;
-    if (c.stop == StopReason::Halted) {
-      cpu_.eip = s.fx.next_eip;
-      ++steps_;
-    }
-    return;
+  return e;
+}
+
+void Executor::stopped(Step& s, const Context& c) {
+  s.stop = c.stop;
+  s.fault_addr = c.fault_addr;
+  if (c.stop == StopReason::Halted) {
+    cpu_.eip = s.fx.next_eip;
+    ++steps_;
   }
-  cpu_.eip = s.fx.next_eip;
-  ++steps_;
-  if (!mem_.code_writes().empty()) [[unlikely]] {
-    s.fx.wrote_code = true;
-    for (const auto& w : mem_.code_writes()) cache_.invalidate(w.addr, w.size);
-    mem_.clear_code_writes();
-  }
+}
+
+void Executor::drop_written_code(Step& s) {
+  s.fx.wrote_code = true;
+  for (const auto& w : mem_.code_writes()) cache_.invalidate(w.addr, w.size);
+  mem_.clear_code_writes();
 }
 
 Step Executor::run() {

@@ -2,6 +2,7 @@
 #include <cstdint>
 
 #include "core/machine_config.h"
+#include "exec/context.h"
 #include "exec/cpu_state.h"
 #include "exec/effects.h"
 #include "exec/predecode_cache.h"
@@ -44,7 +45,32 @@ class Executor {
     return s;
   }
   // The same into a step the caller keeps (the pipeline holds one back without a copy).
-  void step(Step& s);
+  // Inline: it is the simulator's innermost loop; what is rare is out of line.
+  void step(Step& s) {
+    s.insn = nullptr;
+    s.fx.access_count = 0;
+    s.fx.next_eip = 0;
+    s.fx.branch_taken = false;
+    s.fx.rep_continues = false;
+    s.fx.undefined_flags = FlagSet();
+    s.fx.wrote_code = false;
+    s.stop = StopReason::None;
+    s.fault_addr = 0;
+    const PredecodeCache::Entry* e = cache_.cached(cpu_.eip);
+    if (steps_ >= step_limit_ || !e || !e->handler) [[unlikely]] {
+      e = start_rarely(s, e);
+      if (!e) return;
+    }
+    const Insn& in = e->insn;
+    s.insn = &in;
+    s.fx.next_eip = in.addr + in.length;
+    Context c{cpu_, mem_, in, s.fx, *this};
+    e->handler(c);
+    if (!c.ok()) [[unlikely]] return stopped(s, c);
+    cpu_.eip = s.fx.next_eip;
+    ++steps_;
+    if (!mem_.code_writes().empty()) [[unlikely]] drop_written_code(s);
+  }
   // Steps until a stop; returns the last step.
   Step run();
 
@@ -52,6 +78,14 @@ class Executor {
   uint64_t decode_count() const { return cache_.decode_count(); }
 
  private:
+  // The instruction to run when the cached one (e, maybe null) is not: a decode, or null
+  // with s stopped (step limit, return to the sentinel, an instruction p5sim cannot run).
+  const PredecodeCache::Entry* start_rarely(Step& s, const PredecodeCache::Entry* e);
+  // After a handler stopped (fault, divide error, HLT).
+  void stopped(Step& s, const Context& c);
+  // After a write into a page holding decoded code.
+  void drop_written_code(Step& s);
+
   Memory& mem_;
   MachineConfig config_;
   CpuState cpu_;

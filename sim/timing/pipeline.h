@@ -35,10 +35,24 @@ class Pipeline {
   // as the U candidate, so it may not be overwritten (it is not copied).
   Step& next_step() { return held_.step == &steps_[0] ? steps_[1] : steps_[0]; }
   // Takes the step filled through next_step(). Inline: called once per executed
-  // instruction, and most calls only hold the step or replay a remembered slot.
+  // instruction, and in a loop's steady state most steps only follow the trace.
   void feed(const Step& s, uint32_t iteration) {
     if (in_trace_ && feed_trace(s, iteration)) [[likely]]
       return;
+    feed_slot(s, iteration);
+  }
+  // Issues the held step, if any.
+  void finish();
+
+  // Clocks so far: the end of the last issued slot plus any branch penalty pending.
+  const Cycle& now() const { return now_; }
+  uint64_t slots() const { return slots_; }
+  const MemoryHierarchy& memory() const { return memory_; }
+
+ private:
+  // feed off the trace: holds the step, or issues the held one (alone or paired with it).
+  // Out of line, so that the trace's path stays small where the caller's loop inlines it.
+  [[gnu::noinline]] void feed_slot(const Step& s, uint32_t iteration) {
     if (!held_.active) {
       hold(held_, s, iteration, false);
       return;
@@ -70,15 +84,6 @@ class Pipeline {
       hold(held_, s, iteration, e.v_start_known);
     }
   }
-  // Issues the held step, if any.
-  void finish();
-
-  // Clocks so far: the end of the last issued slot plus any branch penalty pending.
-  const Cycle& now() const { return now_; }
-  uint64_t slots() const { return slots_; }
-  const MemoryHierarchy& memory() const { return memory_; }
-
- private:
   // What the pipeline keeps of a step: the U candidate waiting for its successor, or
   // the V member of the slot being issued.
   struct Held {

@@ -15,14 +15,6 @@ void CacheTags::make_mru(size_t way) {
   mru_[way / ways_per_set_] = static_cast<uint32_t>(way % ways_per_set_);
 }
 
-int CacheTags::find(Addr a) const {
-  const Addr line = line_of(a);
-  const size_t first = static_cast<size_t>(set_of(a)) * ways_per_set_;
-  for (size_t w = first; w < first + ways_per_set_; ++w)
-    if (ways_[w].valid && ways_[w].line == line) return static_cast<int>(w);
-  return -1;
-}
-
 bool CacheTags::access_other_way(Addr a, bool write) {
   const int w = find(a);
   if (w < 0) return false;

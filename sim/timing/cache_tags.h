@@ -50,7 +50,13 @@ class CacheTags {
     bool dirty = false;
     uint64_t used = 0;  // last use, for LRU
   };
-  int find(Addr a) const;  // index into ways_, -1 when absent
+  int find(Addr a) const {  // index into ways_, -1 when absent
+    const Addr line = line_of(a);
+    const size_t first = static_cast<size_t>(set_of(a)) * ways_per_set_;
+    for (size_t w = first; w < first + ways_per_set_; ++w)
+      if (ways_[w].valid && ways_[w].line == line) return static_cast<int>(w);
+    return -1;
+  }
   size_t mru_way(Addr a) const {  // index into ways_ of the set's most recently used
     const uint32_t set = set_of(a);
     return static_cast<size_t>(set) * ways_per_set_ + mru_[set];

@@ -1,6 +1,8 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <cstring>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -66,8 +68,10 @@ class MemoryHierarchy {
   struct WriteQueue {
     std::array<uint32_t, MachineConfig::write_buffers> buffers{};
     uint32_t bus = 0;
-    bool operator==(const WriteQueue&) const = default;
+    // Bytewise: no padding, so equal queues are equal bytes.
+    bool operator==(const WriteQueue& o) const { return std::memcmp(this, &o, sizeof o) == 0; }
   };
+  static_assert(std::has_unique_object_representations_v<WriteQueue>);
   WriteQueue write_queue(Cycle from) const {
     static_assert(MachineConfig::write_buffers == 2, "the queue's order is one comparison");
     WriteQueue q{{clocks_after(from, buffer_free_at_[0]), clocks_after(from, buffer_free_at_[1])},

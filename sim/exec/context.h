@@ -133,15 +133,18 @@ struct RegOperand {
     else c.cpu.set(r, v);
   }
 };
+// A memory operand of Size bytes (0: not known), so that the access is of a fixed size.
+template <unsigned Size = 0>
 struct MemOperand {
   static constexpr bool kCanFault = true;
+  static unsigned size(const Operand& o) { return Size ? Size : o.size; }
   static uint32_t read(Context& c, int i) {
     const Operand& o = c.in.operand(i);
-    return static_cast<uint32_t>(c.load(c.effective_address(o.mem), o.size));
+    return static_cast<uint32_t>(c.load(c.effective_address(o.mem), size(o)));
   }
   static void write(Context& c, int i, uint32_t v) {
     const Operand& o = c.in.operand(i);
-    c.store(c.effective_address(o.mem), o.size, v & size_mask(o.size));
+    c.store(c.effective_address(o.mem), size(o), v & size_mask(size(o)));
   }
 };
 struct ImmOperand {
@@ -160,7 +163,7 @@ struct AnyOperand {
 inline uint32_t Context::read(int i) {
   switch (in.operand(i).kind) {
     case OperandKind::Reg: [[likely]] return RegOperand<>::read(*this, i);
-    case OperandKind::Mem: return MemOperand::read(*this, i);
+    case OperandKind::Mem: return MemOperand<>::read(*this, i);
     default: return ImmOperand::read(*this, i);
   }
 }
@@ -168,7 +171,7 @@ inline void Context::write(int i, uint32_t v) {
   if (!ok()) return;
   switch (in.operand(i).kind) {
     case OperandKind::Reg: RegOperand<>::write(*this, i, v); break;
-    case OperandKind::Mem: MemOperand::write(*this, i, v); break;
+    case OperandKind::Mem: MemOperand<>::write(*this, i, v); break;
     default: break;
   }
 }
@@ -190,20 +193,21 @@ struct Shape {
 };
 
 // Calls body with the accessors of form F: (dst, src) for two operands, (target) for one;
-// the registers' accessors know their size when Size does (0: not known).
+// the register and memory accessors know their size when Size does (0: not known).
 template <Form F>
 inline constexpr bool kListedForm = F == Form::RR || F == Form::RM || F == Form::RI ||
                                     F == Form::MR || F == Form::MI || F == Form::R || F == Form::M;
 template <Form F, unsigned Size, typename Body>
 void with_kinds(Body&& body) {
   using Reg = RegOperand<Size>;
+  using Mem = MemOperand<Size>;
   if constexpr (F == Form::RR) return body(Reg{}, Reg{});
-  else if constexpr (F == Form::RM) return body(Reg{}, MemOperand{});
+  else if constexpr (F == Form::RM) return body(Reg{}, Mem{});
   else if constexpr (F == Form::RI) return body(Reg{}, ImmOperand{});
-  else if constexpr (F == Form::MR) return body(MemOperand{}, Reg{});
-  else if constexpr (F == Form::MI) return body(MemOperand{}, ImmOperand{});
+  else if constexpr (F == Form::MR) return body(Mem{}, Reg{});
+  else if constexpr (F == Form::MI) return body(Mem{}, ImmOperand{});
   else if constexpr (F == Form::R) return body(Reg{});
-  else if constexpr (F == Form::M) return body(MemOperand{});
+  else if constexpr (F == Form::M) return body(Mem{});
   else static_assert(kListedForm<F>, "a form with_operand_kind(s) lists");
 }
 
@@ -267,9 +271,14 @@ Handler sized_handler(unsigned size) {
   }
 }
 // Body::run's instantiation for in's form and size, or null when the form is not one of
-// the list (the op's exec_ function, which dispatches at run time, serves it then).
+// the list or an operand is of another size (the op's exec_ function, which dispatches at
+// run time, serves it then).
 template <typename Body, Form... F>
 Handler shaped_handler(const Insn& in, Forms<F...>) {
+  for (int i = 0; i < in.operand_count; ++i) {
+    const Operand& o = in.operand(i);
+    if (o.kind != OperandKind::Imm && o.size != in.op_size) return nullptr;
+  }
   Handler h = nullptr;
   ((in.form == F ? (void)(h = sized_handler<Body, F>(in.op_size)) : void()), ...);
   return h;

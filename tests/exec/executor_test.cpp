@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
+#include "exec/context.h"
+
 #include "support/nasm_snippet.h"
 
 namespace p5 {
@@ -128,6 +132,26 @@ TEST(Executor, RdtscReadsTheClockSource) {
   run_snippet(t);
   EXPECT_EQ(t.executor->cpu().reg(Gpr::Eax), 5u);
   EXPECT_EQ(t.executor->cpu().reg(Gpr::Edx), 1u);
+}
+
+// The common ALU and MOV instructions run a body compiled for their operand form and
+// size, chosen when they are decoded (context.h, shaped_ops.def); other ops run the body
+// that reads the form at run time. The random differential tests check what they compute.
+TEST(Executor, CommonFormsRunABodyOfTheirOwnShape) {
+  auto l = load_snippet(
+      "start: add eax, ebx\n add ax, bx\n add al, bl\n add eax, [ebx]\n add [ebx], eax\n"
+      " add eax, 5\n add dword [ebx], 5\n mov eax, ebx\n inc ecx\n inc byte [ebx]\n"
+      " shl eax, 1\n ret");
+  std::set<Handler> shaped;
+  Addr at = l.program->origin();
+  for (int i = 0; i < 10; ++i) {
+    const Insn& in = l.executor->insn_at(at);
+    const Handler h = handler_for(in);
+    EXPECT_NE(h, in.op == Op::Mov ? &exec_Mov : in.op == Op::Inc ? &exec_Inc : &exec_Add) << in.text;
+    EXPECT_TRUE(shaped.insert(h).second) << in.text << " shares a body with another shape";
+    at += in.length;
+  }
+  EXPECT_EQ(handler_for(l.executor->insn_at(at)), &exec_Shl);
 }
 
 }  // namespace

@@ -1,5 +1,8 @@
 // Control transfer: JMP/Jcc/CALL/RET, LOOP/LOOPcc, JECXZ. Effects::next_eip starts as the
 // fall-through address; a taken branch replaces it.
+#include <array>
+#include <utility>
+
 #include "exec/arith_flags.h"
 
 namespace p5 {
@@ -26,6 +29,25 @@ void exec_Jmp(Context& c) {
 
 void exec_Jcc(Context& c) {
   if (cond_holds(c.in.cond, c.cpu.eflags)) c.jump(c.in.branch_target);
+}
+
+namespace {
+
+// A loop ends in a Jcc: a body per condition tests its flags without a dispatch.
+template <Cond C>
+void jcc(Context& c) {
+  if (cond_holds(C, c.cpu.eflags)) c.jump(c.in.branch_target);
+}
+template <size_t... C>
+constexpr std::array<Handler, sizeof...(C)> jcc_bodies(std::index_sequence<C...>) {
+  return {&jcc<static_cast<Cond>(C)>...};
+}
+constexpr auto kJccBodies = jcc_bodies(std::make_index_sequence<static_cast<size_t>(Cond::None)>());
+
+}  // namespace
+
+Handler shaped_Jcc(const Insn& in) {
+  return in.cond < Cond::None ? kJccBodies[static_cast<size_t>(in.cond)] : nullptr;
 }
 
 void exec_Call(Context& c) {

@@ -48,6 +48,8 @@ void Executor::enter(Addr entry) {
 }
 
 const PredecodeCache::Entry* Executor::start_rarely(Step& s, const PredecodeCache::Entry* e) {
+  s.insn = nullptr;
+  s.fx.next_eip = 0;
   if (steps_ >= step_limit_) {
     s.stop = StopReason::StepLimit;
     return nullptr;

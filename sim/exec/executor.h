@@ -47,9 +47,7 @@ class Executor {
   // The same into a step the caller keeps (the pipeline holds one back without a copy).
   // Inline: it is the simulator's innermost loop; what is rare is out of line.
   void step(Step& s) {
-    s.insn = nullptr;
     s.fx.access_count = 0;
-    s.fx.next_eip = 0;
     s.fx.branch_taken = false;
     s.fx.rep_continues = false;
     s.fx.undefined_flags = FlagSet();
@@ -79,7 +77,8 @@ class Executor {
 
  private:
   // The instruction to run when the cached one (e, maybe null) is not: a decode, or null
-  // with s stopped (step limit, return to the sentinel, an instruction p5sim cannot run).
+  // with s stopped (step limit, return to the sentinel, an instruction p5sim cannot run)
+  // and its instruction (null unless one was decoded) and next EIP (0) set.
   const PredecodeCache::Entry* start_rarely(Step& s, const PredecodeCache::Entry* e);
   // After a handler stopped (fault, divide error, HLT).
   void stopped(Step& s, const Context& c);

@@ -154,5 +154,17 @@ TEST(Executor, CommonFormsRunABodyOfTheirOwnShape) {
   EXPECT_EQ(handler_for(l.executor->insn_at(at)), &exec_Shl);
 }
 
+TEST(Executor, EachJccConditionRunsABodyOfItsOwn) {
+  auto l = load_snippet("start: jz x\n jnz x\n jc x\n jl x\n jg x\nx: ret");
+  std::set<Handler> bodies;
+  Addr at = l.program->origin();
+  for (int i = 0; i < 5; ++i) {
+    const Insn& in = l.executor->insn_at(at);
+    EXPECT_NE(handler_for(in), &exec_Jcc) << in.text;
+    EXPECT_TRUE(bodies.insert(handler_for(in)).second) << in.text;
+    at += in.length;
+  }
+}
+
 }  // namespace
 }  // namespace p5

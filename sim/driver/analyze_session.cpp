@@ -17,6 +17,7 @@ std::variant<std::unique_ptr<AnalyzeSession>, Diag> AnalyzeSession::create(const
   a->code_ = static_code(a->session_->program(), Decoder());
   a->loop_branch_ = last_backward_branch(a->code_);
   a->pipeline_ = std::make_unique<Pipeline>(o.run.machine);
+  a->pipeline_->set_replay_slots(o.replay_slots);
   a->analysis_ = std::make_unique<Analysis>(
       a->code_.insns, Analysis::Options{o.iterations, a->warmup(), o.timeline_iterations});
   a->pipeline_->set_listener(a->analysis_.get());

@@ -15,6 +15,9 @@ struct AnalyzeOptions {
   uint32_t iterations = 100;
   std::optional<uint32_t> warmup;  // default min(10, iterations / 4)
   uint32_t timeline_iterations = 16;
+  // False: every slot is computed from the rules, none replayed from a memo (slower; the
+  // check that replaying is a shortcut and not a model).
+  bool replay_slots = true;
 };
 
 // `p5sim analyze`: runs the code through executor and pipeline. Code with a backward

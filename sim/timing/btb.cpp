@@ -9,7 +9,8 @@ Btb::Btb(const MachineConfig& m)
       set_mask_(m.btb_sets - 1u),
       ways_(m.btb_ways),
       entries_(static_cast<size_t>(m.btb_sets) * m.btb_ways),
-      live_(m.btb_sets) {}
+      live_(m.btb_sets),
+      set_versions_(m.btb_sets) {}
 
 Btb::Entry* Btb::find(Addr key) { return const_cast<Entry*>(std::as_const(*this).find(key)); }
 
@@ -28,14 +29,14 @@ void Btb::update(Addr key, bool taken, Addr target) {
       e = &set[lfsr_ % ways_];
     }
     *e = {key >> set_bits_, target, 3};
-    ++version_;
+    changed(key);
     return;
   }
   if (taken) {
     if (e->state == 3 && e->target == target) return;  // saturated: nothing changes
     if (e->state < 3) ++e->state;
     e->target = target;
-    ++version_;
+    changed(key);
   } else {
     decrement(key, *e);
   }
@@ -48,7 +49,7 @@ void Btb::weaken(Addr key) {
 // Reaching 0 drops the entry: state 0 doubles as "no entry" (8.3).
 void Btb::decrement(Addr key, Entry& e) {
   if (--e.state == 0) --live_[key & set_mask_];
-  ++version_;
+  changed(key);
 }
 
 }  // namespace p5

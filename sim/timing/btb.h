@@ -36,6 +36,8 @@ class Btb {
   void weaken(Addr key);
   // Changes whenever an entry does: equal versions mean equal predictions for every key.
   uint64_t version() const { return version_; }
+  // The same for the keys of key's set: equal ones mean an equal prediction for key.
+  uint64_t set_version(Addr key) const { return set_versions_[key & set_mask_]; }
 
  private:
   // State 0 is "no entry" (8.3), so an entry is valid exactly when its state is not 0.
@@ -54,6 +56,10 @@ class Btb {
     return nullptr;
   }
   void decrement(Addr key, Entry& e);
+  void changed(Addr key) {
+    ++version_;
+    ++set_versions_[key & set_mask_];
+  }
 
   uint32_t set_bits_;  // sets are a power of two: index = low bits, tag = the rest
   uint32_t set_mask_;
@@ -62,6 +68,7 @@ class Btb {
   std::vector<uint8_t> live_;  // valid entries per set
   uint16_t lfsr_ = 0xACE1;
   uint64_t version_ = 0;
+  std::vector<uint64_t> set_versions_;
 };
 
 }  // namespace p5

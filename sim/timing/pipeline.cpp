@@ -117,6 +117,7 @@ uint16_t Pipeline::resolve_branch(const Held& last, bool in_v, Btb::Prediction p
 
 void Pipeline::compute_slot(const Held& u, const Held* v, PairVerdict verdict, const Insn* next,
                             SlotMemo* memo) {
+  if (!replay_slots_) memo = nullptr;
   if (memo && memo->untold) tell_repeats();
   // Its charge was of the slot as it was: the pair may be another now.
   if (memo) memo->charge.valid = false;
@@ -207,7 +208,7 @@ void Pipeline::compute_slot(const Held& u, const Held* v, PairVerdict verdict, c
   const Held& last = v ? *v : u;
   memo->valid = btb_.version() == btb_before;
   memo->before = before;
-  memo->btb_version = btb_before;
+  memo->btb_version = btb_.set_version(before.prev_u_addr);
   memo->repeats = u.repeats;
   memo->last_taken = last.taken();
   memo->last_next_eip = last.next_eip;

@@ -31,6 +31,8 @@ class Pipeline {
     listener_ = l;
     bulk_from_ = l ? l->bulk_from_iteration() : UINT32_MAX;
   }
+  // Off: no slot is remembered, so every slot is computed from the rules (see SlotMemo).
+  void set_replay_slots(bool on) { replay_slots_ = on; }
   // The step to execute into before the next feed: the pipeline holds the last one back
   // as the U candidate, so it may not be overwritten (it is not copied).
   Step& next_step() { return held_.step == &steps_[0] ? steps_[1] : steps_[0]; }
@@ -153,15 +155,18 @@ class Pipeline {
     SlotRecord stalls;     // of the last charge, the only stalls it holds
   };
   // A slot as it last issued: the same instructions from the same carried state, with the
-  // same branch outcome and an unchanged BTB, issue the same way again. A loop's steady
-  // state is made of such repeats, so the pipeline replays them instead of recomputing.
-  // Slots that change the BTB are not remembered: their replay would skip the change.
+  // same branch outcome and an unchanged prediction, issue the same way again. A loop's
+  // steady state is made of such repeats, so the pipeline replays them instead of
+  // recomputing. A slot looks up the BTB once, at the carried key (prev_u_addr), so the
+  // version of that key's set stands for the prediction: a change elsewhere in the BTB
+  // (another loop branch's state) leaves the memo good. Slots that change the BTB are not
+  // remembered: their replay would skip the change.
   struct SlotMemo {
     bool valid = false;
     bool last_taken = false;  // how the slot's last instruction went
     Addr last_next_eip = 0;
     uint32_t repeats = 1;
-    uint64_t btb_version = 0;
+    uint64_t btb_version = 0;  // of the BTB set of before.prev_u_addr
     CarriedState before;
     uint32_t start_offset = 0;  // of the slot's first clock from the clock before it
     uint32_t advance = 0;       // clocks the slot adds, its stalls included
@@ -213,7 +218,7 @@ class Pipeline {
     if (v && !v->marked) executed_.mark(v->insn->addr);
     const Held& last = v ? *v : u;
     if (memo && memo->valid && memo->before.same_as(state_) &&
-        memo->btb_version == btb_.version() && memo->repeats == u.repeats &&
+        memo->btb_version == btb_.set_version(state_.prev_u_addr) && memo->repeats == u.repeats &&
         memo->last_taken == last.taken() && memo->last_next_eip == last.next_eip) {
       SlotRecord& r = memo->record;
       r.seq = seq_;
@@ -319,7 +324,7 @@ class Pipeline {
     const Held& last = v ? *v : u;
     if (u.iteration < bulk_from_ || !u.marked || (v && !v->marked) || !memo.valid ||
         memo.repeats != u.repeats || memo.last_taken != last.taken() ||
-        memo.last_next_eip != last.next_eip || memo.btb_version != btb_.version() ||
+        memo.last_next_eip != last.next_eip || memo.btb_version != btb_.set_version(state_.prev_u_addr) ||
         !memo.before.same_as(state_))
       return false;
     Cycle end = now_ + memo.advance;  // the memo's clocks hold no memory stalls
@@ -490,6 +495,7 @@ class Pipeline {
   MemoryHierarchy memory_;
   SlotListener* listener_ = nullptr;
   uint32_t bulk_from_ = UINT32_MAX;  // the listener's first bulk iteration
+  bool replay_slots_ = true;
   std::vector<SlotMemo*> untold_memos_;  // those with bulk replays untold
   bool progress_untold_ = false;  // a bulk slot ended at progress_end_, not yet told
   uint32_t progress_iteration_ = 0;

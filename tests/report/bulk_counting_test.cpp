@@ -1,7 +1,9 @@
 // The analysis takes a loop's steady slots in bulk (SlotListener::on_repeats and
-// on_memory_stalls) instead of one by one. That is a shortcut, not a model: every figure
-// must come out as it does when each slot is passed on its own, which keeping every
-// iteration for the timeline forces.
+// on_memory_stalls) instead of one by one, and the pipeline replays remembered slots
+// instead of computing them (Pipeline::SlotMemo, the trace, the memory charge memo).
+// Those are shortcuts, not models: every figure must come out as it does when each slot
+// is passed on its own, which keeping every iteration for the timeline forces, and as it
+// does when every slot is computed from the rules.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -21,12 +23,14 @@ struct Figures {
   MemoryCounters memory;
 };
 
-Figures analyze(const std::string& file, bool perfect_dcache, uint32_t timeline_iterations) {
+Figures analyze(const std::string& file, bool perfect_dcache, uint32_t timeline_iterations,
+                bool replay_slots = true) {
   AnalyzeOptions o;
   o.run.file = file;
   o.run.machine.perfect_dcache = perfect_dcache;
   o.iterations = 120;
   o.timeline_iterations = timeline_iterations;
+  o.replay_slots = replay_slots;
   auto created = AnalyzeSession::create(o);
   auto* session = std::get_if<std::unique_ptr<AnalyzeSession>>(&created);
   if (!session) {
@@ -81,7 +85,7 @@ void expect_same(const Figures& bulk, const Figures& each, const std::string& wh
 
 // Every loop and tutorial file of asm/, with all data in L1 and with the memory system:
 // the loops' steady state is where the bulk path runs, with and without memory stalls.
-TEST(BulkCounting, EveryFigureMatchesSlotBySlotCounting) {
+TEST(BulkCounting, EveryFigureMatchesSlotBySlotCountingAndComputing) {
   int files = 0;
   for (const char* dir : {"/asm", "/asm/rules"}) {
     for (const auto& entry : std::filesystem::directory_iterator(std::string(P5SIM_SOURCE_DIR) + dir)) {
@@ -92,10 +96,21 @@ TEST(BulkCounting, EveryFigureMatchesSlotBySlotCounting) {
         const Figures bulk = analyze(file, perfect, 16);
         const Figures each = analyze(file, perfect, UINT32_MAX);
         expect_same(bulk, each, file + (perfect ? " all in L1" : " with memory"));
+        const Figures computed = analyze(file, perfect, 16, false);
+        expect_same(bulk, computed, file + (perfect ? " all in L1, computed" : " with memory, computed"));
       }
     }
   }
   EXPECT_GT(files, 40);
+}
+
+// A remembered slot's timing depends on the BTB entry at its key, which other slots can
+// change: replaying it must wait for a prediction like the one it was computed with.
+TEST(BulkCounting, ASlotIsReplayedOnlyWithTheBtbPredictionItWasComputedWith) {
+  const std::string file = std::string(P5SIM_SOURCE_DIR) + "/tests/report/shared_btb_key.asm";
+  const Figures replayed = analyze(file, true, 16);
+  expect_same(replayed, analyze(file, true, 16, false), file);
+  EXPECT_GT(replayed.stalls[static_cast<size_t>(StallReason::Misapplied)], 0.0);
 }
 
 }  // namespace

@@ -48,23 +48,14 @@ uint32_t carry_of(const Context& c) { return In == CarryIn::Cf ? carry_in(c) : 0
 
 // Flattened, so that each instantiation's path is inlined into it: one indirect call per
 // step does the work.
-template <CarryIn In, bool Store>
-struct AddOp {
+// The adder: ADD/ADC, or SUB/SBB/CMP when Subtract, with a carry (borrow) of In.
+template <bool Subtract, CarryIn In, bool Store>
+struct AdderOp {
   template <typename S>
   [[gnu::flatten]] static void run(Context& c) {
     const uint32_t carry = carry_of<In>(c);
     binary<S>(c, kArith, Store, [&](uint32_t a, uint32_t b, unsigned size) {
-      return add_with_flags(a, b, carry, size);
-    });
-  }
-};
-template <CarryIn In, bool Store>
-struct SubOp {
-  template <typename S>
-  [[gnu::flatten]] static void run(Context& c) {
-    const uint32_t borrow = carry_of<In>(c);
-    binary<S>(c, kArith, Store, [&](uint32_t a, uint32_t b, unsigned size) {
-      return sub_with_flags(a, b, borrow, size);
+      return Subtract ? sub_with_flags(a, b, carry, size) : add_with_flags(a, b, carry, size);
     });
   }
 };
@@ -104,11 +95,11 @@ struct NotOp {
   }
 };
 
-using AddBody = AddOp<CarryIn::None, true>;
-using AdcBody = AddOp<CarryIn::Cf, true>;
-using SubBody = SubOp<CarryIn::None, true>;
-using SbbBody = SubOp<CarryIn::Cf, true>;
-using CmpBody = SubOp<CarryIn::None, false>;
+using AddBody = AdderOp<false, CarryIn::None, true>;
+using AdcBody = AdderOp<false, CarryIn::Cf, true>;
+using SubBody = AdderOp<true, CarryIn::None, true>;
+using SbbBody = AdderOp<true, CarryIn::Cf, true>;
+using CmpBody = AdderOp<true, CarryIn::None, false>;
 using AndBody = LogicOp<std::bit_and<uint32_t>, true>;
 using OrBody = LogicOp<std::bit_or<uint32_t>, true>;
 using XorBody = LogicOp<std::bit_xor<uint32_t>, true>;

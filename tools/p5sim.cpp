@@ -67,11 +67,6 @@ bool parse_run_inputs(p5::RunOptions& options, const std::vector<std::string>& r
   return true;
 }
 
-int exit_code_for(p5::StopReason stop) {
-  const bool bad_input = stop == p5::StopReason::Unsupported || stop == p5::StopReason::InvalidOpcode;
-  return bad_input ? kExitInput : kExitAborted;
-}
-
 int run_command(p5::RunOptions options, const std::vector<std::string>& regs,
                 const std::vector<std::string>& mems, bool trace, bool json) {
   if (!parse_run_inputs(options, regs, mems)) return kExitInput;
@@ -88,13 +83,13 @@ int run_command(p5::RunOptions options, const std::vector<std::string>& regs,
   std::optional<p5::Diag> error;
   if (p5::is_abort(last.stop)) error = session.abort_diag(last);
   if (json) {
-    std::cout << p5::run_json(ex.cpu(), ex.steps(), last, error).dump(2) << "\n";
+    std::cout << p5::json_text(p5::run_json(ex.cpu(), ex.steps(), last, error));
   } else {
     fmt::print("{}", p5::format_run_text(ex.cpu(), ex.steps(), last));
   }
   if (error) {
     fmt::print(stderr, "{}", error->format());
-    return exit_code_for(last.stop);
+    return p5::diag_exit_code(error->kind);
   }
   return kExitOk;
 }
@@ -122,7 +117,7 @@ AnalyzeRun analyze_once(const p5::AnalyzeOptions& o) {
   p5::Step last = r.session->run();
   if (p5::is_abort(last.stop)) {
     r.error = r.session->session().abort_diag(last);
-    r.code = exit_code_for(last.stop);
+    r.code = p5::diag_exit_code(r.error->kind);
   }
   return r;
 }
@@ -176,8 +171,8 @@ int analyze_command(p5::AnalyzeOptions options, const std::vector<std::string>& 
                                            true);
     doc["memory"] = p5::memory_json(base.session->pipeline().memory().counters());
     if (f.bottlenecks) doc["bottlenecks"] = bottlenecks;
-    if (base.error) doc["error"] = {{"message", base.error->message}, {"line", base.error->line}};
-    std::cout << doc.dump(2) << "\n";
+    if (base.error) doc["error"] = p5::error_json(*base.error);
+    std::cout << p5::json_text(doc);
   } else {
     fmt::print("{} ({} mode)\n\n{}\n{}", options.run.file, base.session->is_loop() ? "loop" : "block",
                p5::summary_text(a), p5::instruction_info_text(a));

@@ -106,7 +106,7 @@ Outcome render_loop(const std::string& loop, const Inputs& in) {
   auto rendered = session.render();
   if (auto* d = std::get_if<Diag>(&rendered)) {
     fmt::print(stderr, "{}", d->format());
-    out.code = kExitAborted;
+    out.code = diag_exit_code(d->kind);
     return out;
   }
   out.result = std::get<RenderSession::Result>(rendered);
@@ -287,7 +287,7 @@ int render_command(const RenderFlags& f) {
     }
     if (table) doc["workloads"] = loops;
     else if (!loops.empty()) doc["workload"] = loops[0];
-    std::cout << doc.dump(2) << "\n";
+    std::cout << json_text(doc);
   } else if (table) {
     print_table(outs, in.options);
   } else if (!outs.empty() && !outs[0].frame.empty()) {

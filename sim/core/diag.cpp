@@ -2,6 +2,34 @@
 
 namespace p5 {
 
+std::string_view diag_kind_name(DiagKind k) {
+  switch (k) {
+    case DiagKind::Usage: return "usage";
+    case DiagKind::Input: return "input";
+    case DiagKind::Assembly: return "assembly";
+    case DiagKind::UnsupportedInstruction: return "unsupported_instruction";
+    case DiagKind::InvalidOpcode: return "invalid_opcode";
+    case DiagKind::MemoryFault: return "memory_fault";
+    case DiagKind::FetchFault: return "fetch_fault";
+    case DiagKind::StackFault: return "stack_fault";
+    case DiagKind::DivideError: return "divide_error";
+    case DiagKind::StepLimit: return "step_limit";
+    case DiagKind::Halted: return "hlt";
+  }
+  return "?";
+}
+
+int diag_exit_code(DiagKind k) {
+  switch (k) {
+    case DiagKind::Usage:
+    case DiagKind::Input:
+    case DiagKind::Assembly:
+    case DiagKind::UnsupportedInstruction:
+    case DiagKind::InvalidOpcode: return 2;
+    default: return 3;
+  }
+}
+
 std::string Diag::format() const {
   std::string out;
   if (!file.empty()) {

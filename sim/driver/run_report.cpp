@@ -1,5 +1,7 @@
 #include "driver/run_report.h"
 
+#include "report/json_report.h"
+
 #include <fmt/format.h>
 
 namespace p5 {
@@ -59,12 +61,10 @@ nlohmann::json run_json(const CpuState& cpu, uint64_t steps, const Step& last,
   for (auto [bit, name] : kFlagNames) flags[name] = (cpu.eflags & bit) ? 1 : 0;
   nlohmann::json exit = {{"reason", stop_reason_name(last.stop)}};
   if (last.insn) exit["address"] = last.insn->addr;
-  if (error) {
-    exit["message"] = error->message;
-    exit["line"] = error->line;
-  }
-  return {{"registers", regs}, {"eflags", cpu.eflags}, {"flags", flags},
-          {"instructions", steps}, {"exit", exit}};
+  nlohmann::json doc = {{"registers", regs}, {"eflags", cpu.eflags}, {"flags", flags},
+                        {"instructions", steps}, {"exit", exit}};
+  if (error) doc["error"] = error_json(*error);
+  return doc;
 }
 
 }  // namespace p5

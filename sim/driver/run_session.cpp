@@ -67,10 +67,22 @@ Step RunSession::run(const std::function<void(const Step&)>& on_step) {
   }
 }
 
+DiagKind diag_kind_of(StopReason stop) {
+  switch (stop) {
+    case StopReason::StepLimit: return DiagKind::StepLimit;
+    case StopReason::MemoryFault: return DiagKind::MemoryFault;
+    case StopReason::DivideError: return DiagKind::DivideError;
+    case StopReason::Unsupported: return DiagKind::UnsupportedInstruction;
+    case StopReason::InvalidOpcode: return DiagKind::InvalidOpcode;
+    case StopReason::Halted: return DiagKind::Halted;
+    default: return DiagKind::Input;
+  }
+}
+
 Diag RunSession::abort_diag(const Step& last) const {
   const Insn* in = last.insn;
   const Addr at = in ? in->addr : executor_->cpu().eip;
-  Diag d{program_.source_path(), program_.line_at(at), "", {}};
+  Diag d{program_.source_path(), program_.line_at(at), "", {}, diag_kind_of(last.stop), at};
   switch (last.stop) {
     case StopReason::StepLimit:
       d.message = fmt::format("step limit of {} reached (a runaway loop?); raise it with "

@@ -48,6 +48,9 @@ class RunSession {
   Addr entry_ = 0;
 };
 
+// The kind of error a stopped run is (the exit code follows from it).
+DiagKind diag_kind_of(StopReason stop);
+
 // Parses a register name for --reg: the 32-bit GPR names, case-insensitive.
 std::optional<Gpr> parse_gpr(std::string name);
 

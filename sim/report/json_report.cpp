@@ -4,6 +4,20 @@
 
 namespace p5 {
 
+nlohmann::json error_json(const Diag& d) {
+  nlohmann::json e = {{"kind", diag_kind_name(d.kind)},
+                      {"message", d.message},
+                      {"file", d.file.empty() ? nlohmann::json() : nlohmann::json(d.file)},
+                      {"line", d.line > 0 ? nlohmann::json(d.line) : nlohmann::json()},
+                      {"address", d.address ? nlohmann::json(*d.address) : nlohmann::json()},
+                      {"notes", d.notes}};
+  return e;
+}
+
+std::string json_text(const nlohmann::json& doc) {
+  return doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
 nlohmann::json machine_json(const MachineConfig& m) {
   return {{"name", m.name},
           {"cpuid_signature", m.cpuid_signature},

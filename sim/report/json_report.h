@@ -1,6 +1,7 @@
 #pragma once
 #include <nlohmann/json.hpp>
 
+#include "core/diag.h"
 #include "core/machine_config.h"
 #include "report/analysis.h"
 #include "timing/memory_counters.h"
@@ -8,6 +9,14 @@
 namespace p5 {
 
 inline constexpr int kJsonSchemaVersion = 1;
+
+// The `error` object every subcommand's JSON carries when it failed: kind, message, file,
+// line, address (null when unknown) and notes.
+nlohmann::json error_json(const Diag& d);
+
+// A document as printed on stdout: indented, with bytes that are not UTF-8 (a Latin-1 file
+// name, say) replaced rather than aborting the dump.
+std::string json_text(const nlohmann::json& doc);
 
 // Every MachineConfig field, so that a report says which machine produced it.
 nlohmann::json machine_json(const MachineConfig& m);

@@ -46,9 +46,12 @@ gtest_discover_tests(p5_diff_tests PROPERTIES LABELS diff)
 # Listed when ctest runs, so that a loop added to asm/ after the build is tested too.
 gtest_discover_tests(p5_render_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS render)
 
-# The CLI end to end: exit codes and error messages.
-add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh
-         $<TARGET_FILE:p5sim> ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+# The CLI end to end: exit codes and error messages, one test per tests/cli/*_test.sh.
+file(GLOB P5SIM_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.sh)
+foreach(script ${P5SIM_CLI_TESTS})
+  get_filename_component(script_name ${script} NAME_WE)
+  add_test(NAME ${script_name} COMMAND ${script} $<TARGET_FILE:p5sim> ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+endforeach()
 
 # Golden files of the analyze text views.
 add_test(NAME golden_views COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden_test.sh

@@ -2,43 +2,11 @@
 # End-to-end checks of the p5sim command line: results, error messages and exit codes
 # (0 success, 1 a check failed or pixels differ, 2 usage or input error, 3 simulation
 # aborted).
-set -u
-p5sim="$1"
-dir="$2"
-passed=0
-failed=0
-asm="$dir/../../asm"
-out=$(mktemp)
-err=$(mktemp)
-scratch=$(mktemp -d)
-trap 'rm -rf "$out" "$err" "$scratch"' EXIT
+source "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh" "$@"
 # A loop with a deliberate error, which the pixel check must catch: u drifts by 1/256.
 cp "$asm/span_contract.inc" "$scratch/"
 sed 's/^\(        add     ecx, esi .*\)$/\1\n        inc     ecx/' "$asm/tmap_6tick.asm" >"$scratch/tmap_6tick_broken.asm"
 grep -q 'inc     ecx' "$scratch/tmap_6tick_broken.asm" || { echo "FAIL: could not derive the broken loop"; exit 1; }
-
-# expect NAME CODE PATTERN-IN-STDOUT PATTERN-IN-STDERR -- ARGS...
-expect() {
-  local name="$1" code="$2" want_out="$3" want_err="$4"
-  shift 5
-  "$p5sim" "$@" >"$out" 2>"$err"
-  local rc=$?
-  local ok=1
-  [ "$rc" -eq "$code" ] || { echo "FAIL $name: exit $rc, expected $code"; ok=0; }
-  if [ -n "$want_out" ] && ! grep -qE -- "$want_out" "$out"; then
-    echo "FAIL $name: stdout lacks /$want_out/"; ok=0
-  fi
-  if [ -n "$want_err" ] && ! grep -qE -- "$want_err" "$err"; then
-    echo "FAIL $name: stderr lacks /$want_err/"; ok=0
-  fi
-  if [ $ok -eq 1 ]; then
-    passed=$((passed + 1))
-  else
-    failed=$((failed + 1))
-    head -20 "$out" | sed 's/^/  stdout: /'
-    head -20 "$err" | sed 's/^/  stderr: /'
-  fi
-}
 
 expect reg_sets_initial_value 0 '"eax": 42' '' -- run "$dir/add.asm" --reg ebx=41 --json
 expect json_has_exit_reason 0 '"reason": "returned"' '' -- run "$dir/add.asm" --json
@@ -126,19 +94,6 @@ frame_accesses() {
   "$p5sim" run "$1" --entry span --mem 0x620000="$scratch/vars.bin" --trace |
     grep -oE '\[[rw] 0060[0-9a-f]{4}:[0-9]' | tr '[:' '  '
 }
-# check NAME COMMAND...: the command's exit status is the verdict, its output the reason.
-check() {
-  local name="$1"
-  shift
-  if "$@" >"$out" 2>&1; then
-    passed=$((passed + 1))
-  else
-    failed=$((failed + 1))
-    echo "FAIL $name"
-    head -20 "$out" | sed 's/^/  /'
-  fi
-}
-fails() { ! "$@"; }
 
 # Section 19: no pixel is written into a 32-byte line that the loop has not read first.
 reads_each_line_before_writing_it() {
@@ -238,5 +193,4 @@ expect render_memory_heatmap 0 'memory heatmap .*: blue = 0 up to yellow = [1-9]
 expect list_names_everything 0 'quad90 +full-screen quad' '' -- list
 expect list_names_loops 0 'tmap_6tick' '' -- list
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish

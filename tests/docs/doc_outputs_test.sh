@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
-# The outputs embedded in a document (docs/pairing.md, docs/json.md): every block after a
-# comment `<!-- output: ARGS -->` must be what `p5sim ARGS` prints, run from the source
-# tree. P5SIM_UPDATE_DOCS=1 rewrites the blocks in place (review the diff).
+# The outputs embedded in a document (README.md, docs/*.md): every block after a comment
+# `<!-- output: ARGS -->` must be what `p5sim ARGS` prints (stdout and stderr), run from
+# the source tree. A block after `<!-- excerpt: ARGS -->` shows part of it: its lines must
+# be output lines in the same order, a line `...` standing for any number of lines, and a
+# first line `$ build/p5sim ARGS` showing the command. P5SIM_UPDATE_DOCS=1 rewrites the
+# `output` blocks in place (review the diff); excerpts are edited by hand.
 # Usage: doc_outputs_test.sh P5SIM SOURCE_DIR DOC (DOC relative to SOURCE_DIR)
 set -u
 p5sim="$1"
@@ -9,6 +12,33 @@ root="$2"
 doc="$3"
 cd "$root" || exit 2
 mapfile -t lines <"$doc"
+
+# excerpt_mismatch ARGS OUTPUT BLOCK-LINES...: succeeds when the block is an excerpt of
+# the output; otherwise prints the first block line that is not where it should be.
+excerpt_mismatch() {
+  local args="$1" output="$2"
+  shift 2
+  local shown=("$@") real
+  mapfile -t real <<<"$output"
+  if [ "${#shown[@]}" -gt 0 ] && [[ "${shown[0]}" == '$ '* ]]; then
+    [ "${shown[0]}" = "\$ build/p5sim $args" ] || { echo "command line '${shown[0]}' is not 'build/p5sim $args'"; return 1; }
+    shown=("${shown[@]:1}")
+  fi
+  local at=0 gap=0 want
+  for want in "${shown[@]}"; do
+    if [ "$want" = "..." ]; then gap=1; continue; fi
+    while [ "$at" -lt "${#real[@]}" ] && [ "${real[$at]}" != "$want" ] && [ "$gap" = 1 ]; do
+      at=$((at + 1))
+    done
+    if [ "$at" -ge "${#real[@]}" ] || [ "${real[$at]}" != "$want" ]; then
+      echo "line '$want' is not in the output where the excerpt shows it"
+      return 1
+    fi
+    at=$((at + 1))
+    gap=0
+  done
+  [ "$gap" = 1 ] || [ "$at" -eq "${#real[@]}" ] || { echo "the output goes on after the excerpt's last line (end it with ...)"; return 1; }
+}
 fence='```'
 diffs=$(mktemp)
 out_lines=()
@@ -20,8 +50,9 @@ while [ "$i" -lt "$n" ]; do
   line="${lines[$i]}"
   out_lines+=("$line")
   i=$((i + 1))
-  [[ "$line" =~ ^\<!--\ output:\ (.*)\ --\>$ ]] || continue
-  args="${BASH_REMATCH[1]}"
+  [[ "$line" =~ ^\<!--\ (output|excerpt):\ (.*)\ --\>$ ]] || continue
+  kind="${BASH_REMATCH[1]}"
+  args="${BASH_REMATCH[2]}"
   if [ "$i" -ge "$n" ] || [ "${lines[$i]}" != "$fence" ]; then
     echo "FAIL $doc:$i: no $fence block after '$line'"
     failed=$((failed + 1))
@@ -36,6 +67,16 @@ while [ "$i" -lt "$n" ]; do
   done
   # shellcheck disable=SC2086  # ARGS are words, as written in the doc
   actual=$("$p5sim" $args 2>&1)
+  if [ "$kind" = excerpt ]; then
+    out_lines+=("${block[@]}")
+    if why=$(excerpt_mismatch "$args" "$actual" "${block[@]}"); then
+      passed=$((passed + 1))
+    else
+      failed=$((failed + 1))
+      echo "FAIL excerpt '<!-- excerpt: $args -->' in $doc: $why"
+    fi
+    continue
+  fi
   if [ "${P5SIM_UPDATE_DOCS:-0}" = 1 ]; then
     mapfile -t block <<<"$actual"
     out_lines+=("${block[@]}")

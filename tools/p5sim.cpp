@@ -215,6 +215,7 @@ int list_command() {
 
 int main(int argc, char** argv) {
   CLI::App app{"p5sim: cycle-approximate Intel Pentium (P54C) pipeline simulator"};
+  app.set_version_flag("--version", std::string("p5sim ") + P5SIM_VERSION);
   app.require_subcommand(1);
 
   p5::RunOptions run;

@@ -12,11 +12,13 @@ add_executable(p5_unit_tests
   decode/program_test.cpp
   exec/memory_test.cpp
   exec/executor_test.cpp
+  exec/rep_string_test.cpp
   timing/pairing_test.cpp
   timing/agi_test.cpp
   timing/btb_test.cpp
   timing/pipeline_test.cpp
   timing/memory_test.cpp
+  timing/rep_string_test.cpp
   workloads/rasterizer_test.cpp
   workloads/scene_test.cpp
   workloads/png_io_test.cpp

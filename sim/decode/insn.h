@@ -99,7 +99,7 @@ struct Insn {
   PairClass pair = PairClass::NP;
   CycleClass cycle_class = CycleClass::Simple;
   uint8_t clocks = 1;             // execution clocks alone, L1 hit, aligned
-  uint8_t clocks_per_repeat = 0;  // extra clocks per further REP iteration
+  uint8_t clocks_per_repeat = 0;  // REP string: clocks per iteration, beyond `clocks`
   uint8_t decode_prefixes = 0;    // prefix bytes that cost a P1 decode clock (0Fh included)
   const char* not_pairable_why = nullptr;  // for PU/NP: the rule, as a short phrase
   // Whole-register sets the pipeline consults every clock (timing_class.cpp says why).

@@ -23,6 +23,9 @@ struct Effects {
   // A REP string instruction runs one iteration per step; true while more iterations
   // follow (EIP stays on the instruction).
   bool rep_continues = false;
+  // A string instruction's direction (DF set: ESI and EDI count down), which its accesses
+  // alone do not tell. Set by every string step and read only for one.
+  bool string_down = false;
   Addr next_eip = 0;
   // Flags this step left undefined beyond the instruction's static set (the OF of a
   // multi-bit shift, say).

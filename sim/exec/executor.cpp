@@ -54,6 +54,10 @@ const PredecodeCache::Entry* Executor::start_rarely(Step& s, const PredecodeCach
     s.stop = StopReason::StepLimit;
     return nullptr;
   }
+  if (!e && rep_entry_ && steps_ == rep_step_ && cpu_.eip == rep_entry_->insn.addr) {
+    ++rep_step_;
+    return rep_entry_;
+  }
   if (!e) {
     // The sentinel is never decoded, so only a cache miss can be a return to it.
     if (cpu_.eip == kReturnSentinel) {
@@ -79,10 +83,14 @@ void Executor::stopped(Step& s, const Context& c) {
   }
 }
 
-void Executor::drop_written_code(Step& s) {
+void Executor::drop_written_code(Step& s, const PredecodeCache::Entry& e) {
   s.fx.wrote_code = true;
   for (const auto& w : mem_.code_writes()) cache_.invalidate(w.addr, w.size);
   mem_.clear_code_writes();
+  if (s.fx.rep_continues && cache_.cached(e.insn.addr) != &e) {
+    rep_entry_ = &e;
+    rep_step_ = steps_;
+  }
 }
 
 Step Executor::run() {

@@ -67,7 +67,7 @@ class Executor {
     if (!c.ok()) [[unlikely]] return stopped(s, c);
     cpu_.eip = s.fx.next_eip;
     ++steps_;
-    if (!mem_.code_writes().empty()) [[unlikely]] drop_written_code(s);
+    if (!mem_.code_writes().empty()) [[unlikely]] drop_written_code(s, *e);
   }
   // Steps until a stop; returns the last step.
   Step run();
@@ -82,8 +82,8 @@ class Executor {
   const PredecodeCache::Entry* start_rarely(Step& s, const PredecodeCache::Entry* e);
   // After a handler stopped (fault, divide error, HLT).
   void stopped(Step& s, const Context& c);
-  // After a write into a page holding decoded code.
-  void drop_written_code(Step& s);
+  // After a write into a page holding decoded code by the step of e.
+  void drop_written_code(Step& s, const PredecodeCache::Entry& e);
 
   Memory& mem_;
   MachineConfig config_;
@@ -92,6 +92,11 @@ class Executor {
   uint64_t steps_ = 0;
   uint64_t step_limit_ = kDefaultStepLimit;
   const uint64_t* clock_ = nullptr;
+  // A REP string instruction that wrote over its own bytes runs on from this entry, as the
+  // P5 finishes it from microcode: its next iteration is the step that makes steps_ equal
+  // rep_step_ (dropped entries stay alive).
+  const PredecodeCache::Entry* rep_entry_ = nullptr;
+  uint64_t rep_step_ = 0;
 };
 
 }  // namespace p5

@@ -1,6 +1,7 @@
 // String instructions. With a REP prefix each step runs one iteration and leaves EIP on
 // the instruction until the count (or the REPE/REPNE condition) ends it, so that every
-// iteration's memory accesses reach the timing model.
+// iteration's memory accesses reach the timing model. The executor runs every iteration
+// from the instruction decoded for the first (Executor::step), as the P5's microcode does.
 #include "exec/arith_flags.h"
 
 namespace p5 {
@@ -17,7 +18,10 @@ int32_t stride(const Context& c) {
 void advance(Context& c, Gpr g) { c.set_gpr(g, c.cpu.reg(g) + static_cast<uint32_t>(stride(c))); }
 
 // Returns false when a REP prefix with ECX = 0 means the instruction does nothing.
-bool begin(const Context& c) { return c.in.rep == Rep::None || c.cpu.reg(Gpr::Ecx) != 0; }
+bool begin(Context& c) {
+  c.fx.string_down = c.cpu.flag(eflags::DF);
+  return c.in.rep == Rep::None || c.cpu.reg(Gpr::Ecx) != 0;
+}
 
 // Counts the iteration down and decides whether EIP stays on the instruction.
 void end(Context& c) {

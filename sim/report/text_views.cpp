@@ -168,8 +168,7 @@ std::string timeline_text(const Analysis& a) {
       if (!before_ex(s.reason)) continue;
       for (uint16_t k = 0; k < s.cycles && pos > 0; ++k) row[static_cast<size_t>(--pos)] = stall_info(s.reason).glyph;
     }
-    const uint16_t own = static_cast<uint16_t>(
-        std::max<int>(1, r.insn->clocks + r.insn->clocks_per_repeat * r.repeats));
+    const uint16_t own = std::max<uint16_t>(1, ex_clocks(*r.insn, r.rep));
     for (uint16_t k = 0; k < r.cycles; ++k)
       row[static_cast<size_t>(r.cycle + k)] = k == 0 ? (r.pipe == Pipe::U ? 'U' : 'V') : k < own ? '=' : '~';
     const std::string tag = fmt::format("[{},{}]", r.seq, a.index_of(r.insn->addr));

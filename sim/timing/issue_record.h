@@ -11,6 +11,25 @@ namespace p5 {
 
 enum class Pipe : uint8_t { U, V };
 
+// Which part of a REP string instruction a slot runs. Each iteration is a slot of its own,
+// so that its data accesses reach the memory hierarchy when they happen; the clocks of
+// all of them add up to P5-TIMING 11's REP rule (REP STOS 10+n, REP MOVS 12+n, REP LODS
+// 7+3n, REP SCAS 9+4n, REP CMPS 8+4n): the first iteration pays the base clocks and its
+// own, each further one only its own (microcode: no decode, prefix, AGI or BTB lookup).
+enum class RepPart : uint8_t {
+  None,     // not a REP string instruction
+  Empty,    // ECX = 0: the base clocks, no iteration
+  First,    // the first iteration
+  Further,  // a later iteration
+};
+
+// EX clocks of an instruction, or of the part of a REP it runs.
+inline uint16_t ex_clocks(const Insn& in, RepPart part) {
+  const uint16_t base = part == RepPart::Further ? 0 : in.clocks;
+  const bool iterates = part == RepPart::First || part == RepPart::Further;
+  return static_cast<uint16_t>(base + (iterates ? in.clocks_per_repeat : 0));
+}
+
 struct StallEntry {
   StallReason reason;
   uint16_t cycles;
@@ -37,7 +56,7 @@ struct IssueRecord {
   const Insn* next = nullptr;  // the V candidate that was refused
   std::array<StallEntry, kMaxStalls> stalls;  // the first stall_count are set
   uint8_t stall_count = 0;
-  uint32_t repeats = 1;  // REP string iterations
+  RepPart rep = RepPart::None;
   bool mispredicted = false;
 
   uint32_t stall_cycles() const {
@@ -62,7 +81,7 @@ struct SlotRecord {
   const Insn* next = nullptr;  // the refused V candidate when v is null
   std::array<StallEntry, IssueRecord::kMaxStalls> stalls{};  // the first stall_count are set
   uint8_t stall_count = 0;
-  uint32_t repeats = 1;  // REP string iterations of U
+  RepPart rep = RepPart::None;  // of U
   bool mispredicted = false;  // of the slot's last instruction
   // Data accesses of U and V, and how many of them missed L1.
   uint8_t accesses[2] = {0, 0};
@@ -117,7 +136,7 @@ inline IssueRecord SlotRecord::u_record() const {
   r.next = next;
   r.stalls = stalls;
   r.stall_count = stall_count;
-  r.repeats = repeats;
+  r.rep = rep;
   r.mispredicted = v ? false : mispredicted;
   return r;
 }

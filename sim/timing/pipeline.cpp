@@ -8,10 +8,6 @@ namespace {
 // Clocks of a pair by the cycle classes of its members (4.2; rows U, columns V).
 constexpr uint8_t kPairClocks[3][3] = {{1, 2, 3}, {2, 2, 3}, {3, 4, 5}};
 
-uint16_t clocks_of(const Insn& in, uint32_t repeats) {
-  return static_cast<uint16_t>(in.clocks + (in.clocks_per_repeat ? in.clocks_per_repeat * repeats : 0));
-}
-
 bool conditional(const Insn& in) {
   switch (in.op) {
     case Op::Jcc: case Op::Loop: case Op::Loope: case Op::Loopne: case Op::Jecxz: return true;
@@ -38,7 +34,7 @@ void Pipeline::finish() {
 }
 
 bool Pipeline::record(const TraceSlot& slot) {
-  if (slot.memo->repeats != 1) {
+  if (slot.memo->rep != RepPart::None) {
     recording_.clear();
     return false;
   }
@@ -135,17 +131,21 @@ void Pipeline::compute_slot(const Held& u, const Held* v, PairVerdict verdict, c
   r.v_iteration = v ? v->iteration : u.iteration;
   r.verdict = verdict;
   r.next = next;
-  r.repeats = u.repeats;
+  r.rep = u.rep;
   const CarriedState before = state_;
   const uint64_t btb_before = btb_.version();
+  // A REP's further iterations run from microcode: they neither decode nor fetch, compute
+  // no address in D2 and look nothing up in the BTB, and they leave the carried state to
+  // the instruction after the REP as its first iteration left it.
+  const bool further = u.rep == RepPart::Further;
 
   Cycle start = now_;
   uint16_t agi = 0;
-  if (state_.flush) {
+  if (!further && state_.flush) {
     // AGI is hidden by a flush, which refills D2 anyway.
     r.add_stall(state_.flush_reason, state_.flush, kNoGpr, state_.flush_culprit);
     start += state_.flush;
-  } else if (m_.agi) {
+  } else if (!further && m_.agi) {
     RegSet uses = ui.agi_uses;
     if (vi) uses |= vi->agi_uses;
     const uint8_t agi_gpr = (uses & state_.prev_writes).first_gpr();
@@ -156,7 +156,7 @@ void Pipeline::compute_slot(const Held& u, const Held* v, PairVerdict verdict, c
   }
   // Prefix decode clocks, partly hidden by earlier multi-cycle work (7.2); prefix decode
   // and an AGI overlap (6.7).
-  uint16_t prefix = static_cast<uint16_t>(ui.decode_prefixes * m_.prefix_clocks);
+  uint16_t prefix = further ? 0 : static_cast<uint16_t>(ui.decode_prefixes * m_.prefix_clocks);
   if (prefix && state_.shadow_slots_left > 0) {
     const uint16_t hidden = std::min(prefix, state_.shadow_credit);
     prefix = static_cast<uint16_t>(prefix - hidden);
@@ -166,8 +166,8 @@ void Pipeline::compute_slot(const Held& u, const Held* v, PairVerdict verdict, c
   r.add_stall(StallReason::Prefix, static_cast<uint16_t>(front - agi));
   start += front;
 
-  const uint16_t u_clocks = clocks_of(ui, u.repeats);
-  const uint16_t v_clocks = vi ? clocks_of(*vi, 1) : 0;
+  const uint16_t u_clocks = ex_clocks(ui, u.rep);
+  const uint16_t v_clocks = vi ? ex_clocks(*vi, RepPart::None) : 0;
   const uint16_t slowest = std::max(u_clocks, v_clocks);
   uint16_t length = slowest;
   if (vi)
@@ -178,8 +178,8 @@ void Pipeline::compute_slot(const Held& u, const Held* v, PairVerdict verdict, c
   r.cycle = start;
   r.cycles = length;
 
-  state_.flush = branch_penalty(v ? *v : u, v != nullptr);
-  const bool mispredicted = state_.flush > 0 && state_.flush_reason == StallReason::Mispredict;
+  if (!further) state_.flush = branch_penalty(v ? *v : u, v != nullptr);
+  const bool mispredicted = !further && state_.flush > 0 && state_.flush_reason == StallReason::Mispredict;
   r.mispredicted = mispredicted;
   r.accesses[0] = u.access_count();
   r.accesses[1] = v ? v->access_count() : 0;
@@ -191,25 +191,27 @@ void Pipeline::compute_slot(const Held& u, const Held* v, PairVerdict verdict, c
   now_ = start + length + memory_clocks;
   seq_ += vi ? 2 : 1;
   ++slots_;
-  state_.prev_mispredicted = mispredicted;
-  state_.prev_writes = ui.agi_writes;
-  if (vi) state_.prev_writes |= vi->agi_writes;
-  const uint16_t credit = static_cast<uint16_t>(length - 1 + agi);
-  if (credit > 0) {
-    state_.shadow_credit = credit;
-    state_.shadow_slots_left = m_.prefix_shadow_slots;
-  } else if (state_.shadow_slots_left > 0 && --state_.shadow_slots_left == 0) {
-    state_.shadow_credit = 0;
+  if (!further) {
+    state_.prev_mispredicted = mispredicted;
+    state_.prev_writes = ui.agi_writes;
+    if (vi) state_.prev_writes |= vi->agi_writes;
+    const uint16_t credit = static_cast<uint16_t>(length - 1 + agi);
+    if (credit > 0) {
+      state_.shadow_credit = credit;
+      state_.shadow_slots_left = m_.prefix_shadow_slots;
+    } else if (state_.shadow_slots_left > 0 && --state_.shadow_slots_left == 0) {
+      state_.shadow_credit = 0;
+    }
+    state_.prev_u_addr = ui.addr;
+    state_.have_prev_slot = true;
   }
-  state_.prev_u_addr = ui.addr;
-  state_.have_prev_slot = true;
 
   if (!memo) return;
   const Held& last = v ? *v : u;
   memo->valid = btb_.version() == btb_before;
   memo->before = before;
   memo->btb_version = btb_.set_version(before.prev_u_addr);
-  memo->repeats = u.repeats;
+  memo->rep = u.rep;
   memo->last_taken = last.taken();
   memo->last_next_eip = last.next_eip;
   memo->start_offset = static_cast<uint32_t>(start - begin);
@@ -219,7 +221,8 @@ void Pipeline::compute_slot(const Held& u, const Held* v, PairVerdict verdict, c
 }
 
 uint32_t Pipeline::charge_memory(const Held& u, const Held* v, Cycle start, SlotRecord& r) {
-  const auto fetch_u = memory_.fetch(u.insn->addr, u.insn->length, start);
+  const auto fetch_u = u.rep == RepPart::Further ? MemoryHierarchy::FetchCost{}
+                                                 : memory_.fetch(u.insn->addr, u.insn->length, start);
   uint32_t icache = fetch_u.icache, smc = fetch_u.smc;
   if (v) {
     const auto fetch_v = memory_.fetch(v->insn->addr, v->insn->length, start + icache + smc);
@@ -250,8 +253,8 @@ uint32_t Pipeline::charge_memory(const Held& u, const Held* v, Cycle start, Slot
     r.add_stall(StallReason::WriteBuffer, static_cast<uint16_t>(write_buffer), kNoGpr, h.insn);
     r.add_stall(StallReason::Misaligned, static_cast<uint16_t>(misaligned), kNoGpr, h.insn);
   }
-  if (v && bank_conflict(u.step->fx, v->step->fx)) {
-    r.add_stall(StallReason::Bank, m_.bank_conflict_clocks, kNoGpr, r.v);
+  if (v ? bank_conflict(u.step->fx, v->step->fx) : rep_bank_conflict(u)) {
+    r.add_stall(StallReason::Bank, m_.bank_conflict_clocks, kNoGpr, v ? r.v : r.u);
     t += m_.bank_conflict_clocks;
   }
   const uint32_t data = static_cast<uint32_t>(t - start) - fetch;
@@ -264,7 +267,7 @@ uint32_t Pipeline::memory_in_bulk(const Held& u, const Held* v, SlotMemo& memo, 
   const Cycle start = now_ + memo.start_offset;
   ChargeMemo& c = memo.charge;
   SortedAccesses p;
-  const bool plain = fetch_free && sort_accesses(u.step->fx, v ? &v->step->fx : nullptr, p);
+  const bool plain = fetch_free && sort_accesses(u, v, p);
   const MemoryHierarchy::WriteQueue queue = plain ? memory_.write_queue(start) : MemoryHierarchy::WriteQueue{};
   if (plain && c.valid && c.misses == p.misses && c.bank_conflict == p.bank_conflict && c.before == queue) {
     memory_.count_free_accesses(p.free_reads(), p.free_writes);

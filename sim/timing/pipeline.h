@@ -56,11 +56,7 @@ class Pipeline {
   // Out of line, so that the trace's path stays small where the caller's loop inlines it.
   [[gnu::noinline]] void feed_slot(const Step& s, uint32_t iteration) {
     if (!held_.active) {
-      hold(held_, s, iteration, false);
-      return;
-    }
-    if (held_.insn == s.insn && held_.rep_continues) [[unlikely]] {
-      add_repeat(s);
+      hold(held_, s, iteration, false, rep_part_of(s));
       return;
     }
     PairMemo& e = pair_verdict(*held_.insn, *s.insn);
@@ -68,7 +64,7 @@ class Pipeline {
     if (e.seen) held_.marked = true;
     if (e.verdict.paired() && !s.fx.rep_continues) {
       Held v;
-      hold(v, s, iteration, e.v_start_known);
+      hold(v, s, iteration, e.v_start_known, RepPart::None);  // a REP never pairs
       held_.active = false;
       if (!replay_in_bulk(held_, &v, e.slot))
         issue(held_, &v, e.verdict, nullptr, &e.slot);
@@ -77,13 +73,15 @@ class Pipeline {
     } else {
       // A REP candidate that would pair waits instead: that slot is not the memo's.
       SlotMemo* memo = e.verdict.paired() ? nullptr : &e.slot;
+      // The held REP's next iteration: the same instruction again, marked by the first.
+      const bool further = held_.rep_continues && held_.insn == s.insn;
       if (!memo || !replay_in_bulk(held_, nullptr, *memo)) {
         issue(held_, nullptr, e.verdict, s.insn, memo);
-      } else if (enter_trace_after(*memo, {memo, held_.insn, nullptr, s.insn}, s, iteration)) {
+      } else if (!further && enter_trace_after(*memo, {memo, held_.insn, nullptr, s.insn}, s, iteration)) {
         held_.active = false;
         return;
       }
-      hold(held_, s, iteration, e.v_start_known);
+      hold(held_, s, iteration, further || e.v_start_known, further ? RepPart::Further : rep_part_of(s));
     }
   }
   // What the pipeline keeps of a step: the U candidate waiting for its successor, or
@@ -91,9 +89,9 @@ class Pipeline {
   struct Held {
     const Step* step = nullptr;  // its effects: accesses, branch outcome
     const Insn* insn = nullptr;
-    Addr next_eip = 0;  // after its last REP iteration
+    Addr next_eip = 0;
     uint32_t iteration = 0;
-    uint32_t repeats = 1;
+    RepPart rep = RepPart::None;
     bool rep_continues = false;
     bool active = false;
     // Its start is already marked executed: a mark is never lost, so issue need not set it.
@@ -103,27 +101,22 @@ class Pipeline {
     const MemAccess& access(uint8_t i) const { return step->fx.accesses[i]; }
     bool wrote_code() const { return step->fx.wrote_code; }  // a page holding decoded code
   };
-  static void hold(Held& h, const Step& s, uint32_t iteration, bool marked) {
+  static void hold(Held& h, const Step& s, uint32_t iteration, bool marked, RepPart rep) {
     h.step = &s;
     h.insn = s.insn;
     h.next_eip = s.fx.next_eip;
     h.iteration = iteration;
-    h.repeats = 1;
+    h.rep = rep;
     h.rep_continues = s.fx.rep_continues;
     h.active = true;
     h.marked = marked;
   }
-  // The next iteration of the held REP string instruction. The slot keeps the accesses
-  // of the first: they move to a step of the pipeline's own, as the caller's buffers
-  // take the next steps.
-  void add_repeat(const Step& s) {
-    if (held_.step != &rep_first_) {
-      rep_first_ = *held_.step;
-      held_.step = &rep_first_;
-    }
-    ++held_.repeats;
-    held_.next_eip = s.fx.next_eip;
-    held_.rep_continues = s.fx.rep_continues;
+  // The part of a REP a step that starts an instruction runs: every iteration of a string
+  // instruction accesses memory, so a REP step without an access had ECX = 0.
+  static RepPart rep_part_of(const Step& s) {
+    if (s.insn->clocks_per_repeat == 0) [[likely]]
+      return RepPart::None;
+    return s.fx.access_count ? RepPart::First : RepPart::Empty;
   }
   // What a slot's timing depends on besides its own instructions: what the slots before
   // it left behind.
@@ -165,7 +158,7 @@ class Pipeline {
     bool valid = false;
     bool last_taken = false;  // how the slot's last instruction went
     Addr last_next_eip = 0;
-    uint32_t repeats = 1;
+    RepPart rep = RepPart::None;  // of U
     uint64_t btb_version = 0;  // of the BTB set of before.prev_u_addr
     CarriedState before;
     uint32_t start_offset = 0;  // of the slot's first clock from the clock before it
@@ -218,7 +211,7 @@ class Pipeline {
     if (v && !v->marked) executed_.mark(v->insn->addr);
     const Held& last = v ? *v : u;
     if (memo && memo->valid && memo->before.same_as(state_) &&
-        memo->btb_version == btb_.set_version(state_.prev_u_addr) && memo->repeats == u.repeats &&
+        memo->btb_version == btb_.set_version(state_.prev_u_addr) && memo->rep == u.rep &&
         memo->last_taken == last.taken() && memo->last_next_eip == last.next_eip) {
       SlotRecord& r = memo->record;
       r.seq = seq_;
@@ -226,7 +219,8 @@ class Pipeline {
       r.v_iteration = last.iteration;
       r.cycle = now_ + memo->start_offset;
       uint32_t memory_clocks = 0;
-      if (fetch_is_free(u, v, *memo) && count_if_data_free(u.step->fx, v ? &v->step->fx : nullptr)) [[likely]] {
+      if (fetch_is_free(u, v, *memo) && !rep_bank_conflict(u) &&
+          count_if_data_free(u.step->fx, v ? &v->step->fx : nullptr)) [[likely]] {
         emit(r);
       } else {
         memory_clocks = emit_with_memory(u, v, r);
@@ -249,8 +243,10 @@ class Pipeline {
   // The common slot, which the memory model charges nothing: both members fetch and access
   // memory free of charge, and they meet no bank conflict. Its memory cost is then only
   // the counting of its accesses.
-  // The fetches: found free by the memo at the current code epoch, or looked up now.
+  // The fetches: found free by the memo at the current code epoch, or looked up now. A
+  // REP's further iterations fetch nothing: they run from microcode.
   bool fetch_is_free(const Held& u, const Held* v, SlotMemo& memo) {
+    if (u.rep == RepPart::Further) return true;
     const uint64_t epoch = memory_.code_epoch();
     if (memo.free_fetch_epoch == epoch) return true;
     if (!memory_.free_fetch(u.insn->addr, u.insn->length)) return false;
@@ -268,11 +264,14 @@ class Pipeline {
     bool bank_conflict = false;
     uint32_t free_reads() const { return free - free_writes; }
   };
-  bool sort_accesses(const Effects& u, const Effects* v, SortedAccesses& p) const {
-    if (!sort_member(u, 0, p)) return false;
-    if (!v) return true;
-    if (!sort_member(*v, u.access_count, p)) return false;
-    p.bank_conflict = bank_conflict(u, *v);
+  bool sort_accesses(const Held& u, const Held* v, SortedAccesses& p) const {
+    if (!sort_member(u.step->fx, 0, p)) return false;
+    if (!v) {
+      p.bank_conflict = rep_bank_conflict(u);
+      return true;
+    }
+    if (!sort_member(v->step->fx, u.access_count(), p)) return false;
+    p.bank_conflict = bank_conflict(u.step->fx, v->step->fx);
     return true;
   }
   bool sort_member(const Effects& fx, unsigned first, SortedAccesses& p) const {
@@ -317,19 +316,38 @@ class Pipeline {
         if (((u.accesses[i].addr ^ v.accesses[j].addr) & 0x1C) == 0) return true;
     return false;
   }
+  // REP MOVS reads the next element while it writes the current one, and pays a clock
+  // when ESI + size - EDI is a multiple of 32 (ESI - size with DF set); REP CMPS reads
+  // both strings together and pays one when ESI and EDI have equal bits 2-4 (4.5). Each
+  // iteration's accesses are the read at ESI first, then the access at EDI.
+  static bool rep_bank_conflict(const Held& u) {
+    if (u.rep != RepPart::First && u.rep != RepPart::Further) [[likely]]
+      return false;
+    const Effects& fx = u.step->fx;
+    const Addr esi = fx.accesses[0].addr, edi = fx.accesses[1].addr;
+    switch (u.insn->op) {
+      case Op::Movs: {
+        const Addr next = fx.string_down ? esi - fx.accesses[0].size : esi + fx.accesses[0].size;
+        return ((next - edi) & 31) == 0;
+      }
+      case Op::Cmps: return ((esi ^ edi) & 0x1C) == 0;
+      default: return false;
+    }
+  }
   // The common slot of a loop's steady state: marked, remembered and taken by the
   // listener in bulk. Issued as its memo says, without a record, plus what the memory
   // model charges; false when any of that fails, and issue decides.
   bool replay_in_bulk(const Held& u, const Held* v, SlotMemo& memo) {
     const Held& last = v ? *v : u;
     if (u.iteration < bulk_from_ || !u.marked || (v && !v->marked) || !memo.valid ||
-        memo.repeats != u.repeats || memo.last_taken != last.taken() ||
+        memo.rep != u.rep || memo.last_taken != last.taken() ||
         memo.last_next_eip != last.next_eip || memo.btb_version != btb_.set_version(state_.prev_u_addr) ||
         !memo.before.same_as(state_))
       return false;
     Cycle end = now_ + memo.advance;  // the memo's clocks hold no memory stalls
     const bool fetch_free = fetch_is_free(u, v, memo);
-    const bool memory_free = fetch_free && count_if_data_free(u.step->fx, v ? &v->step->fx : nullptr);
+    const bool memory_free =
+        fetch_free && !rep_bank_conflict(u) && count_if_data_free(u.step->fx, v ? &v->step->fx : nullptr);
     if (!memory_free) [[unlikely]] end += memory_in_bulk(u, v, memo, fetch_free);
     count_in_bulk(memo, u.iteration, last.iteration, end);
     seq_ += v ? 2 : 1;
@@ -457,8 +475,8 @@ class Pipeline {
     TraceIssue done = TraceIssue::Stays;
     if (!count_if_data_free(u.fx, v ? &v->fx : nullptr)) [[unlikely]] {
       Held hu, hv;
-      hold(hu, u, trace_iteration_, true);
-      if (v) hold(hv, *v, trace_iteration_, true);
+      hold(hu, u, trace_iteration_, true, RepPart::None);  // a trace holds no REP
+      if (v) hold(hv, *v, trace_iteration_, true, RepPart::None);
       end += memory_in_bulk(hu, v ? &hv : nullptr, memo, true);  // the trace's fetches are free
       if (memory_.code_epoch() != trace_epoch_ || memory_.code_lines_dropped()) done = TraceIssue::Leaves;
     }
@@ -482,7 +500,7 @@ class Pipeline {
     if (trace_state_after_) state_ = trace_state_after_->after;
     trace_state_after_ = nullptr;
     in_trace_ = false;
-    if (trace_u_) hold(held_, *trace_u_, trace_iteration_, true);
+    if (trace_u_) hold(held_, *trace_u_, trace_iteration_, true, rep_part_of(*trace_u_));
     trace_u_ = nullptr;
   }
   uint16_t branch_penalty(const Held& last, bool in_v);
@@ -502,7 +520,6 @@ class Pipeline {
   Cycle progress_end_ = 0;
   Held held_;
   std::array<Step, 2> steps_;  // next_step's buffers
-  Step rep_first_;  // the first iteration of a held REP instruction
   std::vector<TraceSlot> trace_;      // the cycle, once found
   std::vector<TraceSlot> recording_;  // the bulk slots issued in a row, up to kMaxTraceSlots
   uint64_t trace_epoch_ = 0;          // the code epoch its fetches were all free at

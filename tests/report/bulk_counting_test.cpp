@@ -83,11 +83,12 @@ void expect_same(const Figures& bulk, const Figures& each, const std::string& wh
   EXPECT_EQ(bulk.memory.write_misses, each.memory.write_misses);
 }
 
-// Every loop and tutorial file of asm/, with all data in L1 and with the memory system:
-// the loops' steady state is where the bulk path runs, with and without memory stalls.
-TEST(BulkCounting, EveryFigureMatchesSlotBySlotCountingAndComputing) {
+// Each file of the directories below P5SIM_SOURCE_DIR, with all data in L1 and with the
+// memory system: counted in bulk, slot by slot, and computed slot by slot. Returns how
+// many files it ran.
+int expect_same_figures_for_files_in(std::initializer_list<const char*> dirs) {
   int files = 0;
-  for (const char* dir : {"/asm", "/asm/rules"}) {
+  for (const char* dir : dirs) {
     for (const auto& entry : std::filesystem::directory_iterator(std::string(P5SIM_SOURCE_DIR) + dir)) {
       if (entry.path().extension() != ".asm") continue;
       ++files;
@@ -101,7 +102,20 @@ TEST(BulkCounting, EveryFigureMatchesSlotBySlotCountingAndComputing) {
       }
     }
   }
-  EXPECT_GT(files, 40);
+  return files;
+}
+
+// Every loop and tutorial file of asm/: the loops' steady state is where the bulk path
+// runs, with and without memory stalls.
+TEST(BulkCounting, EveryFigureMatchesSlotBySlotCountingAndComputing) {
+  EXPECT_GT(expect_same_figures_for_files_in({"/asm", "/asm/rules"}), 40);
+}
+
+// REP string loops (tests/report/rep/): each iteration of a REP is a slot, its further
+// iterations replayed from one memo and their write misses from one charge memo
+// (P5-TIMING 11, 9.4), and none of it in a trace.
+TEST(BulkCounting, RepStringFiguresMatchSlotBySlotCountingAndComputing) {
+  EXPECT_GE(expect_same_figures_for_files_in({"/tests/report/rep"}), 8);
 }
 
 // A remembered slot's timing depends on the BTB entry at its key, which other slots can

@@ -121,26 +121,7 @@ INSTANTIATE_TEST_SUITE_P(
                     NpClocks{"bswap eax", 1, 1}, NpClocks{"bt eax, ebx", 4, 1},
                     NpClocks{"xlatb", 4, 0}));
 
-class PipelineRepStos : public testing::TestWithParam<unsigned> {};
-
-// P5-TIMING 11: REP STOS takes 10+n clocks, plus the REP decode clock (not shadowed here).
-TEST_P(PipelineRepStos, RepStosTakesTenPlusNClocks) {
-  const unsigned n = GetParam();
-  const auto t = issue(fmt::format(R"(
-    start: mov ecx, {}
-           mov edi, 0x1000
-           nop
-           nop
-           rep stosd
-           nop)", n), test::l1_machine(), kTwice);
-  const auto r = t.run(kRepeat);
-  EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U paired", "0 V", "1 U paired", "1 V", "3 U u_not_pairable",
-                                     fmt::format("{} U no_next", 3 + 10 + n)}));
-  EXPECT_EQ(r[4].repeats, n);
-  EXPECT_EQ(r[4].cycles, 10 + n);
-}
-
-INSTANTIATE_TEST_SUITE_P(Counts, PipelineRepStos, testing::Values(1u, 5u, 40u));
+// REP string instructions: tests/timing/rep_string_test.cpp.
 
 // --- Accounting invariants (16; DESIGN.md: every lost cycle has a named reason) ---
 

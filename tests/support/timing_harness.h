@@ -19,6 +19,13 @@ inline MachineConfig l1_machine() {
   return m;
 }
 
+// Real data cache, hot code: the data rules without code fills in between.
+inline MachineConfig data_machine() {
+  MachineConfig m = p54c();
+  m.perfect_icache = true;
+  return m;
+}
+
 // Expected rows of IssueTrace::slots(), "<cycle> <pipe> <rule>".
 using Slots = std::vector<std::string>;
 

@@ -11,6 +11,7 @@
 namespace p5 {
 namespace {
 
+using test::data_machine;
 using test::issue;
 using test::stall;
 
@@ -18,13 +19,6 @@ constexpr int kTwice = 2;
 constexpr int kRepeat = 1;
 constexpr Addr kData = 0x100000;
 constexpr Addr kWay = 4096;  // L1 lines this far apart share a set (9.2)
-
-// Real data cache, hot code: the data rules without code fills in between.
-MachineConfig data_machine() {
-  MachineConfig m = p54c();
-  m.perfect_icache = true;
-  return m;
-}
 
 // Real code cache, data in L1: the fetch rules alone.
 MachineConfig code_machine() {

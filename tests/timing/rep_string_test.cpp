@@ -10,18 +10,12 @@
 namespace p5 {
 namespace {
 
+using test::data_machine;
 using test::issue;
 using test::stall;
 
 constexpr int kTwice = 2;
 constexpr int kRepeat = 1;
-
-// Real data cache, hot code: the data rules without code fills in between.
-MachineConfig data_machine() {
-  MachineConfig m = p54c();
-  m.perfect_icache = true;
-  return m;
-}
 
 // The records of the instruction at `label` in run k, and the first record after them.
 struct RepRecords {
@@ -188,7 +182,7 @@ TEST(RepBanks, RepMovsPaysABankClockWhenTheNextReadMeetsTheWrite) {
 // when ESI and EDI have equal bits 2-4.
 TEST(RepBanks, RepCmpsPaysABankClockWhenEsiAndEdiShareABank) {
   constexpr unsigned n = 8;
-  for (const auto [esi, conflict] : {std::pair{Addr{0x1000}, true}, std::pair{Addr{0x1004}, false}}) {
+  for (const auto& [esi, conflict] : {std::pair{Addr{0x1000}, true}, std::pair{Addr{0x1004}, false}}) {
     SCOPED_TRACE(esi);
     const auto t = issue(rep_snippet("repe cmpsd", n, esi, 0x2000), test::l1_machine(), kTwice);
     const RepRecords r = rep_records(t, kRepeat);

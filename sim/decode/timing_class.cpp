@@ -162,7 +162,8 @@ Timing timing_of(const Insn& in) {
     case Op::Loop: case Op::Loope: case Op::Loopne:
       return {PairClass::NP, 5, CycleClass::Simple, "LOOP is not pairable"};
     case Op::Jecxz: return {PairClass::NP, 4, CycleClass::Simple, "JECXZ is not pairable"};
-    // String instructions: plain / REP as base + per-iteration clocks [11].
+    // String instructions: plain / REP as base + per-iteration clocks [11]. The pipeline
+    // issues each REP iteration as a slot: the first takes both, each further one its own.
     case Op::Lods:
       return in.rep != Rep::None ? Timing{PairClass::NP, 7, CycleClass::Simple, "string instructions are not pairable", 3}
                                  : Timing{PairClass::NP, 2, CycleClass::Simple, "string instructions are not pairable"};

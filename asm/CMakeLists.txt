@@ -10,7 +10,7 @@ foreach(src ${P5SIM_ASM_SOURCES})
     OUTPUT ${out}.bin ${out}.map ${out}.lst
     COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/asm
     COMMAND ${NASM_EXECUTABLE} -f bin --before "bits 32" --before "org ${P5SIM_LOAD_ADDRESS}"
-            --before "[map symbols ${out}.map]" -i ${CMAKE_CURRENT_SOURCE_DIR}/
+            --before "[map all ${out}.map]" -i ${CMAKE_CURRENT_SOURCE_DIR}/
             -l ${out}.lst -o ${out}.bin ${src}
     DEPENDS ${src} ${P5SIM_ASM_INCLUDES}
     COMMENT "nasm ${name}.asm"

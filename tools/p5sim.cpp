@@ -14,6 +14,7 @@
 #include "report/json_report.h"
 #include "report/text_views.h"
 #include "tools/check_command.h"
+#include "tools/cli_numbers.h"
 #include "tools/render_command.h"
 #include "workloads/scene.h"
 #include "workloads/textures.h"
@@ -23,18 +24,10 @@ namespace {
 using p5::cli::kExitAborted;
 using p5::cli::kExitInput;
 using p5::cli::kExitOk;
-
-// A 32-bit number in C notation (0x10, 16, 020).
-std::optional<uint32_t> parse_u32(const std::string& text) {
-  try {
-    size_t used = 0;
-    unsigned long long v = std::stoull(text, &used, 0);
-    if (used != text.size() || v > 0xFFFFFFFFull) return std::nullopt;
-    return static_cast<uint32_t>(v);
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-}
+using p5::cli::real_above;
+using p5::cli::real_number;
+using p5::cli::whole_number;
+constexpr uint64_t kMaxU32 = 0xFFFFFFFF, kMaxU64 = ~uint64_t{0};
 
 // "NAME=VALUE" for --reg and "ADDR=FILE" for --mem.
 std::optional<std::pair<std::string, std::string>> split_assignment(const std::string& s) {
@@ -48,21 +41,29 @@ bool parse_run_inputs(p5::RunOptions& options, const std::vector<std::string>& r
                       const std::vector<std::string>& mems) {
   for (const auto& r : regs) {
     auto a = split_assignment(r);
-    auto value = a ? parse_u32(a->second) : std::nullopt;
-    if (!value) {
+    if (!a) {
       fmt::print(stderr, "error: --reg expects NAME=VALUE, got '{}'\n", r);
       return false;
     }
-    options.regs.emplace_back(a->first, *value);
+    auto value = p5::cli::parse_reg_value(a->second);
+    if (auto* e = std::get_if<std::string>(&value)) {
+      fmt::print(stderr, "error: --reg {}: {}\n", r, *e);
+      return false;
+    }
+    options.regs.emplace_back(a->first, std::get<uint32_t>(value));
   }
   for (const auto& m : mems) {
     auto a = split_assignment(m);
-    auto addr = a ? parse_u32(a->first) : std::nullopt;
-    if (!addr) {
+    if (!a) {
       fmt::print(stderr, "error: --mem expects ADDR=FILE, got '{}'\n", m);
       return false;
     }
-    options.mem_files.emplace_back(*addr, a->second);
+    auto addr = p5::cli::parse_whole(a->first, 0, 0xFFFFFFFF);
+    if (auto* e = std::get_if<std::string>(&addr)) {
+      fmt::print(stderr, "error: --mem {}: the address {}\n", m, *e);
+      return false;
+    }
+    options.mem_files.emplace_back(static_cast<uint32_t>(std::get<uint64_t>(addr)), a->second);
   }
   return true;
 }
@@ -158,6 +159,7 @@ int analyze_command(p5::AnalyzeOptions options, const std::vector<std::string>& 
     for (const Ablation& ab : kAblations) {
       p5::AnalyzeOptions o = options;
       ab.apply(o.run.machine);
+      o.run.warn = nullptr;  // the base run has warned
       AnalyzeRun r = analyze_once(o);
       if (r.session)
         bottlenecks[ab.name] = a.ticks_per_iteration() - r.session->analysis().ticks_per_iteration();
@@ -226,7 +228,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--entry", run.entry, "label to start at (default: start, else the first byte)");
   run_cmd->add_option("--reg", regs, "initial register value, e.g. --reg eax=0x10 (repeatable)");
   run_cmd->add_option("--mem", mems, "load a file into memory, e.g. --mem 0x10000=tex.bin");
-  run_cmd->add_option("--max-steps", run.max_steps, "stop with an error after this many steps");
+  run_cmd->add_option("--max-steps", run.max_steps, "stop with an error after this many steps")
+      ->check(whole_number(1, kMaxU64));
   run_cmd->add_flag("--strict-memory", run.strict_memory,
                     "fault on unmapped memory instead of reading zeros");
   run_cmd->add_flag("--trace", trace, "print every executed instruction");
@@ -243,11 +246,14 @@ int main(int argc, char** argv) {
   an->add_option("--reg", a_regs, "initial register value, e.g. --reg ebp=320");
   an->add_option("--mem", a_mems, "load a file into memory, e.g. --mem 0x500000=tex.raw");
   an->add_option("--iterations", analyze.iterations, "loop iterations or block repetitions")
-      ->check(CLI::PositiveNumber);
-  an->add_option("--warmup", analyze.warmup, "iterations left out of the steady state (default min(10, N/4))");
+      ->check(whole_number(1, kMaxU32));
+  an->add_option("--warmup", analyze.warmup, "iterations left out of the steady state (default min(10, N/4))")
+      ->check(whole_number(0, kMaxU32));
   an->add_option("--timeline-max-iterations", analyze.timeline_iterations,
-                 "iterations shown by --timeline and in --json (default 16)");
-  an->add_option("--max-steps", analyze.run.max_steps, "stop with an error after this many steps");
+                 "iterations shown by --timeline and in --json (default 16)")
+      ->check(whole_number(0, kMaxU32));
+  an->add_option("--max-steps", analyze.run.max_steps, "stop with an error after this many steps")
+      ->check(whole_number(1, kMaxU64));
   an->add_option("--cpu", cpu, "machine preset (p54c-120)")->check(CLI::IsMember({"p54c-120"}));
   an->add_flag("--strict-memory", analyze.run.strict_memory, "fault on unmapped memory");
   an->add_flag("--perfect-btb", perfect_btb, "every branch predicted right");
@@ -267,8 +273,10 @@ int main(int argc, char** argv) {
   rc->add_option("--loop", rf.loops, "asm file with a `span` routine, or a name in asm/ (repeat for a table)")
       ->required();
   rc->add_option("--scene", rf.scene, "built-in scene or an OBJ file (default quad0)");
-  rc->add_option("--rotate", rf.rotate, "OBJ rotation X,Y,Z in degrees")->delimiter(',')->expected(3);
-  rc->add_option("--distance", rf.distance, "OBJ distance from the camera (default 3)");
+  rc->add_option("--rotate", rf.rotate, "OBJ rotation X,Y,Z in degrees")->delimiter(',')->expected(3)
+      ->check(real_number());
+  rc->add_option("--distance", rf.distance, "OBJ distance from the camera (default 3)")
+      ->check(real_above(0));
   rc->add_option("--texture", rf.texture, "checker, xor, noise, or a 256x256 8-bit PNG (default xor)");
   rc->add_option("--png", rf.png, "write the simulated frame");
   rc->add_option("--heatmap", rf.heatmap, "write the cycles spent per pixel");

@@ -43,6 +43,7 @@ std::string Diag::format() const {
     if (!file.empty()) out += file + ':' + (line > 0 ? std::to_string(line) + ':' : "") + ' ';
     out += "note: " + n + "\n";
   }
+  for (const Diag& d : more) out += d.format();
   return out;
 }
 

@@ -37,7 +37,10 @@ struct Diag {
   std::vector<std::string> notes;
   DiagKind kind = DiagKind::Input;
   std::optional<Addr> address;  // the instruction's, for the simulation kinds
+  // Further errors found in the same input (NASM's later errors), each at its own line.
+  std::vector<Diag> more;
 
+  // This error, its notes, then the further errors in turn.
   std::string format() const;
 };
 

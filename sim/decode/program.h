@@ -11,26 +11,41 @@
 
 namespace p5 {
 
-// An assembled source file: the flat image, its labels and the address -> line map.
+// An assembled source file: the flat image, its sections, its labels and the address -> line
+// map. NASM's bin format lays the sections out: .text first, then the other sections with
+// contents in the order of the source, then the nobits ones (.bss), which are not in the
+// image but zeroed memory after it.
 class Program {
  public:
   struct LineStart {
     Addr addr;
     int line;  // 1-based line of the source file given to NASM
+    Addr end;  // past the statement's last byte: the next statement, or its section's end
+  };
+  struct Section {
+    std::string name;
+    Addr start;
+    uint32_t length;
+    bool nobits;  // reserved space only (.bss): zeroed memory, not in the image
+    Addr end() const { return start + length; }
   };
 
   Program(std::string source_path, Addr origin, std::vector<uint8_t> image,
-          std::map<std::string, Addr> symbols, std::vector<LineStart> lines,
-          std::vector<std::string> source_text);
+          std::vector<Section> sections, std::map<std::string, Addr> symbols,
+          std::vector<LineStart> lines, std::vector<std::string> source_text);
 
   const std::string& source_path() const { return source_path_; }
   Addr origin() const { return origin_; }
   const std::vector<uint8_t>& image() const { return image_; }
   Addr end() const { return origin_ + static_cast<Addr>(image_.size()); }
   bool contains(Addr a) const { return a >= origin_ && a < end(); }
+  // In address order; empty sections left out.
+  const std::vector<Section>& sections() const { return sections_; }
+  // Past the last byte of the image and of the nobits sections.
+  Addr memory_end() const;
   const std::map<std::string, Addr>& symbols() const { return symbols_; }
   std::optional<Addr> symbol(const std::string& name) const;
-  // Source line whose listing entry covers addr; 0 outside the image.
+  // Source line of the statement that covers addr; 0 outside every statement.
   int line_at(Addr addr) const;
   int line_count() const { return static_cast<int>(source_text_.size()); }
   // Text of a 1-based source line, trimmed; empty when out of range.
@@ -44,6 +59,7 @@ class Program {
   std::string source_path_;
   Addr origin_;
   std::vector<uint8_t> image_;
+  std::vector<Section> sections_;
   std::map<std::string, Addr> symbols_;
   std::vector<LineStart> lines_;  // ascending addresses
   std::vector<std::string> source_text_;
@@ -57,7 +73,8 @@ std::variant<Program, Diag> load_nasm_output(const std::string& source_path, Add
 
 // Assembles a source file with NASM as 32-bit flat code at origin. The file must not set
 // its own origin or BITS; p5sim does (as if it began with `bits 32` and `org origin`).
-// NASM errors come back as a Diag with the file and line NASM reported.
+// NASM errors come back as a Diag with the file and line NASM reported, the later ones in
+// its `more`.
 std::variant<Program, Diag> assemble(const std::string& source_path, Addr origin = kLoadAddress);
 
 }  // namespace p5

@@ -2,11 +2,70 @@
 
 #include <fmt/format.h>
 
+#include <fmt/ranges.h>
+
 #include <algorithm>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
-#include <iterator>
+
+#include "driver/static_code.h"
 
 namespace p5 {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr uint64_t kAddressSpace = uint64_t{1} << 32;
+
+// The contents of a --mem file for addr: a regular file that fits the address space from
+// addr (a device could be read forever, a directory not at all).
+std::variant<std::vector<uint8_t>, Diag> read_mem_file(Addr addr, const std::string& path) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (!fs::exists(st)) return Diag{path, 0, "--mem: no such file", {}};
+  if (!fs::is_regular_file(st))
+    return Diag{path, 0,
+                fs::is_directory(st) ? "--mem: is a directory, not a regular file"
+                                     : "--mem: not a regular file",
+                {}};
+  const uintmax_t size = fs::file_size(path, ec);
+  if (ec) return Diag{path, 0, "--mem: cannot read the file", {}};
+  if (size >= kAddressSpace)
+    return Diag{path, 0,
+                fmt::format("--mem: the file ({} bytes) is larger than the 4 GiB address space", size),
+                {}};
+  if (addr + size > kAddressSpace)
+    return Diag{path, 0,
+                fmt::format("--mem: {} bytes from 0x{:08x} runs past 0xFFFFFFFF", size, addr), {}};
+  std::vector<uint8_t> bytes(size);
+  std::ifstream f(path, std::ios::binary);
+  f.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size));
+  if (!f || static_cast<uintmax_t>(f.gcount()) != size)
+    return Diag{path, 0, "--mem: cannot read the file", {}};
+  return bytes;
+}
+
+// A label for --entry: its full name, or a local label (".l") without its parent when only
+// one parent has it.
+std::variant<Addr, Diag> entry_address(const Program& p, const std::string& entry) {
+  if (auto a = p.symbol(entry)) return *a;
+  std::vector<std::string> candidates;
+  if (entry.starts_with('.'))
+    for (const auto& [name, addr] : p.symbols())
+      if (name.size() > entry.size() && name.ends_with(entry)) candidates.push_back(name);
+  if (candidates.size() == 1) return *p.symbol(candidates.front());
+  if (candidates.size() > 1)
+    return Diag{p.source_path(), 0,
+                fmt::format("--entry {}: the local label is in several places, name one of: {}",
+                            entry, fmt::join(candidates, ", ")),
+                {}, DiagKind::Usage};
+  return Diag{p.source_path(), 0, fmt::format("no label '{}' in this file", entry), {}};
+}
+
+}  // namespace
+
+void warn_on_stderr(const std::string& text) { fmt::print(stderr, "warning: {}\n", text); }
 
 std::optional<Gpr> parse_gpr(std::string name) {
   std::transform(name.begin(), name.end(), name.begin(), ::tolower);
@@ -21,27 +80,41 @@ RunSession::RunSession(Program program, Memory::Mode mode)
 std::variant<std::unique_ptr<RunSession>, Diag> RunSession::create(const RunOptions& o) {
   auto assembled = assemble(o.file);
   if (auto* d = std::get_if<Diag>(&assembled)) return *d;
+  if (const Program& p = std::get<Program>(assembled);
+      p.image().empty() || static_code(p, Decoder()).insns.empty())
+    return Diag{o.file, 0, "no code in this file",
+                p.image().empty() ? std::vector<std::string>{}
+                                  : std::vector<std::string>{"it holds only data directives"}};
   std::unique_ptr<RunSession> s(new RunSession(std::move(std::get<Program>(assembled)),
                                                o.strict_memory ? Memory::Mode::Strict
                                                                : Memory::Mode::Sandbox));
   const Program& p = s->program_;
   s->memory_.map(p.origin(), static_cast<uint32_t>(std::max<size_t>(p.image().size(), 1)));
   s->memory_.write_block(p.origin(), p.image());
+  for (const Program::Section& sec : p.sections())
+    if (sec.nobits) s->memory_.map(sec.start, sec.length);  // fresh pages read as zero
   // The stack: 64 KiB below the initial ESP, mapped so that strict mode can use it.
   s->memory_.map(kInitialEsp - 0x10000, 0x10000);
 
   for (const auto& [addr, path] : o.mem_files) {
-    std::ifstream f(path, std::ios::binary);
-    if (!f) return Diag{path, 0, "cannot read file given to --mem", {}};
-    std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(f)), {});
-    s->memory_.map(addr, static_cast<uint32_t>(std::max<size_t>(bytes.size(), 1)));
+    auto read = read_mem_file(addr, path);
+    if (auto* d = std::get_if<Diag>(&read)) return *d;
+    const auto& bytes = std::get<std::vector<uint8_t>>(read);
+    const uint64_t last = uint64_t{addr} + std::max<size_t>(bytes.size(), 1) - 1;
+    // Over the image, the bytes that run or are read are not the ones assembled (reports
+    // show the assembled code); over .bss it is a buffer being filled, which is fine.
+    if (o.warn && addr < p.end() && last >= p.origin())
+      o.warn(fmt::format("--mem {} at 0x{:08x}-0x{:08x} overlaps the program image of {} at "
+                         "0x{:08x}-0x{:08x}: its bytes replace the assembled ones",
+                         path, addr, last, o.file, p.origin(), p.end() - 1));
+    s->memory_.map(addr, static_cast<uint32_t>(last - addr + 1));
     s->memory_.write_block(addr, bytes);
   }
 
   if (!o.entry.empty()) {
-    auto a = p.symbol(o.entry);
-    if (!a) return Diag{o.file, 0, fmt::format("no label '{}' in this file", o.entry), {}};
-    s->entry_ = *a;
+    auto a = entry_address(p, o.entry);
+    if (auto* d = std::get_if<Diag>(&a)) return *d;
+    s->entry_ = std::get<Addr>(a);
   } else {
     s->entry_ = p.symbol("start").value_or(p.origin());
   }

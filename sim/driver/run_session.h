@@ -12,6 +12,9 @@
 
 namespace p5 {
 
+// Prints "warning: TEXT" on stderr.
+void warn_on_stderr(const std::string& text);
+
 struct RunOptions {
   std::string file;
   std::string entry;  // label; empty means `start` if defined, else the first byte
@@ -20,12 +23,15 @@ struct RunOptions {
   uint64_t max_steps = Executor::kDefaultStepLimit;
   bool strict_memory = false;  // unmapped accesses fault instead of reading zero
   MachineConfig machine = p54c();
+  // Where warnings about the inputs go (a --mem file over the program); none when empty.
+  std::function<void(const std::string&)> warn = warn_on_stderr;
 };
 
 // One functional run of an assembled file: memory laid out, registers set, entry entered.
 class RunSession {
  public:
-  // Assembles and lays out the program; a Diag for bad input (exit code 2).
+  // Assembles and lays out the program (its image, its nobits sections zeroed, the stack,
+  // the --mem files); a Diag for bad input (exit code 2).
   static std::variant<std::unique_ptr<RunSession>, Diag> create(const RunOptions& options);
 
   Executor& executor() { return *executor_; }

@@ -42,7 +42,7 @@ StaticCode static_code(const Program& p, const Decoder& d) {
   const auto& starts = p.line_starts();
   for (size_t i = 0; i < starts.size(); ++i) {
     const Addr begin = starts[i].addr;
-    const Addr end = i + 1 < starts.size() ? starts[i + 1].addr : p.end();
+    const Addr end = starts[i].end;
     if (is_data_directive(statement(p.source_line(starts[i].line)))) continue;
     for (Addr a = begin; a < end;) {
       const size_t off = a - p.origin();

@@ -30,7 +30,7 @@ expect strict_memory_faults 3 '' 'fault.asm:2: error: memory fault: access to un
   run "$dir/fault.asm" --strict-memory
 expect missing_file 2 '' 'no such file' -- run "$dir/does_not_exist.asm"
 expect bad_flag 2 '' '' -- run "$dir/add.asm" --no-such-flag
-expect bad_reg_value 2 '' "--reg expects NAME=VALUE" -- run "$dir/add.asm" --reg eax=zz
+expect bad_reg_value 2 '' "--reg eax=zz: 'zz' is not a whole number" -- run "$dir/add.asm" --reg eax=zz
 expect bad_reg_name 2 '' "unknown register 'xyz'" -- run "$dir/add.asm" --reg xyz=1
 
 # analyze

@@ -377,8 +377,9 @@ std::variant<Program, Diag> assemble(const std::string& source_path, Addr origin
   if (!fs::exists(st)) return Diag{source_path, 0, "no such file", {}};
   if (fs::is_directory(st)) return Diag{source_path, 0, "is a directory, not a NASM source file", {}};
   if (!fs::is_regular_file(st)) return Diag{source_path, 0, "not a regular file", {}};
-  char dir_template[] = "/tmp/p5sim-nasm-XXXXXX";
-  if (!mkdtemp(dir_template)) return Diag{source_path, 0, "cannot create a temporary folder", {}};
+  std::string dir_template = (fs::temp_directory_path(ec) / "p5sim-nasm-XXXXXX").string();
+  if (ec || !mkdtemp(dir_template.data()))
+    return Diag{source_path, 0, "cannot create a temporary folder", {}};
   const TempDir dir{dir_template};
   const std::string bin = dir.path / "out.bin", map = dir.path / "out.map",
                     lst = dir.path / "out.lst", err = dir.path / "stderr.txt";

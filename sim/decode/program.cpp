@@ -8,11 +8,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <climits>
 #include <charconv>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 extern char** environ;
@@ -211,9 +211,15 @@ struct Placer {
 // `bits 16` and `bits 64` fail in NASM through the macros of assemble(); this catches the
 // raw `[bits N]` form, which no macro sees.
 bool is_raw_bits_other_than_32(const std::string& statement) {
-  static const std::regex kRawBits(R"(^\s*\[\s*bits\s+(\w+)\s*\].*)", std::regex::icase);
-  std::smatch m;
-  return std::regex_match(statement, m, kRawBits) && m[1] != "32";
+  const std::string text = lower(statement);
+  const size_t open = text.find_first_not_of(" \t");
+  if (open == std::string::npos || text[open] != '[') return false;
+  std::istringstream s(text.substr(open + 1));
+  std::string directive, value;
+  s >> directive;
+  std::getline(s, value, ']');
+  std::erase_if(value, [](char c) { return std::isspace(static_cast<unsigned char>(c)); });
+  return directive == "bits" && value != "32";
 }
 
 // Listing rows, in NASM's fixed columns: line number (0-5), offset (7-14), bytes (16-33,
@@ -240,7 +246,8 @@ std::variant<std::vector<Program::LineStart>, Diag> parse_listing(
     if (continuation) continue;  // more bytes of the statement above, not a statement
     const bool nested = row.size() > 36 && row[36] == '<';
     // Continuation rows of a long data line end before column 36.
-    if (!nested && row.size() > 36) top_line = static_cast<int>(number(words(row)[0], 10).value_or(0));
+    if (!nested && row.size() > 36)
+      top_line = static_cast<int>(std::min<uint64_t>(number(words(row)[0], 10).value_or(0), INT_MAX));
     const std::string statement = row.size() > 40 ? row.substr(40) : "";
     if (is_raw_bits_other_than_32(statement))
       return Diag{source_path, top_line, "p5sim runs 32-bit code only: remove the bits directive",
@@ -285,18 +292,29 @@ struct TempDir {
 // from macro `x' defined here"): each error is a Diag with those as its notes; the later
 // errors go in the first one's `more`.
 Diag nasm_errors(const std::string& source_path, const std::string& stderr_text) {
-  static const std::regex kErr(R"(^(.*?):(?:(\d+):)? (error|fatal): (.*)$)");
   std::vector<Diag> errors;
   std::vector<std::string> before;  // lines before the first error
   for (const auto& line : split_lines(stderr_text)) {
-    std::smatch m;
-    if (std::regex_match(line, m, kErr)) {
-      const std::string file = m[1] == "nasm" ? source_path : std::string(m[1]);
-      const int n = static_cast<int>(number(m[2].str(), 10).value_or(0));
-      errors.push_back(Diag{file, n, m[4], {}, DiagKind::Assembly});
-    } else if (!line.empty()) {
-      (errors.empty() ? before : errors.back().notes).push_back(line);
+    size_t at = std::string::npos, skip = 0;
+    for (std::string_view tag : {": error: ", ": fatal: "})
+      if (size_t p = line.find(tag); p < at) {
+        at = p;
+        skip = tag.size();
+      }
+    if (at == std::string::npos) {
+      if (!line.empty()) (errors.empty() ? before : errors.back().notes).push_back(line);
+      continue;
     }
+    std::string file = line.substr(0, at);
+    int n = 0;
+    if (size_t colon = file.rfind(':'); colon != std::string::npos) {
+      if (auto v = number(std::string_view(file).substr(colon + 1), 10)) {
+        n = static_cast<int>(std::min<uint64_t>(*v, INT_MAX));
+        file.resize(colon);
+      }
+    }
+    if (file == "nasm") file = source_path;
+    errors.push_back(Diag{file, n, line.substr(at + skip), {}, DiagKind::Assembly});
   }
   if (errors.empty()) return Diag{source_path, 0, "nasm failed", before, DiagKind::Assembly};
   Diag first = errors.front();

@@ -5,6 +5,7 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -68,7 +69,7 @@ std::variant<Addr, Diag> entry_address(const Program& p, const std::string& entr
 void warn_on_stderr(const std::string& text) { fmt::print(stderr, "warning: {}\n", text); }
 
 std::optional<Gpr> parse_gpr(std::string name) {
-  std::transform(name.begin(), name.end(), name.begin(), ::tolower);
+  for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   for (uint8_t g = 0; g < kGprCount; ++g)
     if (gpr_name(g) == name) return static_cast<Gpr>(g);
   return std::nullopt;

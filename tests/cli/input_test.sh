@@ -50,6 +50,10 @@ expect SecondNasmErrorAtItsOwnLine 2 '' '^.*two_errors.asm:3: error: invalid 32-
   run "$scratch/two_errors.asm"
 cp "$err" "$scratch/two_errors.txt"
 check NasmErrorsAreNotNotes fails grep -q 'note:' "$scratch/two_errors.txt"
+long_name=$(head -c 200000 /dev/zero | tr '\0' a)
+printf 'start: mov eax, [%s]\n ret\n' "$long_name" >"$scratch/long_symbol.asm"
+expect NasmErrorWithAVeryLongLineIsAnError 2 '' 'long_symbol.asm:1: error: symbol `aaa' -- \
+  run "$scratch/long_symbol.asm"
 
 # ---- --mem ----
 expect MemDirectoryIsNotARegularFile 2 '' 'error: --mem: is a directory, not a regular file' -- \
@@ -119,6 +123,7 @@ expect RegBelowMostNegative 2 '' "--reg ecx=-2147483649: '-2147483649' is not a 
 expect RegTooLarge 2 '' "--reg ecx=0x100000000: '0x100000000' is too large" -- \
   run "$dir/add.asm" --reg ecx=0x100000000
 expect RegLeadingZero 2 '' "--reg ecx=010: '010' has a leading zero" -- run "$dir/add.asm" --reg ecx=010
+expect RegNameNotAscii 2 '' 'unknown register' -- run "$dir/add.asm" --reg "$(printf '\xe9')ax=1"
 
 # ---- file names that are not UTF-8 (Latin-1 é, a stray 0xff) ----
 latin1="$scratch/latin1_$(printf '\xe9').asm"

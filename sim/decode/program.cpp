@@ -291,7 +291,8 @@ struct TempDir {
 // NASM prints "file:line: error: message" (or fatal), then lines that belong to it ("...
 // from macro `x' defined here"): each error is a Diag with those as its notes; the later
 // errors go in the first one's `more`.
-Diag nasm_errors(const std::string& source_path, const std::string& stderr_text) {
+Diag nasm_errors(const std::string& source_path, const std::string& nasm_source,
+                 const std::string& stderr_text) {
   std::vector<Diag> errors;
   std::vector<std::string> before;  // lines before the first error
   for (const auto& line : split_lines(stderr_text)) {
@@ -313,7 +314,7 @@ Diag nasm_errors(const std::string& source_path, const std::string& stderr_text)
         file.resize(colon);
       }
     }
-    if (file == "nasm") file = source_path;
+    if (file == "nasm" || file == nasm_source) file = source_path;
     errors.push_back(Diag{file, n, line.substr(at + skip), {}, DiagKind::Assembly});
   }
   if (errors.empty()) return Diag{source_path, 0, "nasm failed", before, DiagKind::Assembly};
@@ -413,8 +414,10 @@ std::variant<Program, Diag> assemble(const std::string& source_path, Addr origin
                            "%endif", "%endmacro", "%idefine use16 bits 16",
                            "%idefine use64 bits 64"})
     args.insert(args.end(), {"--before", line});
+  // NASM would read a name starting with '-' as an option.
+  const std::string nasm_source = source_path.starts_with('-') ? "./" + source_path : source_path;
   args.insert(args.end(), {"-i", include_dir.empty() ? "./" : include_dir, "-l", lst, "-o", bin,
-                           source_path});
+                           nasm_source});
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -431,7 +434,7 @@ std::variant<Program, Diag> assemble(const std::string& source_path, Addr origin
   int status = 0;
   waitpid(pid, &status, 0);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    return nasm_errors(source_path, slurp(err).value_or(""));
+    return nasm_errors(source_path, nasm_source, slurp(err).value_or(""));
   return load_nasm_output(source_path, origin, bin, map, lst);
 }
 

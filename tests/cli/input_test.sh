@@ -41,6 +41,13 @@ expect DataOnlyFileIsAnInputError 2 '' 'note: it holds only data directives' -- 
 mkdir -p "$scratch/folder.asm"
 expect DirectoryIsAnInputError 2 '' 'folder.asm: error: is a directory' -- run "$scratch/folder.asm"
 expect DirectoryIsAnInputErrorForAnalyze 2 '' 'is a directory' -- analyze "$scratch/folder.asm"
+cp "$dir/add.asm" "$scratch/-dash.asm"
+printf 'start: frobnicate eax\n' >"$scratch/-bad.asm"
+p5sim=$(realpath "$p5sim")
+cd "$scratch" || exit 1
+expect FileNameStartingWithADash 0 'eax=00000001' '' -- run -- -dash.asm
+expect FileNameStartingWithADashInErrors 2 '' '^-bad.asm:1: error:' -- run -- -bad.asm
+cd - >/dev/null || exit 1
 
 # ---- NASM's errors: each at its own line ----
 printf 'start: mov eax, 1\n  foo eax\n  mov ebx, [ecx+edx*3]\n  ret\n' >"$scratch/two_errors.asm"

@@ -1,7 +1,6 @@
 #include "driver/run_session.h"
 
 #include <fmt/format.h>
-
 #include <fmt/ranges.h>
 
 #include <algorithm>

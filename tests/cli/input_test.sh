@@ -10,6 +10,8 @@ mkdir -p "$TMPDIR"
 # ---- NASM sections (laid out after the code; .bss zeroed and mapped) ----
 expect SectionDataIsLaidOutAfterTheCode 0 'eax=00000005' '' -- run "$in/sect.asm"
 expect BssIsMappedAndZeroedInStrictMode 0 'exit: returned' '' -- run "$in/bss.asm" --strict-memory
+expect AnalyzeRunsTheReviewsSectAsm 0 'Ticks per iteration' '' -- analyze "$in/sect.asm"
+expect AnalyzeRunsTheReviewsBssAsm 0 'Ticks per iteration' '' -- analyze "$in/bss.asm" --strict-memory
 expect SectionsInEveryOrderRun 0 '"eax": 42' '' -- run "$in/sections.asm" --strict-memory --json
 expect SectionsInEveryOrderRunEbx 0 '"ebx": 7' '' -- run "$in/sections.asm" --strict-memory --json
 expect CodeInASecondSectionMapsToItsLine 0 '^00400034 .*mov ebx, .*; line 22$' '' -- \
@@ -78,6 +80,8 @@ expect MemMissingFile 2 '' 'nowhere.bin: error: --mem: no such file' -- \
 expect MemOverTheImageWarns 0 '' \
   'warning: --mem .*nops.bin at 0x00400000-0x0040000f overlaps the program image of .*readhi.asm at 0x00400000-0x0040000b' -- \
   analyze "$in/readhi.asm" --mem 0x400000="$in/nops.bin" --iterations 1
+expect MemOverImageDataWarnsInRun 0 'eax=90909090' 'warning: --mem .*overlaps the program image' -- \
+  run "$in/sect.asm" --mem 0x400008="$in/nops.bin"
 expect MemOverBssDoesNotWarn 0 'eax=90909090' '' -- run "$in/bss.asm" --mem 0x400008="$in/nops.bin"
 cp "$err" "$scratch/bss.txt"
 check MemOverBssPrintsNothing test ! -s "$scratch/bss.txt"

@@ -54,7 +54,7 @@ CLI::Validator whole_number(uint64_t min, uint64_t max) {
         value = std::to_string(std::get<uint64_t>(v));
         return {};
       },
-      fmt::format(">= {}", min));
+      min == 0 ? std::string() : fmt::format(">= {}", min));
 }
 
 namespace {

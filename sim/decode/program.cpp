@@ -247,7 +247,8 @@ std::variant<std::vector<Program::LineStart>, Diag> parse_listing(
     const bool nested = row.size() > 36 && row[36] == '<';
     // Continuation rows of a long data line end before column 36.
     if (!nested && row.size() > 36)
-      top_line = static_cast<int>(std::min<uint64_t>(number(words(row)[0], 10).value_or(0), INT_MAX));
+      top_line = static_cast<int>(
+          std::min<uint64_t>(number(words(row)[0], 10).value_or(0), INT_MAX));
     const std::string statement = row.size() > 40 ? row.substr(40) : "";
     if (is_raw_bits_other_than_32(statement))
       return Diag{source_path, top_line, "p5sim runs 32-bit code only: remove the bits directive",
@@ -261,7 +262,8 @@ std::variant<std::vector<Program::LineStart>, Diag> parse_listing(
       continue;  // reserved space: nothing in the image
     auto s = placer.place(tracker, *offset, listed_bytes(bytes));
     if (!s) continue;
-    placed.push_back({static_cast<Addr>(sections[*s].start + *offset), top_line, sections[*s].end()});
+    const Program::Section& sec = sections[*s];
+    placed.push_back({static_cast<Addr>(sec.start + *offset), top_line, sec.end()});
   }
   std::stable_sort(placed.begin(), placed.end(),
                    [](const auto& a, const auto& b) { return a.addr < b.addr; });
@@ -394,7 +396,8 @@ std::variant<Program, Diag> assemble(const std::string& source_path, Addr origin
   std::error_code ec;
   const fs::file_status st = fs::status(source_path, ec);
   if (!fs::exists(st)) return Diag{source_path, 0, "no such file", {}};
-  if (fs::is_directory(st)) return Diag{source_path, 0, "is a directory, not a NASM source file", {}};
+  if (fs::is_directory(st))
+    return Diag{source_path, 0, "is a directory, not a NASM source file", {}};
   if (!fs::is_regular_file(st)) return Diag{source_path, 0, "not a regular file", {}};
   std::string dir_template = (fs::temp_directory_path(ec) / "p5sim-nasm-XXXXXX").string();
   if (ec || !mkdtemp(dir_template.data()))

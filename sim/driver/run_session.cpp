@@ -33,7 +33,8 @@ std::variant<std::vector<uint8_t>, Diag> read_mem_file(Addr addr, const std::str
   if (ec) return Diag{path, 0, "--mem: cannot read the file", {}};
   if (size >= kAddressSpace)
     return Diag{path, 0,
-                fmt::format("--mem: the file ({} bytes) is larger than the 4 GiB address space", size),
+                fmt::format("--mem: the file ({} bytes) is larger than the 4 GiB address space",
+                            size),
                 {}};
   if (addr + size > kAddressSpace)
     return Diag{path, 0,

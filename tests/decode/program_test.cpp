@@ -87,7 +87,8 @@ TEST(Program, NasmErrorsComeBackWithFileAndLine) {
 
 // The review's sect.asm: data first in the source, code after it.
 TEST(Program, SectionDataIsLaidOutAfterTheCode) {
-  Program p = test::assemble_snippet("section .data\nx: dd 5\nsection .text\nstart: mov eax,[x]\n ret");
+  Program p =
+      test::assemble_snippet("section .data\nx: dd 5\nsection .text\nstart: mov eax,[x]\n ret");
   ASSERT_EQ(p.sections().size(), 2u);
   EXPECT_EQ(p.sections()[0].name, ".text");
   EXPECT_EQ(p.sections()[0].start, kLoadAddress);
@@ -105,7 +106,8 @@ TEST(Program, SectionDataIsLaidOutAfterTheCode) {
 
 // The review's bss.asm: reserved space is a nobits section after the image, not in it.
 TEST(Program, BssIsANobitsSectionPastTheImage) {
-  Program p = test::assemble_snippet("start: mov eax,[x]\n ret\nsection .bss\nx: resd 1\ny: resb 100");
+  Program p =
+      test::assemble_snippet("start: mov eax,[x]\n ret\nsection .bss\nx: resd 1\ny: resb 100");
   const Program::Section* bss = section(p, ".bss");
   ASSERT_NE(bss, nullptr);
   EXPECT_TRUE(bss->nobits);

@@ -9,7 +9,6 @@
 #include <filesystem>
 #include <fstream>
 
-#include "driver/static_code.h"
 
 namespace p5 {
 namespace {
@@ -64,6 +63,14 @@ std::variant<Addr, Diag> entry_address(const Program& p, const std::string& entr
   return Diag{p.source_path(), 0, fmt::format("no label '{}' in this file", entry), {}};
 }
 
+// Bytes outside the data sections are code, however they were written (`db` included).
+bool holds_code(const Program& p) {
+  for (const Program::Section& sec : p.sections())
+    if (!sec.nobits && sec.length > 0 && sec.name != ".data" && sec.name != ".rodata")
+      return true;
+  return false;
+}
+
 }  // namespace
 
 void warn_on_stderr(const std::string& text) { fmt::print(stderr, "warning: {}\n", text); }
@@ -81,11 +88,10 @@ RunSession::RunSession(Program program, Memory::Mode mode)
 std::variant<std::unique_ptr<RunSession>, Diag> RunSession::create(const RunOptions& o) {
   auto assembled = assemble(o.file);
   if (auto* d = std::get_if<Diag>(&assembled)) return *d;
-  if (const Program& p = std::get<Program>(assembled);
-      p.image().empty() || static_code(p, Decoder()).insns.empty())
+  if (const Program& p = std::get<Program>(assembled); !holds_code(p))
     return Diag{o.file, 0, "no code in this file",
                 p.image().empty() ? std::vector<std::string>{}
-                                  : std::vector<std::string>{"it holds only data directives"}};
+                                  : std::vector<std::string>{"it holds only data sections"}};
   std::unique_ptr<RunSession> s(new RunSession(std::move(std::get<Program>(assembled)),
                                                o.strict_memory ? Memory::Mode::Strict
                                                                : Memory::Mode::Sandbox));

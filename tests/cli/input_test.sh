@@ -39,7 +39,9 @@ expect EmptyFileIsAnInputErrorForAnalyze 2 '' 'no code in this file' -- analyze 
 printf '; nothing but a comment\n' >"$scratch/comment.asm"
 expect CommentOnlyFileIsAnInputError 2 '' 'no code in this file' -- run "$scratch/comment.asm"
 printf 'section .data\nx: dd 5\n' >"$scratch/data_only.asm"
-expect DataOnlyFileIsAnInputError 2 '' 'note: it holds only data directives' -- run "$scratch/data_only.asm"
+expect DataOnlyFileIsAnInputError 2 '' 'note: it holds only data sections' -- run "$scratch/data_only.asm"
+printf 'start: db 0xb8, 1, 0, 0, 0, 0xc3\n' >"$scratch/db_code.asm"
+expect CodeWrittenAsDbRuns 0 '"eax": 1,' '' -- run "$scratch/db_code.asm" --json
 mkdir -p "$scratch/folder.asm"
 expect DirectoryIsAnInputError 2 '' 'folder.asm: error: is a directory' -- run "$scratch/folder.asm"
 expect DirectoryIsAnInputErrorForAnalyze 2 '' 'is a directory' -- analyze "$scratch/folder.asm"

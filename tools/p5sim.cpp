@@ -263,21 +263,7 @@ int main(int argc, char** argv) {
   an->add_flag("--json", a_flags.json, "the report as JSON");
 
   p5::cli::RenderFlags rf;
-  auto* rc = app.add_subcommand("render", "draw a scene with a loop; compare with the reference");
-  rc->add_option("--loop", rf.loops, "asm file with a `span` routine, or a name in asm/ (repeat for a table)")
-      ->required();
-  rc->add_option("--scene", rf.scene, "built-in scene or an OBJ file (default quad0)");
-  rc->add_option("--rotate", rf.rotate, "OBJ rotation X,Y,Z in degrees")->delimiter(',')->expected(3);
-  rc->add_option("--distance", rf.distance, "OBJ distance from the camera (default 3)");
-  rc->add_option("--texture", rf.texture, "checker, xor, noise, or a 256x256 8-bit PNG (default xor)");
-  rc->add_option("--png", rf.png, "write the simulated frame");
-  rc->add_option("--heatmap", rf.heatmap, "write the cycles spent per pixel");
-  rc->add_option("--memory-heatmap", rf.memory_heatmap, "write the memory stall cycles per pixel (misses, write buffers)");
-  rc->add_option("--out", rf.out_dir, "with several loops: write LOOP.png, LOOP-heatmap.png and LOOP-memory.png here");
-  rc->add_flag("--prestep", rf.prestep, "pre-step u and v (fatmap section 15)");
-  rc->add_flag("--pursey", rf.pursey, "Mark Pursey's delta formula (section 8)");
-  rc->add_flag("--perfect-dcache", rf.perfect_dcache, "every data access hits L1, writes drain at once");
-  rc->add_flag("--json", rf.json, "the report as JSON");
+  auto* rc = p5::cli::add_render_subcommand(app, rf);
 
   p5::cli::CheckFlags cf;
   auto* ck = app.add_subcommand("check", "run the RUN lines of asm files and evaluate their CHECK lines");

@@ -1,9 +1,12 @@
 #include "tools/render_command.h"
 
+#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -25,65 +28,153 @@ std::string loop_path(const std::string& name) {
   return std::string(P5SIM_ASM_DIR) + "/" + name + ".asm";
 }
 
-// Blue through red to yellow: where the cycles go.
-wl::Palette heat_palette() {
-  wl::Palette p;
-  for (int i = 0; i < 256; ++i) {
-    const int r = std::min(255, i * 2), g = std::max(0, i * 2 - 255), b = std::max(0, 160 - i * 2);
-    p[static_cast<size_t>(i)] = {uint8_t(r), uint8_t(g), uint8_t(b)};
-  }
-  return p;
+Diag usage_error(std::string message, std::vector<std::string> notes = {}) {
+  return Diag{"", 0, std::move(message), std::move(notes), DiagKind::Usage, std::nullopt};
 }
 
-// The scene, texture and rasterizer options shared by every loop of the command.
+// The scene, texture, rasterizer options and machine shared by every loop of the command.
 struct Inputs {
   RenderOptions options;
   wl::Palette palette = wl::gray_palette();
+  std::optional<wl::Placement> placement;  // where a mesh scene sits; none on the screen
+  uint64_t pixels = 0;                      // what the reference rasterizer draws
 };
 
-int prepare(const RenderFlags& f, Inputs& in) {
-  RenderOptions& o = in.options;
-  if (auto scene = wl::builtin_scene(f.scene)) {
-    o.scene = *scene;
-  } else if (std::filesystem::exists(f.scene)) {
-    auto mesh = wl::load_obj(f.scene);
-    if (auto* e = std::get_if<std::string>(&mesh)) {
-      // "file:12: message" becomes "file:12: error: message".
-      const size_t colon = e->find(": ", f.scene.size());
-      fmt::print(stderr, "{}: error: {}\n", e->substr(0, colon), e->substr(colon + 2));
-      return kExitInput;
+// "file:12: message" (load_obj's errors) as a Diag.
+Diag obj_error(const std::string& path, const std::string& e) {
+  Diag d{path, 0, e.substr(std::min(e.size(), path.size() + 2)), {}, DiagKind::Input, std::nullopt};
+  int line = 0;
+  const char* begin = e.data() + path.size() + 1;
+  const char* end = e.data() + e.size();
+  if (e.size() > path.size() && e[path.size()] == ':') {
+    auto [p, ec] = std::from_chars(begin, end, line);
+    if (ec == std::errc() && p + 2 <= end && p[0] == ':' && p[1] == ' ') {
+      d.line = line;
+      d.message = std::string(p + 2, end);
     }
-    wl::Placement pl;
-    if (f.rotate.size() == 3) pl = {f.rotate[0], f.rotate[1], f.rotate[2], f.distance};
-    pl.distance = f.distance;
-    o.scene = {f.scene, "OBJ file", wl::project(std::get<wl::Mesh>(mesh), pl)};
+  }
+  return d;
+}
+
+// A positive whole number (--max-steps); none for anything else, a sign or an overflow.
+std::optional<uint64_t> positive_count(const std::string& text) {
+  uint64_t n = 0;
+  const char* end = text.data() + text.size();
+  auto [p, ec] = std::from_chars(text.data(), end, n);
+  if (ec != std::errc() || p != end || n == 0) return std::nullopt;
+  return n;
+}
+
+MachineConfig machine_of(const RenderFlags& f) {
+  MachineConfig m = p54c();
+  m.perfect_dcache = f.perfect_dcache;
+  m.perfect_icache = f.perfect_icache;
+  m.perfect_btb = f.perfect_btb;
+  m.agi = !f.no_agi;
+  m.pairing = !f.no_pairing;
+  return m;
+}
+
+// The options that make sense only together, and the values in range.
+std::optional<Diag> validate(const RenderFlags& f) {
+  for (double a : f.rotate)
+    if (!std::isfinite(a) || std::fabs(a) > wl::kMaxDegrees)
+      return usage_error(fmt::format("--rotate: {} is not an angle within +-{} degrees", a, wl::kMaxDegrees));
+  if (f.distance && (!std::isfinite(*f.distance) || std::fabs(*f.distance) > wl::kMaxCoordinate))
+    return usage_error(fmt::format("--distance: {} is not a finite distance within +-{}", *f.distance,
+                                   wl::kMaxCoordinate));
+  if (f.loops.size() > 1)
+    for (const auto& [flag, value] : {std::pair{"--png", &f.png}, std::pair{"--heatmap", &f.heatmap},
+                                      std::pair{"--memory-heatmap", &f.memory_heatmap}})
+      if (!value->empty())
+        return usage_error(fmt::format("{} writes one loop's picture, and {} loops are given", flag,
+                                       f.loops.size()),
+                           {"with several --loop, --out DIR writes LOOP.png, LOOP-heatmap.png and "
+                            "LOOP-memory.png for each"});
+  return std::nullopt;
+}
+
+std::optional<Diag> prepare(const RenderFlags& f, Inputs& in) {
+  if (auto d = validate(f)) return d;
+  RenderOptions& o = in.options;
+  const bool placed = !f.rotate.empty() || f.distance;
+  const bool builtin = wl::builtin_scene(f.scene).has_value();
+  if (builtin) {
+    in.placement = wl::builtin_placement(f.scene);
+    if (placed && !in.placement)
+      return usage_error(fmt::format("scene {} is made on the screen: --rotate and --distance do not "
+                                     "apply to it",
+                                     f.scene),
+                         {"they place cube, mesh and OBJ files"});
+  } else if (std::filesystem::is_regular_file(f.scene)) {
+    in.placement = wl::Placement{};
   } else {
-    fmt::print(stderr, "error: no scene '{}' (built in: {})\n", f.scene, fmt::join(wl::scene_names(), ", "));
-    return kExitInput;
+    return Diag{"", 0, fmt::format("no scene '{}' (built in: {})", f.scene, fmt::join(wl::scene_names(), ", ")),
+                {}, DiagKind::Input, std::nullopt};
+  }
+  if (in.placement) {
+    if (f.rotate.size() == 3) {
+      in.placement->rotate_x = f.rotate[0];
+      in.placement->rotate_y = f.rotate[1];
+      in.placement->rotate_z = f.rotate[2];
+    }
+    if (f.distance) in.placement->distance = *f.distance;
+  }
+  if (builtin) {
+    o.scene = *wl::builtin_scene(f.scene, placed ? in.placement : std::nullopt);
+  } else {
+    auto mesh = wl::load_obj(f.scene);
+    if (auto* e = std::get_if<std::string>(&mesh)) return obj_error(f.scene, *e);
+    o.scene = {f.scene, "OBJ file", {}, {}};
+    o.scene.triangles = wl::project(std::get<wl::Mesh>(mesh), *in.placement, &o.scene.culled);
   }
   if (auto tex = wl::builtin_texture(f.texture)) {
     o.texture = *tex;
   } else {
     auto png = wl::read_texture_png(f.texture);
-    if (auto* e = std::get_if<std::string>(&png)) {
-      fmt::print(stderr, "error: texture {} (built in: {})\n", *e, fmt::join(wl::texture_names(), ", "));
-      return kExitInput;
-    }
+    if (auto* e = std::get_if<std::string>(&png))
+      return Diag{"", 0, "texture " + *e, {fmt::format("built-in textures: {}", fmt::join(wl::texture_names(), ", "))},
+                  DiagKind::Input, std::nullopt};
     o.texture = std::get<wl::PalettedTexture>(png).texture;
     in.palette = std::get<wl::PalettedTexture>(png).palette;
   }
   o.raster.prestep = f.prestep;
-  o.machine.perfect_dcache = f.perfect_dcache;
   if (f.pursey) o.raster.formula = wl::DeltaFormula::Pursey;
-  return kExitOk;
+  o.machine = machine_of(f);
+  if (!f.max_steps.empty()) o.max_steps_per_span = *positive_count(f.max_steps);  // validated
+  for (const wl::Triangle& t : o.scene.triangles)
+    wl::draw_texture_triangle(t, o.raster, [&](const wl::Span& s) { in.pixels += static_cast<uint64_t>(s.width); });
+  return std::nullopt;
+}
+
+// Why the scene draws no pixel, for a warning; empty when it draws some.
+std::string nothing_drawn(const Inputs& in, const std::string& scene) {
+  if (in.pixels) return {};
+  const wl::Culled& c = in.options.scene.culled;
+  const size_t drawable = in.options.scene.triangles.size();
+  const int faces = c.back_faces + c.behind_camera + c.off_screen + static_cast<int>(drawable);
+  if (faces == 0) return fmt::format("scene {} has no triangles", scene);
+  if (c.back_faces == faces)
+    return fmt::format("scene {} draws nothing: all {} faces face away from the camera (a face is drawn "
+                       "when its corners run clockwise on the screen; reverse their order, or turn the "
+                       "model with --rotate)",
+                       scene, faces);
+  if (c.behind_camera == faces)
+    return fmt::format("scene {} draws nothing: all {} faces are behind the camera (nearer than z = {}; the "
+                       "camera looks along +z: move the model with --distance)",
+                       scene, faces, wl::kNearPlane);
+  return fmt::format("scene {} draws nothing: of its {} faces, {} face away from the camera, {} are behind "
+                     "it and {} are off the screen",
+                     scene, faces, c.back_faces, c.behind_camera, c.off_screen + static_cast<int>(drawable));
 }
 
 // One loop's render and everything reported about it.
 struct Outcome {
   std::string loop;
   int code = kExitOk;
+  std::optional<Diag> error;  // the loop could not be assembled, or its run aborted
   RenderSession::Result result;
-  wl::TexelError error;
+  std::optional<wl::TexelError> texel;  // only when the pixels match the reference
   std::vector<uint8_t> frame;
   nlohmann::json analysis;  // the span routines' analyze report (iterations are scanlines)
   nlohmann::json memory;    // the memory hierarchy's counters
@@ -92,52 +183,126 @@ struct Outcome {
   double ticks_per_pixel_all_in_l1 = 0;
 };
 
+nlohmann::json parameters_json(const RenderFlags& f, const Inputs& in) {
+  const RenderOptions& o = in.options;
+  nlohmann::json p = {{"scene", o.scene.name}, {"texture", f.texture},
+                      {"prestep", f.prestep},  {"formula", f.pursey ? "pursey" : "longest_scanline"},
+                      {"cpu", f.cpu},          {"perfect_dcache", f.perfect_dcache},
+                      {"perfect_icache", f.perfect_icache}, {"perfect_btb", f.perfect_btb},
+                      {"no_agi", f.no_agi},    {"no_pairing", f.no_pairing},
+                      {"max_steps", o.max_steps_per_span}};
+  if (in.placement) {
+    p["rotate"] = {in.placement->rotate_x, in.placement->rotate_y, in.placement->rotate_z};
+    p["distance"] = in.placement->distance;
+  } else {
+    p["rotate"] = nullptr;
+    p["distance"] = nullptr;
+  }
+  return p;
+}
+
 Outcome render_loop(const std::string& loop, const Inputs& in) {
   Outcome out{loop};
   RenderOptions o = in.options;
   o.loop_file = loop_path(loop);
   auto created = RenderSession::create(o);
   if (auto* d = std::get_if<Diag>(&created)) {
-    fmt::print(stderr, "{}", d->format());
-    out.code = kExitInput;
+    out.error = *d;
+    out.code = diag_exit_code(d->kind);
     return out;
   }
   auto& session = *std::get<std::unique_ptr<RenderSession>>(created);
   auto rendered = session.render();
   if (auto* d = std::get_if<Diag>(&rendered)) {
-    fmt::print(stderr, "{}", d->format());
+    out.error = *d;
     out.code = diag_exit_code(d->kind);
     return out;
   }
   out.result = std::get<RenderSession::Result>(rendered);
-  out.error = wl::texel_error(o.scene, o.raster, session.reference_kind());
+  // The texel error measures the span kind's arithmetic: it stands for the loop only when
+  // the loop drew what its reference span draws.
+  if (!out.result.mismatched_pixels) out.texel = wl::texel_error(o.scene, o.raster, session.reference_kind());
   out.frame = session.simulated().pixels;
   out.memory = memory_json(session.pipeline().memory().counters());
   const nlohmann::json parameters = {{"file", o.loop_file}, {"entry", "span"}};
   out.analysis = analysis_json(session.analysis(), session.code().lines, parameters, o.machine, false);
-  if (out.result.mismatched_pixels) {
-    fmt::print(stderr, "error: {}: {} pixels differ from the reference rasterizer\n", loop,
-               out.result.mismatched_pixels);
-    out.code = kExitMismatch;
-  }
+  if (out.result.mismatched_pixels) out.code = kExitMismatch;
   return out;
 }
 
-Cycle hottest(const std::vector<Cycle>& per_pixel) {
-  Cycle h = 1;
-  for (Cycle c : per_pixel) h = std::max(h, c);
-  return h;
+// The robust ends of a heatmap's scale: the 1st and 99th percentile of the drawn pixels.
+struct Scale {
+  Cycle low = 0, high = 1;
+};
+Scale scale_of(const std::vector<Cycle>& per_pixel, const std::vector<uint8_t>& drawn) {
+  std::vector<Cycle> v;
+  for (size_t i = 0; i < per_pixel.size(); ++i)
+    if (drawn[i]) v.push_back(per_pixel[i]);
+  if (v.empty()) return {};
+  auto at = [&](double q) {
+    auto k = v.begin() + static_cast<std::ptrdiff_t>(std::llround(q * static_cast<double>(v.size() - 1)));
+    std::nth_element(v.begin(), k, v.end());
+    return *k;
+  };
+  Scale s{at(0.01), at(0.99)};
+  if (s.high <= s.low) s.high = s.low + 1;
+  return s;
 }
 
-// The frame, then a 12-row legend strip from 0 (left) to the hottest pixel (right).
-std::string write_heatmap(const std::string& path, const std::vector<Cycle>& per_pixel) {
-  const Cycle top = hottest(per_pixel);
-  std::vector<uint8_t> heat(320 * 212, 0);
+// Heatmap palette: 0 undrawn, 1 the legend's text, 2..255 blue through red to yellow.
+constexpr uint8_t kUndrawn = 0, kText = 1, kCold = 2, kHot = 255;
+wl::Palette heat_palette() {
+  wl::Palette p;
+  p[kUndrawn] = {48, 48, 48};
+  p[kText] = {255, 255, 255};
+  for (int k = kCold; k <= kHot; ++k) {
+    const int i = (k - kCold) * 255 / (kHot - kCold);
+    const int r = std::min(255, i * 2), g = std::max(0, i * 2 - 255), b = std::max(0, 160 - i * 2);
+    p[static_cast<size_t>(k)] = {uint8_t(r), uint8_t(g), uint8_t(b)};
+  }
+  return p;
+}
+
+uint8_t heat(Cycle c, const Scale& s) {
+  if (c <= s.low) return kCold;
+  if (c >= s.high) return kHot;
+  return static_cast<uint8_t>(kCold + (c - s.low) * (kHot - kCold) / (s.high - s.low));
+}
+
+// Digits 0-9 in 3x5 pixels, a row per 3 bits.
+constexpr uint8_t kDigits[10][5] = {{7, 5, 5, 5, 7}, {2, 6, 2, 2, 7}, {7, 1, 7, 4, 7}, {7, 1, 7, 1, 7},
+                                    {5, 5, 7, 1, 1}, {7, 4, 7, 1, 7}, {7, 4, 7, 5, 7}, {7, 1, 1, 1, 1},
+                                    {7, 5, 7, 5, 7}, {7, 5, 7, 1, 7}};
+
+// The number at (x, y), its digits 6x10 pixels each with a 2-pixel gap.
+void draw_number(std::vector<uint8_t>& image, int x, int y, Cycle n) {
+  for (char ch : std::to_string(n)) {
+    for (int row = 0; row < 10; ++row)
+      for (int col = 0; col < 6; ++col)
+        if (kDigits[ch - '0'][row / 2] & (4 >> (col / 2)))
+          image[static_cast<size_t>((y + row) * 320 + x + col)] = kText;
+    x += 8;
+  }
+}
+int number_width(Cycle n) { return static_cast<int>(std::to_string(n).size()) * 8 - 2; }
+
+// The frame, then a legend: the colour bar from the scale's low end (left) to its high end
+// (right), with the low, middle and high values under it.
+constexpr int kLegendRows = 24;
+std::string write_heatmap(const std::string& path, const std::vector<Cycle>& per_pixel,
+                          const std::vector<uint8_t>& drawn, const Scale& s) {
+  constexpr int kW = wl::Frame::kWidth, kH = wl::Frame::kHeight;
+  std::vector<uint8_t> image(static_cast<size_t>(kW * (kH + kLegendRows)), kUndrawn);
   for (size_t i = 0; i < per_pixel.size(); ++i)
-    heat[i] = static_cast<uint8_t>(std::min<Cycle>(255, per_pixel[i] * 255 / top));
-  for (int y = 200; y < 212; ++y)
-    for (int x = 0; x < 320; ++x) heat[static_cast<size_t>(y * 320 + x)] = static_cast<uint8_t>(x * 255 / 319);
-  return wl::write_indexed_png(path, 320, 212, heat, heat_palette());
+    if (drawn[i]) image[i] = heat(per_pixel[i], s);
+  for (int y = kH + 2; y < kH + 10; ++y)
+    for (int x = 0; x < kW; ++x)
+      image[static_cast<size_t>(y * kW + x)] = static_cast<uint8_t>(kCold + x * (kHot - kCold) / (kW - 1));
+  const Cycle middle = (s.low + s.high) / 2;
+  draw_number(image, 1, kH + 12, s.low);
+  draw_number(image, (kW - number_width(middle)) / 2, kH + 12, middle);
+  draw_number(image, kW - 1 - number_width(s.high), kH + 12, s.high);
+  return wl::write_indexed_png(path, kW, kH + kLegendRows, image, heat_palette());
 }
 
 std::string main_stall(const RenderSession::Result& r) {
@@ -160,36 +325,63 @@ double ticks_per_pixel_all_in_l1(const std::string& loop, const Inputs& in) {
   return r ? r->ticks_per_pixel : 0;
 }
 
-nlohmann::json workload_json(const Outcome& out, const RenderOptions& o) {
+constexpr const char* kTexelNotMeasured = "not measured: the loop's pixels differ from its reference span's";
+
+nlohmann::json workload_json(const Outcome& out, const Inputs& in) {
+  const RenderOptions& o = in.options;
+  if (out.error)
+    return {{"loop", out.loop}, {"scene", o.scene.name}, {"triangles", o.scene.triangles.size()},
+            {"error", error_json(*out.error)}};
   const auto& r = out.result;
   nlohmann::json widths = nlohmann::json::object(), stalls = nlohmann::json::object();
   for (size_t w = 1; w < r.width_histogram.size(); ++w)
     if (r.width_histogram[w]) widths[std::to_string(w)] = r.width_histogram[w];
   for (int k = 0; k < kStallReasonCount; ++k)
     stalls[std::string(stall_info(static_cast<StallReason>(k)).key)] = r.stalls_per_pixel[static_cast<size_t>(k)];
-  return {{"loop", out.loop},
-          {"scene", o.scene.name},
-          {"triangles", o.scene.triangles.size()},
-          {"triangle_cycles", r.triangle_cycles},
-          {"scanlines", r.scanlines},
-          {"warmup_scanlines", out.analysis.empty() ? 0 : out.analysis["summary"]["warmup"].get<uint32_t>()},
-          {"pixels", r.pixels},
-          {"mismatched_pixels", r.mismatched_pixels},
-          {"cycles", r.cycles},
-          {"ticks_per_pixel", r.ticks_per_pixel},
-          {"ticks_per_pixel_cold", r.ticks_per_pixel_cold},
-          {"ticks_per_pixel_all_in_l1", out.ticks_per_pixel_all_in_l1},
-          {"loop_ticks_per_pixel", r.loop_ticks_per_pixel},
-          {"setup_ticks_per_scanline", r.overhead_per_scanline},
-          {"texel_error_mean", out.error.mean},
-          {"texel_error_max", out.error.max},
-          {"pair_rate", r.pair_rate},
-          {"stalls_per_pixel", stalls},
-          {"scanline_width_histogram", widths},
-          {"memory", out.memory}};
+  nlohmann::json w = {{"loop", out.loop},
+                      {"scene", o.scene.name},
+                      {"triangles", o.scene.triangles.size()},
+                      {"triangle_cycles", r.triangle_cycles},
+                      {"scanlines", r.scanlines},
+                      {"warmup_scanlines", out.analysis["summary"]["warmup"].get<uint32_t>()},
+                      {"pixels", r.pixels},
+                      {"mismatched_pixels", r.mismatched_pixels},
+                      {"cycles", r.cycles},
+                      {"ticks_per_pixel", r.ticks_per_pixel},
+                      {"ticks_per_pixel_cold", r.ticks_per_pixel_cold},
+                      {"ticks_per_pixel_all_in_l1", out.ticks_per_pixel_all_in_l1},
+                      {"loop_ticks_per_pixel", r.fit ? nlohmann::json(r.fit->per_pixel) : nlohmann::json()},
+                      {"setup_ticks_per_scanline", r.fit ? nlohmann::json(r.fit->per_scanline) : nlohmann::json()},
+                      {"texel_error_mean", out.texel ? nlohmann::json(out.texel->mean) : nlohmann::json()},
+                      {"texel_error_max", out.texel ? nlohmann::json(out.texel->max) : nlohmann::json()},
+                      {"pair_rate", r.pair_rate},
+                      {"stalls_per_pixel", stalls},
+                      {"scanline_width_histogram", widths},
+                      {"memory", out.memory}};
+  if (!r.fit) w["fit_note"] = r.no_fit;
+  if (!out.texel) w["texel_error_note"] = kTexelNotMeasured;
+  return w;
 }
 
-void print_detail(const Outcome& out, const RenderFlags& f, const RenderOptions& o) {
+// The scanline widths present, one by one when they are few, else in ten-odd equal ranges.
+std::string widths_text(const std::vector<uint64_t>& h) {
+  size_t lo = 0, hi = 0;
+  for (size_t w = 1; w < h.size(); ++w)
+    if (h[w]) (lo ? lo : lo = w), hi = w;
+  if (!lo) return " none";
+  const size_t step = hi - lo < 16 ? 1 : (hi - lo + 12) / 12;
+  std::string out;
+  for (size_t from = lo; from <= hi; from += step) {
+    const size_t to = std::min(hi, from + step - 1);
+    uint64_t n = 0;
+    for (size_t w = from; w <= to; ++w) n += h[w];
+    out += step == 1 ? fmt::format(" {}:{}", from, n) : fmt::format(" {}-{}:{}", from, to, n);
+  }
+  return out;
+}
+
+void print_detail(const Outcome& out, const RenderFlags& f, const Inputs& in) {
+  const RenderOptions& o = in.options;
   const auto& r = out.result;
   fmt::print("loop {}, scene {} ({} triangles: {}), texture {}\n", out.loop, o.scene.name,
              o.scene.triangles.size(), o.scene.description, f.texture);
@@ -197,101 +389,182 @@ void print_detail(const Outcome& out, const RenderFlags& f, const RenderOptions&
   if (r.triangle_cycles)
     fmt::print("per-triangle setup: {} cycles over {} triangles (not in ticks per pixel)\n",
                r.triangle_cycles, r.triangles);
-  fmt::print("ticks per pixel {:.2f} steady, {:.2f} with the cold start (fitted: {:.2f} per pixel + "
-             "{:.2f} per scanline)\n",
-             r.ticks_per_pixel, r.ticks_per_pixel_cold, r.loop_ticks_per_pixel, r.overhead_per_scanline);
+  const std::string fit = r.fit ? fmt::format("fitted: {:.2f} per pixel + {:.2f} per scanline", r.fit->per_pixel,
+                                              r.fit->per_scanline)
+                                : "no per-pixel and per-scanline fit: " + r.no_fit;
+  fmt::print("ticks per pixel {:.2f} steady, {:.2f} with the cold start ({})\n", r.ticks_per_pixel,
+             r.ticks_per_pixel_cold, fit);
   if (!o.machine.perfect_dcache)
     fmt::print("ticks per pixel with every data access an L1 hit: {:.2f}\n", out.ticks_per_pixel_all_in_l1);
-  std::string widths;
-  for (size_t w = 1; w < r.width_histogram.size() && w <= 8; ++w) widths += fmt::format(" {}:{}", w, r.width_histogram[w]);
-  fmt::print("scanline widths (1-8):{}\n", widths);
-  fmt::print("texel error against an ideal float mapper: mean {:.3f}, max {:.3f} texels\n", out.error.mean,
-             out.error.max);
+  fmt::print("scanline widths:{}\n", widths_text(r.width_histogram));
+  if (out.texel)
+    fmt::print("texel error against an ideal float mapper: mean {:.3f}, max {:.3f} texels\n", out.texel->mean,
+               out.texel->max);
+  else
+    fmt::print("texel error against an ideal float mapper: {}\n", kTexelNotMeasured);
   std::string stalls;
   for (int k = 0; k < kStallReasonCount; ++k)
     if (r.stalls_per_pixel[static_cast<size_t>(k)] >= 0.005)
       stalls += fmt::format(" {} {:.2f}", stall_info(static_cast<StallReason>(k)).key,
                             r.stalls_per_pixel[static_cast<size_t>(k)]);
   fmt::print("pair rate {:.1f}%, stall cycles per pixel:{}\n", 100 * r.pair_rate, stalls.empty() ? " none" : stalls);
-  if (!f.heatmap.empty())
-    fmt::print("heatmap {}: blue = 0 up to yellow = {} cycles per pixel\n", f.heatmap, hottest(r.cycles_per_pixel));
-  if (!f.memory_heatmap.empty())
-    fmt::print("memory heatmap {}: blue = 0 up to yellow = {} memory stall cycles per pixel\n", f.memory_heatmap,
-               hottest(r.memory_cycles_per_pixel));
+  if (!f.heatmap.empty()) {
+    const Scale s = scale_of(r.cycles_per_pixel, r.drawn);
+    fmt::print("heatmap {}: blue = {} up to yellow = {} cycles per pixel (1st to 99th percentile), gray = not "
+               "drawn\n",
+               f.heatmap, s.low, s.high);
+  }
+  if (!f.memory_heatmap.empty()) {
+    const Scale s = scale_of(r.memory_cycles_per_pixel, r.drawn);
+    fmt::print("memory heatmap {}: blue = {} up to yellow = {} memory stall cycles per pixel (1st to 99th "
+               "percentile; a scanline's average), gray = not drawn\n",
+               f.memory_heatmap, s.low, s.high);
+  }
 }
 
-void print_table(const std::vector<Outcome>& outs, const RenderOptions& o) {
-  fmt::print("scene {} ({} triangles), {} pixels drawn per loop\n", o.scene.name, o.scene.triangles.size(),
-             outs.empty() ? 0 : outs.front().result.pixels);
+void print_table(const std::vector<Outcome>& outs, const Inputs& in) {
+  fmt::print("scene {} ({} triangles), {} pixels drawn per loop\n", in.options.scene.name,
+             in.options.scene.triangles.size(), in.pixels);
   fmt::print("{:<22} {:>10} {:>11} {:>9} {:>9} {:>9} {:<24} {:>11}\n", "loop", "mismatched", "ticks/pixel",
              "all in L1", "in loop", "pair rate", "main stall per pixel", "texel error");
   for (const Outcome& out : outs) {
-    if (out.code == kExitInput || out.code == kExitAborted) {
-      fmt::print("{:<22} {}\n", out.loop, "(failed, see above)");
+    const std::string name = std::filesystem::path(out.loop).stem().string();
+    if (out.error) {
+      fmt::print("{:<22} (failed: {})\n", name, out.error->message);
       continue;
     }
     const auto& r = out.result;
-    fmt::print("{:<22} {:>10} {:>11.2f} {:>9.2f} {:>9.2f} {:>8.1f}% {:<24} {:>11.3f}\n",
-               std::filesystem::path(out.loop).stem().string(), r.mismatched_pixels, r.ticks_per_pixel,
-               out.ticks_per_pixel_all_in_l1, r.loop_ticks_per_pixel, 100 * r.pair_rate, main_stall(r), out.error.mean);
+    fmt::print("{:<22} {:>10} {:>11.2f} {:>9.2f} {:>9} {:>8.1f}% {:<24} {:>11}\n", name, r.mismatched_pixels,
+               r.ticks_per_pixel, out.ticks_per_pixel_all_in_l1,
+               r.fit ? fmt::format("{:.2f}", r.fit->per_pixel) : "-", 100 * r.pair_rate, main_stall(r),
+               out.texel ? fmt::format("{:.3f}", out.texel->mean) : "-");
   }
+}
+
+// The pictures of one loop: the paths --png, --heatmap and --memory-heatmap or --out give.
+int write_pictures(const Outcome& out, const RenderFlags& f, const Inputs& in) {
+  const std::string stem = std::filesystem::path(out.loop).stem().string();
+  const bool dir = !f.out_dir.empty();
+  const std::string png = dir ? f.out_dir + "/" + stem + ".png" : f.png;
+  const std::string heat = dir ? f.out_dir + "/" + stem + "-heatmap.png" : f.heatmap;
+  const std::string memory = dir ? f.out_dir + "/" + stem + "-memory.png" : f.memory_heatmap;
+  const auto& r = out.result;
+  int code = kExitOk;
+  for (const std::string& e :
+       {png.empty() ? std::string() : wl::write_indexed_png(png, 320, 200, out.frame, in.palette),
+        heat.empty() ? std::string()
+                     : write_heatmap(heat, r.cycles_per_pixel, r.drawn, scale_of(r.cycles_per_pixel, r.drawn)),
+        memory.empty() ? std::string()
+                       : write_heatmap(memory, r.memory_cycles_per_pixel, r.drawn,
+                                       scale_of(r.memory_cycles_per_pixel, r.drawn))})
+    if (!e.empty()) {
+      fmt::print(stderr, "error: {}\n", e);
+      code = kExitInput;
+    }
+  return code;
 }
 
 }  // namespace
 
+CLI::App* add_render_subcommand(CLI::App& app, RenderFlags& f) {
+  auto* rc = app.add_subcommand("render", "draw a scene with a loop; compare with the reference");
+  rc->add_option("--loop", f.loops, "asm file with a `span` routine, or a name in asm/ (repeat for a table)")
+      ->required();
+  rc->add_option("--scene", f.scene, "built-in scene or an OBJ file (default quad0)");
+  rc->add_option("--rotate", f.rotate, "rotation X,Y,Z in degrees of cube, mesh or an OBJ file")
+      ->delimiter(',')
+      ->expected(3);
+  rc->add_option_function<double>(
+      "--distance", [&f](const double& d) { f.distance = d; },
+      "distance along +z of cube, mesh or an OBJ file (OBJ default 3)");
+  rc->add_option("--texture", f.texture, "checker, xor, noise, or a 256x256 8-bit PNG (default xor)");
+  rc->add_option("--png", f.png, "write the simulated frame");
+  rc->add_option("--heatmap", f.heatmap, "write the cycles spent per pixel");
+  rc->add_option("--memory-heatmap", f.memory_heatmap, "write the memory stall cycles per pixel (misses, write buffers)");
+  rc->add_option("--out", f.out_dir, "write LOOP.png, LOOP-heatmap.png and LOOP-memory.png here, for every loop");
+  rc->add_option("--max-steps", f.max_steps,
+                 fmt::format("stop with an error when a span call runs this many steps (default {})",
+                             RenderOptions::kDefaultMaxStepsPerSpan))
+      ->check(CLI::Validator(
+          [](const std::string& t) {
+            return positive_count(t) ? std::string() : "expects a positive whole number of steps, got '" + t + "'";
+          },
+          "POSITIVE"));
+  rc->add_flag("--prestep", f.prestep, "pre-step u and v (fatmap section 15)");
+  rc->add_flag("--pursey", f.pursey, "Mark Pursey's delta formula (section 8)");
+  rc->add_option("--cpu", f.cpu, "machine preset (p54c-120)")->check(CLI::IsMember({"p54c-120"}));
+  rc->add_flag("--perfect-dcache", f.perfect_dcache, "every data access hits L1, writes drain at once");
+  rc->add_flag("--perfect-icache", f.perfect_icache, "every code fetch hits the code cache");
+  rc->add_flag("--perfect-btb", f.perfect_btb, "every branch predicted right");
+  rc->add_flag("--no-agi", f.no_agi, "address generation interlocks cost nothing");
+  rc->add_flag("--no-pairing", f.no_pairing, "never pair (what pairing buys)");
+  rc->add_flag("--json", f.json, "the report as JSON");
+  return rc;
+}
+
 int render_command(const RenderFlags& f) {
   Inputs in;
-  if (int code = prepare(f, in); code != kExitOk) return code;
+  nlohmann::json doc = {{"schema", kJsonSchemaVersion}, {"p5sim_version", P5SIM_VERSION}};
+  if (auto d = prepare(f, in)) {
+    fmt::print(stderr, "{}", d->format());
+    if (f.json) {
+      doc["error"] = error_json(*d);
+      std::cout << json_text(doc);
+    }
+    return diag_exit_code(d->kind);
+  }
+  if (const std::string why = nothing_drawn(in, f.scene); !why.empty()) fmt::print(stderr, "warning: {}\n", why);
   std::vector<Outcome> outs;
   int code = kExitOk;
   for (const std::string& loop : f.loops) {
     outs.push_back(render_loop(loop, in));
     Outcome& out = outs.back();
-    out.ticks_per_pixel_all_in_l1 = in.options.machine.perfect_dcache || out.frame.empty()
-                                        ? out.result.ticks_per_pixel
-                                        : ticks_per_pixel_all_in_l1(loop, in);
-    code = std::max(code, outs.back().code);
+    if (out.error) fmt::print(stderr, "{}", out.error->format());
+    if (out.result.mismatched_pixels)
+      fmt::print(stderr, "error: {}: {} pixels differ from the reference rasterizer\n", loop,
+                 out.result.mismatched_pixels);
+    if (!out.error)
+      out.ticks_per_pixel_all_in_l1 = in.options.machine.perfect_dcache ? out.result.ticks_per_pixel
+                                                                        : ticks_per_pixel_all_in_l1(loop, in);
+    code = std::max(code, out.code);
   }
   const bool table = f.loops.size() > 1;
-  if (!f.out_dir.empty()) std::filesystem::create_directories(f.out_dir);
-  for (const Outcome& out : outs) {
-    if (out.frame.empty()) continue;
-    const std::string stem = std::filesystem::path(out.loop).stem().string();
-    const std::string png = !f.out_dir.empty() ? f.out_dir + "/" + stem + ".png" : table ? "" : f.png;
-    const std::string heat = !f.out_dir.empty() ? f.out_dir + "/" + stem + "-heatmap.png" : table ? "" : f.heatmap;
-    const std::string memory = !f.out_dir.empty() ? f.out_dir + "/" + stem + "-memory.png" : table ? "" : f.memory_heatmap;
-    for (const std::string& e :
-         {png.empty() ? std::string() : wl::write_indexed_png(png, 320, 200, out.frame, in.palette),
-          heat.empty() ? std::string() : write_heatmap(heat, out.result.cycles_per_pixel),
-          memory.empty() ? std::string() : write_heatmap(memory, out.result.memory_cycles_per_pixel)})
-      if (!e.empty()) {
-        fmt::print(stderr, "error: {}\n", e);
-        code = std::max(code, kExitInput);
-      }
+  if (!f.out_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(f.out_dir, ec);
+    if (ec) {
+      fmt::print(stderr, "error: --out {}: {}\n", f.out_dir, ec.message());
+      return kExitInput;
+    }
   }
+  for (const Outcome& out : outs)
+    if (!out.error) code = std::max(code, write_pictures(out, f, in));
   if (f.json) {
-    const nlohmann::json parameters = {{"scene", in.options.scene.name}, {"texture", f.texture},
-                                       {"prestep", f.prestep},
-                                       {"formula", f.pursey ? "pursey" : "longest_scanline"}};
     // One loop: the analyze report of its span routine plus `workload`; several: one
-    // `workloads` entry each, with its `summary`.
-    nlohmann::json doc = {{"schema", kJsonSchemaVersion}, {"p5sim_version", P5SIM_VERSION},
-                          {"machine", machine_json(in.options.machine)}};
-    if (!table && !outs.empty() && !outs[0].analysis.empty()) doc = outs[0].analysis;
+    // `workloads` entry each, with its `summary`. A failed loop's entry has its `error`.
+    doc["machine"] = machine_json(in.options.machine);
+    if (!table && !outs[0].error) doc = outs[0].analysis;
+    nlohmann::json parameters = parameters_json(f, in);
+    if (table) parameters["loops"] = f.loops;
+    else parameters["loop"] = loop_path(f.loops[0]);
     doc["parameters"] = parameters;
     nlohmann::json loops = nlohmann::json::array();
     for (const Outcome& out : outs) {
-      nlohmann::json w = workload_json(out, in.options);
-      if (table && !out.analysis.empty()) w["summary"] = out.analysis["summary"];
+      nlohmann::json w = workload_json(out, in);
+      if (table && !out.error) w["summary"] = out.analysis["summary"];
       loops.push_back(w);
     }
-    if (table) doc["workloads"] = loops;
-    else if (!loops.empty()) doc["workload"] = loops[0];
+    if (table) {
+      doc["workloads"] = loops;
+    } else {
+      doc["workload"] = loops[0];
+      if (outs[0].error) doc["error"] = error_json(*outs[0].error);
+    }
     std::cout << json_text(doc);
   } else if (table) {
-    print_table(outs, in.options);
-  } else if (!outs.empty() && !outs[0].frame.empty()) {
-    print_detail(outs[0], f, in.options);
+    print_table(outs, in);
+  } else if (!outs[0].error) {
+    print_detail(outs[0], f, in);
   }
   return code;
 }

@@ -1,6 +1,12 @@
 #pragma once
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
+
+namespace CLI {
+class App;
+}
 
 namespace p5::cli {
 
@@ -13,10 +19,18 @@ inline constexpr int kExitAborted = 3;
 struct RenderFlags {
   std::vector<std::string> loops;
   std::string scene = "quad0", texture = "xor", png, heatmap, memory_heatmap, out_dir;
-  std::vector<double> rotate;
-  double distance = 3;
-  bool json = false, prestep = false, pursey = false, perfect_dcache = false;
+  std::vector<double> rotate;     // empty: the scene's own
+  std::optional<double> distance;  // none: the scene's own (3 for an OBJ file)
+  std::string max_steps;           // per span call; empty: the default
+  bool json = false, prestep = false, pursey = false;
+  // The machine, as `p5sim analyze` takes it.
+  std::string cpu = "p54c-120";
+  bool perfect_dcache = false, perfect_icache = false, perfect_btb = false, no_agi = false,
+       no_pairing = false;
 };
+
+// Declares `p5sim render` and its options on the app, filling f when parsed.
+CLI::App* add_render_subcommand(CLI::App& app, RenderFlags& f);
 
 // `p5sim render`: one loop in detail, or several as one table.
 int render_command(const RenderFlags& f);

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <string>
 
 namespace p5::workloads {
 namespace {
@@ -12,6 +13,26 @@ struct FileCloser {
   void operator()(FILE* f) const { std::fclose(f); }
 };
 using File = std::unique_ptr<FILE, FileCloser>;
+
+// libpng prints its errors and warnings to stderr unless given handlers: these keep them
+// for the caller's one error, and return to the setjmp as libpng requires.
+struct PngMessages {
+  std::string error, warning;  // the first of each
+};
+void on_png_error(png_structp png, png_const_charp message) {
+  auto* m = static_cast<PngMessages*>(png_get_error_ptr(png));
+  if (m->error.empty()) m->error = message;
+  png_longjmp(png, 1);
+}
+void on_png_warning(png_structp png, png_const_charp message) {
+  auto* m = static_cast<PngMessages*>(png_get_error_ptr(png));
+  if (m->warning.empty()) m->warning = message;
+}
+// "corrupt PNG data (libpng: IDAT: invalid chunk type)"
+std::string failure(const std::string& what, const PngMessages& m) {
+  const std::string& why = m.error.empty() ? m.warning : m.error;
+  return why.empty() ? what : what + " (libpng: " + why + ")";
+}
 
 }  // namespace
 
@@ -26,12 +47,14 @@ std::variant<PalettedTexture, std::string> read_texture_png(const std::string& p
   if (!f) return path + ": cannot read the file";
   png_byte header[8];
   if (std::fread(header, 1, 8, f.get()) != 8 || png_sig_cmp(header, 0, 8)) return path + ": not a PNG file";
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  PngMessages messages;
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &messages, on_png_error, on_png_warning);
+  if (!png) return path + ": cannot read the PNG (libpng could not start)";
   png_infop info = png_create_info_struct(png);
   // libpng reports errors by longjmp; everything that needs freeing is freed below.
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_read_struct(&png, &info, nullptr);
-    return path + ": corrupt PNG data";
+    return path + ": " + failure("corrupt PNG data", messages);
   }
   png_init_io(png, f.get());
   png_set_sig_bytes(png, 8);
@@ -65,11 +88,13 @@ std::string write_indexed_png(const std::string& path, int width, int height,
                               const std::vector<uint8_t>& pixels, const Palette& palette) {
   File f(std::fopen(path.c_str(), "wb"));
   if (!f) return path + ": cannot write the file";
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  PngMessages messages;
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &messages, on_png_error, on_png_warning);
+  if (!png) return path + ": cannot write the PNG (libpng could not start)";
   png_infop info = png_create_info_struct(png);
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
-    return path + ": writing the PNG failed";
+    return path + ": " + failure("writing the PNG failed", messages);
   }
   png_init_io(png, f.get());
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,

@@ -45,6 +45,21 @@ struct Edge {
     }
     return true;
   }
+  // n steps at once, as n calls of step() compute them (the 16:16 sums wrap alike);
+  // false when the edge ends on the way.
+  bool skip(int64_t n, bool with_uv) {
+    while (n >= height) {
+      n -= height;
+      if (--section <= 0 || begin_section(with_uv) <= 0) return false;
+    }
+    height -= static_cast<int>(n);
+    x = wrap(x + n * dx);
+    if (with_uv) {
+      u = wrap(u + n * du);
+      v = wrap(v + n * dv);
+    }
+    return true;
+  }
 };
 
 // Mark Pursey's gradient: ((At-Ct)(By-Cy) - (Bt-Ct)(Ay-Cy)) / ((Ax-Cx)(By-Cy) - (Bx-Cx)(Ay-Cy)),
@@ -123,7 +138,16 @@ int draw_texture_triangle(const std::array<Vertex, 3>& vertices, const RasterOpt
     on_setup({dudx, dvdx, static_cast<int>((width + 0xFFFF) >> 16) + 1});
   }
   int drawn = 0;
-  for (int y = v1->y;; ++y) {
+  int y = v1->y;
+  // Rows above the clip window are stepped over at once, rows below it not walked: a
+  // triangle thousands of rows tall costs what its visible rows cost.
+  if (o.clip && y < o.clip_top) {
+    const int64_t rows = int64_t{o.clip_top} - y;
+    if (!left.skip(rows, true) || !right.skip(rows, false)) return 0;
+    y = o.clip_top;
+  }
+  for (;; ++y) {
+    if (o.clip && y >= o.clip_bottom) break;
     Span s{y, left.x >> 16, (right.x >> 16) - (left.x >> 16), left.u, left.v, dudx, dvdx};
     if (o.prestep) {
       const int64_t cut = left.x & 0xFFFF;  // the fraction of x the truncation dropped

@@ -6,10 +6,40 @@
 #include <random>
 #include <sstream>
 
+#include "workloads/reference_spans.h"
+
 namespace p5::workloads {
 namespace {
 
 constexpr double kDegrees = std::numbers::pi / 180;
+
+// The screen's guard band, in pixels: screen positions are clipped to it, so that a
+// vertex's 16:16 edge arithmetic cannot overflow.
+constexpr double kGuardBand = 1000;
+
+// A polygon corner: camera-space or screen position and texture position in texels.
+struct Corner {
+  double x, y, z, u, v;
+};
+
+// Sutherland-Hodgman: the part of a convex polygon where inside(corner) >= 0, the corners
+// on the boundary interpolated linearly.
+template <typename Inside>
+std::vector<Corner> clip(const std::vector<Corner>& poly, Inside inside) {
+  std::vector<Corner> out;
+  for (size_t i = 0; i < poly.size(); ++i) {
+    const Corner& p = poly[i];
+    const Corner& q = poly[(i + 1) % poly.size()];
+    const double dp = inside(p), dq = inside(q);
+    if (dp >= 0) out.push_back(p);
+    if ((dp >= 0) != (dq >= 0)) {
+      const double t = dp / (dp - dq);
+      out.push_back({p.x + t * (q.x - p.x), p.y + t * (q.y - p.y), p.z + t * (q.z - p.z),
+                     p.u + t * (q.u - p.u), p.v + t * (q.v - p.v)});
+    }
+  }
+  return out;
+}
 
 Vertex vertex(double x, double y, double u, double v) {
   return {static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y)),
@@ -73,7 +103,7 @@ Mesh sphere_mesh() {
 Scene random_scene() {
   std::mt19937 rng(1996);
   std::uniform_int_distribution<int> x(-20, 339), y(-20, 219), t(0, 255 * 64);
-  Scene s{"random", "200 seeded random triangles, some partly off-screen", {}};
+  Scene s{"random", "200 seeded random triangles, some partly off-screen", {}, {}};
   for (int n = 0; n < 200; ++n) {
     Triangle tri;
     for (Vertex& v : tri) v = {x(rng), y(rng), t(rng), t(rng)};
@@ -82,41 +112,70 @@ Scene random_scene() {
   return s;
 }
 
+// True when every value is finite and within +-limit.
+template <size_t N>
+bool within(const std::array<double, N>& values, double limit) {
+  for (double v : values)
+    if (!std::isfinite(v) || std::fabs(v) > limit) return false;
+  return true;
+}
+std::string bound(double limit) { return std::to_string(static_cast<long>(limit)); }
+
 }  // namespace
 
-std::vector<Triangle> project(const Mesh& m, const Placement& p) {
+std::vector<Triangle> project(const Mesh& m, const Placement& p, Culled* culled) {
   const double cx = std::cos(p.rotate_x * kDegrees), sx = std::sin(p.rotate_x * kDegrees);
   const double cy = std::cos(p.rotate_y * kDegrees), sy = std::sin(p.rotate_y * kDegrees);
   const double cz = std::cos(p.rotate_z * kDegrees), sz = std::sin(p.rotate_z * kDegrees);
   constexpr double kFocal = 100;  // y = +-1 at z = 1 spans the 200 rows
-  std::vector<Vertex> screen;
-  std::vector<std::array<double, 3>> camera;
+  Culled counts;
+  std::vector<Corner> camera;
   for (const Mesh::Point& q : m.points) {
     double y = q.y * cx - q.z * sx, z = q.y * sx + q.z * cx, x = q.x;
     const double x2 = x * cy + z * sy;
     z = -x * sy + z * cy;
     x = x2 * cz - y * sz;
     y = x2 * sz + y * cz;
-    z += p.distance;
-    if (z < 0.01) z = 0.01;  // behind the camera: pinned to the near plane
-    camera.push_back({x, y, z});
-    screen.push_back(vertex(160 + kFocal * x / z, 100 - kFocal * y / z, q.u, q.v));
+    camera.push_back({x, y, z + p.distance, q.u, q.v});
   }
   std::vector<Triangle> out;
   for (const auto& f : m.faces) {
+    const Corner& a = camera[static_cast<size_t>(f[0])];
+    const Corner& b = camera[static_cast<size_t>(f[1])];
+    const Corner& c = camera[static_cast<size_t>(f[2])];
+    if (a.z < kNearPlane && b.z < kNearPlane && c.z < kNearPlane) {
+      ++counts.behind_camera;
+      continue;
+    }
     // Back faces are not drawn: faces wind counter-clockwise seen from outside (the OBJ
     // convention), so a face whose normal points away from the camera is hidden.
-    const auto& a = camera[static_cast<size_t>(f[0])];
-    const auto& b = camera[static_cast<size_t>(f[1])];
-    const auto& c = camera[static_cast<size_t>(f[2])];
-    const double e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-    const double e2[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double e1[3] = {b.x - a.x, b.y - a.y, b.z - a.z};
+    const double e2[3] = {c.x - a.x, c.y - a.y, c.z - a.z};
     const double n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
                          e1[0] * e2[1] - e1[1] * e2[0]};
-    if (n[0] * a[0] + n[1] * a[1] + n[2] * a[2] >= 0) continue;
-    out.push_back({screen[static_cast<size_t>(f[0])], screen[static_cast<size_t>(f[1])],
-                   screen[static_cast<size_t>(f[2])]});
+    if (n[0] * a.x + n[1] * a.y + n[2] * a.z >= 0) {
+      ++counts.back_faces;
+      continue;
+    }
+    // The part in front of the near plane, clipped in camera space where u and v are
+    // linear; then its screen image within the guard band, where the rasterizer's affine
+    // u and v are linear (so the clipped pieces draw what the whole would, in 16:16 range).
+    std::vector<Corner> poly = clip({a, b, c}, [](const Corner& k) { return k.z - kNearPlane; });
+    for (Corner& k : poly) k = {160 + kFocal * k.x / k.z, 100 - kFocal * k.y / k.z, 0, k.u, k.v};
+    poly = clip(poly, [](const Corner& k) { return k.x + kGuardBand; });
+    poly = clip(poly, [](const Corner& k) { return Frame::kWidth + kGuardBand - k.x; });
+    poly = clip(poly, [](const Corner& k) { return k.y + kGuardBand; });
+    poly = clip(poly, [](const Corner& k) { return Frame::kHeight + kGuardBand - k.y; });
+    if (poly.size() < 3) {
+      ++counts.off_screen;
+      continue;
+    }
+    const Vertex first = vertex(poly[0].x, poly[0].y, poly[0].u, poly[0].v);
+    for (size_t k = 1; k + 1 < poly.size(); ++k)
+      out.push_back({first, vertex(poly[k].x, poly[k].y, poly[k].u, poly[k].v),
+                     vertex(poly[k + 1].x, poly[k + 1].y, poly[k + 1].u, poly[k + 1].v)});
   }
+  if (culled) *culled = counts;
   return out;
 }
 
@@ -124,16 +183,32 @@ std::vector<std::string> scene_names() {
   return {"quad0", "quad45", "quad90", "cube", "mesh", "random"};
 }
 
-std::optional<Scene> builtin_scene(const std::string& name) {
+std::optional<Placement> builtin_placement(const std::string& name) {
+  if (name == "cube") return Placement{30, 40, 10, 4};
+  if (name == "mesh") return Placement{20, 30, 0, 2.5};
+  return std::nullopt;
+}
+
+std::optional<Scene> builtin_scene(const std::string& name, const std::optional<Placement>& placement) {
   if (name == "quad0") return quad(name, 0);
   if (name == "quad45") return quad(name, 45);
   if (name == "quad90") return quad(name, 90);
-  if (name == "cube")
-    return Scene{name, "a cube turned 30/40/10 degrees, its 3 visible faces",
-                 project(cube_mesh(), {30, 40, 10, 4})};
+  // A placement given replaces the one the description names.
+  auto projected = [&](const Mesh& m, std::string description) {
+    if (placement) {
+      std::ostringstream d;
+      d << (name == "cube" ? "a cube" : "a sphere of small triangles") << " turned " << placement->rotate_x
+        << "/" << placement->rotate_y << "/" << placement->rotate_z << " degrees at distance "
+        << placement->distance;
+      description = d.str();
+    }
+    Scene s{name, std::move(description), {}, {}};
+    s.triangles = project(m, placement.value_or(*builtin_placement(name)), &s.culled);
+    return s;
+  };
+  if (name == "cube") return projected(cube_mesh(), "a cube turned 30/40/10 degrees, its 3 visible faces");
   if (name == "mesh")
-    return Scene{name, "a sphere showing about 850 small triangles; most scanlines are 1 or 2 pixels",
-                 project(sphere_mesh(), {20, 30, 0, 2.5})};
+    return projected(sphere_mesh(), "a sphere showing about 850 small triangles; most scanlines are 1 or 2 pixels");
   if (name == "random") return random_scene();
   return std::nullopt;
 }
@@ -156,10 +231,14 @@ std::variant<Mesh, std::string> load_obj(const std::string& path) {
     if (kind == "v") {
       std::array<double, 3> p{};
       if (!(s >> p[0] >> p[1] >> p[2])) return error("'v' needs three numbers");
+      if (!within(p, kMaxCoordinate))
+        return error("'v' coordinates must be finite and within +-" + bound(kMaxCoordinate));
       positions.push_back(p);
     } else if (kind == "vt") {
       std::array<double, 2> t{};
       if (!(s >> t[0] >> t[1])) return error("'vt' needs two numbers");
+      if (!within(t, kMaxTexcoord))
+        return error("'vt' coordinates must be finite and within +-" + bound(kMaxTexcoord));
       texcoords.push_back(t);
     } else if (kind == "f") {
       std::vector<int> corners;

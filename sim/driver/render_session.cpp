@@ -8,6 +8,37 @@ namespace p5 {
 
 namespace contract = workloads::contract;
 
+namespace {
+
+// The least-squares line cycles = setup + per_pixel * width with setup >= 0 and
+// per_pixel >= 0: where the free line breaks a bound, the best line on that bound (through
+// the origin, or flat at the mean). From the sums over the scanlines of width, cycles,
+// width^2 and width * cycles.
+std::optional<RenderSession::Result::CostFit> fit_cost(const std::vector<uint64_t>& widths, double sw,
+                                                       double sc, double sww, double swc,
+                                                       std::string& why_not) {
+  double n = 0;
+  size_t distinct = 0, width = 0;
+  for (size_t w = 0; w < widths.size(); ++w)
+    if (widths[w]) n += static_cast<double>(widths[w]), ++distinct, width = w;
+  if (distinct == 0) {
+    why_not = "no scanline was drawn";
+    return std::nullopt;
+  }
+  if (distinct == 1) {
+    why_not = fmt::format("every scanline is {} pixels wide", width);
+    return std::nullopt;
+  }
+  RenderSession::Result::CostFit f;
+  f.per_pixel = (n * swc - sw * sc) / (n * sww - sw * sw);
+  f.per_scanline = (sc - f.per_pixel * sw) / n;
+  if (f.per_scanline < 0) f = {swc / sww, 0};
+  if (f.per_pixel < 0) f = {0, sc / n};
+  return f;
+}
+
+}  // namespace
+
 std::variant<std::unique_ptr<RenderSession>, Diag> RenderSession::create(RenderOptions o) {
   RunOptions run;
   run.file = o.loop_file;
@@ -60,26 +91,69 @@ std::variant<std::unique_ptr<RenderSession>, Diag> RenderSession::create(RenderO
   return s;
 }
 
-std::optional<Diag> RenderSession::call(Addr entry, Cycle& spent) {
+std::optional<Diag> RenderSession::call(Addr entry, const char* name, Cycle& spent,
+                                        const SpanPixels* pixels) {
   Executor& ex = run_->executor();
+  const Program& program = run_->program();
   ex.cpu().reg(Gpr::Esp) = kInitialEsp;
   ex.enter(entry);
   const Cycle before = pipeline_->now();
   const uint64_t steps_before = ex.steps();
+  Cycle mark = before;     // the clock at the last write into the span
+  int last_written = -1;   // the span's pixel written last
   for (;;) {
     Step& st = pipeline_->next_step();
     ex.step(st);
     if (st.stop == StopReason::Returned) break;
-    if (st.stop != StopReason::None) return run_->abort_diag(st);
+    // Outside the file's image there is no code of the routine: it fell off its end or
+    // jumped away (into zero memory it would run `add [eax], al` until something faults).
+    if (st.insn && !program.contains(st.insn->addr)) {
+      const Addr at = st.insn->addr;
+      Diag d{program.source_path(), 0,
+             at == program.end() ? fmt::format("{} ran past the end of its code", name)
+                                 : fmt::format("{} jumped to 0x{:08x}, outside its code", name, at),
+             {fmt::format("the code is 0x{:08x}-0x{:08x}; a routine ends with ret",
+                          program.origin(), program.end() - 1)},
+             DiagKind::FetchFault, at};
+      return d;
+    }
+    if (st.stop != StopReason::None) {
+      Diag d = run_->abort_diag(st);
+      if (d.kind == DiagKind::Halted)
+        d.message = fmt::format("{} executed hlt (a render routine returns with ret)", name);
+      return d;
+    }
     pipeline_->feed(st, scanline_);
+    if (pixels)
+      for (int i = 0; i < st.fx.access_count; ++i) {
+        const MemAccess& a = st.fx.accesses[static_cast<size_t>(i)];
+        const int64_t first = std::max<int64_t>(int64_t{a.addr} - pixels->dest, 0);
+        const int64_t end = std::min<int64_t>(int64_t{a.addr} + a.size - pixels->dest, pixels->width);
+        if (!a.write || first >= end) continue;
+        const Cycle now = pipeline_->now(), share = (now - mark) / static_cast<Cycle>(end - first);
+        for (int64_t p = first; p < end; ++p) pixels->cycles[p] += share;
+        pixels->cycles[first] += (now - mark) - share * static_cast<Cycle>(end - first);
+        mark = now;
+        last_written = static_cast<int>(end - 1);
+      }
     if (ex.steps() - steps_before >= options_.max_steps_per_span)
-      return Diag{run_->program().source_path(), run_->program().line_at(st.insn->addr),
-                  fmt::format("step limit of {} steps per call reached (a runaway loop?)",
-                              options_.max_steps_per_span),
-                  {fmt::format("at 0x{:08x}: {}", st.insn->addr, st.insn->text)}};
+      return Diag{program.source_path(), program.line_at(st.insn->addr),
+                  fmt::format("{} did not return after {} steps", name, options_.max_steps_per_span),
+                  {fmt::format("at 0x{:08x}: {}", st.insn->addr, st.insn->text),
+                   "a runaway loop? raise the limit per call with --max-steps"},
+                  DiagKind::StepLimit, st.insn->addr};
   }
   pipeline_->finish();
   spent = pipeline_->now() - before;
+  if (pixels && pixels->width > 0) {
+    if (last_written >= 0) {
+      pixels->cycles[last_written] += pipeline_->now() - mark;
+    } else {
+      const Cycle share = spent / static_cast<Cycle>(pixels->width);
+      for (int p = 0; p < pixels->width; ++p) pixels->cycles[p] = share;
+      pixels->cycles[0] += spent - share * static_cast<Cycle>(pixels->width);
+    }
+  }
   return std::nullopt;
 }
 
@@ -87,6 +161,8 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
   Result r;
   r.cycles_per_pixel.assign(workloads::Frame::kWidth * workloads::Frame::kHeight, 0);
   r.memory_cycles_per_pixel.assign(r.cycles_per_pixel.size(), 0);
+  r.drawn.assign(r.cycles_per_pixel.size(), 0);
+  std::vector<Cycle> span_cycles;
   Memory& mem = run_->memory();
   // Sums for the least-squares line cycles = overhead + loop * width.
   double sw = 0, sc = 0, sww = 0, swc = 0;
@@ -108,7 +184,7 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
                                 {contract::kTableLength, static_cast<uint32_t>(length)}};
     for (const auto& [addr, value] : vars) mem.write(addr, 4, value);
     Cycle spent = 0;
-    if (auto d = call(*triangle_entry_, spent)) {
+    if (auto d = call(*triangle_entry_, "triangle", spent)) {
       d->notes.push_back(fmt::format("in the triangle setup of triangle {}", r.triangles - 1));
       error = std::move(*d);
     }
@@ -144,7 +220,9 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
       Cycle spent = 0;
       const Cycle memory_before = span_records_.memory_cycles;
       span_records_.in_span = true;
-      auto failed = call(span_entry_, spent);
+      span_cycles.assign(static_cast<size_t>(sp.width), 0);
+      const SpanPixels pixels{dest, sp.width, span_cycles.data()};
+      auto failed = call(span_entry_, "span", spent, &pixels);
       span_records_.in_span = false;
       if (auto d = failed) {
         d->notes.push_back(fmt::format("while drawing the scanline y={} x={} width={}", sp.y, sp.x, sp.width));
@@ -164,7 +242,8 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
       const Cycle memory = span_records_.memory_cycles - memory_before;
       for (int i = 0; i < sp.width; ++i) {
         const size_t at = static_cast<size_t>(sp.y * workloads::Frame::kWidth + sp.x + i);
-        r.cycles_per_pixel[at] = spent / static_cast<Cycle>(sp.width);
+        r.drawn[at] = 1;
+        r.cycles_per_pixel[at] = span_cycles[static_cast<size_t>(i)];
         r.memory_cycles_per_pixel[at] = memory / static_cast<Cycle>(sp.width);
       }
       sw += sp.width;
@@ -191,11 +270,7 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
   }
   if (analysis_->instructions())
     r.pair_rate = static_cast<double>(analysis_->paired_instructions()) / static_cast<double>(analysis_->instructions());
-  const double n = static_cast<double>(r.scanlines);
-  if (n > 1 && n * sww - sw * sw != 0) {
-    r.loop_ticks_per_pixel = (n * swc - sw * sc) / (n * sww - sw * sw);
-    r.overhead_per_scanline = (sc - r.loop_ticks_per_pixel * sw) / n;
-  }
+  r.fit = fit_cost(r.width_histogram, sw, sc, sww, swc, r.no_fit);
   return r;
 }
 

@@ -21,7 +21,9 @@ struct RenderOptions {
   workloads::Texture texture;
   workloads::RasterOptions raster;
   MachineConfig machine = p54c();
-  uint64_t max_steps_per_span = 10'000'000;
+  // Per call of `span` (or `triangle`): a routine that has not returned by then is a runaway.
+  uint64_t max_steps_per_span = kDefaultMaxStepsPerSpan;
+  static constexpr uint64_t kDefaultMaxStepsPerSpan = 1'000'000;
 };
 
 // `p5sim render`: the reference rasterizer walks the scene; for every scanline the reference
@@ -41,12 +43,25 @@ class RenderSession {
     Cycle cycles = 0;                 // in the span routine, its setup included
     double ticks_per_pixel = 0;       // cycles / pixels after the warm-up scanlines
     double ticks_per_pixel_cold = 0;  // cycles / pixels over every scanline
-    double loop_ticks_per_pixel = 0;  // slope of cycles against width (least squares)
-    double overhead_per_scanline = 0; // intercept: the per-scanline setup
+    // cycles = setup + per_pixel * width over the scanlines, least squares with both
+    // terms >= 0; none when the widths cannot tell them apart (`no_fit` says why).
+    struct CostFit {
+      double per_pixel = 0;
+      double per_scanline = 0;
+    };
+    std::optional<CostFit> fit;
+    std::string no_fit;
     std::vector<uint64_t> width_histogram;  // scanlines by width (index = width)
-    std::vector<Cycle> cycles_per_pixel;    // per frame pixel: its scanline's cycles / width
+    // Per frame pixel: whether a span of the reference rasterizer covers it.
+    std::vector<uint8_t> drawn;
+    // Per frame pixel: the clocks from the loop's previous write into its scanline to its
+    // write of this pixel (a write of several pixels shares them), so the first pixel carries
+    // the scanline's setup and the last the routine's exit; a span that writes none of its
+    // pixels spreads its cycles over them.
+    std::vector<Cycle> cycles_per_pixel;
     // Per frame pixel: its scanline's memory stall clocks (fills, write buffers, banks,
-    // misalignment, code fetch) / width, to show where the misses fall.
+    // misalignment, code fetch) / width, to show where the misses fall. Per scanline: bulk
+    // replays tell their stalls late, so the clock of a write does not place them.
     std::vector<Cycle> memory_cycles_per_pixel;
     double pair_rate = 0;                   // of the span routines' instructions
     // Stall cycles per pixel by reason, in the span routines after the warm-up
@@ -69,8 +84,16 @@ class RenderSession {
 
  private:
   explicit RenderSession(RenderOptions o) : options_(std::move(o)) {}
-  // Runs a routine of the loop to its return through the pipeline; its cycles in `spent`.
-  std::optional<Diag> call(Addr entry, Cycle& spent);
+  // Runs a routine of the loop (`name`) to its return through the pipeline; its cycles in
+  // `spent`. With a span, each of its pixels gets the clocks up to its write (`pixel_cycles`
+  // from the span's first pixel).
+  struct SpanPixels {
+    Addr dest = 0;
+    int width = 0;
+    Cycle* cycles = nullptr;
+  };
+  std::optional<Diag> call(Addr entry, const char* name, Cycle& spent,
+                           const SpanPixels* pixels = nullptr);
 
   RenderOptions options_;
   std::unique_ptr<RunSession> run_;

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 
 namespace p5::workloads {
 namespace {
@@ -47,6 +48,27 @@ TEST(Png, WrongSizesAndNonPngFilesAreErrors) {
   ASSERT_TRUE(std::holds_alternative<std::string>(t));
   EXPECT_EQ(std::get<std::string>(t), text + ": not a PNG file");
   EXPECT_EQ(std::get<std::string>(read_texture_png("/nonexistent.png")), "/nonexistent.png: cannot read the file");
+}
+
+TEST(Png, ACorruptFileIsOneErrorAndLibpngPrintsNothing) {
+  const std::string path = temp_path(".png");
+  ASSERT_EQ(write_indexed_png(path, 256, 256, std::vector<uint8_t>(256 * 256, 7), gray_palette()), "");
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const size_t idat = bytes.find("IDAT");
+  ASSERT_NE(idat, std::string::npos);
+  bytes[idat + 3] = '[';  // "IDA[": not a chunk type
+  std::ofstream(path, std::ios::binary) << bytes;
+  testing::internal::CaptureStderr();
+  auto r = read_texture_png(path);
+  const std::string printed = testing::internal::GetCapturedStderr();
+  std::remove(path.c_str());
+  ASSERT_TRUE(std::holds_alternative<std::string>(r));
+  EXPECT_EQ(std::get<std::string>(r).rfind(path + ": corrupt PNG data (libpng: ", 0), 0u) << std::get<std::string>(r);
+  EXPECT_EQ(printed, "");
 }
 
 }  // namespace

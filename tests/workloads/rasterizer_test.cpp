@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <random>
@@ -168,6 +169,50 @@ TEST(Rasterizer, PresteppingStartsEachScanlineAtItsFirstPixelsTexel) {
     });
     if (prestep) EXPECT_LT(worst, 1024);
     else EXPECT_GT(worst, 16384);  // without it the start is up to a whole texel off
+  }
+}
+
+TEST(Rasterizer, ATriangleTallerThanTheScreenWalksOnlyTheScreensRows) {
+  // Edges from y = -2.5e8 to 2.5e8 (as wide as the seed's 16:16 arithmetic allows), covering
+  // the screen's rows: walked row by row this takes a second or more; the rows above the
+  // screen are stepped over at once and those below never reached.
+  const std::array<Vertex, 3> huge = {Vertex{160, -250'000'000, 0, 0}, Vertex{16000, 250'000'000, 64, 0},
+                                      Vertex{-16000, 250'000'000, 0, 64}};
+  int rows = 0;
+  const auto start = std::chrono::steady_clock::now();
+  draw_texture_triangle(huge, {}, [&](const Span& s) {
+    EXPECT_GE(s.y, 0);
+    EXPECT_LT(s.y, 200);
+    EXPECT_EQ(s.width, 320);
+    ++rows;
+  });
+  EXPECT_EQ(rows, 200);
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(100));
+}
+
+TEST(Rasterizer, SteppingOverRowsAboveTheScreenGivesTheSpansOfWalkingThem) {
+  // The same triangles clipped at row 0, and clipped at row -1000 (so every row is walked)
+  // then cut at row 0: identical spans, across a change of edge section too.
+  const std::array<Vertex, 3> tris[] = {
+      {Vertex{10, -150, 0, 0}, Vertex{300, -20, 5000, 900}, Vertex{40, 180, 300, 7000}},
+      {Vertex{10, -150, 0, 0}, Vertex{300, 60, 5000, 900}, Vertex{40, 180, 300, 7000}},
+      {Vertex{-50, -7, 100, 100}, Vertex{330, -7, 9000, 100}, Vertex{160, 230, 4000, 9000}}};
+  for (const auto& t : tris) {
+    RasterOptions walked;
+    walked.clip_top = -1000;
+    std::vector<Span> a, b;
+    draw_texture_triangle(t, {}, [&](const Span& s) { a.push_back(s); });
+    draw_texture_triangle(t, walked, [&](const Span& s) {
+      if (s.y >= 0) b.push_back(s);
+    });
+    ASSERT_EQ(a.size(), b.size());
+    for (size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].y, b[i].y);
+      EXPECT_EQ(a[i].x, b[i].x);
+      EXPECT_EQ(a[i].width, b[i].width);
+      EXPECT_EQ(a[i].u, b[i].u);
+      EXPECT_EQ(a[i].v, b[i].v);
+    }
   }
 }
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -161,6 +162,105 @@ TEST(MemoryClaims, DwordWritesCutTheWriteMissesPerPixelToAQuarter) {
   const size_t wb = static_cast<size_t>(StallReason::WriteBuffer);
   EXPECT_GT(bytes.result.stalls_per_pixel[wb], 0.5);
   EXPECT_LE(dwords.result.stalls_per_pixel[wb], bytes.result.stalls_per_pixel[wb] / 4);
+}
+
+// Renders `scene` with a loop given as source text, stopping each call after max_steps.
+std::variant<RenderSession::Result, Diag> render_text(const std::string& source, const workloads::Scene& scene,
+                                                      uint64_t max_steps = 10'000) {
+  const fs::path path = fs::temp_directory_path() / "p5sim-render-session-test.asm";
+  std::ofstream(path) << source;
+  RenderOptions o;
+  o.loop_file = path.string();
+  o.scene = scene;
+  o.texture = *workloads::builtin_texture("xor");
+  o.max_steps_per_span = max_steps;
+  auto created = RenderSession::create(std::move(o));
+  if (auto* d = std::get_if<Diag>(&created)) return *d;
+  auto rendered = std::get<std::unique_ptr<RenderSession>>(created)->render();
+  fs::remove(path);
+  return rendered;
+}
+
+Diag render_error(const std::string& source) {
+  auto r = render_text(source, *workloads::builtin_scene("quad0"));
+  EXPECT_TRUE(std::holds_alternative<Diag>(r)) << source;
+  return std::holds_alternative<Diag>(r) ? std::get<Diag>(r) : Diag{};
+}
+
+TEST(RenderSession, ASpanThatNeverReturnsStopsAtTheStepLimitOfItsCall) {
+  for (const char* source : {"span: jmp span\n", "span: call span\n"}) {
+    const Diag d = render_error(source);
+    EXPECT_EQ(d.kind, DiagKind::StepLimit) << source;
+    EXPECT_EQ(d.message, "span did not return after 10000 steps");
+    ASSERT_FALSE(d.notes.empty());
+    EXPECT_EQ(d.notes.back(), "while drawing the scanline y=0 x=0 width=320");
+  }
+}
+
+TEST(RenderSession, ASpanFallingOffItsCodeSaysSo) {
+  const Diag off = render_error("span: mov eax, 1\n");
+  EXPECT_EQ(off.kind, DiagKind::FetchFault);
+  EXPECT_EQ(off.message, "span ran past the end of its code");
+  // pop eax / ret returns to the dword above the return address: zero.
+  const Diag away = render_error("span: pop eax\n ret\n");
+  EXPECT_EQ(away.kind, DiagKind::FetchFault);
+  EXPECT_EQ(away.message, "span jumped to 0x00000000, outside its code");
+}
+
+TEST(RenderSession, ASpanExecutingHltSaysSo) {
+  const Diag d = render_error("span: hlt\n");
+  EXPECT_EQ(d.kind, DiagKind::Halted);
+  EXPECT_EQ(d.message, "span executed hlt (a render routine returns with ret)");
+  EXPECT_EQ(diag_exit_code(d.kind), 3);
+}
+
+TEST(RenderSession, AnUnsupportedInstructionInASpanIsAnInputError) {
+  const Diag d = render_error("span: cmove eax, ebx\n ret\n");
+  EXPECT_EQ(d.kind, DiagKind::UnsupportedInstruction);
+  EXPECT_EQ(diag_exit_code(d.kind), 2);
+}
+
+TEST(RenderSession, TheFittedCostNeverHasANegativeSetup) {
+  // On the quads the free line's setup is negative (the long scanlines miss more per pixel).
+  for (const char* scene : {"quad45", "quad90"}) {
+    const Rendered r = render(kAsmDir / "tmap_6tick.asm", scene);
+    ASSERT_EQ(r.error, "");
+    ASSERT_TRUE(r.result.fit) << scene;
+    EXPECT_GE(r.result.fit->per_scanline, 0) << scene;
+    EXPECT_GT(r.result.fit->per_pixel, 0) << scene;
+  }
+}
+
+TEST(RenderSession, TheFittedCostIsLeftOutWhenEveryScanlineHasOneWidth) {
+  // One row: a single scanline, one width.
+  const workloads::Scene flat{"flat", "one row", {{{{0, 0, 0, 0}, {100, 0, 6400, 0}, {50, 1, 0, 6400}}}}, {}};
+  auto r = render_text("%include \"" + (kAsmDir / "span_contract.inc").string() + "\"\nspan: ret\n", flat);
+  ASSERT_TRUE(std::holds_alternative<RenderSession::Result>(r));
+  const auto& result = std::get<RenderSession::Result>(r);
+  EXPECT_FALSE(result.fit);
+  EXPECT_EQ(result.no_fit, "every scanline is 100 pixels wide");
+}
+
+TEST(RenderSession, EachPixelCarriesTheCyclesUpToItsOwnWrite) {
+  const Rendered r = render(kAsmDir / "tmap_6tick.asm", "quad0", [] {
+    MachineConfig m = p54c();
+    m.perfect_dcache = true;
+    return m;
+  }());
+  ASSERT_EQ(r.error, "");
+  // quad0's spans do not overlap: the pixels' cycles add up to the spans'.
+  Cycle sum = 0;
+  std::map<Cycle, int> values;
+  for (size_t i = 0; i < r.result.cycles_per_pixel.size(); ++i) {
+    sum += r.result.cycles_per_pixel[i];
+    if (r.result.drawn[i]) ++values[r.result.cycles_per_pixel[i]];
+  }
+  EXPECT_EQ(sum, r.result.cycles);
+  // Most pixels cost the six ticks of the inner loop, not their scanline's average.
+  ASSERT_FALSE(values.empty());
+  const auto most = std::max_element(values.begin(), values.end(),
+                                     [](const auto& a, const auto& b) { return a.second < b.second; });
+  EXPECT_EQ(most->first, 6u);
 }
 
 }  // namespace

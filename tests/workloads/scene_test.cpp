@@ -121,5 +121,98 @@ TEST(ObjLoader, ErrorsNameTheFileAndLine) {
   }
 }
 
+TEST(ObjLoader, CoordinatesMustBeFiniteAndBounded) {
+  const char* faces = "vt 0 0\nvt 1 0\nvt 0 1\nf 1/1 2/2 3/3\n";
+  struct Case {
+    std::string text;
+    const char* message;
+  } cases[] = {
+      {std::string("v 1e300 0 3\nv 1 0 3\nv 0 1 3\n") + faces,
+       ":1: 'v' coordinates must be finite and within +-1000000"},
+      {std::string("v 0 0 3\nv 1 0 3\nv 0 -2000000 3\n") + faces,
+       ":3: 'v' coordinates must be finite and within +-1000000"},
+      {"v 0 0 3\nv 1 0 3\nv 0 1 3\nvt 0 0\nvt 1e300 1e300\n", ":5: 'vt' coordinates must be finite and within +-1000"},
+  };
+  for (const Case& c : cases) {
+    const std::string path = write_temp(c.text);
+    auto r = load_obj(path);
+    std::remove(path.c_str());
+    ASSERT_TRUE(std::holds_alternative<std::string>(r)) << c.text;
+    EXPECT_EQ(std::get<std::string>(r), path + c.message);
+  }
+}
+
+// A triangle facing the camera (clockwise on the screen) at z = z0, z1, z2.
+Mesh facing_triangle(double z0, double z1, double z2) {
+  Mesh m;
+  m.points = {{-1, 1, z0, 0, 0}, {1, 1, z1, 255, 0}, {0, -1, z2, 128, 255}};
+  m.faces = {{0, 1, 2}};
+  return m;
+}
+
+TEST(Projection, FacesBehindTheCameraAreNotDrawn) {
+  Culled culled;
+  EXPECT_TRUE(project(facing_triangle(-3, -3, -3), {0, 0, 0, 0}, &culled).empty());
+  EXPECT_EQ(culled.behind_camera, 1);
+  EXPECT_EQ(culled.back_faces, 0);
+  // Moved past the camera by a negative distance, as --distance -5 does.
+  EXPECT_TRUE(project(facing_triangle(0, 0, 0), {0, 0, 0, -5}, &culled).empty());
+  EXPECT_EQ(culled.behind_camera, 1);
+}
+
+TEST(Projection, AFaceCrossingTheNearPlaneIsClippedToIt) {
+  Culled culled;
+  // One corner behind the camera: the part in front is drawn, no corner pinned to the
+  // near plane's screen-filling image.
+  const auto tris = project(facing_triangle(-3, 3, 3), {0, 0, 0, 0}, &culled);
+  ASSERT_FALSE(tris.empty());
+  EXPECT_EQ(culled.behind_camera, 0);
+  for (const Triangle& t : tris)
+    for (const Vertex& v : t) {
+      EXPECT_GE(v.x, -1000);
+      EXPECT_LE(v.x, 1320);
+      EXPECT_GE(v.y, -1000);
+      EXPECT_LE(v.y, 1200);
+    }
+  // Pinned to z = 0.01, the corner behind made the triangle cover the whole screen.
+  uint64_t pixels = 0;
+  for (const Triangle& t : tris) draw_texture_triangle(t, {}, [&](const Span& s) { pixels += s.width; });
+  EXPECT_GT(pixels, 0u);
+  EXPECT_LT(pixels, 64000u / 2);
+}
+
+TEST(Projection, BackFacesAreCountedAsCulled) {
+  Mesh m = facing_triangle(3, 3, 3);
+  std::swap(m.faces[0][1], m.faces[0][2]);
+  Culled culled;
+  EXPECT_TRUE(project(m, {0, 0, 0, 0}, &culled).empty());
+  EXPECT_EQ(culled.back_faces, 1);
+}
+
+TEST(Projection, AHugeFaceIsClippedToTheGuardBandAndDrawsTheScreen) {
+  Mesh m;
+  m.points = {{-1e5, -1e5, 0, 0, 0}, {0, 1e5, 0, 0, 255}, {1e5, -1e5, 0, 255, 0}};
+  m.faces = {{0, 1, 2}};
+  const auto tris = project(m, {0, 0, 0, 3});
+  ASSERT_FALSE(tris.empty());
+  uint64_t pixels = 0;
+  for (const Triangle& t : tris) {
+    for (const Vertex& v : t) EXPECT_LE(std::abs(v.x) + std::abs(v.y), 3000);
+    draw_texture_triangle(t, {}, [&](const Span& s) { pixels += s.width; });
+  }
+  EXPECT_EQ(pixels, 64000u);
+}
+
+TEST(Scenes, TheMeshScenesTakeAPlacementAndTheScreenScenesNone) {
+  EXPECT_FALSE(builtin_placement("quad0"));
+  EXPECT_FALSE(builtin_placement("random"));
+  ASSERT_TRUE(builtin_placement("cube"));
+  const Scene near = *builtin_scene("cube", Placement{30, 40, 10, 3});
+  const Scene usual = *builtin_scene("cube");
+  EXPECT_EQ(usual.triangles.size(), near.triangles.size());
+  EXPECT_NE(usual.triangles[0][0].x, near.triangles[0][0].x);
+  EXPECT_EQ(builtin_scene("cube", builtin_placement("cube"))->triangles[0][0].x, usual.triangles[0][0].x);
+}
+
 }  // namespace
 }  // namespace p5::workloads

@@ -1,0 +1,121 @@
+#!/usr/bin/env bash
+# p5sim render end to end: how a loop's failures are reported, the options it validates, the
+# scenes that draw nothing, the JSON's errors and parameters, the heatmaps.
+source "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh" "$@"
+
+in="$dir/inputs"
+# The span files include span_contract.inc: next to them, as a user would have it.
+cp "$in"/span_*.asm "$asm/span_contract.inc" "$scratch/"
+printf '%%include "span_contract.inc"\nspan: call span\n' >"$scratch/span_call.asm"
+printf '%%include "span_contract.inc"\nspan: pop eax\n ret\n' >"$scratch/span_pop.asm"
+printf '%%include "span_contract.inc"\nspan: hlt\n' >"$scratch/span_hlt.asm"
+# check writes its own output into $out and $err: keep the last expect's first.
+keep() { cp "$out" "$scratch/stdout"; cp "$err" "$scratch/stderr"; }
+
+# A span that never returns stops at the step limit of its call (exit 3), naming the scanline.
+expect SpanThatNeverReturnsHitsTheStepLimitPerCall 3 '' \
+  'span did not return after 1000 steps' -- render --loop "$scratch/span_inf.asm" --max-steps 1000
+keep
+check SpanStepLimitNamesTheScanline grep -q 'note: while drawing the scanline y=0 x=0 width=320' "$scratch/stderr"
+expect SpanCallingItselfHitsTheStepLimitPerCall 3 '' 'span did not return after 1000 steps' -- \
+  render --loop "$scratch/span_call.asm" --max-steps 1000
+expect TheDefaultStepLimitStopsARunawaySpan 3 '' 'span did not return after 1000000 steps' -- \
+  render --loop "$scratch/span_inf.asm"
+expect SpanReturningToZeroLeavesItsCode 3 '' 'span jumped to 0x00000000, outside its code' -- \
+  render --loop "$scratch/span_pop.asm"
+expect SpanWithoutRetRunsPastTheEndOfItsCode 3 '' 'span ran past the end of its code' -- \
+  render --loop "$scratch/span_noret.asm"
+expect SpanExecutingHltSaysSo 3 '' 'span executed hlt' -- render --loop "$scratch/span_hlt.asm"
+expect UnsupportedInstructionInASpanIsExit2 2 '' "unsupported instruction 'cmove eax, ebx'" -- \
+  render --loop "$scratch/span_cmov.asm"
+for bad in -1 0 abc 18446744073709551616; do
+  expect "MaxStepsMustBePositive($bad)" 2 '' 'max-steps' -- render --loop tmap_6tick --max-steps "$bad"
+done
+
+# An aborted loop's JSON has an error object and no clean-looking figures.
+expect AbortedLoopJsonHasAnError 3 '"kind": "divide_error"' '' -- render --loop "$scratch/span_div.asm" --json
+keep
+check AbortedLoopJsonHasNoPixelFigures fails grep -q '"mismatched_pixels"' "$scratch/stdout"
+expect AbortedLoopInATableHasItsOwnError 3 '"kind": "divide_error"' '' -- \
+  render --loop "$scratch/span_div.asm" --loop tmap_6tick --json
+keep
+check TheOtherLoopOfTheTableStillReports grep -q '"mismatched_pixels": 0' "$scratch/stdout"
+expect TableHeaderCountsTheScenesPixels 3 'scene quad0 \(2 triangles\), 64000 pixels drawn per loop' \
+  'divide error' -- render --loop "$scratch/span_div.asm" --loop tmap_6tick
+expect TableNamesTheFailure 3 'span_div +\(failed: divide error' '' -- \
+  render --loop "$scratch/span_div.asm" --loop tmap_6tick
+expect InputErrorsWithJsonPrintAnErrorObject 2 '"kind": "usage"' '' -- \
+  render --loop tmap_6tick --scene quad0 --rotate 1,2,3 --json
+
+# The texel error is the loop's only when its pixels match.
+expect TexelErrorIsNotMeasuredForALoopThatDiffers 1 'texel error against an ideal float mapper: not measured' '' -- \
+  render --loop "$scratch/span_nop.asm"
+expect TexelErrorIsNullInJsonForALoopThatDiffers 1 '"texel_error_mean": null' '' -- \
+  render --loop "$scratch/span_nop.asm" --json
+
+# The fitted cost never has a negative setup.
+expect FittedSetupIsNeverNegative 0 'fitted: [0-9.]+ per pixel \+ [0-9.]+ per scanline' '' -- \
+  render --loop tmap_6tick --scene quad90 --perfect-dcache
+expect FittedSetupIsNeverNegativeInJson 0 '"setup_ticks_per_scanline": [0-9]' '' -- \
+  render --loop tmap_6tick --scene quad45 --json
+printf 'v -5 0 3\nv 5 0 3\nv 0 -0.03 3\nvt 0 0\nvt 1 0\nvt 0 1\nf 1/1 3/3 2/2\nf 1/1 2/2 3/3\n' >"$scratch/row.obj"
+expect FitIsOmittedWhenEveryScanlineHasOneWidth 0 'no per-pixel and per-scanline fit: every scanline is' '' -- \
+  render --loop tmap_6tick --scene "$scratch/row.obj"
+
+# Scenes that draw nothing say why; huge, infinite or far-off coordinates are input errors.
+expect EveryFaceBehindTheCameraIsAWarning 0 'pixels 0' 'warning: .*all 2 faces are behind the camera' -- \
+  render --loop tmap_6tick --scene "$in/behind.obj"
+expect NegativeDistancePutsTheModelBehindTheCamera 0 'pixels 0' 'behind the camera' -- \
+  render --loop tmap_6tick --scene "$in/pyramid.obj" --distance -5
+expect EveryFaceCulledIsAWarning 0 'pixels 0' 'warning: .*all 2 faces face away from the camera' -- \
+  render --loop tmap_6tick --scene "$in/quad.obj"
+expect ObjCoordinatesMustBeBounded 2 '' 'big.obj:1: error: .v. coordinates must be finite and within' -- \
+  render --loop tmap_6tick --scene "$in/big.obj"
+expect ObjCoordinatesMustBeFinite 2 '' 'huge.obj:1: error: .v. coordinates must be finite' -- \
+  render --loop tmap_6tick --scene "$in/huge.obj"
+expect DistanceMustBeFinite 2 '' '--distance: nan' -- render --loop tmap_6tick --scene "$in/pyramid.obj" --distance nan
+expect DistanceMustBeBounded 2 '' '--distance: inf' -- render --loop tmap_6tick --scene "$in/pyramid.obj" --distance inf
+expect RotationMustBeAnAngle 2 '' '--rotate: 1e\+300' -- render --loop tmap_6tick --scene "$in/pyramid.obj" --rotate 1e300,0,0
+
+# Options a scene or mode cannot use are errors; the mesh scenes take a placement.
+expect RotateDoesNotApplyToAScreenScene 2 '' 'scene quad45 is made on the screen' -- \
+  render --loop tmap_6tick --scene quad45 --rotate 10,20,30
+expect DistanceMovesTheBuiltinMesh 0 'a sphere of small triangles turned 20/30/0 degrees at distance 5' '' -- \
+  render --loop tmap_6tick --scene mesh --distance 5
+keep
+check DistanceChangesWhatTheMeshDraws fails grep -q 'pixels 6018,' "$scratch/stdout"
+expect PngWithSeveralLoopsPointsToOut 2 '' 'note: with several --loop, --out DIR writes' -- \
+  render --loop tmap_6tick --loop tmap_5tick --png "$scratch/x.png"
+expect HeatmapWithSeveralLoopsPointsToOut 2 '' '--heatmap writes one loop' -- \
+  render --loop tmap_6tick --loop tmap_5tick --heatmap "$scratch/x.png"
+
+# The machine flags of analyze, and parameters that reproduce the run.
+expect NoPairingNeverPairs 0 'pair rate 0\.0%' '' -- render --loop tmap_6tick --no-pairing --perfect-dcache
+expect MachineFlagsReachTheMachine 0 '"pairing": false' '' -- \
+  render --loop tmap_6tick --no-pairing --no-agi --perfect-btb --perfect-icache --cpu p54c-120 --json
+keep
+for key in '"no_pairing": true' '"no_agi": true' '"perfect_btb": true' '"perfect_icache": true' '"cpu": "p54c-120"'; do
+  check "ParametersHold($key)" grep -q "$key" "$scratch/stdout"
+done
+expect UnknownCpuIsAUsageError 2 '' 'cpu' -- render --loop tmap_6tick --cpu p55c
+expect ParametersHoldThePlacement 0 '"distance": 4' '' -- \
+  render --loop tmap_6tick --scene "$in/pyramid.obj" --rotate 10,20,30 --distance 4 --prestep --json
+keep
+check ParametersHoldTheRotation grep -qzE '"rotate": \[\s*10\.0,\s*20\.0,\s*30\.0\s*\]' "$scratch/stdout"
+check ParametersHoldThePrestep grep -q '"prestep": true' "$scratch/stdout"
+check ParametersHoldTheStepLimit grep -q '"max_steps": 1000000' "$scratch/stdout"
+
+# libpng's own messages become the one error.
+expect CorruptPngIsOneError 2 '' 'corrupt PNG data \(libpng: IDA' -- \
+  render --loop tmap_6tick --texture "$in/corrupt_chunk.png"
+keep
+check LibpngPrintsNothingItself fails grep -q 'libpng error' "$scratch/stderr"
+
+# Heatmaps: per-pixel values on a robust scale; the histogram covers the widths present.
+expect HeatmapScaleIsPercentiles 0 'heatmap .*: blue = [0-9]+ up to yellow = [0-9]+ cycles per pixel \(1st to 99th percentile\), gray = not drawn' '' -- \
+  render --loop tmap_6tick --scene mesh --heatmap "$scratch/heat.png"
+check HeatmapIsWritten test -s "$scratch/heat.png"
+expect WidthHistogramCoversWideSpans 0 'scanline widths: 1-[0-9]+:[0-9]+ .* [0-9]+-320:[0-9]+$' '' -- \
+  render --loop tmap_6tick --scene quad0 --perfect-dcache
+
+finish

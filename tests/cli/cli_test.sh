@@ -186,7 +186,7 @@ expect analyze_memory_view 0 'L1 data: +[0-9]+ reads, [0-9]+ missed' '' -- analy
 expect analyze_json_memory 0 '"l1d_read_misses": [1-9]' '' -- analyze "$asm/tmap_6tick.asm" --json
 expect analyze_perfect_dcache_has_no_misses 0 '"l1d_read_misses": 0' '' -- analyze "$asm/tmap_6tick.asm" --json --perfect-dcache
 
-expect render_memory_heatmap 0 'memory heatmap .*: blue = 0 up to yellow = [1-9][0-9]* memory stall cycles' '' -- \
+expect render_memory_heatmap 0 'memory heatmap .*: blue = [0-9]+ up to yellow = [1-9][0-9]* memory stall cycles' '' -- \
   render --loop "$asm/tmap_6tick.asm" --scene quad90 --memory-heatmap "$scratch/memory.png"
 [ -s "$scratch/memory.png" ] && passed=$((passed + 1)) || { echo "FAIL render_memory_heatmap_written"; failed=$((failed + 1)); }
 

@@ -83,14 +83,17 @@ std::optional<Diag> validate(const RenderFlags& f) {
   if (f.distance && (!std::isfinite(*f.distance) || std::fabs(*f.distance) > wl::kMaxCoordinate))
     return usage_error(fmt::format("--distance: {} is not a finite distance within +-{}", *f.distance,
                                    wl::kMaxCoordinate));
-  if (f.loops.size() > 1)
-    for (const auto& [flag, value] : {std::pair{"--png", &f.png}, std::pair{"--heatmap", &f.heatmap},
-                                      std::pair{"--memory-heatmap", &f.memory_heatmap}})
-      if (!value->empty())
-        return usage_error(fmt::format("{} writes one loop's picture, and {} loops are given", flag,
-                                       f.loops.size()),
-                           {"with several --loop, --out DIR writes LOOP.png, LOOP-heatmap.png and "
-                            "LOOP-memory.png for each"});
+  for (const auto& [flag, value] : {std::pair{"--png", &f.png}, std::pair{"--heatmap", &f.heatmap},
+                                    std::pair{"--memory-heatmap", &f.memory_heatmap}}) {
+    if (value->empty()) continue;
+    if (f.loops.size() > 1)
+      return usage_error(fmt::format("{} writes one loop's picture, and {} loops are given", flag,
+                                     f.loops.size()),
+                         {"with several --loop, --out DIR writes LOOP.png, LOOP-heatmap.png and "
+                          "LOOP-memory.png for each"});
+    if (!f.out_dir.empty())
+      return usage_error(fmt::format("{} and --out both name the pictures: give one of them", flag));
+  }
   return std::nullopt;
 }
 
@@ -489,7 +492,8 @@ CLI::App* add_render_subcommand(CLI::App& app, RenderFlags& f) {
           [](const std::string& t) {
             return positive_count(t) ? std::string() : "expects a positive whole number of steps, got '" + t + "'";
           },
-          "POSITIVE"));
+          "POSITIVE"))
+      ->type_name("N");
   rc->add_flag("--prestep", f.prestep, "pre-step u and v (fatmap section 15)");
   rc->add_flag("--pursey", f.pursey, "Mark Pursey's delta formula (section 8)");
   rc->add_option("--cpu", f.cpu, "machine preset (p54c-120)")->check(CLI::IsMember({"p54c-120"}));
@@ -513,7 +517,8 @@ int render_command(const RenderFlags& f) {
     }
     return diag_exit_code(d->kind);
   }
-  if (const std::string why = nothing_drawn(in, f.scene); !why.empty()) fmt::print(stderr, "warning: {}\n", why);
+  const std::string nothing = nothing_drawn(in, f.scene);
+  if (!nothing.empty()) fmt::print(stderr, "warning: {}\n", nothing);
   std::vector<Outcome> outs;
   int code = kExitOk;
   for (const std::string& loop : f.loops) {
@@ -548,6 +553,7 @@ int render_command(const RenderFlags& f) {
     if (table) parameters["loops"] = f.loops;
     else parameters["loop"] = loop_path(f.loops[0]);
     doc["parameters"] = parameters;
+    if (!nothing.empty()) doc["warnings"] = {nothing};
     nlohmann::json loops = nlohmann::json::array();
     for (const Outcome& out : outs) {
       nlohmann::json w = workload_json(out, in);

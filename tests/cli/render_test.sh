@@ -65,6 +65,7 @@ expect FitIsOmittedWhenEveryScanlineHasOneWidth 0 'no per-pixel and per-scanline
 # Scenes that draw nothing say why; huge, infinite or far-off coordinates are input errors.
 expect EveryFaceBehindTheCameraIsAWarning 0 'pixels 0' 'warning: .*all 2 faces are behind the camera' -- \
   render --loop tmap_6tick --scene "$in/behind.obj"
+expect TheWarningIsInTheJson 0 '"warnings": \[' '' -- render --loop tmap_6tick --scene "$in/behind.obj" --json
 expect NegativeDistancePutsTheModelBehindTheCamera 0 'pixels 0' 'behind the camera' -- \
   render --loop tmap_6tick --scene "$in/pyramid.obj" --distance -5
 expect EveryFaceCulledIsAWarning 0 'pixels 0' 'warning: .*all 2 faces face away from the camera' -- \
@@ -86,6 +87,8 @@ keep
 check DistanceChangesWhatTheMeshDraws fails grep -q 'pixels 6018,' "$scratch/stdout"
 expect PngWithSeveralLoopsPointsToOut 2 '' 'note: with several --loop, --out DIR writes' -- \
   render --loop tmap_6tick --loop tmap_5tick --png "$scratch/x.png"
+expect PngAndOutTogetherAreAnError 2 '' '--png and --out both name the pictures' -- \
+  render --loop tmap_6tick --png "$scratch/x.png" --out "$scratch/pictures"
 expect HeatmapWithSeveralLoopsPointsToOut 2 '' '--heatmap writes one loop' -- \
   render --loop tmap_6tick --loop tmap_5tick --heatmap "$scratch/x.png"
 

@@ -46,7 +46,9 @@ TEST(Scenes, TheDenseMeshIsMostlyOneAndTwoPixelScanlines) {
   }
   // Section 16's histogram: widths 1 and 2 are the most frequent, and common.
   for (const auto& [width, n] : h) {
-    if (width > 2) EXPECT_LT(n, std::min(h.at(1), h.at(2))) << "width " << width;
+    if (width > 2) {
+      EXPECT_LT(n, std::min(h.at(1), h.at(2))) << "width " << width;
+    }
   }
   EXPECT_GT(narrow * 10, total * 4) << narrow << " of " << total;
 }
@@ -101,6 +103,15 @@ TEST(ObjLoader, TriangulatesPolygonsAndProjectsThem) {
   EXPECT_TRUE(project(back, {0, 0, 0, 2}).empty());
 }
 
+// Loading `text` fails with the file's path followed by `message`.
+void expect_obj_error(const std::string& text, const std::string& message) {
+  const std::string path = write_temp(text);
+  auto r = load_obj(path);
+  std::remove(path.c_str());
+  ASSERT_TRUE(std::holds_alternative<std::string>(r)) << text;
+  EXPECT_EQ(std::get<std::string>(r), path + message);
+}
+
 TEST(ObjLoader, ErrorsNameTheFileAndLine) {
   struct Case {
     const char* text;
@@ -112,13 +123,7 @@ TEST(ObjLoader, ErrorsNameTheFileAndLine) {
       {"v 0 0 0\nv 1 0 0\nv 1 1 0\nvt 0 0\nf 1/1 2/1\n", ":5: a face needs at least three corners"},
       {"v 0 0 0\n", ": no faces"},
   };
-  for (const Case& c : cases) {
-    const std::string path = write_temp(c.text);
-    auto r = load_obj(path);
-    std::remove(path.c_str());
-    ASSERT_TRUE(std::holds_alternative<std::string>(r)) << c.text;
-    EXPECT_EQ(std::get<std::string>(r), path + c.message);
-  }
+  for (const Case& c : cases) expect_obj_error(c.text, c.message);
 }
 
 TEST(ObjLoader, CoordinatesMustBeFiniteAndBounded) {
@@ -133,13 +138,7 @@ TEST(ObjLoader, CoordinatesMustBeFiniteAndBounded) {
        ":3: 'v' coordinates must be finite and within +-1000000"},
       {"v 0 0 3\nv 1 0 3\nv 0 1 3\nvt 0 0\nvt 1e300 1e300\n", ":5: 'vt' coordinates must be finite and within +-1000"},
   };
-  for (const Case& c : cases) {
-    const std::string path = write_temp(c.text);
-    auto r = load_obj(path);
-    std::remove(path.c_str());
-    ASSERT_TRUE(std::holds_alternative<std::string>(r)) << c.text;
-    EXPECT_EQ(std::get<std::string>(r), path + c.message);
-  }
+  for (const Case& c : cases) expect_obj_error(c.text, c.message);
 }
 
 // A triangle facing the camera (clockwise on the screen) at z = z0, z1, z2.

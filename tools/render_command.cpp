@@ -28,8 +28,10 @@ std::string loop_path(const std::string& name) {
   return std::string(P5SIM_ASM_DIR) + "/" + name + ".asm";
 }
 
-Diag usage_error(std::string message, std::vector<std::string> notes = {}) {
-  return Diag{"", 0, std::move(message), std::move(notes), DiagKind::Usage, std::nullopt};
+// An error in the options (kind Usage) or in an input file named by them (kind Input).
+Diag option_error(std::string message, std::vector<std::string> notes = {},
+                  DiagKind kind = DiagKind::Usage) {
+  return Diag{"", 0, std::move(message), std::move(notes), kind, std::nullopt};
 }
 
 // The scene, texture, rasterizer options and machine shared by every loop of the command.
@@ -37,7 +39,7 @@ struct Inputs {
   RenderOptions options;
   wl::Palette palette = wl::gray_palette();
   std::optional<wl::Placement> placement;  // where a mesh scene sits; none on the screen
-  uint64_t pixels = 0;                      // what the reference rasterizer draws
+  uint64_t pixels = 0;                     // what the reference rasterizer draws
 };
 
 // "file:12: message" (load_obj's errors) as a Diag.
@@ -79,20 +81,22 @@ MachineConfig machine_of(const RenderFlags& f) {
 std::optional<Diag> validate(const RenderFlags& f) {
   for (double a : f.rotate)
     if (!std::isfinite(a) || std::fabs(a) > wl::kMaxDegrees)
-      return usage_error(fmt::format("--rotate: {} is not an angle within +-{} degrees", a, wl::kMaxDegrees));
+      return option_error(
+          fmt::format("--rotate: {} is not an angle within +-{} degrees", a, wl::kMaxDegrees));
   if (f.distance && (!std::isfinite(*f.distance) || std::fabs(*f.distance) > wl::kMaxCoordinate))
-    return usage_error(fmt::format("--distance: {} is not a finite distance within +-{}", *f.distance,
-                                   wl::kMaxCoordinate));
+    return option_error(fmt::format("--distance: {} is not a finite distance within +-{}",
+                                   *f.distance, wl::kMaxCoordinate));
   for (const auto& [flag, value] : {std::pair{"--png", &f.png}, std::pair{"--heatmap", &f.heatmap},
                                     std::pair{"--memory-heatmap", &f.memory_heatmap}}) {
     if (value->empty()) continue;
     if (f.loops.size() > 1)
-      return usage_error(fmt::format("{} writes one loop's picture, and {} loops are given", flag,
-                                     f.loops.size()),
-                         {"with several --loop, --out DIR writes LOOP.png, LOOP-heatmap.png and "
-                          "LOOP-memory.png for each"});
+      return option_error(
+          fmt::format("{} writes one loop's picture, and {} loops are given", flag, f.loops.size()),
+          {"with several --loop, --out DIR writes LOOP.png, LOOP-heatmap.png and "
+           "LOOP-memory.png for each"});
     if (!f.out_dir.empty())
-      return usage_error(fmt::format("{} and --out both name the pictures: give one of them", flag));
+      return option_error(
+          fmt::format("{} and --out both name the pictures: give one of them", flag));
   }
   return std::nullopt;
 }
@@ -105,15 +109,17 @@ std::optional<Diag> prepare(const RenderFlags& f, Inputs& in) {
   if (builtin) {
     in.placement = wl::builtin_placement(f.scene);
     if (placed && !in.placement)
-      return usage_error(fmt::format("scene {} is made on the screen: --rotate and --distance do not "
-                                     "apply to it",
-                                     f.scene),
-                         {"they place cube, mesh and OBJ files"});
+      return option_error(
+          fmt::format("scene {} is made on the screen: --rotate and --distance do not "
+                      "apply to it",
+                      f.scene),
+          {"they place cube, mesh and OBJ files"});
   } else if (std::filesystem::is_regular_file(f.scene)) {
     in.placement = wl::Placement{};
   } else {
-    return Diag{"", 0, fmt::format("no scene '{}' (built in: {})", f.scene, fmt::join(wl::scene_names(), ", ")),
-                {}, DiagKind::Input, std::nullopt};
+    return option_error(
+        fmt::format("no scene '{}' (built in: {})", f.scene, fmt::join(wl::scene_names(), ", ")),
+        {}, DiagKind::Input);
   }
   if (in.placement) {
     if (f.rotate.size() == 3) {
@@ -136,8 +142,10 @@ std::optional<Diag> prepare(const RenderFlags& f, Inputs& in) {
   } else {
     auto png = wl::read_texture_png(f.texture);
     if (auto* e = std::get_if<std::string>(&png))
-      return Diag{"", 0, "texture " + *e, {fmt::format("built-in textures: {}", fmt::join(wl::texture_names(), ", "))},
-                  DiagKind::Input, std::nullopt};
+      return option_error(
+          "texture " + *e,
+          {fmt::format("built-in textures: {}", fmt::join(wl::texture_names(), ", "))},
+          DiagKind::Input);
     o.texture = std::get<wl::PalettedTexture>(png).texture;
     in.palette = std::get<wl::PalettedTexture>(png).palette;
   }
@@ -146,7 +154,8 @@ std::optional<Diag> prepare(const RenderFlags& f, Inputs& in) {
   o.machine = machine_of(f);
   if (!f.max_steps.empty()) o.max_steps_per_span = *positive_count(f.max_steps);  // validated
   for (const wl::Triangle& t : o.scene.triangles)
-    wl::draw_texture_triangle(t, o.raster, [&](const wl::Span& s) { in.pixels += static_cast<uint64_t>(s.width); });
+    wl::draw_texture_triangle(
+        t, o.raster, [&](const wl::Span& s) { in.pixels += static_cast<uint64_t>(s.width); });
   return std::nullopt;
 }
 
@@ -158,17 +167,20 @@ std::string nothing_drawn(const Inputs& in, const std::string& scene) {
   const int faces = c.back_faces + c.behind_camera + c.off_screen + static_cast<int>(drawable);
   if (faces == 0) return fmt::format("scene {} has no triangles", scene);
   if (c.back_faces == faces)
-    return fmt::format("scene {} draws nothing: all {} faces face away from the camera (a face is drawn "
-                       "when its corners run clockwise on the screen; reverse their order, or turn the "
-                       "model with --rotate)",
-                       scene, faces);
+    return fmt::format(
+        "scene {} draws nothing: all {} faces face away from the camera (a face is drawn "
+        "when its corners run clockwise on the screen; reverse their order, or turn the "
+        "model with --rotate)",
+        scene, faces);
   if (c.behind_camera == faces)
-    return fmt::format("scene {} draws nothing: all {} faces are behind the camera (nearer than z = {}; the "
-                       "camera looks along +z: move the model with --distance)",
-                       scene, faces, wl::kNearPlane);
-  return fmt::format("scene {} draws nothing: of its {} faces, {} face away from the camera, {} are behind "
-                     "it and {} are off the screen",
-                     scene, faces, c.back_faces, c.behind_camera, c.off_screen + static_cast<int>(drawable));
+    return fmt::format(
+        "scene {} draws nothing: all {} faces are behind the camera (nearer than z = {}; the "
+        "camera looks along +z: move the model with --distance)",
+        scene, faces, wl::kNearPlane);
+  return fmt::format(
+      "scene {} draws nothing: of its {} faces, {} face away from the camera, {} are behind "
+      "it and {} are off the screen",
+      scene, faces, c.back_faces, c.behind_camera, c.off_screen + static_cast<int>(drawable));
 }
 
 // One loop's render and everything reported about it.
@@ -188,11 +200,16 @@ struct Outcome {
 
 nlohmann::json parameters_json(const RenderFlags& f, const Inputs& in) {
   const RenderOptions& o = in.options;
-  nlohmann::json p = {{"scene", o.scene.name}, {"texture", f.texture},
-                      {"prestep", f.prestep},  {"formula", f.pursey ? "pursey" : "longest_scanline"},
-                      {"cpu", f.cpu},          {"perfect_dcache", f.perfect_dcache},
-                      {"perfect_icache", f.perfect_icache}, {"perfect_btb", f.perfect_btb},
-                      {"no_agi", f.no_agi},    {"no_pairing", f.no_pairing},
+  nlohmann::json p = {{"scene", o.scene.name},
+                      {"texture", f.texture},
+                      {"prestep", f.prestep},
+                      {"formula", f.pursey ? "pursey" : "longest_scanline"},
+                      {"cpu", f.cpu},
+                      {"perfect_dcache", f.perfect_dcache},
+                      {"perfect_icache", f.perfect_icache},
+                      {"perfect_btb", f.perfect_btb},
+                      {"no_agi", f.no_agi},
+                      {"no_pairing", f.no_pairing},
                       {"max_steps", o.max_steps_per_span}};
   if (in.placement) {
     p["rotate"] = {in.placement->rotate_x, in.placement->rotate_y, in.placement->rotate_z};
@@ -224,7 +241,8 @@ Outcome render_loop(const std::string& loop, const Inputs& in) {
   out.result = std::get<RenderSession::Result>(rendered);
   // The texel error measures the span kind's arithmetic: it stands for the loop only when
   // the loop drew what its reference span draws.
-  if (!out.result.mismatched_pixels) out.texel = wl::texel_error(o.scene, o.raster, session.reference_kind());
+  if (!out.result.mismatched_pixels)
+    out.texel = wl::texel_error(o.scene, o.raster, session.reference_kind());
   out.frame = session.simulated().pixels;
   out.memory = memory_json(session.pipeline().memory().counters());
   const nlohmann::json parameters = {{"file", o.loop_file}, {"entry", "span"}};
@@ -243,7 +261,8 @@ Scale scale_of(const std::vector<Cycle>& per_pixel, const std::vector<uint8_t>& 
     if (drawn[i]) v.push_back(per_pixel[i]);
   if (v.empty()) return {};
   auto at = [&](double q) {
-    auto k = v.begin() + static_cast<std::ptrdiff_t>(std::llround(q * static_cast<double>(v.size() - 1)));
+    auto k = v.begin() +
+             static_cast<std::ptrdiff_t>(std::llround(q * static_cast<double>(v.size() - 1)));
     std::nth_element(v.begin(), k, v.end());
     return *k;
   };
@@ -273,9 +292,9 @@ uint8_t heat(Cycle c, const Scale& s) {
 }
 
 // Digits 0-9 in 3x5 pixels, a row per 3 bits.
-constexpr uint8_t kDigits[10][5] = {{7, 5, 5, 5, 7}, {2, 6, 2, 2, 7}, {7, 1, 7, 4, 7}, {7, 1, 7, 1, 7},
-                                    {5, 5, 7, 1, 1}, {7, 4, 7, 1, 7}, {7, 4, 7, 5, 7}, {7, 1, 1, 1, 1},
-                                    {7, 5, 7, 5, 7}, {7, 5, 7, 1, 7}};
+constexpr uint8_t kDigits[10][5] = {
+    {7, 5, 5, 5, 7}, {2, 6, 2, 2, 7}, {7, 1, 7, 4, 7}, {7, 1, 7, 1, 7}, {5, 5, 7, 1, 1},
+    {7, 4, 7, 1, 7}, {7, 4, 7, 5, 7}, {7, 1, 1, 1, 1}, {7, 5, 7, 5, 7}, {7, 5, 7, 1, 7}};
 
 // The number at (x, y), its digits 6x10 pixels each with a 2-pixel gap.
 void draw_number(std::vector<uint8_t>& image, int x, int y, Cycle n) {
@@ -300,7 +319,8 @@ std::string write_heatmap(const std::string& path, const std::vector<Cycle>& per
     if (drawn[i]) image[i] = heat(per_pixel[i], s);
   for (int y = kH + 2; y < kH + 10; ++y)
     for (int x = 0; x < kW; ++x)
-      image[static_cast<size_t>(y * kW + x)] = static_cast<uint8_t>(kCold + x * (kHot - kCold) / (kW - 1));
+      image[static_cast<size_t>(y * kW + x)] =
+          static_cast<uint8_t>(kCold + x * (kHot - kCold) / (kW - 1));
   const Cycle middle = (s.low + s.high) / 2;
   draw_number(image, 1, kH + 12, s.low);
   draw_number(image, (kW - number_width(middle)) / 2, kH + 12, middle);
@@ -328,12 +348,15 @@ double ticks_per_pixel_all_in_l1(const std::string& loop, const Inputs& in) {
   return r ? r->ticks_per_pixel : 0;
 }
 
-constexpr const char* kTexelNotMeasured = "not measured: the loop's pixels differ from its reference span's";
+constexpr const char* kTexelNotMeasured =
+    "not measured: the loop's pixels differ from its reference span's";
 
 nlohmann::json workload_json(const Outcome& out, const Inputs& in) {
   const RenderOptions& o = in.options;
   if (out.error)
-    return {{"loop", out.loop}, {"scene", o.scene.name}, {"triangles", o.scene.triangles.size()},
+    return {{"loop", out.loop},
+            {"scene", o.scene.name},
+            {"triangles", o.scene.triangles.size()},
             {"error", error_json(*out.error)}};
   const auto& r = out.result;
   nlohmann::json widths = nlohmann::json::object(), stalls = nlohmann::json::object();
@@ -341,26 +364,27 @@ nlohmann::json workload_json(const Outcome& out, const Inputs& in) {
     if (r.width_histogram[w]) widths[std::to_string(w)] = r.width_histogram[w];
   for (int k = 0; k < kStallReasonCount; ++k)
     stalls[std::string(stall_info(static_cast<StallReason>(k)).key)] = r.stalls_per_pixel[static_cast<size_t>(k)];
-  nlohmann::json w = {{"loop", out.loop},
-                      {"scene", o.scene.name},
-                      {"triangles", o.scene.triangles.size()},
-                      {"triangle_cycles", r.triangle_cycles},
-                      {"scanlines", r.scanlines},
-                      {"warmup_scanlines", out.analysis["summary"]["warmup"].get<uint32_t>()},
-                      {"pixels", r.pixels},
-                      {"mismatched_pixels", r.mismatched_pixels},
-                      {"cycles", r.cycles},
-                      {"ticks_per_pixel", r.ticks_per_pixel},
-                      {"ticks_per_pixel_cold", r.ticks_per_pixel_cold},
-                      {"ticks_per_pixel_all_in_l1", out.ticks_per_pixel_all_in_l1},
-                      {"loop_ticks_per_pixel", r.fit ? nlohmann::json(r.fit->per_pixel) : nlohmann::json()},
-                      {"setup_ticks_per_scanline", r.fit ? nlohmann::json(r.fit->per_scanline) : nlohmann::json()},
-                      {"texel_error_mean", out.texel ? nlohmann::json(out.texel->mean) : nlohmann::json()},
-                      {"texel_error_max", out.texel ? nlohmann::json(out.texel->max) : nlohmann::json()},
-                      {"pair_rate", r.pair_rate},
-                      {"stalls_per_pixel", stalls},
-                      {"scanline_width_histogram", widths},
-                      {"memory", out.memory}};
+  nlohmann::json w = {
+      {"loop", out.loop},
+      {"scene", o.scene.name},
+      {"triangles", o.scene.triangles.size()},
+      {"triangle_cycles", r.triangle_cycles},
+      {"scanlines", r.scanlines},
+      {"warmup_scanlines", out.analysis["summary"]["warmup"].get<uint32_t>()},
+      {"pixels", r.pixels},
+      {"mismatched_pixels", r.mismatched_pixels},
+      {"cycles", r.cycles},
+      {"ticks_per_pixel", r.ticks_per_pixel},
+      {"ticks_per_pixel_cold", r.ticks_per_pixel_cold},
+      {"ticks_per_pixel_all_in_l1", out.ticks_per_pixel_all_in_l1},
+      {"loop_ticks_per_pixel", r.fit ? nlohmann::json(r.fit->per_pixel) : nlohmann::json()},
+      {"setup_ticks_per_scanline", r.fit ? nlohmann::json(r.fit->per_scanline) : nlohmann::json()},
+      {"texel_error_mean", out.texel ? nlohmann::json(out.texel->mean) : nlohmann::json()},
+      {"texel_error_max", out.texel ? nlohmann::json(out.texel->max) : nlohmann::json()},
+      {"pair_rate", r.pair_rate},
+      {"stalls_per_pixel", stalls},
+      {"scanline_width_histogram", widths},
+      {"memory", out.memory}};
   if (!r.fit) w["fit_note"] = r.no_fit;
   if (!out.texel) w["texel_error_note"] = kTexelNotMeasured;
   return w;
@@ -392,8 +416,8 @@ void print_detail(const Outcome& out, const RenderFlags& f, const Inputs& in) {
   if (r.triangle_cycles)
     fmt::print("per-triangle setup: {} cycles over {} triangles (not in ticks per pixel)\n",
                r.triangle_cycles, r.triangles);
-  const std::string fit = r.fit ? fmt::format("fitted: {:.2f} per pixel + {:.2f} per scanline", r.fit->per_pixel,
-                                              r.fit->per_scanline)
+  const std::string fit = r.fit ? fmt::format("fitted: {:.2f} per pixel + {:.2f} per scanline",
+                                              r.fit->per_pixel, r.fit->per_scanline)
                                 : "no per-pixel and per-scanline fit: " + r.no_fit;
   fmt::print("ticks per pixel {:.2f} steady, {:.2f} with the cold start ({})\n", r.ticks_per_pixel,
              r.ticks_per_pixel_cold, fit);
@@ -401,8 +425,8 @@ void print_detail(const Outcome& out, const RenderFlags& f, const Inputs& in) {
     fmt::print("ticks per pixel with every data access an L1 hit: {:.2f}\n", out.ticks_per_pixel_all_in_l1);
   fmt::print("scanline widths:{}\n", widths_text(r.width_histogram));
   if (out.texel)
-    fmt::print("texel error against an ideal float mapper: mean {:.3f}, max {:.3f} texels\n", out.texel->mean,
-               out.texel->max);
+    fmt::print("texel error against an ideal float mapper: mean {:.3f}, max {:.3f} texels\n",
+               out.texel->mean, out.texel->max);
   else
     fmt::print("texel error against an ideal float mapper: {}\n", kTexelNotMeasured);
   std::string stalls;
@@ -413,15 +437,17 @@ void print_detail(const Outcome& out, const RenderFlags& f, const Inputs& in) {
   fmt::print("pair rate {:.1f}%, stall cycles per pixel:{}\n", 100 * r.pair_rate, stalls.empty() ? " none" : stalls);
   if (!f.heatmap.empty()) {
     const Scale s = scale_of(r.cycles_per_pixel, r.drawn);
-    fmt::print("heatmap {}: blue = {} up to yellow = {} cycles per pixel (1st to 99th percentile), gray = not "
+    fmt::print("heatmap {}: blue = {} up to yellow = {} cycles per pixel (1st to 99th percentile), "
+               "gray = not "
                "drawn\n",
                f.heatmap, s.low, s.high);
   }
   if (!f.memory_heatmap.empty()) {
     const Scale s = scale_of(r.memory_cycles_per_pixel, r.drawn);
-    fmt::print("memory heatmap {}: blue = {} up to yellow = {} memory stall cycles per pixel (1st to 99th "
-               "percentile; a scanline's average), gray = not drawn\n",
-               f.memory_heatmap, s.low, s.high);
+    fmt::print(
+        "memory heatmap {}: blue = {} up to yellow = {} memory stall cycles per pixel (1st to 99th "
+        "percentile; a scanline's average), gray = not drawn\n",
+        f.memory_heatmap, s.low, s.high);
   }
 }
 
@@ -437,10 +463,10 @@ void print_table(const std::vector<Outcome>& outs, const Inputs& in) {
       continue;
     }
     const auto& r = out.result;
-    fmt::print("{:<22} {:>10} {:>11.2f} {:>9.2f} {:>9} {:>8.1f}% {:<24} {:>11}\n", name, r.mismatched_pixels,
-               r.ticks_per_pixel, out.ticks_per_pixel_all_in_l1,
-               r.fit ? fmt::format("{:.2f}", r.fit->per_pixel) : "-", 100 * r.pair_rate, main_stall(r),
-               out.texel ? fmt::format("{:.3f}", out.texel->mean) : "-");
+    fmt::print("{:<22} {:>10} {:>11.2f} {:>9.2f} {:>9} {:>8.1f}% {:<24} {:>11}\n", name,
+               r.mismatched_pixels, r.ticks_per_pixel, out.ticks_per_pixel_all_in_l1,
+               r.fit ? fmt::format("{:.2f}", r.fit->per_pixel) : "-", 100 * r.pair_rate,
+               main_stall(r), out.texel ? fmt::format("{:.3f}", out.texel->mean) : "-");
   }
 }
 
@@ -456,7 +482,8 @@ int write_pictures(const Outcome& out, const RenderFlags& f, const Inputs& in) {
   for (const std::string& e :
        {png.empty() ? std::string() : wl::write_indexed_png(png, 320, 200, out.frame, in.palette),
         heat.empty() ? std::string()
-                     : write_heatmap(heat, r.cycles_per_pixel, r.drawn, scale_of(r.cycles_per_pixel, r.drawn)),
+                     : write_heatmap(heat, r.cycles_per_pixel, r.drawn,
+                                     scale_of(r.cycles_per_pixel, r.drawn)),
         memory.empty() ? std::string()
                        : write_heatmap(memory, r.memory_cycles_per_pixel, r.drawn,
                                        scale_of(r.memory_cycles_per_pixel, r.drawn))})
@@ -471,7 +498,8 @@ int write_pictures(const Outcome& out, const RenderFlags& f, const Inputs& in) {
 
 CLI::App* add_render_subcommand(CLI::App& app, RenderFlags& f) {
   auto* rc = app.add_subcommand("render", "draw a scene with a loop; compare with the reference");
-  rc->add_option("--loop", f.loops, "asm file with a `span` routine, or a name in asm/ (repeat for a table)")
+  rc->add_option("--loop", f.loops,
+                 "asm file with a `span` routine, or a name in asm/ (repeat for a table)")
       ->required();
   rc->add_option("--scene", f.scene, "built-in scene or an OBJ file (default quad0)");
   rc->add_option("--rotate", f.rotate, "rotation X,Y,Z in degrees of cube, mesh or an OBJ file")
@@ -480,24 +508,30 @@ CLI::App* add_render_subcommand(CLI::App& app, RenderFlags& f) {
   rc->add_option_function<double>(
       "--distance", [&f](const double& d) { f.distance = d; },
       "distance along +z of cube, mesh or an OBJ file (OBJ default 3)");
-  rc->add_option("--texture", f.texture, "checker, xor, noise, or a 256x256 8-bit PNG (default xor)");
+  rc->add_option("--texture", f.texture,
+                 "checker, xor, noise, or a 256x256 8-bit PNG (default xor)");
   rc->add_option("--png", f.png, "write the simulated frame");
   rc->add_option("--heatmap", f.heatmap, "write the cycles spent per pixel");
-  rc->add_option("--memory-heatmap", f.memory_heatmap, "write the memory stall cycles per pixel (misses, write buffers)");
-  rc->add_option("--out", f.out_dir, "write LOOP.png, LOOP-heatmap.png and LOOP-memory.png here, for every loop");
-  rc->add_option("--max-steps", f.max_steps,
-                 fmt::format("stop with an error when a span call runs this many steps (default {})",
-                             RenderOptions::kDefaultMaxStepsPerSpan))
+  rc->add_option("--memory-heatmap", f.memory_heatmap,
+                 "write the memory stall cycles per pixel (misses, write buffers)");
+  rc->add_option("--out", f.out_dir,
+                 "write LOOP.png, LOOP-heatmap.png and LOOP-memory.png here, for every loop");
+  rc->add_option(
+        "--max-steps", f.max_steps,
+        fmt::format("stop with an error when a span call runs this many steps (default {})",
+                    RenderOptions::kDefaultMaxStepsPerSpan))
       ->check(CLI::Validator(
           [](const std::string& t) {
-            return positive_count(t) ? std::string() : "expects a positive whole number of steps, got '" + t + "'";
+            return positive_count(t) ? std::string()
+                                     : "expects a positive whole number of steps, got '" + t + "'";
           },
           "POSITIVE"))
       ->type_name("N");
   rc->add_flag("--prestep", f.prestep, "pre-step u and v (fatmap section 15)");
   rc->add_flag("--pursey", f.pursey, "Mark Pursey's delta formula (section 8)");
   rc->add_option("--cpu", f.cpu, "machine preset (p54c-120)")->check(CLI::IsMember({"p54c-120"}));
-  rc->add_flag("--perfect-dcache", f.perfect_dcache, "every data access hits L1, writes drain at once");
+  rc->add_flag("--perfect-dcache", f.perfect_dcache,
+               "every data access hits L1, writes drain at once");
   rc->add_flag("--perfect-icache", f.perfect_icache, "every code fetch hits the code cache");
   rc->add_flag("--perfect-btb", f.perfect_btb, "every branch predicted right");
   rc->add_flag("--no-agi", f.no_agi, "address generation interlocks cost nothing");
@@ -529,8 +563,9 @@ int render_command(const RenderFlags& f) {
       fmt::print(stderr, "error: {}: {} pixels differ from the reference rasterizer\n", loop,
                  out.result.mismatched_pixels);
     if (!out.error)
-      out.ticks_per_pixel_all_in_l1 = in.options.machine.perfect_dcache ? out.result.ticks_per_pixel
-                                                                        : ticks_per_pixel_all_in_l1(loop, in);
+      out.ticks_per_pixel_all_in_l1 = in.options.machine.perfect_dcache
+                                          ? out.result.ticks_per_pixel
+                                          : ticks_per_pixel_all_in_l1(loop, in);
     code = std::max(code, out.code);
   }
   const bool table = f.loops.size() > 1;
@@ -550,8 +585,10 @@ int render_command(const RenderFlags& f) {
     doc["machine"] = machine_json(in.options.machine);
     if (!table && !outs[0].error) doc = outs[0].analysis;
     nlohmann::json parameters = parameters_json(f, in);
-    if (table) parameters["loops"] = f.loops;
-    else parameters["loop"] = loop_path(f.loops[0]);
+    if (table)
+      parameters["loops"] = f.loops;
+    else
+      parameters["loop"] = loop_path(f.loops[0]);
     doc["parameters"] = parameters;
     if (!nothing.empty()) doc["warnings"] = {nothing};
     nlohmann::json loops = nlohmann::json::array();

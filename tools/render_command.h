@@ -19,7 +19,7 @@ inline constexpr int kExitAborted = 3;
 struct RenderFlags {
   std::vector<std::string> loops;
   std::string scene = "quad0", texture = "xor", png, heatmap, memory_heatmap, out_dir;
-  std::vector<double> rotate;     // empty: the scene's own
+  std::vector<double> rotate;      // empty: the scene's own
   std::optional<double> distance;  // none: the scene's own (3 for an OBJ file)
   std::string max_steps;           // per span call; empty: the default
   bool json = false, prestep = false, pursey = false;

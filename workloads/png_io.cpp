@@ -48,7 +48,8 @@ std::variant<PalettedTexture, std::string> read_texture_png(const std::string& p
   png_byte header[8];
   if (std::fread(header, 1, 8, f.get()) != 8 || png_sig_cmp(header, 0, 8)) return path + ": not a PNG file";
   PngMessages messages;
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &messages, on_png_error, on_png_warning);
+  png_structp png =
+      png_create_read_struct(PNG_LIBPNG_VER_STRING, &messages, on_png_error, on_png_warning);
   if (!png) return path + ": cannot read the PNG (libpng could not start)";
   png_infop info = png_create_info_struct(png);
   // libpng reports errors by longjmp; everything that needs freeing is freed below.
@@ -89,7 +90,8 @@ std::string write_indexed_png(const std::string& path, int width, int height,
   File f(std::fopen(path.c_str(), "wb"));
   if (!f) return path + ": cannot write the file";
   PngMessages messages;
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &messages, on_png_error, on_png_warning);
+  png_structp png =
+      png_create_write_struct(PNG_LIBPNG_VER_STRING, &messages, on_png_error, on_png_warning);
   if (!png) return path + ": cannot write the PNG (libpng could not start)";
   png_infop info = png_create_info_struct(png);
   if (setjmp(png_jmpbuf(png))) {

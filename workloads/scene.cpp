@@ -113,8 +113,7 @@ Scene random_scene() {
 }
 
 // True when every value is finite and within +-limit.
-template <size_t N>
-bool within(const std::array<double, N>& values, double limit) {
+template <size_t N> bool within(const std::array<double, N>& values, double limit) {
   for (double v : values)
     if (!std::isfinite(v) || std::fabs(v) > limit) return false;
   return true;
@@ -189,7 +188,8 @@ std::optional<Placement> builtin_placement(const std::string& name) {
   return std::nullopt;
 }
 
-std::optional<Scene> builtin_scene(const std::string& name, const std::optional<Placement>& placement) {
+std::optional<Scene> builtin_scene(const std::string& name,
+                                   const std::optional<Placement>& placement) {
   if (name == "quad0") return quad(name, 0);
   if (name == "quad45") return quad(name, 45);
   if (name == "quad90") return quad(name, 90);
@@ -197,18 +197,21 @@ std::optional<Scene> builtin_scene(const std::string& name, const std::optional<
   auto projected = [&](const Mesh& m, std::string description) {
     if (placement) {
       std::ostringstream d;
-      d << (name == "cube" ? "a cube" : "a sphere of small triangles") << " turned " << placement->rotate_x
-        << "/" << placement->rotate_y << "/" << placement->rotate_z << " degrees at distance "
-        << placement->distance;
+      d << (name == "cube" ? "a cube" : "a sphere of small triangles") << " turned "
+        << placement->rotate_x << "/" << placement->rotate_y << "/" << placement->rotate_z
+        << " degrees at distance " << placement->distance;
       description = d.str();
     }
     Scene s{name, std::move(description), {}, {}};
     s.triangles = project(m, placement.value_or(*builtin_placement(name)), &s.culled);
     return s;
   };
-  if (name == "cube") return projected(cube_mesh(), "a cube turned 30/40/10 degrees, its 3 visible faces");
+  if (name == "cube")
+    return projected(cube_mesh(), "a cube turned 30/40/10 degrees, its 3 visible faces");
   if (name == "mesh")
-    return projected(sphere_mesh(), "a sphere showing about 850 small triangles; most scanlines are 1 or 2 pixels");
+    return projected(
+        sphere_mesh(),
+        "a sphere showing about 850 small triangles; most scanlines are 1 or 2 pixels");
   if (name == "random") return random_scene();
   return std::nullopt;
 }

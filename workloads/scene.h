@@ -11,7 +11,6 @@ namespace p5::workloads {
 
 using Triangle = std::array<Vertex, 3>;
 
-
 // A model in 3-D, texture coordinates in texels (0..256).
 struct Mesh {
   struct Point {

@@ -28,7 +28,8 @@ TexelError texel_error(const Scene& scene, const RasterOptions& options, SpanKin
   double sum = 0;
   std::vector<int32_t> table;
   auto setup = [&](const TriangleSetup& t) {
-    if (kind == SpanKind::Lookup) table = lookup_table(t, std::min(t.longest_width, Frame::kWidth + 1));
+    if (kind == SpanKind::Lookup)
+      table = lookup_table(t, std::min(t.longest_width, Frame::kWidth + 1));
   };
   for (const Triangle& t : scene.triangles)
     draw_texture_triangle(t, options, setup, [&](const Span& s) {

@@ -14,8 +14,8 @@ namespace {
 // per_pixel >= 0: where the free line breaks a bound, the best line on that bound (through
 // the origin, or flat at the mean). From the sums over the scanlines of width, cycles,
 // width^2 and width * cycles.
-std::optional<RenderSession::Result::CostFit> fit_cost(const std::vector<uint64_t>& widths, double sw,
-                                                       double sc, double sww, double swc,
+std::optional<RenderSession::Result::CostFit> fit_cost(const std::vector<uint64_t>& widths,
+                                                       double sw, double sc, double sww, double swc,
                                                        std::string& why_not) {
   double n = 0;
   size_t distinct = 0, width = 0;
@@ -99,8 +99,8 @@ std::optional<Diag> RenderSession::call(Addr entry, const char* name, Cycle& spe
   ex.enter(entry);
   const Cycle before = pipeline_->now();
   const uint64_t steps_before = ex.steps();
-  Cycle mark = before;     // the clock at the last write into the span
-  int last_written = -1;   // the span's pixel written last
+  Cycle mark = before;    // the clock at the last write into the span
+  int last_written = -1;  // the span's pixel written last
   for (;;) {
     Step& st = pipeline_->next_step();
     ex.step(st);
@@ -109,12 +109,14 @@ std::optional<Diag> RenderSession::call(Addr entry, const char* name, Cycle& spe
     // jumped away (into zero memory it would run `add [eax], al` until something faults).
     if (st.insn && !program.contains(st.insn->addr)) {
       const Addr at = st.insn->addr;
-      Diag d{program.source_path(), 0,
+      Diag d{program.source_path(),
+             0,
              at == program.end() ? fmt::format("{} ran past the end of its code", name)
                                  : fmt::format("{} jumped to 0x{:08x}, outside its code", name, at),
              {fmt::format("the code is 0x{:08x}-0x{:08x}; a routine ends with ret",
                           program.origin(), program.end() - 1)},
-             DiagKind::FetchFault, at};
+             DiagKind::FetchFault,
+             at};
       return d;
     }
     if (st.stop != StopReason::None) {
@@ -128,7 +130,8 @@ std::optional<Diag> RenderSession::call(Addr entry, const char* name, Cycle& spe
       for (int i = 0; i < st.fx.access_count; ++i) {
         const MemAccess& a = st.fx.accesses[static_cast<size_t>(i)];
         const int64_t first = std::max<int64_t>(int64_t{a.addr} - pixels->dest, 0);
-        const int64_t end = std::min<int64_t>(int64_t{a.addr} + a.size - pixels->dest, pixels->width);
+        const int64_t end =
+            std::min<int64_t>(int64_t{a.addr} + a.size - pixels->dest, pixels->width);
         if (!a.write || first >= end) continue;
         const Cycle now = pipeline_->now(), share = (now - mark) / static_cast<Cycle>(end - first);
         for (int64_t p = first; p < end; ++p) pixels->cycles[p] += share;
@@ -137,11 +140,14 @@ std::optional<Diag> RenderSession::call(Addr entry, const char* name, Cycle& spe
         last_written = static_cast<int>(end - 1);
       }
     if (ex.steps() - steps_before >= options_.max_steps_per_span)
-      return Diag{program.source_path(), program.line_at(st.insn->addr),
-                  fmt::format("{} did not return after {} steps", name, options_.max_steps_per_span),
-                  {fmt::format("at 0x{:08x}: {}", st.insn->addr, st.insn->text),
-                   "a runaway loop? raise the limit per call with --max-steps"},
-                  DiagKind::StepLimit, st.insn->addr};
+      return Diag{
+          program.source_path(),
+          program.line_at(st.insn->addr),
+          fmt::format("{} did not return after {} steps", name, options_.max_steps_per_span),
+          {fmt::format("at 0x{:08x}: {}", st.insn->addr, st.insn->text),
+           "a runaway loop? raise the limit per call with --max-steps"},
+          DiagKind::StepLimit,
+          st.insn->addr};
   }
   pipeline_->finish();
   spent = pipeline_->now() - before;

@@ -52,7 +52,8 @@ TEST(Png, WrongSizesAndNonPngFilesAreErrors) {
 
 TEST(Png, ACorruptFileIsOneErrorAndLibpngPrintsNothing) {
   const std::string path = temp_path(".png");
-  ASSERT_EQ(write_indexed_png(path, 256, 256, std::vector<uint8_t>(256 * 256, 7), gray_palette()), "");
+  ASSERT_EQ(write_indexed_png(path, 256, 256, std::vector<uint8_t>(256 * 256, 7), gray_palette()),
+            "");
   std::string bytes;
   {
     std::ifstream in(path, std::ios::binary);
@@ -67,7 +68,8 @@ TEST(Png, ACorruptFileIsOneErrorAndLibpngPrintsNothing) {
   const std::string printed = testing::internal::GetCapturedStderr();
   std::remove(path.c_str());
   ASSERT_TRUE(std::holds_alternative<std::string>(r));
-  EXPECT_EQ(std::get<std::string>(r).rfind(path + ": corrupt PNG data (libpng: ", 0), 0u) << std::get<std::string>(r);
+  EXPECT_EQ(std::get<std::string>(r).rfind(path + ": corrupt PNG data (libpng: ", 0), 0u)
+      << std::get<std::string>(r);
   EXPECT_EQ(printed, "");
 }
 

@@ -176,7 +176,8 @@ TEST(Rasterizer, ATriangleTallerThanTheScreenWalksOnlyTheScreensRows) {
   // Edges from y = -2.5e8 to 2.5e8 (as wide as the seed's 16:16 arithmetic allows), covering
   // the screen's rows: walked row by row this takes a second or more; the rows above the
   // screen are stepped over at once and those below never reached.
-  const std::array<Vertex, 3> huge = {Vertex{160, -250'000'000, 0, 0}, Vertex{16000, 250'000'000, 64, 0},
+  const std::array<Vertex, 3> huge = {Vertex{160, -250'000'000, 0, 0},
+                                      Vertex{16000, 250'000'000, 64, 0},
                                       Vertex{-16000, 250'000'000, 0, 64}};
   int rows = 0;
   const auto start = std::chrono::steady_clock::now();

@@ -165,8 +165,8 @@ TEST(MemoryClaims, DwordWritesCutTheWriteMissesPerPixelToAQuarter) {
 }
 
 // Renders `scene` with a loop given as source text, stopping each call after max_steps.
-std::variant<RenderSession::Result, Diag> render_text(const std::string& source, const workloads::Scene& scene,
-                                                      uint64_t max_steps = 10'000) {
+std::variant<RenderSession::Result, Diag>
+render_text(const std::string& source, const workloads::Scene& scene, uint64_t max_steps = 10'000) {
   const fs::path path = fs::temp_directory_path() / "p5sim-render-session-test.asm";
   std::ofstream(path) << source;
   RenderOptions o;
@@ -233,8 +233,10 @@ TEST(RenderSession, TheFittedCostNeverHasANegativeSetup) {
 
 TEST(RenderSession, TheFittedCostIsLeftOutWhenEveryScanlineHasOneWidth) {
   // One row: a single scanline, one width.
-  const workloads::Scene flat{"flat", "one row", {{{{0, 0, 0, 0}, {100, 0, 6400, 0}, {50, 1, 0, 6400}}}}, {}};
-  auto r = render_text("%include \"" + (kAsmDir / "span_contract.inc").string() + "\"\nspan: ret\n", flat);
+  const workloads::Scene flat{
+      "flat", "one row", {{{{0, 0, 0, 0}, {100, 0, 6400, 0}, {50, 1, 0, 6400}}}}, {}};
+  auto r = render_text("%include \"" + (kAsmDir / "span_contract.inc").string() + "\"\nspan: ret\n",
+                       flat);
   ASSERT_TRUE(std::holds_alternative<RenderSession::Result>(r));
   const auto& result = std::get<RenderSession::Result>(r);
   EXPECT_FALSE(result.fit);
@@ -258,8 +260,9 @@ TEST(RenderSession, EachPixelCarriesTheCyclesUpToItsOwnWrite) {
   EXPECT_EQ(sum, r.result.cycles);
   // Most pixels cost the six ticks of the inner loop, not their scanline's average.
   ASSERT_FALSE(values.empty());
-  const auto most = std::max_element(values.begin(), values.end(),
-                                     [](const auto& a, const auto& b) { return a.second < b.second; });
+  const auto most =
+      std::max_element(values.begin(), values.end(),
+                       [](const auto& a, const auto& b) { return a.second < b.second; });
   EXPECT_EQ(most->first, 6u);
 }
 

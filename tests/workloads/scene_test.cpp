@@ -136,7 +136,8 @@ TEST(ObjLoader, CoordinatesMustBeFiniteAndBounded) {
        ":1: 'v' coordinates must be finite and within +-1000000"},
       {std::string("v 0 0 3\nv 1 0 3\nv 0 -2000000 3\n") + faces,
        ":3: 'v' coordinates must be finite and within +-1000000"},
-      {"v 0 0 3\nv 1 0 3\nv 0 1 3\nvt 0 0\nvt 1e300 1e300\n", ":5: 'vt' coordinates must be finite and within +-1000"},
+      {"v 0 0 3\nv 1 0 3\nv 0 1 3\nvt 0 0\nvt 1e300 1e300\n",
+       ":5: 'vt' coordinates must be finite and within +-1000"},
   };
   for (const Case& c : cases) expect_obj_error(c.text, c.message);
 }
@@ -175,7 +176,8 @@ TEST(Projection, AFaceCrossingTheNearPlaneIsClippedToIt) {
     }
   // Pinned to z = 0.01, the corner behind made the triangle cover the whole screen.
   uint64_t pixels = 0;
-  for (const Triangle& t : tris) draw_texture_triangle(t, {}, [&](const Span& s) { pixels += s.width; });
+  for (const Triangle& t : tris)
+    draw_texture_triangle(t, {}, [&](const Span& s) { pixels += s.width; });
   EXPECT_GT(pixels, 0u);
   EXPECT_LT(pixels, 64000u / 2);
 }
@@ -210,7 +212,8 @@ TEST(Scenes, TheMeshScenesTakeAPlacementAndTheScreenScenesNone) {
   const Scene usual = *builtin_scene("cube");
   EXPECT_EQ(usual.triangles.size(), near.triangles.size());
   EXPECT_NE(usual.triangles[0][0].x, near.triangles[0][0].x);
-  EXPECT_EQ(builtin_scene("cube", builtin_placement("cube"))->triangles[0][0].x, usual.triangles[0][0].x);
+  EXPECT_EQ(builtin_scene("cube", builtin_placement("cube"))->triangles[0][0].x,
+            usual.triangles[0][0].x);
 }
 
 }  // namespace

@@ -91,6 +91,18 @@ std::variant<std::unique_ptr<RenderSession>, Diag> RenderSession::create(RenderO
   return s;
 }
 
+// A fetch fault in a routine, said as what the routine did: ran past the end of its code,
+// or jumped out of it.
+Diag RenderSession::left_its_code(const char* name, Diag d) const {
+  const Program& program = run_->program();
+  const Addr at = d.address.value_or(program.end());
+  d.message = at == program.end() ? fmt::format("{} ran past the end of its code", name)
+                                  : fmt::format("{} jumped to 0x{:08x}, outside its code", name, at);
+  d.notes.insert(d.notes.begin(), fmt::format("the code is 0x{:08x}-0x{:08x}; a routine ends with ret",
+                                              program.origin(), program.end() - 1));
+  return d;
+}
+
 std::optional<Diag> RenderSession::call(Addr entry, const char* name, Cycle& spent,
                                         const SpanPixels* pixels) {
   Executor& ex = run_->executor();
@@ -107,20 +119,11 @@ std::optional<Diag> RenderSession::call(Addr entry, const char* name, Cycle& spe
     if (st.stop == StopReason::Returned) break;
     // Outside the file's image there is no code of the routine: it fell off its end or
     // jumped away (into zero memory it would run `add [eax], al` until something faults).
-    if (st.insn && !program.contains(st.insn->addr)) {
-      const Addr at = st.insn->addr;
-      Diag d{program.source_path(),
-             0,
-             at == program.end() ? fmt::format("{} ran past the end of its code", name)
-                                 : fmt::format("{} jumped to 0x{:08x}, outside its code", name, at),
-             {fmt::format("the code is 0x{:08x}-0x{:08x}; a routine ends with ret",
-                          program.origin(), program.end() - 1)},
-             DiagKind::FetchFault,
-             at};
-      return d;
-    }
+    if (st.insn && !program.contains(st.insn->addr))
+      return left_its_code(name, {program.source_path(), 0, "", {}, DiagKind::FetchFault, st.insn->addr});
     if (st.stop != StopReason::None) {
       Diag d = run_->abort_diag(st);
+      if (d.kind == DiagKind::FetchFault) return left_its_code(name, std::move(d));
       if (d.kind == DiagKind::Halted)
         d.message = fmt::format("{} executed hlt (a render routine returns with ret)", name);
       return d;

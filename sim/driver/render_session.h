@@ -94,6 +94,7 @@ class RenderSession {
   };
   std::optional<Diag> call(Addr entry, const char* name, Cycle& spent,
                            const SpanPixels* pixels = nullptr);
+  Diag left_its_code(const char* name, Diag fetch_fault) const;
 
   RenderOptions options_;
   std::unique_ptr<RunSession> run_;

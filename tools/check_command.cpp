@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -24,13 +26,21 @@ namespace {
 namespace fs = std::filesystem;
 
 struct Child {
+  bool started = false;
   int exit_code = kExitAborted;
+  int signal = 0;  // the signal that ended it, 0 when it exited
   std::string out, err;
 };
 
 // Runs this executable with args and collects what it prints.
 Child run_self(const std::vector<std::string>& args) {
   Child c;
+  std::error_code ec;
+  const std::string self = fs::read_symlink("/proc/self/exe", ec).string();
+  if (ec) {
+    c.err = fmt::format("cannot find the p5sim executable: {}", ec.message());
+    return c;
+  }
   std::array<int, 2> out_pipe{}, err_pipe{};
   if (pipe(out_pipe.data()) != 0 || pipe(err_pipe.data()) != 0) {
     c.err = "cannot create a pipe";
@@ -41,7 +51,6 @@ Child run_self(const std::vector<std::string>& args) {
   posix_spawn_file_actions_adddup2(&actions, out_pipe[1], STDOUT_FILENO);
   posix_spawn_file_actions_adddup2(&actions, err_pipe[1], STDERR_FILENO);
   for (int fd : {out_pipe[0], out_pipe[1], err_pipe[0], err_pipe[1]}) posix_spawn_file_actions_addclose(&actions, fd);
-  const std::string self = fs::read_symlink("/proc/self/exe").string();
   std::vector<char*> argv{const_cast<char*>(self.c_str())};
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -75,9 +84,11 @@ Child run_self(const std::vector<std::string>& args) {
     c.err = fmt::format("cannot run {}", self);
     return c;
   }
+  c.started = true;
   int status = 0;
   waitpid(pid, &status, 0);
-  c.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : kExitAborted;
+  if (WIFEXITED(status)) c.exit_code = WEXITSTATUS(status);
+  else if (WIFSIGNALED(status)) c.signal = WTERMSIG(status);
   return c;
 }
 
@@ -88,7 +99,8 @@ std::vector<std::string> run_arguments(const RunBlock& b, const std::string& fil
   bool named = false;
   for (const auto& a : b.args) {
     std::string s = a;
-    for (size_t at; (at = s.find("%s")) != std::string::npos;) {
+    // Searched on after each replacement: the file's own name may hold a `%s`.
+    for (size_t at = 0; (at = s.find("%s", at)) != std::string::npos; at += file.size()) {
       s.replace(at, 2, file);
       named = true;
     }
@@ -135,68 +147,164 @@ std::string stall_note(const nlohmann::json& report, const RunBlock& b) {
   return fmt::format("main stalls per {}: {}", unit, fmt::join(parts, ", "));
 }
 
+// What a path can name where it goes wrong: the keys of the deepest object it reaches.
+std::string keys_note(const nlohmann::json& report, const std::string& path) {
+  std::string prefix = path;
+  const nlohmann::json* at = nullptr;
+  while (!at || !(at->is_object() || at->is_array())) {
+    const size_t dot = prefix.rfind('.');
+    prefix = dot == std::string::npos ? "" : prefix.substr(0, dot);
+    at = prefix.empty() ? &report : json_at(report, prefix);
+    if (prefix.empty() && !at->is_object()) return "";
+  }
+  const std::string where = prefix.empty() ? "the report" : "'" + prefix + "'";
+  if (at->is_array()) return fmt::format("{} is an array of {} elements, numbered from 0", where, at->size());
+  std::vector<std::string> keys;
+  for (const auto& [key, v] : at->items()) keys.push_back(key);
+  constexpr size_t kShown = 12;
+  const std::string more = keys.size() > kShown ? fmt::format(" and {} more", keys.size() - kShown) : "";
+  keys.resize(std::min(keys.size(), kShown));
+  return fmt::format("{} has {}{}", where, fmt::join(keys, ", "), more);
+}
+
 struct Tally {
-  int passed = 0, failed = 0, code = kExitOk;
+  int passed = 0, failed = 0, updated = 0, warnings = 0, code = kExitOk;
   void fail(int c) {
     ++failed;
     code = std::max(code, c);
   }
 };
 
-void print_diag(const std::string& file, int line, const std::string& message,
-                const std::vector<std::string>& notes) {
-  fmt::print("{}:{}: error: {}\n", file, line, message);
-  for (const auto& n : notes) fmt::print("{}:{}: note: {}\n", file, line, n);
+// `file:line: error: message` and its notes, control characters escaped.
+void print_diag(std::string_view severity, const Diag& d) {
+  const std::string at = d.file.empty() ? "" : printable(d.file) + (d.line > 0 ? fmt::format(":{}", d.line) : "") + ": ";
+  fmt::print("{}{}: {}\n", at, severity, printable(d.message));
+  for (const auto& n : d.notes) fmt::print("{}note: {}\n", at, printable(n));
+}
+
+// The child's `error` object of its JSON report, as a Diag; its location defaults to the RUN line.
+Diag child_error(const nlohmann::json& e, const std::string& file, const RunBlock& b) {
+  Diag d{file, b.line, e.dump(), {}};
+  if (!e.is_object()) return d;
+  if (auto m = e.find("message"); m != e.end() && m->is_string()) d.message = m->get<std::string>();
+  if (auto f = e.find("file"); f != e.end() && f->is_string() && !f->get<std::string>().empty()) {
+    d.file = f->get<std::string>();
+    auto l = e.find("line");
+    d.line = l != e.end() && l->is_number_integer() ? l->get<int>() : 0;
+  }
+  if (auto n = e.find("notes"); n != e.end() && n->is_array())
+    for (const auto& note : *n) d.notes.push_back(note.is_string() ? note.get<std::string>() : note.dump());
+  return d;
+}
+
+// A RUN line's report, or nullopt after printing why there is none (and counting each
+// of its checks as failed).
+std::optional<nlohmann::json> run_report(const RunBlock& b, const std::string& file, Tally& t) {
+  const Child child = run_self(run_arguments(b, file));
+  const std::string run = fmt::format("p5sim {}", b.args[0]);
+  nlohmann::json report = nlohmann::json::parse(child.out, nullptr, false);
+  const bool json = !report.is_discarded() && report.is_object();
+  // Render exits 1 on mismatching pixels with its report printed: the checks decide.
+  if (json && !report.contains("error") && (child.exit_code == kExitOk || child.exit_code == kExitMismatch) &&
+      child.started && child.signal == 0)
+    return report;
+  int code = child.exit_code == kExitAborted ? kExitAborted : kExitInput;
+  if (!child.started) {
+    print_diag("error", {file, b.line, child.err, {}});
+  } else if (child.signal != 0) {
+    code = kExitAborted;
+    print_diag("error", {file, b.line, fmt::format("{} was killed by signal {} ({})", run, child.signal,
+                                                   strsignal(child.signal)), lines_of(child.err)});
+  } else if (json && report.contains("error")) {
+    const Diag e = child_error(report["error"], file, b);
+    print_diag("error", e);
+    if (e.file != file || e.line != b.line)
+      print_diag("note", {file, b.line, fmt::format("in the run of this RUN line ({} exited with code {})",
+                                                    run, child.exit_code), {}});
+  } else if (child.exit_code == kExitOk || child.exit_code == kExitMismatch) {
+    const std::vector<std::string> out = lines_of(child.out);
+    std::vector<std::string> notes;
+    if (!out.empty()) notes.push_back(fmt::format("it printed '{}'", out[0].substr(0, 80)));
+    print_diag("error", {file, b.line, fmt::format("{} printed no JSON report (exit code {})", run, child.exit_code),
+                         notes});
+  } else {
+    std::vector<std::string> notes = lines_of(child.err);
+    if (notes.empty()) notes.push_back(fmt::format("{} exited with code {}", run, child.exit_code));
+    print_diag("error", {file, b.line, fmt::format("the RUN line failed (exit code {})", child.exit_code), notes});
+  }
+  for (size_t i = 0; i < b.checks.size(); ++i) t.fail(code);
+  return std::nullopt;
+}
+
+// Writes lines over file through a temporary file beside it, so that a failed write never
+// leaves the file half written.
+std::string write_lines(const std::string& file, const std::vector<std::string>& lines, bool final_newline) {
+  const std::string temp = file + ".p5sim-update";
+  {
+    std::ofstream out(temp, std::ios::trunc | std::ios::binary);
+    for (size_t i = 0; i < lines.size(); ++i) out << lines[i] << (i + 1 < lines.size() || final_newline ? "\n" : "");
+    if (!out.flush()) {
+      std::error_code ignored;
+      fs::remove(temp, ignored);
+      return "cannot write the file";
+    }
+  }
+  std::error_code ec;
+  fs::permissions(temp, fs::status(file, ec).permissions(), ec);
+  fs::rename(temp, file, ec);
+  if (ec) {
+    std::error_code ignored;
+    fs::remove(temp, ignored);
+    return fmt::format("cannot replace the file: {}", ec.message());
+  }
+  return "";
 }
 
 // One file: its RUN blocks run and checked; failing values rewritten when update is set.
 void check_file(const std::string& file, bool update, Tally& t) {
-  std::ifstream in(file);
+  std::ifstream in(file, std::ios::binary);
   if (!in) {
-    fmt::print("{}: error: cannot read the file\n", file);
+    print_diag("error", {file, 0, fmt::format("cannot read the file: {}", std::strerror(errno)), {}});
     t.fail(kExitInput);
     return;
   }
   std::stringstream buf;
   buf << in.rdbuf();
   const std::string text = buf.str();
-  auto parsed = parse_checks(file, text);
-  if (auto* d = std::get_if<Diag>(&parsed)) {
-    fmt::print("{}", d->format());
+  const ParsedChecks parsed = parse_checks(file, text);
+  for (const Diag& w : parsed.warnings) print_diag("warning", w);
+  t.warnings += static_cast<int>(parsed.warnings.size());
+  if (!parsed.errors.empty()) {
+    for (const Diag& e : parsed.errors) print_diag("error", e);
+    for (size_t i = 0; i < parsed.errors.size(); ++i) t.fail(kExitInput);
+    return;
+  }
+  if (parsed.blocks.empty()) {
+    print_diag("error", {file, 0, "no '; RUN:' lines",
+                         {"every asm file that p5sim check reads needs RUN and CHECK lines; name included files "
+                          "*.inc"}});
     t.fail(kExitInput);
     return;
   }
-  const auto& blocks = std::get<std::vector<RunBlock>>(parsed);
-  if (blocks.empty()) {
-    fmt::print("{}: error: no '; RUN:' lines\n", file);
-    t.fail(kExitInput);
-    return;
-  }
-  std::map<int, std::pair<size_t, std::string>> rewrites;  // line -> (column, new value)
-  std::map<int, std::string> old_values;
-  for (const RunBlock& b : blocks) {
+  std::map<int, std::pair<const Check*, std::string>> rewrites;  // line -> (check, new value)
+  for (const RunBlock& b : parsed.blocks) {
     if (b.checks.empty()) {
-      print_diag(file, b.line, "a RUN line without CHECK lines under it", {});
+      print_diag("error", {file, b.line, "a RUN line without CHECK lines under it", {}});
       t.fail(kExitInput);
       continue;
     }
-    const Child child = run_self(run_arguments(b, file));
-    nlohmann::json report = nlohmann::json::parse(child.out, nullptr, false);
-    // Render exits 1 on mismatching pixels with its report printed: the checks decide.
-    const bool usable = !report.is_discarded() && report.is_object() && !report.contains("error") &&
-                        (child.exit_code == kExitOk || child.exit_code == kExitMismatch);
-    if (!usable) {
-      std::vector<std::string> notes = lines_of(child.err);
-      if (notes.empty()) notes.push_back(fmt::format("p5sim {} exited with code {}", b.args[0], child.exit_code));
-      print_diag(file, b.line, fmt::format("the RUN line failed (exit code {})", child.exit_code), notes);
-      for (size_t i = 0; i < b.checks.size(); ++i)
-        t.fail(child.exit_code == kExitAborted ? kExitAborted : kExitInput);
-      continue;
-    }
+    const auto report = run_report(b, file, t);
+    if (!report) continue;
     for (const Check& c : b.checks) {
-      const nlohmann::json* actual = json_at(report, c.path);
-      if (!actual) {
-        print_diag(file, c.line, fmt::format("{}: no such key in the report", c.path), {});
+      const nlohmann::json* actual = json_at(*report, c.path);
+      if (!actual || actual->is_object() || actual->is_array()) {
+        std::vector<std::string> notes;
+        if (std::string n = keys_note(*report, actual ? c.path + ".x" : c.path); !n.empty()) notes.push_back(n);
+        print_diag("error", {file, c.line,
+                             fmt::format("{}: {}", c.path, actual ? fmt::format("the report has an {} here, not a value",
+                                                                                 actual->type_name())
+                                                                   : "no such key in the report"),
+                             notes});
         t.fail(kExitInput);
         continue;
       }
@@ -205,30 +313,30 @@ void check_file(const std::string& file, bool update, Tally& t) {
         ++t.passed;
         continue;
       }
-      if (update) {
-        rewrites[c.line] = {c.value_column, updated_value(c, *actual)};
-        old_values[c.line] = c.expected_text;
-        ++t.passed;
-        continue;
-      }
       std::vector<std::string> notes;
-      if (std::string n = stall_note(report, b); !n.empty()) notes.push_back(n);
-      print_diag(file, c.line, fmt::format("{}: expected {}, got {}", c.path, describe_expectation(c), r.got),
-                 notes);
+      if (update) {
+        if (auto v = updated_value(c, *actual)) {
+          rewrites[c.line] = {&c, *v};
+          ++t.updated;
+          continue;
+        }
+        notes.push_back("--update has no value to write that makes this check pass");
+      }
+      if (std::string n = stall_note(*report, b); !n.empty()) notes.push_back(n);
+      print_diag("error", {file, c.line, fmt::format("{}: expected {}, got {}", c.path, describe_expectation(c), r.got),
+                           notes});
       t.fail(kExitMismatch);
     }
   }
   if (rewrites.empty()) return;
   std::vector<std::string> lines = lines_of(text);
   for (const auto& [line, change] : rewrites) {
-    std::string& l = lines[static_cast<size_t>(line - 1)];
-    l.replace(change.first, old_values[line].size(), change.second);
-    fmt::print("{}:{}: updated: {} -> {}\n", file, line, old_values[line], change.second);
+    const auto& [c, value] = change;
+    lines[static_cast<size_t>(line - 1)].replace(c->value_column, c->expected_text.size(), value);
+    fmt::print("{}:{}: updated: {} -> {}\n", printable(file), line, printable(c->expected_text), printable(value));
   }
-  std::ofstream out(file, std::ios::trunc);
-  for (size_t i = 0; i < lines.size(); ++i) out << lines[i] << (i + 1 < lines.size() || text.ends_with('\n') ? "\n" : "");
-  if (!out) {
-    fmt::print("{}: error: cannot write the file\n", file);
+  if (const std::string e = write_lines(file, lines, text.ends_with('\n')); !e.empty()) {
+    print_diag("error", {file, 0, e, {}});
     t.fail(kExitInput);
   }
 }
@@ -236,21 +344,33 @@ void check_file(const std::string& file, bool update, Tally& t) {
 }  // namespace
 
 int check_command(const CheckFlags& f) {
+  Tally t;
   std::vector<std::string> files;
   for (const std::string& p : f.paths) {
-    if (fs::is_directory(p)) {
-      std::vector<std::string> found;
-      for (const auto& e : fs::recursive_directory_iterator(p))
-        if (e.is_regular_file() && e.path().extension() == ".asm") found.push_back(e.path().string());
-      std::sort(found.begin(), found.end());
-      files.insert(files.end(), found.begin(), found.end());
-    } else {
+    std::error_code ec;
+    if (!fs::is_directory(p, ec)) {
       files.push_back(p);
+      continue;
     }
+    std::vector<std::string> found;
+    for (fs::recursive_directory_iterator it(p, ec), end; !ec && it != end; it.increment(ec))
+      if (it->path().extension() == ".asm" && it->is_regular_file(ec)) found.push_back(it->path().string());
+    if (ec) {
+      print_diag("error", {p, 0, fmt::format("cannot read the directory: {}", ec.message()), {}});
+      t.fail(kExitInput);
+    } else if (found.empty()) {
+      // Most likely a CI job pointed at the wrong folder: passing would hide that.
+      print_diag("error", {p, 0, "no *.asm files in this directory", {}});
+      t.fail(kExitInput);
+    }
+    std::sort(found.begin(), found.end());
+    files.insert(files.end(), found.begin(), found.end());
   }
-  Tally t;
   for (const std::string& file : files) check_file(file, f.update, t);
-  fmt::print("{} passed, {} failed\n", t.passed, t.failed);
+  std::string summary = fmt::format("{} passed, {} failed", t.passed, t.failed);
+  if (t.updated > 0) summary += fmt::format(", {} updated", t.updated);
+  if (t.warnings > 0) summary += fmt::format(", {} warning{}", t.warnings, t.warnings == 1 ? "" : "s");
+  fmt::print("{}\n", summary);
   return t.code;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 #include <optional>
 #include <string>
-#include <variant>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -14,16 +14,19 @@ namespace p5 {
 //   ; RUN: analyze --iterations 200
 //   ; CHECK: summary.ticks_per_iteration == 4 +- 0
 // A CHECK belongs to the RUN line above it; a file may have several RUN blocks.
-enum class CheckOp { Equal, AtMost, AtLeast };
+enum class CheckOp { Equal, NotEqual, Less, AtMost, Greater, AtLeast };
 
 struct Check {
   int line = 0;      // 1-based line of the CHECK comment
   std::string path;  // dot-separated keys into the JSON report; array elements by index
   CheckOp op = CheckOp::Equal;
-  std::string expected_text;  // as written: a number, true/false, or a word
+  std::string expected_text;  // as written (quotes included): what --update replaces
   std::optional<double> expected_number;
+  std::string expected_string;  // a word (true/false for booleans) or a quoted string's text
+  bool quoted = false;          // a quoted value is a string, never a number or a boolean
   double tolerance = 0;
-  size_t value_column = 0;  // where expected_text starts in the line, for --update
+  std::string tolerance_text;  // as written; empty without `+-`
+  size_t value_column = 0;     // where expected_text starts in the line, for --update
 };
 
 struct RunBlock {
@@ -32,8 +35,15 @@ struct RunBlock {
   std::vector<Check> checks;
 };
 
-// The RUN and CHECK lines of a source text; a Diag for the first malformed one.
-std::variant<std::vector<RunBlock>, Diag> parse_checks(const std::string& file, const std::string& text);
+struct ParsedChecks {
+  std::vector<RunBlock> blocks;
+  std::vector<Diag> errors;    // malformed RUN or CHECK lines: the file is not run
+  std::vector<Diag> warnings;  // comments that look like a misspelt RUN or CHECK line
+};
+
+// The RUN and CHECK lines of a source text (LF or CRLF, with or without a UTF-8 BOM).
+// `;CHECK:` and `;  CHECK:` are read like `; CHECK:`; `;; CHECK:` is a disabled line.
+ParsedChecks parse_checks(const std::string& file, const std::string& text);
 
 // The value at a dot path ("summary.stalls.agi", "workloads.0.pixels"), null if absent.
 const nlohmann::json* json_at(const nlohmann::json& doc, const std::string& path);
@@ -45,17 +55,25 @@ struct CheckResult {
 // Evaluates a check against the value found at its path.
 CheckResult evaluate(const Check& c, const nlohmann::json& actual);
 
-// "4 +- 0", "<= 4.5": the expectation as a failure message quotes it.
+// "4 +- 0", "<= 4.5", "!= \"dec ecx\"": the expectation as a failure message quotes it.
 std::string describe_expectation(const Check& c);
 
-// The text --update writes for a check given its actual value: an == check takes the value
-// (to the precision written, at least 2 decimals, unless that falls outside the
-// tolerance); a passing bound stays as it is; a failing bound moves to the value, rounded
-// outwards.
-std::string updated_value(const Check& c, const nlohmann::json& actual);
+// The text --update writes for a failing check given its actual value (a passing check
+// keeps its text). An == value keeps the decimals written: an integer stays one when the
+// value is one, otherwise the old value's decimals or the tolerance's, or more, whichever
+// first passes within the tolerance. A bound moves to the value rounded outwards, to the
+// decimals written but at least two significant digits. nullopt when no value can be
+// written: a failing !=, an object or array, a string against a bound.
+std::optional<std::string> updated_value(const Check& c, const nlohmann::json& actual);
 
 // A number as checks print it: integers without a fraction, others to 2 decimals unless
 // more are needed to stay within tol of the value.
 std::string format_number(double v, int decimals, double tol);
+
+// A string as a CHECK value: a bare word when it reads back as that word, else quoted.
+std::string check_literal(const std::string& s);
+
+// s with its control characters escaped (\r, \t, \x1b), for messages.
+std::string printable(std::string_view s);
 
 }  // namespace p5

@@ -168,10 +168,10 @@ diff <(sed -n 4,9p "$scratch/checked.asm") <(sed -n 4,9p "$scratch/updated.asm")
   grep -qx '; CHECK: summary.ticks_per_iteration == 4.166666666666667 +- 0' "$scratch/updated.asm" &&
   grep -qx '; CHECK: summary.stalls.agi >= 0.83' "$scratch/updated.asm" &&
   { passed=$((passed + 1)); } || { echo "FAIL check_update_keeps_the_rest_of_the_file"; failed=$((failed + 1)); }
-printf '; RUN: analyze\n; CHECK: summary.cycles < 4\nstart: ret\n' >"$scratch/broken_check.asm"
-expect check_broken_line_is_an_input_error 2 "broken_check.asm:2: error: unknown operator '<'" '' -- check "$scratch/broken_check.asm"
+printf '; RUN: analyze\n; CHECK: summary.cycles =~ 4\nstart: ret\n' >"$scratch/broken_check.asm"
+expect check_broken_line_is_an_input_error 2 "broken_check.asm:2: error: unknown operator '=~'" '' -- check "$scratch/broken_check.asm"
 printf '; RUN: analyze --strict-memory\n; CHECK: summary.cycles >= 0\nstart: mov eax, [0x12345678]\n ret\n' >"$scratch/faults.asm"
-expect check_aborted_run_exits_3 3 'faults.asm:1: error: the RUN line failed \(exit code 3\)' '' -- check "$scratch/faults.asm"
+expect check_aborted_run_exits_3 3 'faults.asm:3: error: memory fault' '' -- check "$scratch/faults.asm"
 expect check_without_run_lines 2 'no .; RUN:. lines' '' -- check "$dir/add.asm"
 # A loop made slower on purpose (a 10-clock multiply where al is dead) draws the same
 # pixels; its check names the file and line of the cycle figure.

@@ -182,19 +182,20 @@ void print_diag(std::string_view severity, const Diag& d) {
   for (const auto& n : d.notes) fmt::print("{}note: {}\n", at, printable(n));
 }
 
-// The child's `error` object of its JSON report, as a Diag; its location defaults to the RUN line.
-Diag child_error(const nlohmann::json& e, const std::string& file, const RunBlock& b) {
-  Diag d{file, b.line, e.dump(), {}};
-  if (!e.is_object()) return d;
-  if (auto m = e.find("message"); m != e.end() && m->is_string()) d.message = m->get<std::string>();
-  if (auto f = e.find("file"); f != e.end() && f->is_string() && !f->get<std::string>().empty()) {
-    d.file = f->get<std::string>();
-    auto l = e.find("line");
-    d.line = l != e.end() && l->is_number_integer() ? l->get<int>() : 0;
+// The run's own diagnostics from its stderr: located lines as they are, the others at the
+// RUN line. False when it printed no error (a usage message, say).
+bool relay_errors(const std::string& err, const std::string& file, int run_line) {
+  const std::vector<std::string> lines = lines_of(err);
+  if (std::none_of(lines.begin(), lines.end(), [](const std::string& l) { return l.find("error: ") != l.npos; }))
+    return false;
+  const std::string at = fmt::format("{}:{}: ", printable(file), run_line);
+  for (const std::string& l : lines) {
+    const bool unlocated = l.starts_with("error: ") || l.starts_with("note: ") || l.starts_with("warning: ");
+    const bool located = !unlocated && (l.find(": error: ") != l.npos || l.find(": note: ") != l.npos ||
+                                        l.find(": warning: ") != l.npos);
+    fmt::print("{}{}{}\n", located ? "" : at, unlocated || located ? "" : "note: ", printable(l));
   }
-  if (auto n = e.find("notes"); n != e.end() && n->is_array())
-    for (const auto& note : *n) d.notes.push_back(note.is_string() ? note.get<std::string>() : note.dump());
-  return d;
+  return true;
 }
 
 // A RUN line's report, or nullopt after printing why there is none (and counting each
@@ -209,6 +210,8 @@ std::optional<nlohmann::json> run_report(const RunBlock& b, const std::string& f
       child.started && child.signal == 0)
     return report;
   int code = child.exit_code == kExitAborted ? kExitAborted : kExitInput;
+  const Diag run_note{file, b.line,
+                      fmt::format("in the run of this RUN line ({} exited with code {})", run, child.exit_code), {}};
   if (!child.started) {
     print_diag("error", {file, b.line, child.err, {}});
   } else if (child.signal != 0) {
@@ -216,17 +219,21 @@ std::optional<nlohmann::json> run_report(const RunBlock& b, const std::string& f
     print_diag("error", {file, b.line, fmt::format("{} was killed by signal {} ({})", run, child.signal,
                                                    strsignal(child.signal)), lines_of(child.err)});
   } else if (json && report.contains("error")) {
-    const Diag e = child_error(report["error"], file, b);
+    Diag e = report_error(report["error"]);
+    if (e.file.empty()) {
+      e.file = file;
+      e.line = b.line;
+    }
     print_diag("error", e);
-    if (e.file != file || e.line != b.line)
-      print_diag("note", {file, b.line, fmt::format("in the run of this RUN line ({} exited with code {})",
-                                                    run, child.exit_code), {}});
+    if (e.file != file || e.line != b.line) print_diag("note", run_note);
   } else if (child.exit_code == kExitOk || child.exit_code == kExitMismatch) {
     const std::vector<std::string> out = lines_of(child.out);
     std::vector<std::string> notes;
     if (!out.empty()) notes.push_back(fmt::format("it printed '{}'", out[0].substr(0, 80)));
     print_diag("error", {file, b.line, fmt::format("{} printed no JSON report (exit code {})", run, child.exit_code),
                          notes});
+  } else if (relay_errors(child.err, file, b.line)) {
+    print_diag("note", run_note);
   } else {
     std::vector<std::string> notes = lines_of(child.err);
     if (notes.empty()) notes.push_back(fmt::format("{} exited with code {}", run, child.exit_code));

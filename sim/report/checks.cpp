@@ -302,6 +302,22 @@ const nlohmann::json* json_at(const nlohmann::json& doc, const std::string& path
   return cur;
 }
 
+Diag report_error(const nlohmann::json& error) {
+  Diag d{"", 0, error.dump(), {}};
+  if (!error.is_object()) return d;
+  auto text = [&](const char* key) {
+    auto it = error.find(key);
+    return it != error.end() && it->is_string() ? std::optional(it->get<std::string>()) : std::nullopt;
+  };
+  if (auto m = text("message")) d.message = *m;
+  d.file = text("file").value_or("");
+  if (auto l = error.find("line"); !d.file.empty() && l != error.end() && l->is_number_integer())
+    d.line = std::max(0, l->get<int>());
+  if (auto n = error.find("notes"); n != error.end() && n->is_array())
+    for (const auto& note : *n) d.notes.push_back(note.is_string() ? note.get<std::string>() : note.dump());
+  return d;
+}
+
 CheckResult evaluate(const Check& c, const nlohmann::json& actual) {
   CheckResult r{false, value_text(actual)};
   if (c.expected_number) {

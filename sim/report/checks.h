@@ -48,6 +48,10 @@ ParsedChecks parse_checks(const std::string& file, const std::string& text);
 // The value at a dot path ("summary.stalls.agi", "workloads.0.pixels"), null if absent.
 const nlohmann::json* json_at(const nlohmann::json& doc, const std::string& path);
 
+// The Diag that a report's `error` object ({kind, message, file, line, address, notes}, as
+// p5::error_json writes it) describes; any member may be missing or of another type.
+Diag report_error(const nlohmann::json& error);
+
 struct CheckResult {
   bool passed = false;
   std::string got;  // the actual value as p5sim prints it

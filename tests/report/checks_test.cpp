@@ -2,6 +2,8 @@
 // the values --update writes.
 #include "report/checks.h"
 
+#include "report/json_report.h"
+
 #include <gtest/gtest.h>
 
 namespace p5 {
@@ -314,6 +316,25 @@ TEST(CheckUpdate, NoValueIsWrittenWhereNoneCanPass) {
   EXPECT_EQ(update_of("; CHECK: a <= 4", "x"), "none");
   EXPECT_EQ(update_of("; CHECK: a == 4", nlohmann::json::object()), "none");
   EXPECT_EQ(update_of("; CHECK: a == 4", nlohmann::json()), "none");
+}
+
+TEST(CheckReport, ARunsErrorObjectGivesItsMessageFileAndLine) {
+  Diag fault{"loop.asm", 7, "memory fault: access to unmapped address 0x12345678", {"at 0x00400000: mov eax, [x]"}};
+  fault.kind = DiagKind::MemoryFault;
+  const Diag d = report_error(error_json(fault));
+  EXPECT_EQ(d.file, "loop.asm");
+  EXPECT_EQ(d.line, 7);
+  EXPECT_EQ(d.message, fault.message);
+  EXPECT_EQ(d.notes, fault.notes);
+  // No file (a usage error): no line either; the caller puts it at the RUN line.
+  const Diag usage = report_error(error_json(Diag{"", 0, "no scene 'x'", {}}));
+  EXPECT_EQ(usage.file, "");
+  EXPECT_EQ(usage.line, 0);
+  EXPECT_EQ(usage.message, "no scene 'x'");
+  // Whatever else the object holds, the message says something.
+  EXPECT_EQ(report_error("disk full").message, "\"disk full\"");
+  EXPECT_EQ(report_error({{"message", 4}, {"file", 1}, {"line", "x"}, {"notes", {"a", 2}}}).notes,
+            (std::vector<std::string>{"a", "2"}));
 }
 
 TEST(CheckUpdate, ExpectationsQuoteTheirToleranceAndBound) {

@@ -8,14 +8,17 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <sstream>
 
 #include "report/checks.h"
+#include "report/json_report.h"
 #include "tools/render_command.h"
 
 extern char** environ;
@@ -147,15 +150,15 @@ std::string stall_note(const nlohmann::json& report, const RunBlock& b) {
   return fmt::format("main stalls per {}: {}", unit, fmt::join(parts, ", "));
 }
 
-// What a path can name where it goes wrong: the keys of the deepest object it reaches.
-std::string keys_note(const nlohmann::json& report, const std::string& path) {
-  std::string prefix = path;
-  const nlohmann::json* at = nullptr;
+// What a path can name where it goes wrong: the keys of the deepest object (or the size of
+// the array) at the path or above it.
+std::string keys_note(const nlohmann::json& report, std::string prefix) {
+  const nlohmann::json* at = json_at(report, prefix);
   while (!at || !(at->is_object() || at->is_array())) {
+    if (prefix.empty()) return "";
     const size_t dot = prefix.rfind('.');
     prefix = dot == std::string::npos ? "" : prefix.substr(0, dot);
     at = prefix.empty() ? &report : json_at(report, prefix);
-    if (prefix.empty() && !at->is_object()) return "";
   }
   const std::string where = prefix.empty() ? "the report" : "'" + prefix + "'";
   if (at->is_array()) return fmt::format("{} is an array of {} elements, numbered from 0", where, at->size());
@@ -167,56 +170,102 @@ std::string keys_note(const nlohmann::json& report, const std::string& path) {
   return fmt::format("{} has {}{}", where, fmt::join(keys, ", "), more);
 }
 
+// What check found: printed as it goes (`file:line: error: ...`), or with --json kept for
+// one document at the end.
 struct Tally {
+  bool json = false;
+  double slow = 0;
   int passed = 0, failed = 0, updated = 0, warnings = 0, code = kExitOk;
+  nlohmann::json messages = nlohmann::json::array(), checks = nlohmann::json::array(),
+                 runs = nlohmann::json::array();
+
   void fail(int c) {
     ++failed;
     code = std::max(code, c);
   }
+  // `file:line: error: message` and its notes, control characters escaped.
+  void say(std::string_view severity, const Diag& d) {
+    if (json) {
+      messages.push_back({{"severity", severity},
+                          {"file", d.file.empty() ? nlohmann::json() : nlohmann::json(d.file)},
+                          {"line", d.line > 0 ? nlohmann::json(d.line) : nlohmann::json()},
+                          {"message", d.message},
+                          {"notes", d.notes}});
+      return;
+    }
+    const std::string at =
+        d.file.empty() ? "" : printable(d.file) + (d.line > 0 ? fmt::format(":{}", d.line) : "") + ": ";
+    fmt::print("{}{}: {}\n", at, severity, printable(d.message));
+    for (const auto& n : d.notes) fmt::print("{}note: {}\n", at, printable(n));
+  }
+  // One CHECK line's outcome: passed, failed, updated, or error (no value to compare).
+  void result(const std::string& file, const Check& c, std::string_view status,
+              const nlohmann::json& got = nullptr) {
+    checks.push_back({{"file", file},
+                      {"line", c.line},
+                      {"path", c.path},
+                      {"expected", describe_expectation(c)},
+                      {"got", got},
+                      {"status", status}});
+  }
 };
 
-// `file:line: error: message` and its notes, control characters escaped.
-void print_diag(std::string_view severity, const Diag& d) {
-  const std::string at = d.file.empty() ? "" : printable(d.file) + (d.line > 0 ? fmt::format(":{}", d.line) : "") + ": ";
-  fmt::print("{}{}: {}\n", at, severity, printable(d.message));
-  for (const auto& n : d.notes) fmt::print("{}note: {}\n", at, printable(n));
-}
+bool holds_an_error(const std::string& err) { return err.find("error: ") != std::string::npos; }
 
-// The run's own diagnostics from its stderr: located lines as they are, the others at the
-// RUN line. False when it printed no error (a usage message, say).
-bool relay_errors(const std::string& err, const std::string& file, int run_line) {
-  const std::vector<std::string> lines = lines_of(err);
-  if (std::none_of(lines.begin(), lines.end(), [](const std::string& l) { return l.find("error: ") != l.npos; }))
-    return false;
-  const std::string at = fmt::format("{}:{}: ", printable(file), run_line);
-  for (const std::string& l : lines) {
-    const bool unlocated = l.starts_with("error: ") || l.starts_with("note: ") || l.starts_with("warning: ");
-    const bool located = !unlocated && (l.find(": error: ") != l.npos || l.find(": note: ") != l.npos ||
-                                        l.find(": warning: ") != l.npos);
-    fmt::print("{}{}{}\n", located ? "" : at, unlocated || located ? "" : "note: ", printable(l));
+// The run's own diagnostics from its stderr: `file:line: error: ...` lines at their own
+// place, the others at the RUN line.
+void relay(const std::string& err, const std::string& file, int run_line, Tally& t) {
+  for (const std::string& l : lines_of(err)) {
+    Diag d{file, run_line, l, {}};
+    std::string_view severity = "note";
+    for (std::string_view s : {"error", "warning", "note"}) {
+      const std::string mark = fmt::format("{}: ", s);
+      const size_t at = l.starts_with(mark) ? 0 : l.find(": " + mark);
+      if (at == std::string::npos) continue;
+      severity = s;
+      d.message = l.substr(at == 0 ? mark.size() : at + 2 + mark.size());
+      if (at == 0) break;
+      // "file:line" or "file" before the severity.
+      const std::string where = l.substr(0, at);
+      const size_t colon = where.rfind(':');
+      const bool numbered = colon != std::string::npos && colon + 1 < where.size() && where.size() - colon < 10 &&
+                            where.find_first_not_of("0123456789", colon + 1) == std::string::npos;
+      d.file = numbered ? where.substr(0, colon) : where;
+      d.line = numbered ? std::stoi(where.substr(colon + 1)) : 0;
+      break;
+    }
+    t.say(severity, d);
   }
-  return true;
 }
 
 // A RUN line's report, or nullopt after printing why there is none (and counting each
 // of its checks as failed).
 std::optional<nlohmann::json> run_report(const RunBlock& b, const std::string& file, Tally& t) {
+  const auto start = std::chrono::steady_clock::now();
   const Child child = run_self(run_arguments(b, file));
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  t.runs.push_back({{"file", file}, {"line", b.line}, {"args", b.args}, {"exit_code", child.exit_code},
+                    {"seconds", seconds}});
+  if (t.slow > 0 && seconds > t.slow)
+    t.say("note", {file, b.line, fmt::format("the RUN line took {:.1f} s (--slow {})", seconds, t.slow), {}});
   const std::string run = fmt::format("p5sim {}", b.args[0]);
   nlohmann::json report = nlohmann::json::parse(child.out, nullptr, false);
   const bool json = !report.is_discarded() && report.is_object();
   // Render exits 1 on mismatching pixels with its report printed: the checks decide.
   if (json && !report.contains("error") && (child.exit_code == kExitOk || child.exit_code == kExitMismatch) &&
-      child.started && child.signal == 0)
+      child.started && child.signal == 0) {
+    // What it said besides, such as "the code stopped after 11 of 100 iterations".
+    relay(child.err, file, b.line, t);
     return report;
+  }
   int code = child.exit_code == kExitAborted ? kExitAborted : kExitInput;
   const Diag run_note{file, b.line,
                       fmt::format("in the run of this RUN line ({} exited with code {})", run, child.exit_code), {}};
   if (!child.started) {
-    print_diag("error", {file, b.line, child.err, {}});
+    t.say("error", {file, b.line, child.err, {}});
   } else if (child.signal != 0) {
     code = kExitAborted;
-    print_diag("error", {file, b.line, fmt::format("{} was killed by signal {} ({})", run, child.signal,
+    t.say("error", {file, b.line, fmt::format("{} was killed by signal {} ({})", run, child.signal,
                                                    strsignal(child.signal)), lines_of(child.err)});
   } else if (json && report.contains("error")) {
     Diag e = report_error(report["error"]);
@@ -224,22 +273,26 @@ std::optional<nlohmann::json> run_report(const RunBlock& b, const std::string& f
       e.file = file;
       e.line = b.line;
     }
-    print_diag("error", e);
-    if (e.file != file || e.line != b.line) print_diag("note", run_note);
+    t.say("error", e);
+    if (e.file != file || e.line != b.line) t.say("note", run_note);
   } else if (child.exit_code == kExitOk || child.exit_code == kExitMismatch) {
     const std::vector<std::string> out = lines_of(child.out);
     std::vector<std::string> notes;
     if (!out.empty()) notes.push_back(fmt::format("it printed '{}'", out[0].substr(0, 80)));
-    print_diag("error", {file, b.line, fmt::format("{} printed no JSON report (exit code {})", run, child.exit_code),
+    t.say("error", {file, b.line, fmt::format("{} printed no JSON report (exit code {})", run, child.exit_code),
                          notes});
-  } else if (relay_errors(child.err, file, b.line)) {
-    print_diag("note", run_note);
+  } else if (holds_an_error(child.err)) {
+    relay(child.err, file, b.line, t);
+    t.say("note", run_note);
   } else {
     std::vector<std::string> notes = lines_of(child.err);
     if (notes.empty()) notes.push_back(fmt::format("{} exited with code {}", run, child.exit_code));
-    print_diag("error", {file, b.line, fmt::format("the RUN line failed (exit code {})", child.exit_code), notes});
+    t.say("error", {file, b.line, fmt::format("the RUN line failed (exit code {})", child.exit_code), notes});
   }
-  for (size_t i = 0; i < b.checks.size(); ++i) t.fail(code);
+  for (const Check& c : b.checks) {
+    t.result(file, c, "error");
+    t.fail(code);
+  }
   return std::nullopt;
 }
 
@@ -271,7 +324,7 @@ std::string write_lines(const std::string& file, const std::vector<std::string>&
 void check_file(const std::string& file, bool update, Tally& t) {
   std::ifstream in(file, std::ios::binary);
   if (!in) {
-    print_diag("error", {file, 0, fmt::format("cannot read the file: {}", std::strerror(errno)), {}});
+    t.say("error", {file, 0, fmt::format("cannot read the file: {}", std::strerror(errno)), {}});
     t.fail(kExitInput);
     return;
   }
@@ -279,15 +332,15 @@ void check_file(const std::string& file, bool update, Tally& t) {
   buf << in.rdbuf();
   const std::string text = buf.str();
   const ParsedChecks parsed = parse_checks(file, text);
-  for (const Diag& w : parsed.warnings) print_diag("warning", w);
+  for (const Diag& w : parsed.warnings) t.say("warning", w);
   t.warnings += static_cast<int>(parsed.warnings.size());
   if (!parsed.errors.empty()) {
-    for (const Diag& e : parsed.errors) print_diag("error", e);
+    for (const Diag& e : parsed.errors) t.say("error", e);
     for (size_t i = 0; i < parsed.errors.size(); ++i) t.fail(kExitInput);
     return;
   }
   if (parsed.blocks.empty()) {
-    print_diag("error", {file, 0, "no '; RUN:' lines",
+    t.say("error", {file, 0, "no '; RUN:' lines",
                          {"every asm file that p5sim check reads needs RUN and CHECK lines; name included files "
                           "*.inc"}});
     t.fail(kExitInput);
@@ -296,7 +349,7 @@ void check_file(const std::string& file, bool update, Tally& t) {
   std::map<int, std::pair<const Check*, std::string>> rewrites;  // line -> (check, new value)
   for (const RunBlock& b : parsed.blocks) {
     if (b.checks.empty()) {
-      print_diag("error", {file, b.line, "a RUN line without CHECK lines under it", {}});
+      t.say("error", {file, b.line, "a RUN line without CHECK lines under it", {}});
       t.fail(kExitInput);
       continue;
     }
@@ -306,18 +359,20 @@ void check_file(const std::string& file, bool update, Tally& t) {
       const nlohmann::json* actual = json_at(*report, c.path);
       if (!actual || actual->is_object() || actual->is_array()) {
         std::vector<std::string> notes;
-        if (std::string n = keys_note(*report, actual ? c.path + ".x" : c.path); !n.empty()) notes.push_back(n);
-        print_diag("error", {file, c.line,
+        if (std::string n = keys_note(*report, c.path); !n.empty()) notes.push_back(n);
+        t.say("error", {file, c.line,
                              fmt::format("{}: {}", c.path, actual ? fmt::format("the report has an {} here, not a value",
                                                                                  actual->type_name())
                                                                    : "no such key in the report"),
-                             notes});
+                        notes});
+        t.result(file, c, "error");
         t.fail(kExitInput);
         continue;
       }
       const CheckResult r = evaluate(c, *actual);
       if (r.passed) {
         ++t.passed;
+        t.result(file, c, "passed", *actual);
         continue;
       }
       std::vector<std::string> notes;
@@ -325,13 +380,15 @@ void check_file(const std::string& file, bool update, Tally& t) {
         if (auto v = updated_value(c, *actual)) {
           rewrites[c.line] = {&c, *v};
           ++t.updated;
+          t.result(file, c, "updated", *actual);
           continue;
         }
         notes.push_back("--update has no value to write that makes this check pass");
       }
       if (std::string n = stall_note(*report, b); !n.empty()) notes.push_back(n);
-      print_diag("error", {file, c.line, fmt::format("{}: expected {}, got {}", c.path, describe_expectation(c), r.got),
-                           notes});
+      t.say("error", {file, c.line, fmt::format("{}: expected {}, got {}", c.path, describe_expectation(c), r.got),
+                      notes});
+      t.result(file, c, "failed", *actual);
       t.fail(kExitMismatch);
     }
   }
@@ -340,10 +397,10 @@ void check_file(const std::string& file, bool update, Tally& t) {
   for (const auto& [line, change] : rewrites) {
     const auto& [c, value] = change;
     lines[static_cast<size_t>(line - 1)].replace(c->value_column, c->expected_text.size(), value);
-    fmt::print("{}:{}: updated: {} -> {}\n", printable(file), line, printable(c->expected_text), printable(value));
+    t.say("updated", {file, line, fmt::format("{} -> {}", c->expected_text, value), {}});
   }
   if (const std::string e = write_lines(file, lines, text.ends_with('\n')); !e.empty()) {
-    print_diag("error", {file, 0, e, {}});
+    t.say("error", {file, 0, e, {}});
     t.fail(kExitInput);
   }
 }
@@ -352,6 +409,8 @@ void check_file(const std::string& file, bool update, Tally& t) {
 
 int check_command(const CheckFlags& f) {
   Tally t;
+  t.json = f.json;
+  t.slow = f.slow;
   std::vector<std::string> files;
   for (const std::string& p : f.paths) {
     std::error_code ec;
@@ -363,17 +422,24 @@ int check_command(const CheckFlags& f) {
     for (fs::recursive_directory_iterator it(p, ec), end; !ec && it != end; it.increment(ec))
       if (it->path().extension() == ".asm" && it->is_regular_file(ec)) found.push_back(it->path().string());
     if (ec) {
-      print_diag("error", {p, 0, fmt::format("cannot read the directory: {}", ec.message()), {}});
+      t.say("error", {p, 0, fmt::format("cannot read the directory: {}", ec.message()), {}});
       t.fail(kExitInput);
     } else if (found.empty()) {
       // Most likely a CI job pointed at the wrong folder: passing would hide that.
-      print_diag("error", {p, 0, "no *.asm files in this directory", {}});
+      t.say("error", {p, 0, "no *.asm files in this directory", {}});
       t.fail(kExitInput);
     }
     std::sort(found.begin(), found.end());
     files.insert(files.end(), found.begin(), found.end());
   }
   for (const std::string& file : files) check_file(file, f.update, t);
+  if (t.json) {
+    std::cout << json_text({{"schema", kJsonSchemaVersion}, {"p5sim_version", P5SIM_VERSION},
+                            {"passed", t.passed}, {"failed", t.failed}, {"updated", t.updated},
+                            {"warnings", t.warnings}, {"exit_code", t.code}, {"messages", t.messages},
+                            {"checks", t.checks}, {"runs", t.runs}});
+    return t.code;
+  }
   std::string summary = fmt::format("{} passed, {} failed", t.passed, t.failed);
   if (t.updated > 0) summary += fmt::format(", {} updated", t.updated);
   if (t.warnings > 0) summary += fmt::format(", {} warning{}", t.warnings, t.warnings == 1 ? "" : "s");

@@ -7,10 +7,13 @@ namespace p5::cli {
 struct CheckFlags {
   std::vector<std::string> paths;  // asm files, or directories searched for *.asm
   bool update = false;             // rewrite failing expected values with the results
+  bool json = false;               // one JSON document instead of the text lines
+  double slow = 0;                 // note RUN lines that take longer (seconds; 0: never)
 };
 
 // `p5sim check`: runs each file's RUN lines (this binary with --json), evaluates the CHECK
-// lines under them, prints `file:line: error: ...` per failure and `N passed, M failed`.
+// lines under them, prints `file:line: error: ...` per failure and `N passed, M failed`
+// (with `, N updated` and `, N warnings` when there are any).
 int check_command(const CheckFlags& f);
 
 }  // namespace p5::cli

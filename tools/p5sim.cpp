@@ -283,6 +283,9 @@ int main(int argc, char** argv) {
   auto* ck = app.add_subcommand("check", "run the RUN lines of asm files and evaluate their CHECK lines");
   ck->add_option("paths", cf.paths, "asm files, or directories searched for *.asm")->required();
   ck->add_flag("--update", cf.update, "rewrite the expected values of failing checks with the results");
+  ck->add_flag("--json", cf.json, "the results as one JSON document (messages, checks, runs)");
+  ck->add_option("--slow", cf.slow, "note each RUN line that takes longer than this many seconds")
+      ->check(CLI::PositiveNumber);
 
   auto* list = app.add_subcommand("list", "loops, scenes, textures and machine presets");
 

@@ -125,4 +125,19 @@ printf '; RUN: analyze\n; CHECK: parameters.mode != block\nstart: ret\n' >"$scra
 expect check_update_leaves_a_failing_not_equal 1 'not_equal.asm:2: note: --update has no value to write' '' -- \
   check --update "$scratch/not_equal.asm"
 
+# What a passing run says besides its report reaches the user.
+printf '; RUN: analyze\n; CHECK: summary.cycles >= 0\nstart: mov ecx, 10\n.l: add eax, 1\n dec ecx\n jnz .l\n ret\n' \
+  >"$scratch/short.asm"
+expect check_relays_the_runs_notes 0 'short.asm:1: note: the code stopped after 11 of 100 iterations' '' -- \
+  check "$scratch/short.asm"
+
+# For CI: one JSON document, and the RUN lines that take long.
+expect check_json_lists_each_check 1 '"status": "failed"' '' -- check --json "$inputs/typo.asm"
+expect check_json_counts 1 '"warnings": 2' '' -- check --json "$inputs/typo.asm"
+expect check_json_messages_have_severity 1 '"severity": "warning"' '' -- check --json "$inputs/typo.asm"
+expect check_json_for_an_empty_directory 2 '"exit_code": 2' '' -- check --json "$scratch/empty"
+expect check_slow_notes_long_run_lines 0 'bom.asm:1: note: the RUN line took [0-9.]+ s \(--slow 1e-06\)' '' -- \
+  check --slow 0.000001 "$inputs/bom.asm"
+expect check_slow_needs_a_positive_number 2 '' 'slow' -- check --slow 0 "$inputs/bom.asm"
+
 finish

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <poll.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -15,6 +16,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "report/checks.h"
@@ -32,11 +34,13 @@ struct Child {
   bool started = false;
   int exit_code = kExitAborted;
   int signal = 0;  // the signal that ended it, 0 when it exited
+  bool timed_out = false;
   std::string out, err;
 };
 
-// Runs this executable with args and collects what it prints.
-Child run_self(const std::vector<std::string>& args) {
+// Runs this executable with args and collects what it prints; stops it after timeout
+// seconds (0: never).
+Child run_self(const std::vector<std::string>& args, double timeout) {
   Child c;
   std::error_code ec;
   const std::string self = fs::read_symlink("/proc/self/exe", ec).string();
@@ -66,8 +70,21 @@ Child run_self(const std::vector<std::string>& args) {
   std::array<pollfd, 2> fds{{{out_pipe[0], POLLIN, 0}, {err_pipe[0], POLLIN, 0}}};
   std::array<std::string*, 2> sinks{&c.out, &c.err};
   int open_fds = 2;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
   while (spawned == 0 && open_fds > 0) {
-    if (poll(fds.data(), fds.size(), -1) < 0) break;
+    int wait_ms = -1;
+    if (timeout > 0) {
+      const double left_ms = std::chrono::duration<double, std::milli>(deadline - std::chrono::steady_clock::now()).count();
+      if (left_ms <= 0) {
+        kill(pid, SIGKILL);
+        c.timed_out = true;
+        break;
+      }
+      wait_ms = static_cast<int>(std::min(left_ms + 1, 60'000.0));
+    }
+    const int ready = poll(fds.data(), fds.size(), wait_ms);
+    if (ready < 0 && errno != EINTR) break;
+    if (ready <= 0) continue;
     for (size_t i = 0; i < fds.size(); ++i) {
       if (fds[i].fd < 0 || !(fds[i].revents & (POLLIN | POLLHUP))) continue;
       char buf[65536];
@@ -174,7 +191,7 @@ std::string keys_note(const nlohmann::json& report, std::string prefix) {
 // one document at the end.
 struct Tally {
   bool json = false;
-  double slow = 0;
+  double slow = 0, timeout = 0;
   int passed = 0, failed = 0, updated = 0, warnings = 0, code = kExitOk;
   nlohmann::json messages = nlohmann::json::array(), checks = nlohmann::json::array(),
                  runs = nlohmann::json::array();
@@ -242,7 +259,7 @@ void relay(const std::string& err, const std::string& file, int run_line, Tally&
 // of its checks as failed).
 std::optional<nlohmann::json> run_report(const RunBlock& b, const std::string& file, Tally& t) {
   const auto start = std::chrono::steady_clock::now();
-  const Child child = run_self(run_arguments(b, file));
+  const Child child = run_self(run_arguments(b, file), t.timeout);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   t.runs.push_back({{"file", file}, {"line", b.line}, {"args", b.args}, {"exit_code", child.exit_code},
                     {"seconds", seconds}});
@@ -263,6 +280,9 @@ std::optional<nlohmann::json> run_report(const RunBlock& b, const std::string& f
                       fmt::format("in the run of this RUN line ({} exited with code {})", run, child.exit_code), {}};
   if (!child.started) {
     t.say("error", {file, b.line, child.err, {}});
+  } else if (child.timed_out) {
+    code = kExitAborted;
+    t.say("error", {file, b.line, fmt::format("{} was stopped after --timeout {} s", run, t.timeout), {}});
   } else if (child.signal != 0) {
     code = kExitAborted;
     t.say("error", {file, b.line, fmt::format("{} was killed by signal {} ({})", run, child.signal,
@@ -411,6 +431,7 @@ int check_command(const CheckFlags& f) {
   Tally t;
   t.json = f.json;
   t.slow = f.slow;
+  t.timeout = f.timeout;
   std::vector<std::string> files;
   for (const std::string& p : f.paths) {
     std::error_code ec;
@@ -432,7 +453,13 @@ int check_command(const CheckFlags& f) {
     std::sort(found.begin(), found.end());
     files.insert(files.end(), found.begin(), found.end());
   }
-  for (const std::string& file : files) check_file(file, f.update, t);
+  // A file named twice (itself and in its directory) is checked, and updated, once.
+  std::set<fs::path> seen;
+  for (const std::string& file : files) {
+    std::error_code ec;
+    const fs::path canonical = fs::weakly_canonical(file, ec);
+    if (seen.insert(ec ? fs::path(file) : canonical).second) check_file(file, f.update, t);
+  }
   if (t.json) {
     std::cout << json_text({{"schema", kJsonSchemaVersion}, {"p5sim_version", P5SIM_VERSION},
                             {"passed", t.passed}, {"failed", t.failed}, {"updated", t.updated},

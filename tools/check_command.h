@@ -9,6 +9,7 @@ struct CheckFlags {
   bool update = false;             // rewrite failing expected values with the results
   bool json = false;               // one JSON document instead of the text lines
   double slow = 0;                 // note RUN lines that take longer (seconds; 0: never)
+  double timeout = 0;              // stop a RUN line's run after this long (seconds; 0: never)
 };
 
 // `p5sim check`: runs each file's RUN lines (this binary with --json), evaluates the CHECK

@@ -286,6 +286,8 @@ int main(int argc, char** argv) {
   ck->add_flag("--json", cf.json, "the results as one JSON document (messages, checks, runs)");
   ck->add_option("--slow", cf.slow, "note each RUN line that takes longer than this many seconds")
       ->check(CLI::PositiveNumber);
+  ck->add_option("--timeout", cf.timeout, "stop a RUN line's run after this many seconds (a failure, exit code 3)")
+      ->check(CLI::PositiveNumber);
 
   auto* list = app.add_subcommand("list", "loops, scenes, textures and machine presets");
 

@@ -219,6 +219,10 @@ ParsedChecks parse_checks(const std::string& file, const std::string& text) {
   auto diag = [&](int number, std::string message, std::vector<std::string> notes = {}) {
     return Diag{file, number, std::move(message), std::move(notes)};
   };
+  if (text.starts_with("\xFF\xFE") || text.starts_with("\xFE\xFF")) {
+    p.errors.push_back(diag(1, "the file is UTF-16: p5sim and NASM read ASCII or UTF-8"));
+    return p;
+  }
   std::istringstream in(text);
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {

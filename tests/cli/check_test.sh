@@ -91,6 +91,10 @@ printf '; RUN: analyze\n; CHECK: summary.tick_per_iteration == 1\n; CHECK: summa
 expect check_unknown_key_lists_the_keys 2 "keys.asm:2: note: 'summary' has .*ticks_per_iteration" '' -- check "$scratch/keys.asm"
 expect check_object_is_not_a_value 2 'keys.asm:3: error: summary: the report has an object here, not a value' '' -- \
   check "$scratch/keys.asm"
+mkdir -p "$scratch/twice"
+cp "$inputs/bom.asm" "$scratch/twice/"
+expect check_file_named_twice_is_checked_once 0 '^1 passed, 0 failed$' '' -- \
+  check "$scratch/twice" "$scratch/twice/bom.asm" "$scratch/twice/../twice/bom.asm"
 mkdir -p "$scratch/pct"
 cp "$inputs/bom.asm" "$scratch/pct/a%sb.asm"
 expect check_file_name_with_percent_s 0 '^1 passed, 0 failed$' '' -- check "$scratch/pct/a%sb.asm"
@@ -138,6 +142,10 @@ expect check_json_messages_have_severity 1 '"severity": "warning"' '' -- check -
 expect check_json_for_an_empty_directory 2 '"exit_code": 2' '' -- check --json "$scratch/empty"
 expect check_slow_notes_long_run_lines 0 'bom.asm:1: note: the RUN line took [0-9.]+ s \(--slow 1e-06\)' '' -- \
   check --slow 0.000001 "$inputs/bom.asm"
+printf '; RUN: analyze --iterations 100000000 --max-steps 100000000000\n; CHECK: summary.cycles >= 0\nstart: mov ecx, 100000000\n.l: add eax, 1\n dec ecx\n jnz .l\n ret\n' \
+  >"$scratch/long.asm"
+expect check_timeout_stops_a_long_run 3 'long.asm:1: error: p5sim analyze was stopped after --timeout 0.5 s' '' -- \
+  check --timeout 0.5 "$scratch/long.asm"
 expect check_slow_needs_a_positive_number 2 '' 'slow' -- check --slow 0 "$inputs/bom.asm"
 
 finish

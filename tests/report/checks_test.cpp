@@ -117,6 +117,10 @@ TEST(CheckLines, CrlfLineEndsAndAUtf8BomAreAccepted) {
   EXPECT_EQ(bom[0].checks.size(), 1u);
 }
 
+TEST(CheckLines, AUtf16FileIsAnError) {
+  EXPECT_EQ(error_of(std::string("\xFF\xFE;\0 \0R\0", 8)), "1: the file is UTF-16: p5sim and NASM read ASCII or UTF-8");
+}
+
 TEST(CheckLines, MessagesEscapeControlCharacters) {
   EXPECT_EQ(error_of("; RUN: analyze\n; CHECK: a == 1 +- 0.01\x1b\n"), "2: tolerance '0.01\\x1b' is not a number >= 0");
   EXPECT_EQ(error_of("; RUN: analyze\n; CHECK: a == 4\x0c\n"), "2: '4\\x0c' is not a number");

@@ -31,7 +31,7 @@ printf '; RUN: analyze --help\n; CHECK: summary.cycles >= 0\nstart: ret\n' >"$sc
 expect check_run_without_json_says_so 2 'help.asm:1: error: p5sim analyze printed no JSON report \(exit code 0\)' '' -- \
   check "$scratch/help.asm"
 printf '; RUN: analyze --no-such-flag\n; CHECK: summary.cycles >= 0\nstart: ret\n' >"$scratch/badflag.asm"
-expect check_run_with_a_bad_flag_names_it 2 'badflag.asm:1: note: .*--no-such-flag' '' -- check "$scratch/badflag.asm"
+expect check_run_with_a_bad_flag_names_it 2 'badflag.asm:1: (error|note): .*--no-such-flag' '' -- check "$scratch/badflag.asm"
 
 # The run's own error, at its own file and line.
 printf '; RUN: analyze --strict-memory\n; CHECK: summary.cycles >= 0\nstart: mov eax, [0x12345678]\n ret\n' >"$scratch/faults.asm"

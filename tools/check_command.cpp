@@ -460,6 +460,8 @@ int check_command(const CheckFlags& f) {
     const fs::path canonical = fs::weakly_canonical(file, ec);
     if (seen.insert(ec ? fs::path(file) : canonical).second) check_file(file, f.update, t);
   }
+  // --strict: a line that is not read is as bad as a broken one.
+  if (f.strict && t.warnings > 0) t.code = std::max(t.code, kExitInput);
   if (t.json) {
     std::cout << json_text({{"schema", kJsonSchemaVersion}, {"p5sim_version", P5SIM_VERSION},
                             {"passed", t.passed}, {"failed", t.failed}, {"updated", t.updated},

@@ -8,6 +8,7 @@ struct CheckFlags {
   std::vector<std::string> paths;  // asm files, or directories searched for *.asm
   bool update = false;             // rewrite failing expected values with the results
   bool json = false;               // one JSON document instead of the text lines
+  bool strict = false;             // warnings fail the run (exit code 2)
   double slow = 0;                 // note RUN lines that take longer (seconds; 0: never)
   double timeout = 0;              // stop a RUN line's run after this long (seconds; 0: never)
 };

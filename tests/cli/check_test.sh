@@ -52,6 +52,8 @@ expect check_warns_about_lower_case_lines 1 "typo.asm:5: warning: '; check:' is 
 expect check_reads_a_check_without_the_blank 1 'typo.asm:3: error: summary.ticks_per_iteration: expected 999' '' -- \
   check "$inputs/typo.asm"
 expect check_counts_the_warnings 1 '^[0-9]+ passed, [0-9]+ failed, 2 warnings$' '' -- check "$inputs/typo.asm"
+expect check_strict_fails_on_warnings 2 '2 warnings$' '' -- check --strict "$inputs/typo.asm"
+expect check_strict_passes_without_warnings 0 '^1 passed, 0 failed$' '' -- check --strict "$inputs/bom.asm"
 printf '; RUN: analyze\n; CHECK: summary.cycles >= 0\n; CHECK summary.cycles == 1\n; RUN analyze\nstart: ret ; CHECK: summary.cycles == 1\n' \
   >"$scratch/nocolon.asm"
 expect check_warns_about_a_check_without_colon 0 "nocolon.asm:3: warning: '; CHECK' is not read as a CHECK line" '' -- \

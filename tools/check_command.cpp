@@ -9,8 +9,8 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -57,7 +57,8 @@ Child run_self(const std::vector<std::string>& args, double timeout) {
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, out_pipe[1], STDOUT_FILENO);
   posix_spawn_file_actions_adddup2(&actions, err_pipe[1], STDERR_FILENO);
-  for (int fd : {out_pipe[0], out_pipe[1], err_pipe[0], err_pipe[1]}) posix_spawn_file_actions_addclose(&actions, fd);
+  for (int fd : {out_pipe[0], out_pipe[1], err_pipe[0], err_pipe[1]})
+    posix_spawn_file_actions_addclose(&actions, fd);
   std::vector<char*> argv{const_cast<char*>(self.c_str())};
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -74,7 +75,9 @@ Child run_self(const std::vector<std::string>& args, double timeout) {
   while (spawned == 0 && open_fds > 0) {
     int wait_ms = -1;
     if (timeout > 0) {
-      const double left_ms = std::chrono::duration<double, std::milli>(deadline - std::chrono::steady_clock::now()).count();
+      const double left_ms =
+          std::chrono::duration<double, std::milli>(deadline - std::chrono::steady_clock::now())
+              .count();
       if (left_ms <= 0) {
         kill(pid, SIGKILL);
         c.timed_out = true;
@@ -107,8 +110,10 @@ Child run_self(const std::vector<std::string>& args, double timeout) {
   c.started = true;
   int status = 0;
   waitpid(pid, &status, 0);
-  if (WIFEXITED(status)) c.exit_code = WEXITSTATUS(status);
-  else if (WIFSIGNALED(status)) c.signal = WTERMSIG(status);
+  if (WIFEXITED(status))
+    c.exit_code = WEXITSTATUS(status);
+  else if (WIFSIGNALED(status))
+    c.signal = WTERMSIG(status);
   return c;
 }
 
@@ -178,11 +183,13 @@ std::string keys_note(const nlohmann::json& report, std::string prefix) {
     at = prefix.empty() ? &report : json_at(report, prefix);
   }
   const std::string where = prefix.empty() ? "the report" : "'" + prefix + "'";
-  if (at->is_array()) return fmt::format("{} is an array of {} elements, numbered from 0", where, at->size());
+  if (at->is_array())
+    return fmt::format("{} is an array of {} elements, numbered from 0", where, at->size());
   std::vector<std::string> keys;
   for (const auto& [key, v] : at->items()) keys.push_back(key);
   constexpr size_t kShown = 12;
-  const std::string more = keys.size() > kShown ? fmt::format(" and {} more", keys.size() - kShown) : "";
+  const std::string more =
+      keys.size() > kShown ? fmt::format(" and {} more", keys.size() - kShown) : "";
   keys.resize(std::min(keys.size(), kShown));
   return fmt::format("{} has {}{}", where, fmt::join(keys, ", "), more);
 }
@@ -211,7 +218,8 @@ struct Tally {
       return;
     }
     const std::string at =
-        d.file.empty() ? "" : printable(d.file) + (d.line > 0 ? fmt::format(":{}", d.line) : "") + ": ";
+        d.file.empty() ? ""
+                       : printable(d.file) + (d.line > 0 ? fmt::format(":{}", d.line) : "") + ": ";
     fmt::print("{}{}: {}\n", at, severity, printable(d.message));
     for (const auto& n : d.notes) fmt::print("{}note: {}\n", at, printable(n));
   }
@@ -245,7 +253,8 @@ void relay(const std::string& err, const std::string& file, int run_line, Tally&
       // "file:line" or "file" before the severity.
       const std::string where = l.substr(0, at);
       const size_t colon = where.rfind(':');
-      const bool numbered = colon != std::string::npos && colon + 1 < where.size() && where.size() - colon < 10 &&
+      const bool numbered = colon != std::string::npos && colon + 1 < where.size() &&
+                            where.size() - colon < 10 &&
                             where.find_first_not_of("0123456789", colon + 1) == std::string::npos;
       d.file = numbered ? where.substr(0, colon) : where;
       d.line = numbered ? std::stoi(where.substr(colon + 1)) : 0;
@@ -260,33 +269,46 @@ void relay(const std::string& err, const std::string& file, int run_line, Tally&
 std::optional<nlohmann::json> run_report(const RunBlock& b, const std::string& file, Tally& t) {
   const auto start = std::chrono::steady_clock::now();
   const Child child = run_self(run_arguments(b, file), t.timeout);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  t.runs.push_back({{"file", file}, {"line", b.line}, {"args", b.args}, {"exit_code", child.exit_code},
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  t.runs.push_back({{"file", file},
+                    {"line", b.line},
+                    {"args", b.args},
+                    {"exit_code", child.exit_code},
                     {"seconds", seconds}});
   if (t.slow > 0 && seconds > t.slow)
-    t.say("note", {file, b.line, fmt::format("the RUN line took {:.1f} s (--slow {})", seconds, t.slow), {}});
+    t.say(
+        "note",
+        {file, b.line, fmt::format("the RUN line took {:.1f} s (--slow {})", seconds, t.slow), {}});
   const std::string run = fmt::format("p5sim {}", b.args[0]);
   nlohmann::json report = nlohmann::json::parse(child.out, nullptr, false);
   const bool json = !report.is_discarded() && report.is_object();
   // Render exits 1 on mismatching pixels with its report printed: the checks decide.
-  if (json && !report.contains("error") && (child.exit_code == kExitOk || child.exit_code == kExitMismatch) &&
-      child.started && child.signal == 0) {
+  if (json && !report.contains("error") &&
+      (child.exit_code == kExitOk || child.exit_code == kExitMismatch) && child.started &&
+      child.signal == 0) {
     // What it said besides, such as "the code stopped after 11 of 100 iterations".
     relay(child.err, file, b.line, t);
     return report;
   }
   int code = child.exit_code == kExitAborted ? kExitAborted : kExitInput;
-  const Diag run_note{file, b.line,
-                      fmt::format("in the run of this RUN line ({} exited with code {})", run, child.exit_code), {}};
+  const Diag run_note{
+      file,
+      b.line,
+      fmt::format("in the run of this RUN line ({} exited with code {})", run, child.exit_code),
+      {}};
   if (!child.started) {
     t.say("error", {file, b.line, child.err, {}});
   } else if (child.timed_out) {
     code = kExitAborted;
-    t.say("error", {file, b.line, fmt::format("{} was stopped after --timeout {} s", run, t.timeout), {}});
+    t.say("error",
+          {file, b.line, fmt::format("{} was stopped after --timeout {} s", run, t.timeout), {}});
   } else if (child.signal != 0) {
     code = kExitAborted;
-    t.say("error", {file, b.line, fmt::format("{} was killed by signal {} ({})", run, child.signal,
-                                                   strsignal(child.signal)), lines_of(child.err)});
+    t.say("error", {file, b.line,
+                    fmt::format("{} was killed by signal {} ({})", run, child.signal,
+                                strsignal(child.signal)),
+                    lines_of(child.err)});
   } else if (json && report.contains("error")) {
     Diag e = report_error(report["error"]);
     if (e.file.empty()) {
@@ -299,15 +321,17 @@ std::optional<nlohmann::json> run_report(const RunBlock& b, const std::string& f
     const std::vector<std::string> out = lines_of(child.out);
     std::vector<std::string> notes;
     if (!out.empty()) notes.push_back(fmt::format("it printed '{}'", out[0].substr(0, 80)));
-    t.say("error", {file, b.line, fmt::format("{} printed no JSON report (exit code {})", run, child.exit_code),
-                         notes});
+    t.say("error",
+          {file, b.line,
+           fmt::format("{} printed no JSON report (exit code {})", run, child.exit_code), notes});
   } else if (holds_an_error(child.err)) {
     relay(child.err, file, b.line, t);
     t.say("note", run_note);
   } else {
     std::vector<std::string> notes = lines_of(child.err);
     if (notes.empty()) notes.push_back(fmt::format("{} exited with code {}", run, child.exit_code));
-    t.say("error", {file, b.line, fmt::format("the RUN line failed (exit code {})", child.exit_code), notes});
+    t.say("error", {file, b.line,
+                    fmt::format("the RUN line failed (exit code {})", child.exit_code), notes});
   }
   for (const Check& c : b.checks) {
     t.result(file, c, "error");
@@ -318,11 +342,13 @@ std::optional<nlohmann::json> run_report(const RunBlock& b, const std::string& f
 
 // Writes lines over file through a temporary file beside it, so that a failed write never
 // leaves the file half written.
-std::string write_lines(const std::string& file, const std::vector<std::string>& lines, bool final_newline) {
+std::string write_lines(const std::string& file, const std::vector<std::string>& lines,
+                        bool final_newline) {
   const std::string temp = file + ".p5sim-update";
   {
     std::ofstream out(temp, std::ios::trunc | std::ios::binary);
-    for (size_t i = 0; i < lines.size(); ++i) out << lines[i] << (i + 1 < lines.size() || final_newline ? "\n" : "");
+    for (size_t i = 0; i < lines.size(); ++i)
+      out << lines[i] << (i + 1 < lines.size() || final_newline ? "\n" : "");
     if (!out.flush()) {
       std::error_code ignored;
       fs::remove(temp, ignored);
@@ -360,9 +386,12 @@ void check_file(const std::string& file, bool update, Tally& t) {
     return;
   }
   if (parsed.blocks.empty()) {
-    t.say("error", {file, 0, "no '; RUN:' lines",
-                         {"every asm file that p5sim check reads needs RUN and CHECK lines; name included files "
-                          "*.inc"}});
+    t.say("error",
+          {file,
+           0,
+           "no '; RUN:' lines",
+           {"every asm file that p5sim check reads needs RUN and CHECK lines; name included files "
+            "*.inc"}});
     t.fail(kExitInput);
     return;
   }
@@ -381,9 +410,10 @@ void check_file(const std::string& file, bool update, Tally& t) {
         std::vector<std::string> notes;
         if (std::string n = keys_note(*report, c.path); !n.empty()) notes.push_back(n);
         t.say("error", {file, c.line,
-                             fmt::format("{}: {}", c.path, actual ? fmt::format("the report has an {} here, not a value",
-                                                                                 actual->type_name())
-                                                                   : "no such key in the report"),
+                        fmt::format("{}: {}", c.path,
+                                    actual ? fmt::format("the report has an {} here, not a value",
+                                                         actual->type_name())
+                                           : "no such key in the report"),
                         notes});
         t.result(file, c, "error");
         t.fail(kExitInput);
@@ -406,8 +436,10 @@ void check_file(const std::string& file, bool update, Tally& t) {
         notes.push_back("--update has no value to write that makes this check pass");
       }
       if (std::string n = stall_note(*report, b); !n.empty()) notes.push_back(n);
-      t.say("error", {file, c.line, fmt::format("{}: expected {}, got {}", c.path, describe_expectation(c), r.got),
-                      notes});
+      t.say(
+          "error",
+          {file, c.line,
+           fmt::format("{}: expected {}, got {}", c.path, describe_expectation(c), r.got), notes});
       t.result(file, c, "failed", *actual);
       t.fail(kExitMismatch);
     }
@@ -441,7 +473,8 @@ int check_command(const CheckFlags& f) {
     }
     std::vector<std::string> found;
     for (fs::recursive_directory_iterator it(p, ec), end; !ec && it != end; it.increment(ec))
-      if (it->path().extension() == ".asm" && it->is_regular_file(ec)) found.push_back(it->path().string());
+      if (it->path().extension() == ".asm" && it->is_regular_file(ec))
+        found.push_back(it->path().string());
     if (ec) {
       t.say("error", {p, 0, fmt::format("cannot read the directory: {}", ec.message()), {}});
       t.fail(kExitInput);
@@ -463,15 +496,22 @@ int check_command(const CheckFlags& f) {
   // --strict: a line that is not read is as bad as a broken one.
   if (f.strict && t.warnings > 0) t.code = std::max(t.code, kExitInput);
   if (t.json) {
-    std::cout << json_text({{"schema", kJsonSchemaVersion}, {"p5sim_version", P5SIM_VERSION},
-                            {"passed", t.passed}, {"failed", t.failed}, {"updated", t.updated},
-                            {"warnings", t.warnings}, {"exit_code", t.code}, {"messages", t.messages},
-                            {"checks", t.checks}, {"runs", t.runs}});
+    std::cout << json_text({{"schema", kJsonSchemaVersion},
+                            {"p5sim_version", P5SIM_VERSION},
+                            {"passed", t.passed},
+                            {"failed", t.failed},
+                            {"updated", t.updated},
+                            {"warnings", t.warnings},
+                            {"exit_code", t.code},
+                            {"messages", t.messages},
+                            {"checks", t.checks},
+                            {"runs", t.runs}});
     return t.code;
   }
   std::string summary = fmt::format("{} passed, {} failed", t.passed, t.failed);
   if (t.updated > 0) summary += fmt::format(", {} updated", t.updated);
-  if (t.warnings > 0) summary += fmt::format(", {} warning{}", t.warnings, t.warnings == 1 ? "" : "s");
+  if (t.warnings > 0)
+    summary += fmt::format(", {} warning{}", t.warnings, t.warnings == 1 ? "" : "s");
   fmt::print("{}\n", summary);
   return t.code;
 }

@@ -284,10 +284,12 @@ int main(int argc, char** argv) {
   ck->add_option("paths", cf.paths, "asm files, or directories searched for *.asm")->required();
   ck->add_flag("--update", cf.update, "rewrite the expected values of failing checks with the results");
   ck->add_flag("--json", cf.json, "the results as one JSON document (messages, checks, runs)");
-  ck->add_flag("--strict", cf.strict, "a warning (a misspelt RUN or CHECK line) fails the run with exit code 2");
+  ck->add_flag("--strict", cf.strict,
+               "a warning (a misspelt RUN or CHECK line) fails the run with exit code 2");
   ck->add_option("--slow", cf.slow, "note each RUN line that takes longer than this many seconds")
       ->check(CLI::PositiveNumber);
-  ck->add_option("--timeout", cf.timeout, "stop a RUN line's run after this many seconds (a failure, exit code 3)")
+  ck->add_option("--timeout", cf.timeout,
+                 "stop a RUN line's run after this many seconds (a failure, exit code 3)")
       ->check(CLI::PositiveNumber);
 
   auto* list = app.add_subcommand("list", "loops, scenes, textures and machine presets");

@@ -59,7 +59,8 @@ std::variant<std::vector<Token>, std::string> tokens(const std::string& s, size_
       if (j >= s.size()) return std::string("unterminated quote in the CHECK line");
       i = j + 1;
       if (i < s.size() && !is_blank(s[i]))
-        return fmt::format("a blank must follow the closing quote of {}", printable(s.substr(t.column, i - t.column)));
+        return fmt::format("a blank must follow the closing quote of {}",
+                           printable(s.substr(t.column, i - t.column)));
     } else {
       while (i < s.size() && !is_blank(s[i])) ++i;
       t.value = s.substr(t.column, i - t.column);
@@ -139,7 +140,8 @@ size_t edit_distance(const std::string& a, const std::string& b) {
   for (size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
   for (size_t i = 1; i <= a.size(); ++i)
     for (size_t j = 1; j <= b.size(); ++j) {
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] != b[j - 1])});
+      d[i][j] =
+          std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] != b[j - 1])});
       if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
         d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
     }
@@ -155,7 +157,9 @@ struct Lookalike {
 };
 std::optional<Lookalike> lookalike(const std::string& line, size_t at) {
   size_t end = at;
-  while (end < line.size() && (std::isalpha(static_cast<unsigned char>(line[end])) || line[end] == '-')) ++end;
+  while (end < line.size() &&
+         (std::isalpha(static_cast<unsigned char>(line[end])) || line[end] == '-'))
+    ++end;
   const std::string word = line.substr(at, end - at);
   if (word.empty()) return std::nullopt;
   std::string upper = word;
@@ -176,7 +180,8 @@ std::optional<Lookalike> lookalike(const std::string& line, size_t at) {
 }
 
 // One CHECK line's text after the marker, or the message of what is wrong with it.
-std::variant<Check, Diag> parse_check(const std::string& file, int number, const std::string& line, size_t from) {
+std::variant<Check, Diag> parse_check(const std::string& file, int number, const std::string& line,
+                                      size_t from) {
   auto error = [&](std::string message, std::vector<std::string> notes = {}) {
     return Diag{file, number, std::move(message), std::move(notes)};
   };
@@ -199,12 +204,14 @@ std::variant<Check, Diag> parse_check(const std::string& file, int number, const
     const bool word = c.quoted || w[2].text.find_first_of("0123456789.+-") != 0;
     if (!word) return error(fmt::format("'{}' is not a number", printable(c.expected_text)));
     if (is_bound(c.op))
-      return error(fmt::format("'{}' is not a number: <, <=, > and >= compare numbers", printable(c.expected_text)));
+      return error(fmt::format("'{}' is not a number: <, <=, > and >= compare numbers",
+                               printable(c.expected_text)));
   }
   if (w.size() == 5) {
     if (w[3].text != "+-" || w[3].quoted) return error("malformed CHECK line", {kCheckForm});
     const auto tol = w[4].quoted ? std::nullopt : parse_number(w[4].text);
-    if (!tol || *tol < 0) return error(fmt::format("tolerance '{}' is not a number >= 0", printable(w[4].text)));
+    if (!tol || *tol < 0)
+      return error(fmt::format("tolerance '{}' is not a number >= 0", printable(w[4].text)));
     if (!c.expected_number) return error("a tolerance needs a number to compare");
     c.tolerance = *tol;
     c.tolerance_text = w[4].text;
@@ -257,10 +264,11 @@ ParsedChecks parse_checks(const std::string& file, const std::string& text) {
       // The CHECK lines read the JSON report, which --ticks-only replaces by a bare number
       // (any other such flag is caught when the run prints no JSON).
       if (std::find(a.begin(), a.end(), "--ticks-only") != a.end())
-        p.errors.push_back(diag(number,
-                                "--ticks-only in a RUN line: the run would print a bare number, not the JSON "
-                                "report that the CHECK lines read",
-                                {"remove it; summary.ticks_per_iteration is the same figure"}));
+        p.errors.push_back(
+            diag(number,
+                 "--ticks-only in a RUN line: the run would print a bare number, not the JSON "
+                 "report that the CHECK lines read",
+                 {"remove it; summary.ticks_per_iteration is the same figure"}));
       p.blocks.push_back({number, std::move(a), {}});
       continue;
     }
@@ -270,15 +278,18 @@ ParsedChecks parse_checks(const std::string& file, const std::string& text) {
         continue;
       }
       auto c = parse_check(file, number, line, at + kCheck.size());
-      if (auto* d = std::get_if<Diag>(&c)) p.errors.push_back(std::move(*d));
-      else p.blocks.back().checks.push_back(std::move(std::get<Check>(c)));
+      if (auto* d = std::get_if<Diag>(&c))
+        p.errors.push_back(std::move(*d));
+      else
+        p.blocks.back().checks.push_back(std::move(std::get<Check>(c)));
       continue;
     }
     if (const auto l = lookalike(line, at))
-      p.warnings.push_back(diag(number,
-                                fmt::format("'{}' is not read as a {} line",
-                                            printable(line.substr(start, l->end - start)), l->marker),
-                                {fmt::format("a {} line starts with '; {}:'", l->marker, l->marker)}));
+      p.warnings.push_back(
+          diag(number,
+               fmt::format("'{}' is not read as a {} line",
+                           printable(line.substr(start, l->end - start)), l->marker),
+               {fmt::format("a {} line starts with '; {}:'", l->marker, l->marker)}));
   }
   return p;
 }
@@ -294,7 +305,8 @@ const nlohmann::json* json_at(const nlohmann::json& doc, const std::string& path
       if (it == cur->end()) return nullptr;
       cur = &*it;
     } else if (cur->is_array()) {
-      if (key.empty() || key.size() > 9 || key.find_first_not_of("0123456789") != std::string::npos) return nullptr;
+      if (key.empty() || key.size() > 9 || key.find_first_not_of("0123456789") != std::string::npos)
+        return nullptr;
       const size_t index = std::stoul(key);
       if (index >= cur->size()) return nullptr;
       cur = &(*cur)[index];
@@ -311,14 +323,16 @@ Diag report_error(const nlohmann::json& error) {
   if (!error.is_object()) return d;
   auto text = [&](const char* key) {
     auto it = error.find(key);
-    return it != error.end() && it->is_string() ? std::optional(it->get<std::string>()) : std::nullopt;
+    return it != error.end() && it->is_string() ? std::optional(it->get<std::string>())
+                                                : std::nullopt;
   };
   if (auto m = text("message")) d.message = *m;
   d.file = text("file").value_or("");
   if (auto l = error.find("line"); !d.file.empty() && l != error.end() && l->is_number_integer())
     d.line = std::max(0, l->get<int>());
   if (auto n = error.find("notes"); n != error.end() && n->is_array())
-    for (const auto& note : *n) d.notes.push_back(note.is_string() ? note.get<std::string>() : note.dump());
+    for (const auto& note : *n)
+      d.notes.push_back(note.is_string() ? note.get<std::string>() : note.dump());
   return d;
 }
 
@@ -340,15 +354,18 @@ CheckResult evaluate(const Check& c, const nlohmann::json& actual) {
   // A string or a word: compared with a string, and (unquoted) with a boolean; a value of
   // another type fails == and != alike, since the path is then not what the check meant.
   std::optional<bool> equal;
-  if (actual.is_string()) equal = actual.get<std::string>() == c.expected_string;
-  else if (actual.is_boolean() && !c.quoted) equal = (actual.get<bool>() ? "true" : "false") == c.expected_string;
+  if (actual.is_string())
+    equal = actual.get<std::string>() == c.expected_string;
+  else if (actual.is_boolean() && !c.quoted)
+    equal = (actual.get<bool>() ? "true" : "false") == c.expected_string;
   if (equal) r.passed = c.op == CheckOp::NotEqual ? !*equal : *equal;
   return r;
 }
 
 std::string describe_expectation(const Check& c) {
   const std::string tol = c.tolerance_text.empty() ? "" : " +- " + c.tolerance_text;
-  if (c.op == CheckOp::Equal) return c.expected_text + (c.expected_number && tol.empty() ? " +- 0" : tol);
+  if (c.op == CheckOp::Equal)
+    return c.expected_text + (c.expected_number && tol.empty() ? " +- 0" : tol);
   return fmt::format("{} {}{}", op_text(c.op), c.expected_text, tol);
 }
 
@@ -379,11 +396,16 @@ std::string printable(std::string_view s) {
   std::string out;
   for (char ch : s) {
     const auto u = static_cast<unsigned char>(ch);
-    if (ch == '\r') out += "\\r";
-    else if (ch == '\t') out += "\\t";
-    else if (ch == '\n') out += "\\n";
-    else if (u < 0x20 || u == 0x7f) out += fmt::format("\\x{:02x}", u);
-    else out += ch;
+    if (ch == '\r')
+      out += "\\r";
+    else if (ch == '\t')
+      out += "\\t";
+    else if (ch == '\n')
+      out += "\\n";
+    else if (u < 0x20 || u == 0x7f)
+      out += fmt::format("\\x{:02x}", u);
+    else
+      out += ch;
   }
   return out;
 }
@@ -419,7 +441,9 @@ std::optional<std::string> updated_value(const Check& c, const nlohmann::json& a
   const double scale = std::pow(10.0, d);
   const bool up = c.op == CheckOp::Less || c.op == CheckOp::AtMost;
   const double scaled = v * scale, nearest = std::round(scaled);
-  double bound = std::fabs(scaled - nearest) < 1e-6 ? nearest : up ? std::ceil(scaled) : std::floor(scaled);
+  double bound = std::fabs(scaled - nearest) < 1e-6 ? nearest
+                 : up                               ? std::ceil(scaled)
+                                                    : std::floor(scaled);
   Check moved = c;
   moved.expected_number = bound / scale;
   moved.tolerance = 0;

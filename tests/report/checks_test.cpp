@@ -2,9 +2,9 @@
 // the values --update writes.
 #include "report/checks.h"
 
-#include "report/json_report.h"
-
 #include <gtest/gtest.h>
+
+#include "report/json_report.h"
 
 namespace p5 {
 namespace {
@@ -25,7 +25,8 @@ std::string error_of(const std::string& text) {
 // The warnings, as "line: message" each.
 std::vector<std::string> warnings_of(const std::string& text) {
   std::vector<std::string> out;
-  for (const Diag& d : parse_checks("x.asm", text).warnings) out.push_back(std::to_string(d.line) + ": " + d.message);
+  for (const Diag& d : parse_checks("x.asm", text).warnings)
+    out.push_back(std::to_string(d.line) + ": " + d.message);
   return out;
 }
 
@@ -87,10 +88,13 @@ TEST(CheckLines, MalformedLinesAreErrorsWithTheirLine) {
   EXPECT_EQ(error_of(run + "; CHECK: a == 4x\n"), "2: '4x' is not a number");
   EXPECT_EQ(error_of(run + "; CHECK: a <= loop\n"),
             "2: 'loop' is not a number: <, <=, > and >= compare numbers");
-  EXPECT_EQ(error_of(run + "; CHECK: a > \"4\"\n"), "2: '\"4\"' is not a number: <, <=, > and >= compare numbers");
+  EXPECT_EQ(error_of(run + "; CHECK: a > \"4\"\n"),
+            "2: '\"4\"' is not a number: <, <=, > and >= compare numbers");
   EXPECT_EQ(error_of(run + "; CHECK: a == \"dec ecx\n"), "2: unterminated quote in the CHECK line");
-  EXPECT_EQ(error_of(run + "; CHECK: a == \"dec\"ecx\n"), "2: a blank must follow the closing quote of \"dec\"");
-  EXPECT_EQ(error_of(run + "; CHECK: a == \"4\" +- 1\n"), "2: a tolerance needs a number to compare");
+  EXPECT_EQ(error_of(run + "; CHECK: a == \"dec\"ecx\n"),
+            "2: a blank must follow the closing quote of \"dec\"");
+  EXPECT_EQ(error_of(run + "; CHECK: a == \"4\" +- 1\n"),
+            "2: a tolerance needs a number to compare");
   EXPECT_EQ(error_of(run + "; CHECK: a == 1 +- -1\n"), "2: tolerance '-1' is not a number >= 0");
   EXPECT_EQ(error_of(run + "; CHECK: a == loop +- 1\n"), "2: a tolerance needs a number to compare");
   EXPECT_EQ(error_of("; RUN: run\n"), "1: a RUN line starts with 'analyze' or 'render'");
@@ -99,14 +103,16 @@ TEST(CheckLines, MalformedLinesAreErrorsWithTheirLine) {
 }
 
 TEST(CheckLines, EveryMalformedLineIsReported) {
-  const ParsedChecks r = parse_checks("x.asm", "; RUN: analyze\n; CHECK: a =~ 1\n; CHECK: b == 1\n; CHECK: c ==\n");
+  const ParsedChecks r =
+      parse_checks("x.asm", "; RUN: analyze\n; CHECK: a =~ 1\n; CHECK: b == 1\n; CHECK: c ==\n");
   ASSERT_EQ(r.errors.size(), 2u);
   EXPECT_EQ(r.errors[0].line, 2);
   EXPECT_EQ(r.errors[1].line, 4);
 }
 
 TEST(CheckLines, CrlfLineEndsAndAUtf8BomAreAccepted) {
-  const auto crlf = parsed("; RUN: analyze --perfect-dcache\r\n; CHECK: a == 4 +- 0.01\r\n; CHECK: b == loop\r\n");
+  const auto crlf = parsed(
+      "; RUN: analyze --perfect-dcache\r\n; CHECK: a == 4 +- 0.01\r\n; CHECK: b == loop\r\n");
   ASSERT_EQ(crlf.size(), 1u);
   EXPECT_EQ(crlf[0].args, (std::vector<std::string>{"analyze", "--perfect-dcache"}));
   ASSERT_EQ(crlf[0].checks.size(), 2u);
@@ -118,18 +124,21 @@ TEST(CheckLines, CrlfLineEndsAndAUtf8BomAreAccepted) {
 }
 
 TEST(CheckLines, AUtf16FileIsAnError) {
-  EXPECT_EQ(error_of(std::string("\xFF\xFE;\0 \0R\0", 8)), "1: the file is UTF-16: p5sim and NASM read ASCII or UTF-8");
+  EXPECT_EQ(error_of(std::string("\xFF\xFE;\0 \0R\0", 8)),
+            "1: the file is UTF-16: p5sim and NASM read ASCII or UTF-8");
 }
 
 TEST(CheckLines, MessagesEscapeControlCharacters) {
-  EXPECT_EQ(error_of("; RUN: analyze\n; CHECK: a == 1 +- 0.01\x1b\n"), "2: tolerance '0.01\\x1b' is not a number >= 0");
+  EXPECT_EQ(error_of("; RUN: analyze\n; CHECK: a == 1 +- 0.01\x1b\n"),
+            "2: tolerance '0.01\\x1b' is not a number >= 0");
   EXPECT_EQ(error_of("; RUN: analyze\n; CHECK: a == 4\x0c\n"), "2: '4\\x0c' is not a number");
   EXPECT_EQ(printable("a\rb\tc\x7f"), "a\\rb\\tc\\x7f");
 }
 
 TEST(CheckLines, TicksOnlyInARunLineIsAnError) {
   EXPECT_EQ(error_of("; RUN: analyze --ticks-only\n; CHECK: a == 1\n"),
-            "1: --ticks-only in a RUN line: the run would print a bare number, not the JSON report that the "
+            "1: --ticks-only in a RUN line: the run would print a bare number, not the JSON report "
+            "that the "
             "CHECK lines read");
 }
 
@@ -142,23 +151,22 @@ TEST(CheckLines, ASemicolonWithoutABlankStillMakesACheckLine) {
 }
 
 TEST(CheckLines, MisspeltMarkersAreWarnedAboutWithTheirLine) {
-  EXPECT_EQ(warnings_of("; RUN: analyze\n"
-                        "; CHEKC: a == 1\n"
-                        "; check: a == 1\n"
-                        "; CHECK a == 1\n"
-                        "; CHECK-NOT: a == 1\n"
-                        "; run: analyze\n"
-                        "; RUNS: analyze\n"
-                        "; RUN analyze\n"
-                        "mov eax, 1 ; CHECK: a == 1\n"),
-            (std::vector<std::string>{"2: '; CHEKC:' is not read as a CHECK line",
-                                      "3: '; check:' is not read as a CHECK line",
-                                      "4: '; CHECK' is not read as a CHECK line",
-                                      "5: '; CHECK-NOT:' is not read as a CHECK line",
-                                      "6: '; run:' is not read as a RUN line",
-                                      "7: '; RUNS:' is not read as a RUN line",
-                                      "8: '; RUN' is not read as a RUN line",
-                                      "9: a RUN or CHECK comment after an instruction is not read"}));
+  EXPECT_EQ(
+      warnings_of("; RUN: analyze\n"
+                  "; CHEKC: a == 1\n"
+                  "; check: a == 1\n"
+                  "; CHECK a == 1\n"
+                  "; CHECK-NOT: a == 1\n"
+                  "; run: analyze\n"
+                  "; RUNS: analyze\n"
+                  "; RUN analyze\n"
+                  "mov eax, 1 ; CHECK: a == 1\n"),
+      (std::vector<std::string>{
+          "2: '; CHEKC:' is not read as a CHECK line", "3: '; check:' is not read as a CHECK line",
+          "4: '; CHECK' is not read as a CHECK line",
+          "5: '; CHECK-NOT:' is not read as a CHECK line", "6: '; run:' is not read as a RUN line",
+          "7: '; RUNS:' is not read as a RUN line", "8: '; RUN' is not read as a RUN line",
+          "9: a RUN or CHECK comment after an instruction is not read"}));
 }
 
 TEST(CheckLines, ProseAndDisabledLinesAreNotWarnedAbout) {
@@ -183,7 +191,8 @@ TEST(CheckLines, QuotedValuesAreStrings) {
   EXPECT_EQ(escaped.op, CheckOp::NotEqual);
   EXPECT_EQ(escaped.expected_string, R"(say "hi" \ 4)");
   // A quoted path reaches keys with blanks.
-  EXPECT_EQ(check_of("; CHECK: \"bottlenecks.branch prediction\" <= 1").path, "bottlenecks.branch prediction");
+  EXPECT_EQ(check_of("; CHECK: \"bottlenecks.branch prediction\" <= 1").path,
+            "bottlenecks.branch prediction");
 }
 
 TEST(CheckOperators, EqualPassesWithinTheTolerance) {
@@ -278,7 +287,8 @@ TEST(CheckUpdate, EqualKeepsTheDecimalsWritten) {
   EXPECT_EQ(update_of("; CHECK: a == 5", 25.0 / 6), "4.166666666666667");
   EXPECT_EQ(update_of("; CHECK: a == 1", -0.0001 + 0.0001), "0");
   // Each written value passes when checked again.
-  for (const char* line : {"; CHECK: a == 7.5 +- 0.001", "; CHECK: a == 4 +- 0.01", "; CHECK: a == 5"})
+  for (const char* line :
+       {"; CHECK: a == 7.5 +- 0.001", "; CHECK: a == 4 +- 0.01", "; CHECK: a == 5"})
     for (double v : {3.0, 3.14159, 25.0 / 6, 1e-7, 123456.789}) {
       Check c = check_of(line);
       c.expected_text = update_of(line, v);
@@ -294,8 +304,8 @@ TEST(CheckUpdate, APassingBoundStaysAndAFailingOneMoves) {
   EXPECT_EQ(update_of("; CHECK: a <= 10.00", 12.001), "12.01");
   EXPECT_EQ(update_of("; CHECK: a >= 10", 12.0), "10");
   EXPECT_EQ(update_of("; CHECK: a >= 10", 8.0), "8");
-  EXPECT_EQ(update_of("; CHECK: a >= 10", 8.339), "8.3");  // rounded down, two digits kept
-  EXPECT_EQ(update_of("; CHECK: a >= 1", 0.8333), "0.83");   // not the vacuous >= 0
+  EXPECT_EQ(update_of("; CHECK: a >= 10", 8.339), "8.3");   // rounded down, two digits kept
+  EXPECT_EQ(update_of("; CHECK: a >= 1", 0.8333), "0.83");  // not the vacuous >= 0
   EXPECT_EQ(update_of("; CHECK: a <= 1", 0.0), "1");
   EXPECT_EQ(update_of("; CHECK: a >= 1", 0.0), "0");
 }
@@ -323,7 +333,10 @@ TEST(CheckUpdate, NoValueIsWrittenWhereNoneCanPass) {
 }
 
 TEST(CheckReport, ARunsErrorObjectGivesItsMessageFileAndLine) {
-  Diag fault{"loop.asm", 7, "memory fault: access to unmapped address 0x12345678", {"at 0x00400000: mov eax, [x]"}};
+  Diag fault{"loop.asm",
+             7,
+             "memory fault: access to unmapped address 0x12345678",
+             {"at 0x00400000: mov eax, [x]"}};
   fault.kind = DiagKind::MemoryFault;
   const Diag d = report_error(error_json(fault));
   EXPECT_EQ(d.file, "loop.asm");

@@ -415,7 +415,11 @@ std::optional<std::string> updated_value(const Check& c, const nlohmann::json& a
   if (c.op == CheckOp::NotEqual) return std::nullopt;  // no value makes a failing != pass
   if (actual.is_string() || actual.is_boolean()) {
     if (is_bound(c.op)) return std::nullopt;
-    return actual.is_string() ? check_literal(actual.get<std::string>()) : actual.dump();
+    if (actual.is_boolean()) return actual.dump();
+    // A CHECK line cannot hold a line break or another control character, even quoted.
+    const std::string& text = actual.get_ref<const std::string&>();
+    if (printable(text) != text) return std::nullopt;
+    return check_literal(text);
   }
   if (!actual.is_number()) return std::nullopt;
   const double v = actual.get<double>();

@@ -330,6 +330,7 @@ TEST(CheckUpdate, NoValueIsWrittenWhereNoneCanPass) {
   EXPECT_EQ(update_of("; CHECK: a <= 4", "x"), "none");
   EXPECT_EQ(update_of("; CHECK: a == 4", nlohmann::json::object()), "none");
   EXPECT_EQ(update_of("; CHECK: a == 4", nlohmann::json()), "none");
+  EXPECT_EQ(update_of("; CHECK: a == loop", "two\nlines"), "none");
 }
 
 TEST(CheckReport, ARunsErrorObjectGivesItsMessageFileAndLine) {

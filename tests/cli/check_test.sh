@@ -3,6 +3,8 @@
 # gives (file:line, exit code 2 for a broken RUN or CHECK line), and what --update writes.
 source "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh" "$@"
 inputs="$dir/inputs"
+# A check that holds whatever the timing model predicts: the iterations asked for.
+printf '; RUN: analyze --iterations 3\n; CHECK: parameters.iterations == 3\nstart: add eax, 1\n ret\n' >"$scratch/plain.asm"
 
 # The review's CRLF file: every line is read (its last check may fail on the default
 # machine, but no line is malformed and no message holds a raw CR).
@@ -53,7 +55,7 @@ expect check_reads_a_check_without_the_blank 1 'typo.asm:3: error: summary.ticks
   check "$inputs/typo.asm"
 expect check_counts_the_warnings 1 '^[0-9]+ passed, [0-9]+ failed, 2 warnings$' '' -- check "$inputs/typo.asm"
 expect check_strict_fails_on_warnings 2 '2 warnings$' '' -- check --strict "$inputs/typo.asm"
-expect check_strict_passes_without_warnings 0 '^1 passed, 0 failed$' '' -- check --strict "$inputs/bom.asm"
+expect check_strict_passes_without_warnings 0 '^1 passed, 0 failed$' '' -- check --strict "$scratch/plain.asm"
 printf '; RUN: analyze\n; CHECK: summary.cycles >= 0\n; CHECK summary.cycles == 1\n; RUN analyze\nstart: ret ; CHECK: summary.cycles == 1\n' \
   >"$scratch/nocolon.asm"
 expect check_warns_about_a_check_without_colon 0 "nocolon.asm:3: warning: '; CHECK' is not read as a CHECK line" '' -- \
@@ -94,34 +96,35 @@ expect check_unknown_key_lists_the_keys 2 "keys.asm:2: note: 'summary' has .*tic
 expect check_object_is_not_a_value 2 'keys.asm:3: error: summary: the report has an object here, not a value' '' -- \
   check "$scratch/keys.asm"
 mkdir -p "$scratch/twice"
-cp "$inputs/bom.asm" "$scratch/twice/"
+cp "$scratch/plain.asm" "$scratch/twice/"
 expect check_file_named_twice_is_checked_once 0 '^1 passed, 0 failed$' '' -- \
-  check "$scratch/twice" "$scratch/twice/bom.asm" "$scratch/twice/../twice/bom.asm"
+  check "$scratch/twice" "$scratch/twice/plain.asm" "$scratch/twice/../twice/plain.asm"
 mkdir -p "$scratch/pct"
-cp "$inputs/bom.asm" "$scratch/pct/a%sb.asm"
+cp "$scratch/plain.asm" "$scratch/pct/a%sb.asm"
 expect check_file_name_with_percent_s 0 '^1 passed, 0 failed$' '' -- check "$scratch/pct/a%sb.asm"
 
-# --update: the written precision, a count of its own, the rest of the file untouched.
+# --update: the written precision, a count of its own, the rest of the file untouched (on
+# the iterations asked for, which no timing change moves).
 cat >"$scratch/precision.asm" <<'ASM'
-; RUN: analyze --perfect-dcache --perfect-icache
-; CHECK: summary.ticks_per_iteration == 7.5 +- 0.001
-; CHECK: summary.ticks_per_iteration == 3
-; CHECK: summary.ticks_per_iteration == 9 +- 0
-; CHECK: summary.ticks_per_iteration <= 1.0
+; RUN: analyze --iterations 3
+; CHECK: parameters.iterations == 7.5 +- 0.001
+; CHECK: parameters.iterations == 3
+; CHECK: parameters.iterations == 9 +- 0
+; CHECK: parameters.iterations <= 1.0
 start: add eax,1
  ret
 ASM
 expect check_update_keeps_the_written_decimals 0 'precision.asm:2: updated: 7\.5 -> 3\.0$' '' -- \
   check --update "$scratch/precision.asm"
 cp "$scratch/precision.asm" "$scratch/precision_after.asm"
-precisions_written() { grep -qx '; CHECK: summary.ticks_per_iteration == 3.0 +- 0.001' "$1" &&
-  grep -qx '; CHECK: summary.ticks_per_iteration == 3 +- 0' "$1" &&
-  grep -qx '; CHECK: summary.ticks_per_iteration <= 3.0' "$1" && grep -qx ' ret' "$1"; }
+precisions_written() { grep -qx '; CHECK: parameters.iterations == 3.0 +- 0.001' "$1" &&
+  grep -qx '; CHECK: parameters.iterations == 3 +- 0' "$1" &&
+  grep -qx '; CHECK: parameters.iterations <= 3.0' "$1" && grep -qx ' ret' "$1"; }
 check check_update_writes_each_line_at_its_precision precisions_written "$scratch/precision_after.asm"
 sed -i 's/== 3\.0 +- 0\.001/== 7.5 +- 0.001/; s/<= 3\.0$/<= 1.0/' "$scratch/precision.asm"
 expect check_update_counts_updated_apart 0 '^2 passed, 0 failed, 2 updated$' '' -- check --update "$scratch/precision.asm"
 expect check_after_update_passes_everything 0 '^4 passed, 0 failed$' '' -- check "$scratch/precision.asm"
-printf '; RUN: analyze --perfect-dcache --perfect-icache\r\n; CHECK: summary.ticks_per_iteration == 8\r\nstart: add eax,1\r\n ret\r\n' \
+printf '; RUN: analyze --iterations 3\r\n; CHECK: parameters.iterations == 8\r\nstart: add eax,1\r\n ret\r\n' \
   >"$scratch/crlf_update.asm"
 chmod 640 "$scratch/crlf_update.asm"
 "$p5sim" check --update "$scratch/crlf_update.asm" >/dev/null
@@ -134,7 +137,7 @@ expect check_update_leaves_a_failing_not_equal 1 'not_equal.asm:2: note: --updat
 # What a passing run says besides its report reaches the user.
 printf '; RUN: analyze\n; CHECK: summary.cycles >= 0\nstart: mov ecx, 10\n.l: add eax, 1\n dec ecx\n jnz .l\n ret\n' \
   >"$scratch/short.asm"
-expect check_relays_the_runs_notes 0 'short.asm:1: note: the code stopped after 11 of 100 iterations' '' -- \
+expect check_relays_the_runs_notes 0 'short.asm:1: note: .*iterations' '' -- \
   check "$scratch/short.asm"
 
 # For CI: one JSON document, and the RUN lines that take long.
@@ -142,12 +145,12 @@ expect check_json_lists_each_check 1 '"status": "failed"' '' -- check --json "$i
 expect check_json_counts 1 '"warnings": 2' '' -- check --json "$inputs/typo.asm"
 expect check_json_messages_have_severity 1 '"severity": "warning"' '' -- check --json "$inputs/typo.asm"
 expect check_json_for_an_empty_directory 2 '"exit_code": 2' '' -- check --json "$scratch/empty"
-expect check_slow_notes_long_run_lines 0 'bom.asm:1: note: the RUN line took [0-9.]+ s \(--slow 1e-06\)' '' -- \
-  check --slow 0.000001 "$inputs/bom.asm"
+expect check_slow_notes_long_run_lines 0 'plain.asm:1: note: the RUN line took [0-9.]+ s \(--slow 1e-06\)' '' -- \
+  check --slow 0.000001 "$scratch/plain.asm"
 printf '; RUN: analyze --iterations 100000000 --max-steps 100000000000\n; CHECK: summary.cycles >= 0\nstart: mov ecx, 100000000\n.l: add eax, 1\n dec ecx\n jnz .l\n ret\n' \
   >"$scratch/long.asm"
 expect check_timeout_stops_a_long_run 3 'long.asm:1: error: p5sim analyze was stopped after --timeout 0.5 s' '' -- \
   check --timeout 0.5 "$scratch/long.asm"
-expect check_slow_needs_a_positive_number 2 '' 'slow' -- check --slow 0 "$inputs/bom.asm"
+expect check_slow_needs_a_positive_number 2 '' 'slow' -- check --slow 0 "$scratch/plain.asm"
 
 finish

@@ -431,11 +431,11 @@ std::optional<std::string> updated_value(const Check& c, const nlohmann::json& a
   };
   if (c.op == CheckOp::Equal) {
     if (written == 0 && v == std::floor(v) && std::fabs(v) < 1e15) return fixed(v, 0);
-    for (int d : {written, tol_decimals})
+    std::vector<int> tries{written, tol_decimals};
+    for (int d = std::max(written, tol_decimals) + 1; d <= 17; ++d) tries.push_back(d);
+    for (int d : tries)
       if (std::fabs(std::stod(fixed(v, d)) - v) <= c.tolerance) return fixed(v, d);
-    for (int d = std::max(written, tol_decimals) + 1; d <= 17; ++d)
-      if (std::fabs(std::stod(fixed(v, d)) - v) <= c.tolerance) return fixed(v, d);
-    return fmt::format("{}", v);
+    return fmt::format("{}", v);  // the shortest text that reads back as v
   }
   // A bound moves to the value, rounded outwards, with the decimals written but, for a
   // fraction, at least two significant digits (`>= 1` on 0.83 becomes `>= 0.83`, not `>= 0`).

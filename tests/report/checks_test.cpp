@@ -289,7 +289,7 @@ TEST(CheckUpdate, EqualKeepsTheDecimalsWritten) {
   // Each written value passes when checked again.
   for (const char* line :
        {"; CHECK: a == 7.5 +- 0.001", "; CHECK: a == 4 +- 0.01", "; CHECK: a == 5"})
-    for (double v : {3.0, 3.14159, 25.0 / 6, 1e-7, 123456.789}) {
+    for (double v : {3.0, 3.14159, 25.0 / 6, 1e-7, 1e-20, -2.5, 123456.789}) {
       Check c = check_of(line);
       c.expected_text = update_of(line, v);
       c.expected_number = std::stod(c.expected_text);
@@ -315,6 +315,15 @@ TEST(CheckUpdate, StrictBoundsMovePastTheValue) {
   EXPECT_EQ(update_of("; CHECK: a > 10", 8.0), "7");
   EXPECT_EQ(update_of("; CHECK: a < 10", 12.5), "13");
   EXPECT_EQ(update_of("; CHECK: a > 1", 0.83), "0.82");
+  // Each written bound passes when checked again.
+  for (const char* line : {"; CHECK: a <= 10", "; CHECK: a >= 10", "; CHECK: a < 10",
+                           "; CHECK: a > 10.5", "; CHECK: a < 1 +- 0.5"})
+    for (double v : {0.8333, 12.001, 1e-20, -2.5, 0.0, 123456.789, 0.29}) {
+      Check c = check_of(line);
+      c.expected_text = update_of(line, v);
+      c.expected_number = std::stod(c.expected_text);
+      EXPECT_TRUE(evaluate(c, v).passed) << line << " with " << v << " wrote " << c.expected_text;
+    }
 }
 
 TEST(CheckUpdate, StringsAreWrittenAsCheckLiterals) {

@@ -74,3 +74,5 @@ foreach(doc pairing json ci)
   add_test(NAME ${doc}_doc COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_outputs_test.sh
            $<TARGET_FILE:p5sim> ${CMAKE_SOURCE_DIR} docs/${doc}.md)
 endforeach()
+add_test(NAME readme_doc COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_outputs_test.sh
+         $<TARGET_FILE:p5sim> ${CMAKE_SOURCE_DIR} README.md)

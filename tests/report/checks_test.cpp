@@ -272,6 +272,18 @@ std::string update_of(const std::string& check_line, const nlohmann::json& actua
   return updated_value(check_of(check_line), actual).value_or("none");
 }
 
+// Each value --update writes for these lines passes when checked again.
+void expect_every_rewrite_passes(const std::vector<std::string>& lines) {
+  for (const std::string& line : lines)
+    for (double v : {0.29, 0.8333, 3.0, 3.14159, 25.0 / 6, 12.001, 1e-7, 1e-20, -2.5, 0.0,
+                     123456.789}) {
+      Check c = check_of(line);
+      c.expected_text = update_of(line, v);
+      c.expected_number = std::stod(c.expected_text);
+      EXPECT_TRUE(evaluate(c, v).passed) << line << " with " << v << " wrote " << c.expected_text;
+    }
+}
+
 TEST(CheckUpdate, EqualKeepsTheDecimalsWritten) {
   EXPECT_EQ(update_of("; CHECK: a == 7.5 +- 0.001", 3), "3.0");
   EXPECT_EQ(update_of("; CHECK: a == 4.00 +- 0.01", 5.6666), "5.67");
@@ -286,15 +298,8 @@ TEST(CheckUpdate, EqualKeepsTheDecimalsWritten) {
   // Tolerance 0: the digits must reproduce the value.
   EXPECT_EQ(update_of("; CHECK: a == 5", 25.0 / 6), "4.166666666666667");
   EXPECT_EQ(update_of("; CHECK: a == 1", -0.0001 + 0.0001), "0");
-  // Each written value passes when checked again.
-  for (const char* line :
-       {"; CHECK: a == 7.5 +- 0.001", "; CHECK: a == 4 +- 0.01", "; CHECK: a == 5"})
-    for (double v : {3.0, 3.14159, 25.0 / 6, 1e-7, 1e-20, -2.5, 123456.789}) {
-      Check c = check_of(line);
-      c.expected_text = update_of(line, v);
-      c.expected_number = std::stod(c.expected_text);
-      EXPECT_TRUE(evaluate(c, v).passed) << line << " with " << v << " wrote " << c.expected_text;
-    }
+  expect_every_rewrite_passes(
+      {"; CHECK: a == 7.5 +- 0.001", "; CHECK: a == 4 +- 0.01", "; CHECK: a == 5"});
 }
 
 TEST(CheckUpdate, APassingBoundStaysAndAFailingOneMoves) {
@@ -315,15 +320,8 @@ TEST(CheckUpdate, StrictBoundsMovePastTheValue) {
   EXPECT_EQ(update_of("; CHECK: a > 10", 8.0), "7");
   EXPECT_EQ(update_of("; CHECK: a < 10", 12.5), "13");
   EXPECT_EQ(update_of("; CHECK: a > 1", 0.83), "0.82");
-  // Each written bound passes when checked again.
-  for (const char* line : {"; CHECK: a <= 10", "; CHECK: a >= 10", "; CHECK: a < 10",
-                           "; CHECK: a > 10.5", "; CHECK: a < 1 +- 0.5"})
-    for (double v : {0.8333, 12.001, 1e-20, -2.5, 0.0, 123456.789, 0.29}) {
-      Check c = check_of(line);
-      c.expected_text = update_of(line, v);
-      c.expected_number = std::stod(c.expected_text);
-      EXPECT_TRUE(evaluate(c, v).passed) << line << " with " << v << " wrote " << c.expected_text;
-    }
+  expect_every_rewrite_passes({"; CHECK: a <= 10", "; CHECK: a >= 10", "; CHECK: a < 10",
+                               "; CHECK: a > 10.5", "; CHECK: a < 1 +- 0.5"});
 }
 
 TEST(CheckUpdate, StringsAreWrittenAsCheckLiterals) {

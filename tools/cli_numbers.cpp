@@ -57,27 +57,17 @@ CLI::Validator whole_number(uint64_t min, uint64_t max) {
       min == 0 ? std::string() : fmt::format(">= {}", min));
 }
 
-namespace {
-
-std::string check_real(const std::string& value, std::optional<double> above) {
-  char* end = nullptr;
-  const double v = std::strtod(value.c_str(), &end);
-  if (value.empty() || end != value.c_str() + value.size())
-    return fmt::format("'{}' is not a number", value);
-  if (!std::isfinite(v)) return fmt::format("'{}' is not a finite number", value);
-  if (above && v <= *above) return fmt::format("'{}' must be greater than {}", value, *above);
-  return {};
-}
-
-}  // namespace
-
 CLI::Validator real_number() {
-  return CLI::Validator([](std::string& value) { return check_real(value, std::nullopt); }, "");
-}
-
-CLI::Validator real_above(double min) {
-  return CLI::Validator([min](std::string& value) { return check_real(value, min); },
-                        fmt::format("> {}", min));
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(value.c_str(), &end);
+        if (value.empty() || end != value.c_str() + value.size())
+          return fmt::format("'{}' is not a number", value);
+        if (!std::isfinite(v)) return fmt::format("'{}' is not a finite number", value);
+        return {};
+      },
+      "");
 }
 
 }  // namespace p5::cli

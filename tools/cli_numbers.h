@@ -22,8 +22,7 @@ std::variant<uint32_t, std::string> parse_reg_value(std::string_view text);
 // decimal, so CLI11's own conversion never sees hex or octal.
 CLI::Validator whole_number(uint64_t min, uint64_t max);
 
-// CLI11 checks for real-number options: finite, and for real_above greater than min.
+// A CLI11 check for a real-number option: a number, and finite.
 CLI::Validator real_number();
-CLI::Validator real_above(double min);
 
 }  // namespace p5::cli

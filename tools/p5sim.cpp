@@ -24,8 +24,6 @@ namespace {
 using p5::cli::kExitAborted;
 using p5::cli::kExitInput;
 using p5::cli::kExitOk;
-using p5::cli::real_above;
-using p5::cli::real_number;
 using p5::cli::whole_number;
 constexpr uint64_t kMaxU32 = 0xFFFFFFFF, kMaxU64 = ~uint64_t{0};
 

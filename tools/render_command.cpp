@@ -496,10 +496,12 @@ CLI::App* add_render_subcommand(CLI::App& app, RenderFlags& f) {
   rc->add_option("--scene", f.scene, "built-in scene or an OBJ file (default quad0)");
   rc->add_option("--rotate", f.rotate, "rotation X,Y,Z in degrees of cube, mesh or an OBJ file")
       ->delimiter(',')
-      ->expected(3);
+      ->expected(3)
+      ->check(real_number());
   rc->add_option_function<double>(
-      "--distance", [&f](const double& d) { f.distance = d; },
-      "distance along +z of cube, mesh or an OBJ file (OBJ default 3)");
+        "--distance", [&f](const double& d) { f.distance = d; },
+        "distance along +z of cube, mesh or an OBJ file (OBJ default 3)")
+      ->check(real_number());
   rc->add_option("--texture", f.texture,
                  "checker, xor, noise, or a 256x256 8-bit PNG (default xor)");
   rc->add_option("--png", f.png, "write the simulated frame");

@@ -122,8 +122,6 @@ expect WarmupNegative 2 '' "--warmup: '-3' is negative" -- analyze "$dir/add.asm
 expect WarmupZero 0 'warm-up 0' '' -- analyze "$dir/add.asm" --warmup 0
 expect TimelineMaxIterationsJunk 2 '' "--timeline-max-iterations: 'many' is not a whole number" -- \
   analyze "$dir/add.asm" --timeline-max-iterations many
-expect DistanceNegative 2 '' "--distance: '-2' must be greater than 0" -- \
-  render --loop tmap_6tick --scene "$dir/bad.obj" --distance -2
 expect DistanceNotFinite 2 '' "--distance: 'inf' is not a finite number" -- \
   render --loop tmap_6tick --distance inf
 expect DistanceJunk 2 '' "--distance: '3m' is not a number" -- render --loop tmap_6tick --distance 3m

@@ -74,8 +74,8 @@ expect ObjCoordinatesMustBeBounded 2 '' 'big.obj:1: error: .v. coordinates must 
   render --loop tmap_6tick --scene "$in/big.obj"
 expect ObjCoordinatesMustBeFinite 2 '' 'huge.obj:1: error: .v. coordinates must be finite' -- \
   render --loop tmap_6tick --scene "$in/huge.obj"
-expect DistanceMustBeFinite 2 '' '--distance: nan' -- render --loop tmap_6tick --scene "$in/pyramid.obj" --distance nan
-expect DistanceMustBeBounded 2 '' '--distance: inf' -- render --loop tmap_6tick --scene "$in/pyramid.obj" --distance inf
+expect DistanceMustBeFinite 2 '' "--distance: 'nan' is not a finite number" -- render --loop tmap_6tick --scene "$in/pyramid.obj" --distance nan
+expect DistanceMustBeBounded 2 '' "--distance: 'inf' is not a finite number" -- render --loop tmap_6tick --scene "$in/pyramid.obj" --distance inf
 expect RotationMustBeAnAngle 2 '' '--rotate: 1e\+300' -- render --loop tmap_6tick --scene "$in/pyramid.obj" --rotate 1e300,0,0
 
 # Options a scene or mode cannot use are errors; the mesh scenes take a placement.

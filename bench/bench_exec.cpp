@@ -34,7 +34,7 @@ void BM_P5simExecutor(benchmark::State& state) {
   uint64_t instructions = 0;
   for (auto _ : state) {
     p5::Memory mem;
-    mem.write_block(p.origin(), p.image());
+    mem.load(p.origin(), p.image());
     mem.map(0x00500000, 0x10000);  // the texture, mapped as in Unicorn below
     p5::Executor ex(mem, p5::p54c());
     ex.cpu().reg(p5::Gpr::Esp) = p5::kInitialEsp;
@@ -75,7 +75,7 @@ void BM_Unicorn(benchmark::State& state) {
   const p5::Program& p = program();
   // The same run executes the same instruction count as p5sim's: measure it once there.
   p5::Memory mem;
-  mem.write_block(p.origin(), p.image());
+  mem.load(p.origin(), p.image());
   p5::Executor ex(mem, p5::p54c());
   ex.cpu().reg(p5::Gpr::Esp) = p5::kInitialEsp;
   ex.enter(*p.symbol("start"));

@@ -77,19 +77,30 @@ int run_command(p5::RunOptions options, const std::vector<std::string>& regs,
   }
   auto& session = *std::get<std::unique_ptr<p5::RunSession>>(created);
   auto& ex = session.executor();
-  p5::Step last = session.run([&](const p5::Step& s) {
-    if (trace) fmt::print("{}\n", p5::format_trace_line(session.program(), ex.cpu(), s));
+  p5::RunOutcome o;
+  if (trace && json) o.trace = nlohmann::json::array();
+  bool rdtsc = false;
+  o.last = session.run([&](const p5::Step& s) {
+    rdtsc |= s.insn->op == p5::Op::Rdtsc;
+    if (o.trace) o.trace->push_back(p5::trace_json(session.program(), ex.cpu(), s));
+    else if (trace) fmt::print("{}\n", p5::format_trace_line(session.program(), ex.cpu(), s));
   });
-  std::optional<p5::Diag> error;
-  if (p5::is_abort(last.stop)) error = session.abort_diag(last);
+  o.steps = ex.steps();
+  if (p5::is_abort(o.last.stop)) o.error = session.abort_diag(o.last);
+  if (auto w = session.stack_warning()) o.warnings.push_back(*w);
+  if (rdtsc)
+    o.notes.push_back("RDTSC returned the count of instructions executed before it: `run` "
+                      "has no timing model (`analyze` gives the simulated clock)");
   if (json) {
-    std::cout << p5::json_text(p5::run_json(ex.cpu(), ex.steps(), last, error));
+    std::cout << p5::json_text(p5::run_json(ex.cpu(), o));
   } else {
-    fmt::print("{}", p5::format_run_text(ex.cpu(), ex.steps(), last));
+    fmt::print("{}", p5::format_run_text(ex.cpu(), o));
   }
-  if (error) {
-    fmt::print(stderr, "{}", error->format());
-    return p5::diag_exit_code(error->kind);
+  for (const p5::Diag& w : o.warnings) fmt::print(stderr, "{}", w.format("warning"));
+  for (const std::string& n : o.notes) fmt::print(stderr, "note: {}\n", n);
+  if (o.error) {
+    fmt::print(stderr, "{}", o.error->format());
+    return p5::diag_exit_code(o.error->kind);
   }
   return kExitOk;
 }

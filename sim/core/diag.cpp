@@ -30,7 +30,7 @@ int diag_exit_code(DiagKind k) {
   }
 }
 
-std::string Diag::format() const {
+std::string Diag::format(std::string_view severity) const {
   std::string out;
   if (!file.empty()) {
     out += file;
@@ -38,7 +38,7 @@ std::string Diag::format() const {
     if (line > 0) out += std::to_string(line) + ':';
     out += ' ';
   }
-  out += "error: " + message + "\n";
+  out += std::string(severity) + ": " + message + "\n";
   for (const auto& n : notes) {
     if (!file.empty()) out += file + ':' + (line > 0 ? std::to_string(line) + ':' : "") + ' ';
     out += "note: " + n + "\n";

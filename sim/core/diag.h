@@ -38,7 +38,8 @@ struct Diag {
   DiagKind kind = DiagKind::Input;
   std::optional<Addr> address;  // the instruction's, for the simulation kinds
 
-  std::string format() const;
+  // `file:line: error: ...`; a warning passes "warning".
+  std::string format(std::string_view severity = "error") const;
 };
 
 }  // namespace p5

@@ -40,30 +40,55 @@ std::string format_trace_line(const Program& program, const CpuState& after, con
   return line;
 }
 
-std::string format_run_text(const CpuState& cpu, uint64_t steps, const Step& last) {
+nlohmann::json trace_json(const Program& program, const CpuState& after, const Step& s) {
+  const Insn& in = *s.insn;
+  nlohmann::json writes = nlohmann::json::object();
+  for (uint8_t g = 0; g < kGprCount; ++g)
+    if (in.regs_written.has_gpr(g)) writes[std::string(gpr_name(g))] = after.gpr[g];
+  nlohmann::json accesses = nlohmann::json::array();
+  for (int i = 0; i < s.fx.access_count; ++i) {
+    const MemAccess& a = s.fx.accesses[static_cast<size_t>(i)];
+    accesses.push_back({{"kind", a.write ? "write" : "read"}, {"address", a.addr},
+                        {"size", a.size}});
+  }
+  nlohmann::json t = {{"address", in.addr}, {"bytes", in.hex_bytes()}, {"text", in.text},
+                      {"writes", writes},   {"accesses", accesses}};
+  if (s.fx.branch_taken) t["branch_target"] = s.fx.next_eip;
+  if (const int line = program.line_at(in.addr)) t["line"] = line;
+  return t;
+}
+
+std::string format_run_text(const CpuState& cpu, const RunOutcome& o) {
   std::string out;
+  if (o.last.stop == StopReason::StepLimit) out = "machine state at the step limit:\n";
+  else if (is_abort(o.last.stop)) out = "machine state at the fault:\n";
   for (uint8_t g = 0; g < kGprCount; g += 4)
     out += fmt::format("{}={:08x}  {}={:08x}  {}={:08x}  {}={:08x}\n", gpr_name(g), cpu.gpr[g],
                        gpr_name(g + 1), cpu.gpr[g + 1u], gpr_name(g + 2), cpu.gpr[g + 2u],
                        gpr_name(g + 3), cpu.gpr[g + 3u]);
   out += fmt::format("eip={:08x}  eflags={:08x}  {}\n", cpu.eip, cpu.eflags,
                      flag_letters(cpu.eflags));
-  out += fmt::format("instructions: {}\nexit: {}\n", steps, stop_reason_name(last.stop));
+  out += fmt::format("instructions: {}\nexit: {}\n", o.steps, stop_reason_name(o.last.stop));
   return out;
 }
 
-nlohmann::json run_json(const CpuState& cpu, uint64_t steps, const Step& last,
-                        const std::optional<Diag>& error) {
+nlohmann::json run_json(const CpuState& cpu, const RunOutcome& o) {
   nlohmann::json regs;
   for (uint8_t g = 0; g < kGprCount; ++g) regs[std::string(gpr_name(g))] = cpu.gpr[g];
   regs["eip"] = cpu.eip;
   nlohmann::json flags;
   for (auto [bit, name] : kFlagNames) flags[name] = (cpu.eflags & bit) ? 1 : 0;
-  nlohmann::json exit = {{"reason", stop_reason_name(last.stop)}};
-  if (last.insn) exit["address"] = last.insn->addr;
+  nlohmann::json exit = {{"reason", stop_reason_name(o.last.stop)}};
+  if (o.last.insn) exit["address"] = o.last.insn->addr;
   nlohmann::json doc = {{"registers", regs}, {"eflags", cpu.eflags}, {"flags", flags},
-                        {"instructions", steps}, {"exit", exit}};
-  if (error) doc["error"] = error_json(*error);
+                        {"instructions", o.steps}, {"exit", exit}};
+  if (o.error) doc["error"] = error_json(*o.error);
+  if (!o.warnings.empty()) {
+    doc["warnings"] = nlohmann::json::array();
+    for (const Diag& w : o.warnings) doc["warnings"].push_back(error_json(w));
+  }
+  if (!o.notes.empty()) doc["notes"] = o.notes;
+  if (o.trace) doc["trace"] = *o.trace;
   return doc;
 }
 

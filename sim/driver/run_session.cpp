@@ -7,6 +7,29 @@
 #include <iterator>
 
 namespace p5 {
+namespace {
+
+constexpr StackRegion kStack{kInitialEsp - 0x10000, kInitialEsp};
+
+std::string at_text(const Insn& in) {
+  return fmt::format("at 0x{:08x}: {}  ({})", in.addr, in.text, in.hex_bytes());
+}
+
+// A source line for a message: without its comment, blanks collapsed, at most 60 characters.
+std::string brief_source(std::string_view line) {
+  line = line.substr(0, line.find(';'));
+  std::string out;
+  for (char ch : line) {
+    const bool blank = ch == ' ' || ch == '\t';
+    if (blank && (out.empty() || out.back() == ' ')) continue;
+    out += blank ? ' ' : ch;
+  }
+  while (!out.empty() && out.back() == ' ') out.pop_back();
+  if (out.size() > 60) out = out.substr(0, 57) + "...";
+  return out;
+}
+
+}  // namespace
 
 std::optional<Gpr> parse_gpr(std::string name) {
   std::transform(name.begin(), name.end(), name.begin(), ::tolower);
@@ -26,16 +49,16 @@ std::variant<std::unique_ptr<RunSession>, Diag> RunSession::create(const RunOpti
                                                                : Memory::Mode::Sandbox));
   const Program& p = s->program_;
   s->memory_.map(p.origin(), static_cast<uint32_t>(std::max<size_t>(p.image().size(), 1)));
-  s->memory_.write_block(p.origin(), p.image());
+  s->memory_.load(p.origin(), p.image());
   // The stack: 64 KiB below the initial ESP, mapped so that strict mode can use it.
-  s->memory_.map(kInitialEsp - 0x10000, 0x10000);
+  s->memory_.map(kStack.lo, kStack.hi - kStack.lo);
 
   for (const auto& [addr, path] : o.mem_files) {
     std::ifstream f(path, std::ios::binary);
     if (!f) return Diag{path, 0, "cannot read file given to --mem", {}};
     std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(f)), {});
     s->memory_.map(addr, static_cast<uint32_t>(std::max<size_t>(bytes.size(), 1)));
-    s->memory_.write_block(addr, bytes);
+    s->memory_.load(addr, bytes);
   }
 
   if (!o.entry.empty()) {
@@ -49,6 +72,7 @@ std::variant<std::unique_ptr<RunSession>, Diag> RunSession::create(const RunOpti
   s->executor_ = std::make_unique<Executor>(s->memory_, o.machine);
   Executor& ex = *s->executor_;
   ex.cpu().reg(Gpr::Esp) = kInitialEsp;
+  ex.set_stack(kStack);
   for (const auto& [name, value] : o.regs) {
     auto g = parse_gpr(name);
     if (!g) return Diag{"", 0, fmt::format("--reg: unknown register '{}'", name), {}};
@@ -71,6 +95,8 @@ DiagKind diag_kind_of(StopReason stop) {
   switch (stop) {
     case StopReason::StepLimit: return DiagKind::StepLimit;
     case StopReason::MemoryFault: return DiagKind::MemoryFault;
+    case StopReason::FetchFault: return DiagKind::FetchFault;
+    case StopReason::StackFault: return DiagKind::StackFault;
     case StopReason::DivideError: return DiagKind::DivideError;
     case StopReason::Unsupported: return DiagKind::UnsupportedInstruction;
     case StopReason::InvalidOpcode: return DiagKind::InvalidOpcode;
@@ -79,7 +105,70 @@ DiagKind diag_kind_of(StopReason stop) {
   }
 }
 
+// Named after the instruction that led there: the branch, or the last one before the gap.
+Diag RunSession::fetch_fault_diag(Addr target) const {
+  const Insn* from = executor_->last_insn();
+  Diag d{program_.source_path(), program_.line_at(target), "", {}, DiagKind::FetchFault, target};
+  d.notes.push_back("code is the program image, --mem files and bytes the program wrote");
+  if (memory_.holds_code(target, 1)) {
+    d.message = fmt::format("the instruction at 0x{:08x} runs past the end of the code", target);
+    return d;
+  }
+  if (!from) {
+    d.message = fmt::format("execution starts at 0x{:08x}, which holds no code", target);
+    return d;
+  }
+  d.line = program_.line_at(from->addr);
+  d.address = from->addr;
+  if (from->addr + from->length == target) {
+    d.message = fmt::format("execution ran past the end of the code at 0x{:08x}", target);
+  } else {
+    const char* what = from->op == Op::Call ? "call" : from->op == Op::Ret ? "return" : "jump";
+    d.message = fmt::format("{} to 0x{:08x}, which holds no code", what, target);
+  }
+  const std::string src = brief_source(program_.source_line(d.line));
+  if (d.line && !src.empty()) d.message += fmt::format(" (from line {}: {})", d.line, src);
+  d.notes.insert(d.notes.begin(), at_text(*from));
+  return d;
+}
+
+Diag RunSession::stack_fault_diag(const Step& last) const {
+  const Insn& in = *last.insn;
+  const Addr esp = executor_->cpu().reg(Gpr::Esp);
+  const StackRegion& st = executor_->stack();
+  Diag d{program_.source_path(), program_.line_at(in.addr), "", {}, DiagKind::StackFault,
+         in.addr};
+  if (last.fault_addr >= st.hi)
+    d.message = fmt::format("stack underflow: access at 0x{:08x}, above the initial ESP "
+                            "0x{:08x} (more pops than pushes?)", last.fault_addr, st.hi);
+  else if (memory_.is_loaded(last.fault_addr))
+    d.message = fmt::format("stack overflow: the stack grew down into the program at "
+                            "0x{:08x} (ESP = 0x{:08x}; a runaway recursion?)",
+                            last.fault_addr, esp);
+  else
+    d.message = fmt::format("stack overflow: access at 0x{:08x}, below the 64 KiB stack "
+                            "0x{:08x}-0x{:08x} (ESP = 0x{:08x}; a runaway recursion?)",
+                            last.fault_addr, st.lo, st.hi, esp);
+  d.notes.push_back(at_text(in));
+  return d;
+}
+
+std::optional<Diag> RunSession::stack_warning() const {
+  const auto& w = executor_->stack_warning();
+  if (!w) return std::nullopt;
+  const StackRegion& st = executor_->stack();
+  Diag d{program_.source_path(), program_.line_at(w->insn_addr),
+         fmt::format("the stack left its 64 KiB region 0x{:08x}-0x{:08x}: ESP = 0x{:08x}",
+                     st.lo, st.hi, w->esp),
+         {}, DiagKind::StackFault, w->insn_addr};
+  if (const Insn* in = executor_->insn_at(w->insn_addr)) d.notes.push_back(at_text(*in));
+  d.notes.push_back("with --strict-memory this is a stack fault");
+  return d;
+}
+
 Diag RunSession::abort_diag(const Step& last) const {
+  if (last.stop == StopReason::FetchFault) return fetch_fault_diag(last.fault_addr);
+  if (last.stop == StopReason::StackFault) return stack_fault_diag(last);
   const Insn* in = last.insn;
   const Addr at = in ? in->addr : executor_->cpu().eip;
   Diag d{program_.source_path(), program_.line_at(at), "", {}, diag_kind_of(last.stop), at};
@@ -105,7 +194,7 @@ Diag RunSession::abort_diag(const Step& last) const {
       d.message = std::string(stop_reason_name(last.stop));
   }
   if (in) {
-    d.notes.push_back(fmt::format("at 0x{:08x}: {}  ({})", in->addr, in->text, in->hex_bytes()));
+    d.notes.push_back(at_text(*in));
     const std::string src = program_.source_line(program_.line_at(in->addr));
     if (!src.empty()) d.notes.push_back("source: " + src);
   } else {

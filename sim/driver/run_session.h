@@ -38,9 +38,13 @@ class RunSession {
 
   // The user-facing error for an aborted run: the instruction, its bytes and source line.
   Diag abort_diag(const Step& last) const;
+  // The sandbox's warning that the stack left its region, if it did (once per run).
+  std::optional<Diag> stack_warning() const;
 
  private:
   RunSession(Program program, Memory::Mode mode);
+  Diag fetch_fault_diag(Addr target) const;
+  Diag stack_fault_diag(const Step& last) const;
 
   Program program_;
   Memory memory_;

@@ -38,6 +38,8 @@ enum class StopReason : uint8_t {
   Halted,       // HLT
   StepLimit,    // the step limit was reached
   MemoryFault,  // access to unmapped memory in strict mode
+  FetchFault,   // EIP at bytes that hold no loaded or written code
+  StackFault,   // the stack left its region (strict mode) or grew into the program image
   DivideError,  // #DE: divide by zero or quotient overflow
   Unsupported,  // an instruction p5sim does not execute
   InvalidOpcode,

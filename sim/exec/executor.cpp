@@ -31,6 +31,8 @@ std::string_view stop_reason_name(StopReason r) {
     case StopReason::Halted: return "hlt";
     case StopReason::StepLimit: return "step_limit";
     case StopReason::MemoryFault: return "memory_fault";
+    case StopReason::FetchFault: return "fetch_fault";
+    case StopReason::StackFault: return "stack_fault";
     case StopReason::DivideError: return "divide_error";
     case StopReason::Unsupported: return "unsupported_instruction";
     case StopReason::InvalidOpcode: return "invalid_opcode";
@@ -60,7 +62,12 @@ const PredecodeCache::Entry* Executor::start_rarely(Step& s, const PredecodeCach
       s.stop = StopReason::Returned;
       return nullptr;
     }
-    e = &cache_.decode(cpu_.eip);
+    e = cache_.decode(cpu_.eip);
+    if (!e) {
+      s.stop = StopReason::FetchFault;
+      s.fault_addr = cpu_.eip;
+      return nullptr;
+    }
   }
   if (!e->handler) {
     s.insn = &e->insn;
@@ -70,19 +77,50 @@ const PredecodeCache::Entry* Executor::start_rarely(Step& s, const PredecodeCach
   return e;
 }
 
+void Executor::set_stack(StackRegion region) {
+  stack_ = region;
+  guard_ = region.lo - Memory::kPageSize;
+  mem_.set_guard(guard_);
+}
+
+// HLT stops the processor with EIP past it; like a fault, it is not counted as executed
+// (in `run` and `analyze` alike).
 void Executor::stopped(Step& s, const Context& c) {
   s.stop = c.stop;
   s.fault_addr = c.fault_addr;
-  if (c.stop == StopReason::Halted) {
-    cpu_.eip = s.fx.next_eip;
-    ++steps_;
-  }
+  if (c.stop == StopReason::Halted) cpu_.eip = s.fx.next_eip;
+  // A stack instruction's access outside the region (the region is mapped, so in strict
+  // mode this fault is how the stack leaves it).
+  const bool outside = c.fault_addr < stack_.lo || c.fault_addr >= stack_.hi;
+  if (c.stop == StopReason::MemoryFault && stack_.hi && outside &&
+      c.in.regs_written.has_gpr(static_cast<uint8_t>(Gpr::Esp)))
+    s.stop = StopReason::StackFault;
 }
 
-void Executor::drop_written_code(Step& s) {
-  s.fx.wrote_code = true;
-  for (const auto& w : mem_.code_writes()) cache_.invalidate(w.addr, w.size);
-  mem_.clear_code_writes();
+void Executor::memory_events(Step& s) {
+  if (!mem_.code_writes().empty()) {
+    s.fx.wrote_code = true;
+    for (const auto& w : mem_.code_writes()) cache_.invalidate(w.addr, w.size);
+  }
+  const std::optional<Addr> guard = mem_.guard_write();
+  mem_.clear_events();
+  if (guard) stack_grew(s, *guard);
+}
+
+// A write into the guard page: a push below the stack's region, or data that happens to
+// lie there (then ESP is still in the region, or the write is below ESP).
+void Executor::stack_grew(Step& s, Addr write) {
+  const Addr esp = cpu_.reg(Gpr::Esp);
+  if (esp >= stack_.lo || write < esp) return;
+  if (!stack_warning_) stack_warning_ = StackEvent{s.insn->addr, esp};
+  if (mem_.is_loaded(write)) {
+    s.stop = StopReason::StackFault;
+    s.fault_addr = write;
+    return;
+  }
+  mem_.clear_guard(guard_);
+  guard_ = (write & ~(Memory::kPageSize - 1)) - Memory::kPageSize;
+  mem_.set_guard(guard_);
 }
 
 Step Executor::run() {

@@ -1,5 +1,6 @@
 #pragma once
 #include <cstdint>
+#include <optional>
 
 #include "core/machine_config.h"
 #include "exec/context.h"
@@ -15,7 +16,18 @@ struct Step {
   const Insn* insn = nullptr;
   Effects fx;
   StopReason stop = StopReason::None;
-  Addr fault_addr = 0;  // for MemoryFault
+  Addr fault_addr = 0;  // MemoryFault, StackFault: the access; FetchFault: the EIP
+};
+
+// Where the stack may be: [lo, hi), hi the initial ESP.
+struct StackRegion {
+  Addr lo = 0;
+  Addr hi = 0;
+};
+// The first step that took ESP below its region (sandbox mode, where that is a warning).
+struct StackEvent {
+  Addr insn_addr;
+  Addr esp;
 };
 
 // Runs instructions one at a time. Owns the architectural state; nothing else writes it.
@@ -38,6 +50,15 @@ class Executor {
 
   // Pushes the sentinel return address and points EIP at entry.
   void enter(Addr entry);
+
+  // Watches the stack: in strict mode a stack access outside the region is a StackFault;
+  // in sandbox mode pushing below it is a warning (stack_warning()), and the stack growing
+  // on into the program image a StackFault.
+  void set_stack(StackRegion region);
+  const StackRegion& stack() const { return stack_; }
+  const std::optional<StackEvent>& stack_warning() const { return stack_warning_; }
+  // The instruction executed last (for a fetch fault: the one that led there), or null.
+  const Insn* last_insn() const { return last_; }
 
   Step step() {
     Step s;
@@ -67,23 +88,26 @@ class Executor {
     if (!c.ok()) [[unlikely]] return stopped(s, c);
     cpu_.eip = s.fx.next_eip;
     ++steps_;
-    if (!mem_.code_writes().empty()) [[unlikely]] drop_written_code(s);
+    last_ = &in;
+    if (mem_.has_events()) [[unlikely]] memory_events(s);
   }
   // Steps until a stop; returns the last step.
   Step run();
 
-  const Insn& insn_at(Addr addr) { return cache_.at(addr); }
+  // The instruction at addr, or null when the bytes there are not code.
+  const Insn* insn_at(Addr addr) { return cache_.at(addr); }
   uint64_t decode_count() const { return cache_.decode_count(); }
 
  private:
   // The instruction to run when the cached one (e, maybe null) is not: a decode, or null
-  // with s stopped (step limit, return to the sentinel, an instruction p5sim cannot run)
-  // and its instruction (null unless one was decoded) and next EIP (0) set.
+  // with s stopped (step limit, return to the sentinel, no code at EIP, an instruction
+  // p5sim cannot run) and its instruction (null unless one was decoded) and next EIP (0) set.
   const PredecodeCache::Entry* start_rarely(Step& s, const PredecodeCache::Entry* e);
   // After a handler stopped (fault, divide error, HLT).
   void stopped(Step& s, const Context& c);
-  // After a write into a page holding decoded code.
-  void drop_written_code(Step& s);
+  // After a write that Memory reported: into decoded code, into the stack's guard page.
+  void memory_events(Step& s);
+  void stack_grew(Step& s, Addr write);
 
   Memory& mem_;
   MachineConfig config_;
@@ -92,6 +116,10 @@ class Executor {
   uint64_t steps_ = 0;
   uint64_t step_limit_ = kDefaultStepLimit;
   const uint64_t* clock_ = nullptr;
+  const Insn* last_ = nullptr;
+  StackRegion stack_;
+  Addr guard_ = 0;  // the page below the stack's deepest page so far
+  std::optional<StackEvent> stack_warning_;
 };
 
 }  // namespace p5

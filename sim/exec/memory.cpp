@@ -1,14 +1,20 @@
 #include "exec/memory.h"
 
+#include <algorithm>
+
 namespace p5 {
 
 Memory::Memory(Mode mode) : mode_(mode) {}
 
-Memory::Page& Memory::page_for_write(Addr addr) {
+Memory::Page& Memory::page_for_write(Addr addr, Code fresh) {
   auto& dir = dirs_[addr >> (kPageBits + kL1Bits)];
   if (!dir) dir = std::make_unique<Directory>();
   auto& pg = (*dir)[(addr >> kPageBits) & ((1u << kL1Bits) - 1)];
-  if (!pg) pg = std::make_unique<Page>();
+  if (!pg) {
+    pg = std::make_unique<Page>();
+    pg->code = fresh;
+    pg->rewatch();
+  }
   return *pg;
 }
 
@@ -20,7 +26,23 @@ Memory::Page* Memory::refill_tlb(Addr addr) const {
   return p;
 }
 
-void Memory::note_code_write(Addr addr, unsigned size) { code_writes_.push_back({addr, size}); }
+void Memory::note_write(Addr addr, unsigned size) {
+  Page& p = *page(addr);
+  if (p.holds_code) {
+    code_writes_.push_back({addr, size});
+    has_events_ = true;
+  }
+  if (p.guard && !guard_write_) {
+    guard_write_ = addr;
+    has_events_ = true;
+  }
+  if (p.code == Code::None) {
+    p.code = Code::All;
+  } else if (p.code == Code::Some) {
+    for (unsigned i = 0; i < size; ++i) p.code_bits->set((addr + i) & (kPageSize - 1));
+  }
+  p.rewatch();
+}
 
 void Memory::map(Addr addr, uint32_t size) {
   if (size == 0) return;
@@ -50,9 +72,9 @@ bool Memory::write_slow(Addr addr, unsigned size, uint64_t value) {
   }
   for (unsigned i = 0; i < size; ++i) {
     Addr a = addr + i;
-    Page& p = page_for_write(a);
+    Page& p = page_for_write(a, Code::All);
     p.bytes[a & (kPageSize - 1)] = static_cast<uint8_t>(value >> (8 * i));
-    if (p.holds_code) note_code_write(a, 1);
+    if (p.watched) note_write(a, 1);
   }
   return true;
 }
@@ -64,6 +86,26 @@ void Memory::write_block(Addr addr, std::span<const uint8_t> data) {
   }
 }
 
+void Memory::load(Addr addr, std::span<const uint8_t> data) {
+  write_block(addr, data);
+  for (size_t i = 0; i < data.size();) {
+    const Addr a = addr + static_cast<Addr>(i);
+    const uint32_t off = a & (kPageSize - 1);
+    const size_t n = std::min<size_t>(kPageSize - off, data.size() - i);
+    Page& p = page_for_write(a);
+    p.loaded = true;
+    if (n == kPageSize) {
+      p.code = Code::All;
+    } else if (p.code != Code::All) {
+      if (!p.code_bits) p.code_bits = std::make_unique<std::bitset<kPageSize>>();
+      for (size_t b = 0; b < n; ++b) p.code_bits->set(off + b);
+      p.code = Code::Some;
+    }
+    p.rewatch();
+    i += n;
+  }
+}
+
 void Memory::read_block(Addr addr, std::span<uint8_t> out) const {
   for (size_t i = 0; i < out.size(); ++i) {
     const Page* p = page(addr + static_cast<Addr>(i));
@@ -71,6 +113,39 @@ void Memory::read_block(Addr addr, std::span<uint8_t> out) const {
   }
 }
 
-void Memory::mark_code(Addr addr) { page_for_write(addr).holds_code = true; }
+bool Memory::holds_code(Addr addr, unsigned size) const {
+  for (unsigned i = 0; i < size; ++i) {
+    const Addr a = addr + i;
+    const Page* p = page(a);
+    if (!p || p->code == Code::None) return false;
+    if (p->code == Code::Some && !p->code_bits->test(a & (kPageSize - 1))) return false;
+  }
+  return true;
+}
+
+bool Memory::is_loaded(Addr addr) const {
+  const Page* p = page(addr);
+  return p && p->loaded;
+}
+
+void Memory::mark_decoded(Addr addr) {
+  Page& p = page_for_write(addr);
+  p.holds_code = true;
+  p.rewatch();
+}
+
+void Memory::set_guard(Addr addr) {
+  if (mode_ == Mode::Strict) return;
+  Page& p = page_for_write(addr);
+  p.guard = true;
+  p.rewatch();
+}
+
+void Memory::clear_guard(Addr addr) {
+  if (Page* p = page(addr)) {
+    p->guard = false;
+    p->rewatch();
+  }
+}
 
 }  // namespace p5

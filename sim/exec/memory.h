@@ -1,8 +1,10 @@
 #pragma once
 #include <array>
+#include <bitset>
 #include <cstdint>
 #include <cstring>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -13,6 +15,13 @@ namespace p5 {
 // Sparse, paged, little-endian 4 GiB address space. Pages are allocated on first write.
 // In sandbox mode an unmapped read returns zeros; in strict mode it is a fault, as is
 // any access to a page not mapped with map().
+//
+// Memory also knows which bytes hold code, so that executing anything else is a fetch
+// fault in both modes: code is what was loaded (load(): the program image, --mem files)
+// and what the program wrote. Loaded code is tracked to the byte, so that the zeros after
+// the image's end are not code; written code to the page (a page the program writes into
+// becomes code as a whole), so that the fast paths pay nothing: a page whose code bytes
+// can still change is watched, and only its writes take the slow path.
 class Memory {
  public:
   static constexpr uint32_t kPageBits = 12;
@@ -24,6 +33,10 @@ class Memory {
   // Makes [addr, addr+size) accessible in strict mode (contents zero unless written).
   void map(Addr addr, uint32_t size);
   bool is_mapped(Addr addr) const { return page(addr) != nullptr; }
+  // Whether every byte of [addr, addr+size) may be executed (loaded or written code).
+  bool holds_code(Addr addr, unsigned size) const;
+  // Whether addr's page holds bytes of load().
+  bool is_loaded(Addr addr) const;
 
   // Access of 1, 2, 4 or 8 bytes; false on a fault (nothing is written then).
   bool read(Addr addr, unsigned size, uint64_t& out) const {
@@ -40,30 +53,52 @@ class Memory {
     uint32_t off = addr & (kPageSize - 1);
     if (p && off + size <= kPageSize) [[likely]] {
       store_le(p->bytes.data() + off, size, value);
-      if (p->holds_code) [[unlikely]] note_code_write(addr, size);
+      if (p->watched) [[unlikely]] note_write(addr, size);
       return true;
     }
     return write_slow(addr, size, value);
   }
 
-  // Bulk access for loading programs and reading results; faults are not checked here.
+  // Bulk access for laying out data and reading results; faults are not checked here.
   void write_block(Addr addr, std::span<const uint8_t> data);
   void read_block(Addr addr, std::span<uint8_t> out) const;
+  // write_block of code: the bytes may be executed (the program image, --mem files).
+  void load(Addr addr, std::span<const uint8_t> data);
 
   // A page holding decoded code reports writes to it, so that the predecode cache can drop
   // instructions the program has overwritten.
-  void mark_code(Addr addr);
+  void mark_decoded(Addr addr);
   struct CodeWrite {
     Addr addr;
     unsigned size;
   };
   std::span<const CodeWrite> code_writes() const { return code_writes_; }
-  void clear_code_writes() { code_writes_.clear(); }
+
+  // A guard page reports the first write into it (guard_write()): the executor watches the
+  // stack's growth with one. Sandbox mode only: in strict mode such a write faults anyway.
+  void set_guard(Addr addr);
+  void clear_guard(Addr addr);
+  std::optional<Addr> guard_write() const { return guard_write_; }
+
+  // A write reported something (a code write or a guard write) since clear_events().
+  bool has_events() const { return has_events_; }
+  void clear_events() {
+    code_writes_.clear();
+    guard_write_.reset();
+    has_events_ = false;
+  }
 
  private:
+  enum class Code : uint8_t { None, Some, All };
   struct Page {
     std::array<uint8_t, kPageSize> bytes{};
-    bool holds_code = false;
+    bool watched = false;     // writes call note_write (one of the three below holds)
+    bool holds_code = false;  // decoded instructions: writes are code writes
+    bool guard = false;
+    bool loaded = false;          // holds bytes of load()
+    Code code = Code::None;       // which bytes may be executed
+    std::unique_ptr<std::bitset<kPageSize>> code_bits;  // for Code::Some
+    void rewatch() { watched = holds_code || guard || code != Code::All; }
   };
   static constexpr uint32_t kL1Bits = 10;  // 1024 directories of 1024 pages
   using Directory = std::array<std::unique_ptr<Page>, 1u << kL1Bits>;
@@ -102,14 +137,19 @@ class Memory {
   }
   // Kept out of line so that the fast paths stay small in the instruction handlers.
   [[gnu::noinline]] Page* refill_tlb(Addr addr) const;
-  Page& page_for_write(Addr addr);
+  // A page made by map(), write_block() or set_guard() holds no code until the program
+  // writes into it; one made by a write of the program is code at once.
+  Page& page_for_write(Addr addr, Code fresh = Code::None);
   bool read_slow(Addr addr, unsigned size, uint64_t& out) const;
   bool write_slow(Addr addr, unsigned size, uint64_t value);
-  [[gnu::noinline]] void note_code_write(Addr addr, unsigned size);
+  // A write of [addr, addr+size), within one watched page.
+  [[gnu::noinline]] void note_write(Addr addr, unsigned size);
 
   Mode mode_;
   std::array<std::unique_ptr<Directory>, 1u << (32 - kPageBits - kL1Bits)> dirs_;
   std::vector<CodeWrite> code_writes_;
+  std::optional<Addr> guard_write_;
+  bool has_events_ = false;
   mutable std::array<TlbEntry, kTlbEntries> tlb_{};
 };
 

@@ -10,15 +10,17 @@ const PredecodeCache::Entry*& PredecodeCache::slot_for(Addr addr) {
   return (*page)[addr & ((1u << kPageBits) - 1)];
 }
 
-const PredecodeCache::Entry& PredecodeCache::decode(Addr addr) {
+const PredecodeCache::Entry* PredecodeCache::decode(Addr addr) {
+  if (!mem_.holds_code(addr, 1)) return nullptr;
   std::array<uint8_t, 15> bytes{};
   mem_.read_block(addr, bytes);
   Insn in = decoder_.decode(addr, bytes);
+  if (!mem_.holds_code(addr, in.length)) return nullptr;
   const Handler handler = in.executable() ? handler_for(in) : nullptr;
   const Entry& e = decodes_.emplace_back(Entry{std::move(in), handler});
-  for (unsigned i = 0; i < e.insn.length; ++i) mem_.mark_code(addr + i);
+  for (unsigned i = 0; i < e.insn.length; ++i) mem_.mark_decoded(addr + i);
   slot_for(addr) = &e;
-  return e;
+  return &e;
 }
 
 void PredecodeCache::invalidate(Addr addr, unsigned size) {

@@ -32,11 +32,14 @@ class PredecodeCache {
     hot_slots_ = page_slots(addr);
     return *slot;
   }
-  // Decodes the bytes now in memory at addr and caches the result.
-  const Entry& decode(Addr addr);
-  const Insn& at(Addr addr) {
+  // Decodes the bytes now in memory at addr and caches the result; null when they are not
+  // all code (Memory::holds_code): nothing is cached for such an address, so the cache
+  // grows only with the program's code.
+  const Entry* decode(Addr addr);
+  const Insn* at(Addr addr) {
     const Entry* e = cached(addr);
-    return e ? e->insn : decode(addr).insn;
+    if (!e) e = decode(addr);
+    return e ? &e->insn : nullptr;
   }
   // Drops the instructions that overlap [addr, addr+size).
   void invalidate(Addr addr, unsigned size);

@@ -191,7 +191,8 @@ class Lockstep {
   // Runs the instruction at EIP in both and compares.
   Result step() {
     CpuState& cpu = ex_.cpu();
-    insn_ = &ex_.insn_at(cpu.eip);
+    insn_ = ex_.insn_at(cpu.eip);
+    if (!insn_) return Result{StopReason::FetchFault, {}, {}};
     const FlagSet reads_undefined = insn_->flags_read & undefined_;
     if (!reads_undefined.empty()) {
       const uint32_t m = reads_undefined.bits();
@@ -330,7 +331,7 @@ struct SequenceMachine {
       : mem(Memory::Mode::Strict), ex(mem, p54c()), ls(ex, uc) {
     const auto& image = program.image();
     mem.map(program.origin(), static_cast<uint32_t>(image.size()));
-    mem.write_block(program.origin(), image);
+    mem.load(program.origin(), image);
     // Unicorn stops a counted run when it fetches the next instruction, which may lie
     // just past the image.
     uc.map(program.origin(), static_cast<uint32_t>(image.size()) + 16);
@@ -545,7 +546,7 @@ TEST_P(AsmProgram, RunsLikeUnicornInstructionByInstruction) {
 
   auto prepare = [&](Memory& mem, Executor& ex) {
     mem.map(program.origin(), static_cast<uint32_t>(program.image().size()));
-    mem.write_block(program.origin(), program.image());
+    mem.load(program.origin(), program.image());
     mem.map(stack.addr, stack.size);
     ex.cpu().reg(Gpr::Esp) = kInitialEsp;
     ex.enter(*entry);

@@ -145,13 +145,13 @@ TEST(Executor, CommonFormsRunABodyOfTheirOwnShape) {
   std::set<Handler> shaped;
   Addr at = l.program->origin();
   for (int i = 0; i < 10; ++i) {
-    const Insn& in = l.executor->insn_at(at);
+    const Insn& in = *l.executor->insn_at(at);
     const Handler h = handler_for(in);
     EXPECT_NE(h, in.op == Op::Mov ? &exec_Mov : in.op == Op::Inc ? &exec_Inc : &exec_Add) << in.text;
     EXPECT_TRUE(shaped.insert(h).second) << in.text << " shares a body with another shape";
     at += in.length;
   }
-  EXPECT_EQ(handler_for(l.executor->insn_at(at)), &exec_Shl);
+  EXPECT_EQ(handler_for(*l.executor->insn_at(at)), &exec_Shl);
 }
 
 TEST(Executor, EachJccConditionRunsABodyOfItsOwn) {
@@ -159,7 +159,7 @@ TEST(Executor, EachJccConditionRunsABodyOfItsOwn) {
   std::set<Handler> bodies;
   Addr at = l.program->origin();
   for (int i = 0; i < 5; ++i) {
-    const Insn& in = l.executor->insn_at(at);
+    const Insn& in = *l.executor->insn_at(at);
     EXPECT_NE(handler_for(in), &exec_Jcc) << in.text;
     EXPECT_TRUE(bodies.insert(handler_for(in)).second) << in.text;
     at += in.length;

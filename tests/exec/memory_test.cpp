@@ -42,7 +42,7 @@ TEST(Memory, StrictModeFaultsOutsideMappedPagesAndWritesNothing) {
 TEST(Memory, WritesToCodePagesAreReported) {
   Memory m;
   m.write(0x400000, 4, 0);
-  m.mark_code(0x400000);
+  m.mark_decoded(0x400000);
   m.write(0x500000, 4, 1);
   EXPECT_TRUE(m.code_writes().empty());
   m.write(0x400010, 2, 1);

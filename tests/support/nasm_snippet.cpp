@@ -28,7 +28,7 @@ Loaded load_snippet(const std::string& text, Memory::Mode mode) {
   l.program = std::make_unique<Program>(assemble_snippet(text));
   l.memory = std::make_unique<Memory>(mode);
   l.memory->map(l.program->origin(), static_cast<uint32_t>(l.program->image().size() + 1));
-  l.memory->write_block(l.program->origin(), l.program->image());
+  l.memory->load(l.program->origin(), l.program->image());
   l.memory->map(kInitialEsp - 0x10000, 0x10000);
   l.executor = std::make_unique<Executor>(*l.memory, p54c());
   l.executor->cpu().reg(Gpr::Esp) = kInitialEsp;

@@ -92,7 +92,8 @@ constexpr IdMap kIds[] = {
     {X86_INS_JL, Op::Jcc, Cond::L}, {X86_INS_JGE, Op::Jcc, Cond::GE},
     {X86_INS_JLE, Op::Jcc, Cond::LE}, {X86_INS_JG, Op::Jcc, Cond::G},
     {X86_INS_LOOP, Op::Loop}, {X86_INS_LOOPE, Op::Loope}, {X86_INS_LOOPNE, Op::Loopne},
-    {X86_INS_JECXZ, Op::Jecxz}, {X86_INS_MOVSB, Op::Movs}, {X86_INS_MOVSW, Op::Movs},
+    {X86_INS_JECXZ, Op::Jecxz}, {X86_INS_JCXZ, Op::Jecxz},  // JCXZ: 67h, refused below
+    {X86_INS_MOVSB, Op::Movs}, {X86_INS_MOVSW, Op::Movs},
     {X86_INS_MOVSD, Op::Movs}, {X86_INS_STOSB, Op::Stos}, {X86_INS_STOSW, Op::Stos},
     {X86_INS_STOSD, Op::Stos}, {X86_INS_LODSB, Op::Lods}, {X86_INS_LODSW, Op::Lods},
     {X86_INS_LODSD, Op::Lods}, {X86_INS_SCASB, Op::Scas}, {X86_INS_SCASW, Op::Scas},
@@ -248,11 +249,23 @@ Insn Decoder::decode(Addr addr, std::span<const uint8_t> bytes) const {
   auto mapped = map_id(ci->id);
   if (!mapped) return unsupported("not a Pentium integer instruction p5sim executes");
   if (fixups::is_p6_nop(opcode)) return unsupported("multi-byte NOP (0F 1F) is a P6 instruction");
-  if (pre.address_size) return unsupported("16-bit addressing (67h prefix) is not modelled");
   in.op = mapped->op;
   in.cond = mapped->cond;
 
   const cs_x86& x = ci->detail->x86;
+  // 67h changes only how memory is addressed (and which counter LOOP and JECXZ count), so
+  // an instruction without a memory operand runs as if it were not there.
+  if (pre.address_size) {
+    const bool counts_cx = in.op == Op::Loop || in.op == Op::Loope || in.op == Op::Loopne ||
+                           in.op == Op::Jecxz;
+    if (counts_cx)
+      return unsupported("with the 67h prefix it counts in CX, which is not modelled");
+    if (is_string(in.op) || in.op == Op::Xlat)
+      return unsupported("16-bit addressing (67h prefix: SI, DI or BX) is not modelled");
+    for (int i = 0; i < x.op_count; ++i)
+      if (x.operands[i].type == X86_OP_MEM)
+        return unsupported("16-bit addressing (67h prefix) is not modelled");
+  }
   if (in.op == Op::Imul1 && x.op_count == 2) in.op = Op::Imul2;
   if (in.op == Op::Imul1 && x.op_count == 3) in.op = Op::Imul3;
 

@@ -160,6 +160,33 @@ TEST(Decoder, InstructionsThePentiumLacksAreUnsupportedWithTheirText) {
   EXPECT_EQ(sse.op, Op::Unsupported);
 }
 
+// Review finding U8: the 16-bit addressing message only where 67h changes an address.
+TEST(Decoder, AddressSizePrefixWithoutAMemoryOperandChangesNothing) {
+  for (const auto& bytes : {std::vector<uint8_t>{0x67, 0x0D, 1, 0, 0, 0},  // or eax, 1
+                            std::vector<uint8_t>{0x67, 0x96},                // xchg eax, esi
+                            std::vector<uint8_t>{0x67, 0x50}}) {             // push eax
+    Insn in = decode(bytes);
+    EXPECT_TRUE(in.executable()) << in.text << ": " << in.problem;
+    EXPECT_EQ(in.prefix_count, 1) << in.text;
+  }
+}
+
+TEST(Decoder, AddressSizePrefixWithAMemoryOperandIsUnsupportedSixteenBitAddressing) {
+  Insn in = decode({0x67, 0x8B, 0x07});  // mov eax, [bx]
+  EXPECT_EQ(in.op, Op::Unsupported);
+  EXPECT_EQ(in.problem, "16-bit addressing (67h prefix) is not modelled");
+  EXPECT_EQ(decode({0x67, 0xAC}).op, Op::Unsupported);  // lodsb from [si]
+}
+
+TEST(Decoder, AddressSizePrefixOnLoopOrJecxzCountsInCxAndIsUnsupported) {
+  for (const auto& bytes : {std::vector<uint8_t>{0x67, 0xE2, 0xFD},
+                            std::vector<uint8_t>{0x67, 0xE3, 0xFD}}) {
+    Insn in = decode(bytes);
+    EXPECT_EQ(in.op, Op::Unsupported) << in.text;
+    EXPECT_EQ(in.problem, "with the 67h prefix it counts in CX, which is not modelled");
+  }
+}
+
 TEST(Decoder, BytesThatDoNotDecodeAreInvalid) {
   Insn bad = decode({0x66});  // a lone prefix
   EXPECT_EQ(bad.op, Op::Invalid);

@@ -31,6 +31,109 @@ TEST(Executor, HltEndsTheRun) {
   EXPECT_EQ(l.executor->cpu().reg(Gpr::Eax), 0u);
 }
 
+// As in `analyze`, whose pipeline never sees the HLT (README, "What the executor covers").
+TEST(Executor, HltIsNotCountedAsAnExecutedInstruction) {
+  auto l = load_snippet("start: nop\n hlt");
+  EXPECT_EQ(run_snippet(l).stop, StopReason::Halted);
+  EXPECT_EQ(l.executor->steps(), 1u);
+  EXPECT_EQ(l.executor->cpu().eip, l.program->origin() + 2);  // past the HLT, as on a P5
+}
+
+void watch_stack(test::Loaded& l) { l.executor->set_stack({kInitialEsp - 0x10000, kInitialEsp}); }
+
+TEST(Executor, AWildJumpIsAFetchFaultAtOnceInEitherMemoryMode) {
+  for (Memory::Mode mode : {Memory::Mode::Sandbox, Memory::Mode::Strict}) {
+    auto l = load_snippet("start: mov eax, 0xdeadbeef\n jmp eax", mode);
+    Step s = run_snippet(l);
+    EXPECT_EQ(s.stop, StopReason::FetchFault);
+    EXPECT_EQ(s.fault_addr, 0xDEADBEEFu);
+    EXPECT_EQ(s.insn, nullptr);
+    EXPECT_EQ(l.executor->steps(), 2u);
+    ASSERT_NE(l.executor->last_insn(), nullptr);
+    EXPECT_EQ(l.executor->last_insn()->text, "jmp eax");
+    EXPECT_EQ(l.executor->decode_count(), 2u);  // nothing is decoded at the target
+  }
+}
+
+TEST(Executor, RunningOffTheEndFaultsAtTheFirstByteAfterTheImage) {
+  auto l = load_snippet("start: mov eax, 1\n add eax, 2");
+  Step s = run_snippet(l);
+  EXPECT_EQ(s.stop, StopReason::FetchFault);
+  EXPECT_EQ(s.fault_addr, l.program->end());
+  EXPECT_EQ(l.executor->steps(), 2u);
+}
+
+TEST(Executor, AnInstructionRunningPastTheImageEndIsAFetchFault) {
+  auto l = load_snippet("start: db 0xB8, 0x01, 0x00");  // mov eax, imm32 cut short
+  Step s = run_snippet(l);
+  EXPECT_EQ(s.stop, StopReason::FetchFault);
+  EXPECT_EQ(s.fault_addr, l.program->origin());
+}
+
+TEST(Executor, CodeTheProgramWritesIntoABufferRunsInEitherMemoryMode) {
+  for (Memory::Mode mode : {Memory::Mode::Sandbox, Memory::Mode::Strict}) {
+    auto l = load_snippet(
+        "start: sub esp, 16\n mov dword [esp], 0xC3404040\n call esp\n add esp, 16\n ret",
+        mode);
+    EXPECT_EQ(run_snippet(l).stop, StopReason::Returned);
+    EXPECT_EQ(l.executor->cpu().reg(Gpr::Eax), 3u);  // inc eax x3, ret
+  }
+}
+
+// Zeros decode as `add [eax], al`: once the program wrote into a page, the whole page is
+// code (exec/memory.h), so a jump there runs to the page's end, then faults.
+TEST(Executor, ZerosInAPageTheProgramWroteRunOnlyToThePageEnd) {
+  auto l = load_snippet("start: mov eax, 0x300000\n mov byte [eax], 0\n jmp eax");
+  Step s = run_snippet(l);
+  EXPECT_EQ(s.stop, StopReason::FetchFault);
+  EXPECT_EQ(s.fault_addr, 0x301000u);
+  EXPECT_LE(l.executor->decode_count(), 3u + 2048u);
+}
+
+TEST(Executor, InfiniteRecursionIsAStackFaultInStrictMode) {
+  auto l = load_snippet("start: call start\n ret", Memory::Mode::Strict);
+  watch_stack(l);
+  Step s = run_snippet(l);
+  EXPECT_EQ(s.stop, StopReason::StackFault);
+  EXPECT_EQ(s.fault_addr, kInitialEsp - 0x10000 - 4);
+  EXPECT_EQ(l.executor->cpu().reg(Gpr::Esp), kInitialEsp - 0x10000);
+}
+
+TEST(Executor, InfiniteRecursionInTheSandboxWarnsThenStopsAtTheProgram) {
+  auto l = load_snippet("start: push eax\n call start");
+  watch_stack(l);
+  Step s = run_snippet(l);
+  EXPECT_EQ(s.stop, StopReason::StackFault);
+  EXPECT_TRUE(l.program->contains(s.fault_addr & ~0xFFFu));
+  ASSERT_TRUE(l.executor->stack_warning());
+  EXPECT_EQ(l.executor->stack_warning()->esp, kInitialEsp - 0x10000 - 4);
+}
+
+TEST(Executor, PopsAboveTheInitialEspAreAStackFaultInStrictMode) {
+  auto l = load_snippet("start: pop eax\n pop eax\n ret", Memory::Mode::Strict);
+  watch_stack(l);
+  Step s = run_snippet(l);
+  EXPECT_EQ(s.stop, StopReason::StackFault);
+  EXPECT_EQ(s.fault_addr, kInitialEsp);
+}
+
+TEST(Executor, DataBelowTheStackIsNoStackWarning) {
+  auto l = load_snippet("start: mov dword [0x7EFFF0], 1\n push eax\n pop eax\n ret");
+  watch_stack(l);
+  EXPECT_EQ(run_snippet(l).stop, StopReason::Returned);
+  EXPECT_FALSE(l.executor->stack_warning());
+}
+
+TEST(Executor, ADeepButFiniteStackWarnsOnceAndRuns) {
+  auto l = load_snippet(
+      "start: mov ecx, 0x8000\nl1: push ecx\n dec ecx\n jnz l1\n"
+      " add esp, 0x20000\n ret");
+  watch_stack(l);
+  EXPECT_EQ(run_snippet(l).stop, StopReason::Returned);
+  ASSERT_TRUE(l.executor->stack_warning());
+  EXPECT_EQ(l.executor->stack_warning()->esp, kInitialEsp - 0x10000 - 4);
+}
+
 TEST(Executor, StepLimitStopsARunawayLoop) {
   auto l = load_snippet("start: jmp start");
   l.executor->set_step_limit(1000);

@@ -51,5 +51,64 @@ TEST(Memory, WritesToCodePagesAreReported) {
   EXPECT_EQ(m.code_writes()[0].size, 2u);
 }
 
+// Code is what was loaded, to the byte, and what the program wrote (exec/memory.h).
+TEST(Memory, LoadedBytesAreCodeButTheZerosAfterThemAreNot) {
+  Memory m;
+  const uint8_t image[] = {0x90, 0x90, 0xC3};
+  m.load(0x400000, image);
+  EXPECT_TRUE(m.holds_code(0x400000, 3));
+  EXPECT_FALSE(m.holds_code(0x400002, 2));  // the last byte and the zero after it
+  EXPECT_FALSE(m.holds_code(0x400003, 1));
+  EXPECT_FALSE(m.holds_code(0x12345678, 1));
+  EXPECT_TRUE(m.is_loaded(0x400FFF));
+  EXPECT_FALSE(m.is_loaded(0x401000));
+}
+
+TEST(Memory, BytesTheProgramWritesAfterTheImageBecomeCode) {
+  Memory m;
+  const uint8_t image[] = {0x90};
+  m.load(0x400000, image);
+  ASSERT_TRUE(m.write(0x400010, 2, 0x9090));
+  EXPECT_TRUE(m.holds_code(0x400010, 2));
+  EXPECT_FALSE(m.holds_code(0x400012, 1));
+}
+
+TEST(Memory, APageTheProgramWritesIntoBecomesCodeAsAWhole) {
+  Memory m(Memory::Mode::Strict);
+  m.map(0x7F0000, 0x1000);
+  EXPECT_FALSE(m.holds_code(0x7F0000, 1));
+  ASSERT_TRUE(m.write(0x7F0800, 4, 0xC3));
+  EXPECT_TRUE(m.holds_code(0x7F0000, 0x1000));
+  Memory sandbox;
+  ASSERT_TRUE(sandbox.write(0x300000, 1, 0xC3));
+  EXPECT_TRUE(sandbox.holds_code(0x300000, 0x1000));
+  EXPECT_FALSE(sandbox.holds_code(0x301000, 1));
+}
+
+TEST(Memory, DataLaidOutWithWriteBlockIsNotCode) {
+  Memory m;
+  const uint8_t texture[] = {0x90, 0x90};
+  m.write_block(0x500000, texture);
+  EXPECT_FALSE(m.holds_code(0x500000, 1));
+  EXPECT_FALSE(m.is_loaded(0x500000));
+}
+
+TEST(Memory, AGuardPageReportsTheFirstWriteIntoItInTheSandboxOnly) {
+  Memory m;
+  m.set_guard(0x7EF000);
+  ASSERT_TRUE(m.write(0x7EE000, 4, 1));
+  EXPECT_FALSE(m.has_events());
+  ASSERT_TRUE(m.write(0x7EFFFC, 4, 1));
+  ASSERT_TRUE(m.has_events());
+  EXPECT_EQ(m.guard_write(), 0x7EFFFCu);
+  m.clear_events();
+  m.clear_guard(0x7EF000);
+  ASSERT_TRUE(m.write(0x7EFFF8, 4, 1));
+  EXPECT_FALSE(m.has_events());
+  Memory strict(Memory::Mode::Strict);
+  strict.set_guard(0x7EF000);
+  EXPECT_FALSE(strict.write(0x7EFFFC, 4, 1));  // unmapped: the write faults instead
+}
+
 }  // namespace
 }  // namespace p5

@@ -1,0 +1,5 @@
+; reads the time-stamp counter
+start:  nop
+        nop
+        rdtsc
+        ret

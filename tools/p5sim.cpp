@@ -196,6 +196,8 @@ int analyze_command(p5::AnalyzeOptions options, const std::vector<std::string>& 
         fmt::print("  {:<26} {:>6.2f}\n", name, saved.get<double>());
     }
   }
+  if (auto w = base.session->session().stack_warning())
+    fmt::print(stderr, "{}", w->format("warning"));
   if (base.error) {
     fmt::print(stderr, "{}", base.error->format());
     return base.code;

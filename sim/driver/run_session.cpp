@@ -178,8 +178,12 @@ Diag RunSession::abort_diag(const Step& last) const {
                               "--max-steps", executor_->steps());
       break;
     case StopReason::MemoryFault:
-      d.message = fmt::format("memory fault: access to unmapped address 0x{:08x}",
-                              last.fault_addr);
+      d.message = memory_.out_of_pages()
+                      ? fmt::format("memory fault: the write to 0x{:08x} needs more than the "
+                                    "sandbox's {} MiB (a runaway pointer?)", last.fault_addr,
+                                    Memory::kSandboxPageLimit / 256)
+                      : fmt::format("memory fault: access to unmapped address 0x{:08x}",
+                                    last.fault_addr);
       break;
     case StopReason::DivideError:
       d.message = "divide error (#DE): divisor is zero or the quotient does not fit";

@@ -66,10 +66,17 @@ bool Memory::read_slow(Addr addr, unsigned size, uint64_t& out) const {
 }
 
 bool Memory::write_slow(Addr addr, unsigned size, uint64_t value) {
-  if (mode_ == Mode::Strict) {
-    for (unsigned i = 0; i < size; ++i)
-      if (!page(addr + i)) return false;
+  unsigned fresh = 0;
+  for (unsigned i = 0; i < size; ++i) {
+    if (page(addr + i)) continue;
+    if (mode_ == Mode::Strict) return false;
+    if (i == 0 || ((addr + i) & (kPageSize - 1)) == 0) ++fresh;
   }
+  if (fresh && written_pages_ + fresh > kSandboxPageLimit) {
+    out_of_pages_ = true;
+    return false;
+  }
+  written_pages_ += fresh;
   for (unsigned i = 0; i < size; ++i) {
     Addr a = addr + i;
     Page& p = page_for_write(a, Code::All);

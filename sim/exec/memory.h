@@ -28,6 +28,10 @@ class Memory {
   static constexpr uint32_t kPageSize = 1u << kPageBits;
 
   enum class Mode : uint8_t { Sandbox, Strict };
+  // Pages the sandbox allocates for the program's writes, at most: 256 MiB, four times a
+  // well-equipped Pentium PC's memory. A write that needs one more faults, so that a
+  // runaway pointer ends the run instead of taking the host's memory.
+  static constexpr uint32_t kSandboxPageLimit = 0x10000;
   explicit Memory(Mode mode = Mode::Sandbox);
 
   // Makes [addr, addr+size) accessible in strict mode (contents zero unless written).
@@ -79,6 +83,9 @@ class Memory {
   void set_guard(Addr addr);
   void clear_guard(Addr addr);
   std::optional<Addr> guard_write() const { return guard_write_; }
+
+  // A write faulted because the sandbox reached kSandboxPageLimit.
+  bool out_of_pages() const { return out_of_pages_; }
 
   // A write reported something (a code write or a guard write) since clear_events().
   bool has_events() const { return has_events_; }
@@ -150,6 +157,8 @@ class Memory {
   std::vector<CodeWrite> code_writes_;
   std::optional<Addr> guard_write_;
   bool has_events_ = false;
+  uint32_t written_pages_ = 0;  // allocated by write_slow
+  bool out_of_pages_ = false;
   mutable std::array<TlbEntry, kTlbEntries> tlb_{};
 };
 

@@ -22,6 +22,11 @@ done
 check wild_jump_stops_within_a_second_in_1_GB \
   bash -c "ulimit -v 1000000; timeout 1 '$p5sim' run '$in/wildjmp.asm'; [ \$? -eq 3 ]"
 
+# A runaway pointer ends at the sandbox's memory limit, not at the host's.
+expect runaway_pointer_stops_at_the_sandbox_limit 3 'exit: memory_fault' \
+  "runaway_pointer.asm:3: error: memory fault: the write to 0x20000000 needs more than the sandbox's 256 MiB" -- \
+  run "$in/runaway_pointer.asm"
+
 # The stack (review C3): a stack fault in strict mode; a warning in the sandbox, then a
 # fault when the stack reaches the program.
 expect recursion_is_a_stack_fault_in_strict_mode 3 'exit: stack_fault' \
@@ -39,6 +44,10 @@ expect deep_stack_in_the_sandbox_is_a_warning 0 'exit: returned' \
   'deep_stack.asm:3: warning: the stack left its 64 KiB region' -- run "$in/deep_stack.asm"
 expect deep_stack_warning_is_in_the_json 0 '"warnings": \[' '' -- \
   run "$in/deep_stack.asm" --json
+expect deep_stack_warning_in_analyze 0 '' 'deep_stack.asm:3: warning: the stack left' -- \
+  analyze "$in/deep_stack.asm" --iterations 20000
+expect recursion_in_analyze_is_a_stack_fault 3 '' 'recurse.asm:2: error: stack overflow' -- \
+  analyze "$in/recurse.asm"
 expect deep_stack_is_a_stack_fault_in_strict_mode 3 '' 'stack overflow' -- \
   run "$in/deep_stack.asm" --strict-memory
 

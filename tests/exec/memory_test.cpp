@@ -110,5 +110,20 @@ TEST(Memory, AGuardPageReportsTheFirstWriteIntoItInTheSandboxOnly) {
   EXPECT_FALSE(strict.write(0x7EFFFC, 4, 1));  // unmapped: the write faults instead
 }
 
+TEST(Memory, TheSandboxAllocatesAtMostItsPageLimitForWrites) {
+  Memory m;
+  m.map(0x7F0000, 0x10000);  // mapped pages do not count
+  for (uint32_t p = 0; p < Memory::kSandboxPageLimit; ++p)
+    ASSERT_TRUE(m.write(0x10000000 + p * Memory::kPageSize, 1, 1)) << p;
+  EXPECT_FALSE(m.out_of_pages());
+  EXPECT_TRUE(m.write(0x10000000, 4, 2));  // an allocated page
+  EXPECT_TRUE(m.write(0x7F0000, 4, 2));
+  EXPECT_FALSE(m.write(0x0FFFFFFE, 4, 3));  // straddles into an allocated page: no write
+  EXPECT_TRUE(m.out_of_pages());
+  uint64_t v = 0;
+  ASSERT_TRUE(m.read(0x10000000, 1, v));
+  EXPECT_EQ(v, 2u);
+}
+
 }  // namespace
 }  // namespace p5

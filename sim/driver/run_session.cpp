@@ -93,7 +93,8 @@ Step RunSession::run(const std::function<void(const Step&)>& on_step) {
 
 DiagKind diag_kind_of(StopReason stop) {
   switch (stop) {
-    case StopReason::StepLimit: return DiagKind::StepLimit;
+    case StopReason::StepLimit:
+    case StopReason::DecodeLimit: return DiagKind::StepLimit;
     case StopReason::MemoryFault: return DiagKind::MemoryFault;
     case StopReason::FetchFault: return DiagKind::FetchFault;
     case StopReason::StackFault: return DiagKind::StackFault;
@@ -176,6 +177,11 @@ Diag RunSession::abort_diag(const Step& last) const {
     case StopReason::StepLimit:
       d.message = fmt::format("step limit of {} reached (a runaway loop?); raise it with "
                               "--max-steps", executor_->steps());
+      break;
+    case StopReason::DecodeLimit:
+      d.message = fmt::format("the program rewrote its code until p5sim held {} decoded "
+                              "instructions, its limit (a runaway self-modifying loop?)",
+                              executor_->insn_count());
       break;
     case StopReason::MemoryFault:
       d.message = memory_.out_of_pages()

@@ -37,6 +37,7 @@ enum class StopReason : uint8_t {
   Returned,     // the entry routine returned to the sentinel address
   Halted,       // HLT
   StepLimit,    // the step limit was reached
+  DecodeLimit,  // the predecode cache is full: code rewritten PredecodeCache::kMaxInsns times
   MemoryFault,  // access to unmapped memory in strict mode
   FetchFault,   // EIP at bytes that hold no loaded or written code
   StackFault,   // the stack left its region (strict mode) or grew into the program image

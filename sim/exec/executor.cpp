@@ -30,6 +30,7 @@ std::string_view stop_reason_name(StopReason r) {
     case StopReason::Returned: return "returned";
     case StopReason::Halted: return "hlt";
     case StopReason::StepLimit: return "step_limit";
+    case StopReason::DecodeLimit: return "decode_limit";
     case StopReason::MemoryFault: return "memory_fault";
     case StopReason::FetchFault: return "fetch_fault";
     case StopReason::StackFault: return "stack_fault";
@@ -64,7 +65,7 @@ const PredecodeCache::Entry* Executor::start_rarely(Step& s, const PredecodeCach
     }
     e = cache_.decode(cpu_.eip);
     if (!e) {
-      s.stop = StopReason::FetchFault;
+      s.stop = cache_.full() ? StopReason::DecodeLimit : StopReason::FetchFault;
       s.fault_addr = cpu_.eip;
       return nullptr;
     }

@@ -97,6 +97,8 @@ class Executor {
   // The instruction at addr, or null when the bytes there are not code.
   const Insn* insn_at(Addr addr) { return cache_.at(addr); }
   uint64_t decode_count() const { return cache_.decode_count(); }
+  size_t insn_count() const { return cache_.insn_count(); }
+  void set_insn_limit(size_t limit) { cache_.set_insn_limit(limit); }
 
  private:
   // The instruction to run when the cached one (e, maybe null) is not: a decode, or null

@@ -1,5 +1,7 @@
 #include "exec/predecode_cache.h"
 
+#include <algorithm>
+
 namespace p5 {
 
 const PredecodeCache::Entry*& PredecodeCache::slot_for(Addr addr) {
@@ -10,17 +12,37 @@ const PredecodeCache::Entry*& PredecodeCache::slot_for(Addr addr) {
   return (*page)[addr & ((1u << kPageBits) - 1)];
 }
 
+const PredecodeCache::Entry* PredecodeCache::dropped_version(
+    Addr addr, std::span<const uint8_t> bytes) const {
+  const auto it = dropped_.find(addr);
+  if (it == dropped_.end()) return nullptr;
+  for (const Entry* e : it->second)
+    if (std::equal(e->insn.bytes.begin(), e->insn.bytes.begin() + e->insn.length, bytes.begin()))
+      return e;
+  return nullptr;
+}
+
 const PredecodeCache::Entry* PredecodeCache::decode(Addr addr) {
   if (!mem_.holds_code(addr, 1)) return nullptr;
   std::array<uint8_t, 15> bytes{};
   mem_.read_block(addr, bytes);
-  Insn in = decoder_.decode(addr, bytes);
-  if (!mem_.holds_code(addr, in.length)) return nullptr;
-  const Handler handler = in.executable() ? handler_for(in) : nullptr;
-  const Entry& e = decodes_.emplace_back(Entry{std::move(in), handler});
-  for (unsigned i = 0; i < e.insn.length; ++i) mem_.mark_decoded(addr + i);
-  slot_for(addr) = &e;
-  return &e;
+  const Entry* e = dropped_version(addr, bytes);
+  if (!e) {
+    if (decodes_.size() >= insn_limit_) {
+      full_ = true;
+      return nullptr;
+    }
+    Insn in = decoder_.decode(addr, bytes);
+    if (!mem_.holds_code(addr, in.length)) return nullptr;
+    const Handler handler = in.executable() ? handler_for(in) : nullptr;
+    e = &decodes_.emplace_back(Entry{std::move(in), handler});
+  } else if (!mem_.holds_code(addr, e->insn.length)) {
+    return nullptr;
+  }
+  ++decode_count_;
+  for (unsigned i = 0; i < e->insn.length; ++i) mem_.mark_decoded(addr + i);
+  slot_for(addr) = e;
+  return e;
 }
 
 void PredecodeCache::invalidate(Addr addr, unsigned size) {
@@ -29,7 +51,11 @@ void PredecodeCache::invalidate(Addr addr, unsigned size) {
     const Entry* const* slot = lookup(start);
     if (!slot || !*slot) continue;
     const Insn& in = (*slot)->insn;
-    if (start + in.length > addr) slot_for(start) = nullptr;
+    if (start + in.length <= addr) continue;
+    std::vector<const Entry*>& versions = dropped_[start];
+    if (versions.size() == kVersionsKept) versions.erase(versions.begin());
+    versions.push_back(*slot);
+    slot_for(start) = nullptr;
   }
 }
 

@@ -2,6 +2,8 @@
 #include <array>
 #include <deque>
 #include <memory>
+#include <unordered_map>
+#include <vector>
 
 #include "decode/decoder.h"
 #include "exec/handler.h"
@@ -12,9 +14,14 @@ namespace p5 {
 // Decoded instructions by address, decoded on first execution from the bytes in memory.
 // A write into a page holding code drops every entry the written bytes overlap, so
 // self-modifying code executes the new bytes. Dropped Insns stay alive: a step already
-// handed out keeps pointing at the instruction that ran.
+// handed out keeps pointing at the instruction that ran, and the timing model's memos are
+// keyed by Insn address. So that code rewritten back to bytes it held before costs no new
+// Insn, a decode reuses a dropped version with the same bytes; past kMaxInsns the cache
+// decodes no more (a runaway self-modifying loop would otherwise grow without bound).
 class PredecodeCache {
  public:
+  static constexpr size_t kMaxInsns = size_t{1} << 20;  // about 300 MB of Insns
+
   explicit PredecodeCache(Memory& mem) : mem_(mem) {}
 
   struct Entry {
@@ -34,7 +41,7 @@ class PredecodeCache {
   }
   // Decodes the bytes now in memory at addr and caches the result; null when they are not
   // all code (Memory::holds_code): nothing is cached for such an address, so the cache
-  // grows only with the program's code.
+  // grows only with the program's code. Null too when full().
   const Entry* decode(Addr addr);
   const Insn* at(Addr addr) {
     const Entry* e = cached(addr);
@@ -44,7 +51,12 @@ class PredecodeCache {
   // Drops the instructions that overlap [addr, addr+size).
   void invalidate(Addr addr, unsigned size);
   // How many times instructions were decoded (first sight or after a code write).
-  uint64_t decode_count() const { return decodes_.size(); }
+  uint64_t decode_count() const { return decode_count_; }
+  // The Insns kept (each version of each address); at the limit (kMaxInsns unless set
+  // lower) a decode that needs a new one fails and full() holds.
+  size_t insn_count() const { return decodes_.size(); }
+  void set_insn_limit(size_t limit) { insn_limit_ = limit; }
+  bool full() const { return full_; }
 
  private:
   static constexpr uint32_t kPageBits = Memory::kPageBits;
@@ -61,10 +73,16 @@ class PredecodeCache {
     return dir ? (*dir)[(addr >> kPageBits) & 1023].get() : nullptr;
   }
   const Entry*& slot_for(Addr addr);
+  const Entry* dropped_version(Addr addr, std::span<const uint8_t> bytes) const;
+  static constexpr size_t kVersionsKept = 8;  // dropped versions compared, per address
 
   Memory& mem_;
   Decoder decoder_;
   std::deque<Entry> decodes_;
+  std::unordered_map<Addr, std::vector<const Entry*>> dropped_;  // oldest first
+  uint64_t decode_count_ = 0;
+  size_t insn_limit_ = kMaxInsns;
+  bool full_ = false;
   uint32_t hot_page_ = 0;
   const PageSlots* hot_slots_ = nullptr;
   std::array<std::unique_ptr<std::array<std::unique_ptr<PageSlots>, 1024>>, 1024> dirs_;

@@ -189,6 +189,36 @@ TEST(Executor, SelfModifyingCodeExecutesTheNewBytes) {
   EXPECT_GT(l.executor->decode_count(), 7u);  // the patched mov was decoded twice
 }
 
+// Code rewritten back to bytes it held before reuses the Insn decoded then, so a loop that
+// toggles an instruction keeps two versions, not one per iteration.
+TEST(Executor, CodeRewrittenToEarlierBytesReusesTheirDecode) {
+  auto l = load_snippet(
+      "start: mov ecx, 1000\n"
+      "again: xor byte [patch+1], 1\n"  // mov eax, 0 <-> mov eax, 1
+      "patch: mov eax, 0\n"
+      " dec ecx\n"
+      " jnz again\n"
+      " ret");
+  EXPECT_EQ(run_snippet(l).stop, StopReason::Returned);
+  EXPECT_EQ(l.executor->cpu().reg(Gpr::Eax), 0u);
+  EXPECT_GT(l.executor->decode_count(), 1000u);
+  EXPECT_LE(l.executor->insn_count(), 8u);
+}
+
+TEST(Executor, CodeRewrittenWithoutEndStopsAtTheInsnLimit) {
+  auto l = load_snippet(
+      "start: mov ecx, 1000\n"
+      "again: mov [patch+1], ecx\n"
+      "patch: mov eax, 0\n"
+      " dec ecx\n"
+      " jnz again\n"
+      " ret");
+  l.executor->set_insn_limit(100);
+  Step s = run_snippet(l);
+  EXPECT_EQ(s.stop, StopReason::DecodeLimit);
+  EXPECT_EQ(l.executor->insn_count(), 100u);
+}
+
 TEST(Executor, RepStringRunsOneIterationPerStep) {
   auto l = load_snippet("start: mov edi, 0x10000\n mov ecx, 3\n mov al, 7\n rep stosb\n ret");
   for (int i = 0; i < 3; ++i) l.executor->step();

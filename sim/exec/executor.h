@@ -82,13 +82,13 @@ class Executor {
     }
     const Insn& in = e->insn;
     s.insn = &in;
+    last_ = &in;
     s.fx.next_eip = in.addr + in.length;
     Context c{cpu_, mem_, in, s.fx, *this};
     e->handler(c);
     if (!c.ok()) [[unlikely]] return stopped(s, c);
     cpu_.eip = s.fx.next_eip;
     ++steps_;
-    last_ = &in;
     if (mem_.has_events()) [[unlikely]] memory_events(s);
   }
   // Steps until a stop; returns the last step.

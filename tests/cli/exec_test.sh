@@ -24,7 +24,8 @@ check wild_jump_stops_within_a_second_in_1_GB \
 
 # A runaway pointer ends at the sandbox's memory limit, not at the host's.
 expect runaway_pointer_stops_at_the_sandbox_limit 3 'exit: memory_fault' \
-  "runaway_pointer.asm:3: error: memory fault: the write to 0x20000000 needs more than the sandbox's 256 MiB" -- \
+  "runaway_pointer.asm:3: error: memory fault: the write to 0x20000000 needs more than the \
+sandbox's 256 MiB" -- \
   run "$in/runaway_pointer.asm"
 
 # The stack (review C3): a stack fault in strict mode; a warning in the sandbox, then a
@@ -32,13 +33,12 @@ expect runaway_pointer_stops_at_the_sandbox_limit 3 'exit: memory_fault' \
 expect recursion_is_a_stack_fault_in_strict_mode 3 'exit: stack_fault' \
   'recurse.asm:2: error: stack overflow: access at 0x007efffc, below the 64 KiB stack' -- \
   run "$in/recurse.asm" --strict-memory
-expect recursion_in_the_sandbox_warns_once 3 '' \
-  'recurse.asm:2: warning: the stack left its 64 KiB region 0x007f0000-0x00800000: ESP = 0x007efffc' -- \
-  run "$in/recurse.asm"
+warning='warning: the stack left its 64 KiB region 0x007f0000-0x00800000: ESP = 0x007efffc'
+expect recursion_in_the_sandbox_warns 3 '' "recurse.asm:2: $warning" -- run "$in/recurse.asm"
 expect recursion_in_the_sandbox_stops_at_the_program 3 'exit: stack_fault' \
   'error: stack overflow: the stack grew down into the program at 0x00400ffc' -- \
   run "$in/recurse_strict.asm"
-check recursion_never_runs_pushed_bytes \
+check recursion_in_the_sandbox_warns_only_once \
   bash -c "'$p5sim' run '$in/recurse_strict.asm' 2>&1 | grep -c warning: | grep -qx 1"
 expect deep_stack_in_the_sandbox_is_a_warning 0 'exit: returned' \
   'deep_stack.asm:3: warning: the stack left its 64 KiB region' -- run "$in/deep_stack.asm"

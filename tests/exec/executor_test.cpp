@@ -189,16 +189,16 @@ TEST(Executor, SelfModifyingCodeExecutesTheNewBytes) {
   EXPECT_GT(l.executor->decode_count(), 7u);  // the patched mov was decoded twice
 }
 
+// A loop of 1000 iterations that runs `patch` on the `mov eax, 0` after it, then the mov.
+test::Loaded patching_loop(const std::string& patch) {
+  return load_snippet("start: mov ecx, 1000\nagain: " + patch +
+                      "\npatch: mov eax, 0\n dec ecx\n jnz again\n ret");
+}
+
 // Code rewritten back to bytes it held before reuses the Insn decoded then, so a loop that
 // toggles an instruction keeps two versions, not one per iteration.
 TEST(Executor, CodeRewrittenToEarlierBytesReusesTheirDecode) {
-  auto l = load_snippet(
-      "start: mov ecx, 1000\n"
-      "again: xor byte [patch+1], 1\n"  // mov eax, 0 <-> mov eax, 1
-      "patch: mov eax, 0\n"
-      " dec ecx\n"
-      " jnz again\n"
-      " ret");
+  auto l = patching_loop("xor byte [patch+1], 1");  // mov eax, 0 <-> mov eax, 1
   EXPECT_EQ(run_snippet(l).stop, StopReason::Returned);
   EXPECT_EQ(l.executor->cpu().reg(Gpr::Eax), 0u);
   EXPECT_GT(l.executor->decode_count(), 1000u);
@@ -206,13 +206,7 @@ TEST(Executor, CodeRewrittenToEarlierBytesReusesTheirDecode) {
 }
 
 TEST(Executor, CodeRewrittenWithoutEndStopsAtTheInsnLimit) {
-  auto l = load_snippet(
-      "start: mov ecx, 1000\n"
-      "again: mov [patch+1], ecx\n"
-      "patch: mov eax, 0\n"
-      " dec ecx\n"
-      " jnz again\n"
-      " ret");
+  auto l = patching_loop("mov [patch+1], ecx");
   l.executor->set_insn_limit(100);
   Step s = run_snippet(l);
   EXPECT_EQ(s.stop, StopReason::DecodeLimit);

@@ -179,9 +179,9 @@ Diag RunSession::abort_diag(const Step& last) const {
                               "--max-steps", executor_->steps());
       break;
     case StopReason::DecodeLimit:
-      d.message = fmt::format("the program rewrote its code until p5sim held {} decoded "
-                              "instructions, its limit (a runaway self-modifying loop?)",
-                              executor_->insn_count());
+      d.message = fmt::format("p5sim holds {} decoded instructions, its limit (code "
+                              "rewritten without end, or a runaway through memory the "
+                              "program wrote?)", executor_->insn_count());
       break;
     case StopReason::MemoryFault:
       d.message = memory_.out_of_pages()

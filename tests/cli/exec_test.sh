@@ -28,6 +28,12 @@ expect runaway_pointer_stops_at_the_sandbox_limit 3 'exit: memory_fault' \
 sandbox's 256 MiB" -- \
   run "$in/runaway_pointer.asm"
 
+# A runaway through zeros the program wrote (code, as a page it wrote into) ends at the
+# predecode cache's limit: memory stays bounded (about 300 MB) whatever the step count.
+expect runaway_through_a_written_buffer_stops_at_the_decode_limit 3 'exit: decode_limit' \
+  'error: p5sim holds 1048576 decoded instructions, its limit' -- \
+  run "$in/runaway_in_buffer.asm"
+
 # The stack (review C3): a stack fault in strict mode; a warning in the sandbox, then a
 # fault when the stack reaches the program.
 expect recursion_is_a_stack_fault_in_strict_mode 3 'exit: stack_fault' \

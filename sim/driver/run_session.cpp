@@ -143,8 +143,12 @@ Diag RunSession::stack_fault_diag(const Step& last) const {
     d.message = fmt::format("stack underflow: access at 0x{:08x}, above the initial ESP "
                             "0x{:08x} (more pops than pushes?)", last.fault_addr, st.hi);
   else if (memory_.is_loaded(last.fault_addr))
-    d.message = fmt::format("stack overflow: the stack grew down into the program at "
-                            "0x{:08x} (ESP = 0x{:08x}; a runaway recursion?)",
+    d.message = fmt::format("stack overflow: the stack grew down into {} at 0x{:08x} "
+                            "(ESP = 0x{:08x}; a runaway recursion?)",
+                            program_.contains(last.fault_addr & ~(Memory::kPageSize - 1)) ||
+                                    program_.contains(last.fault_addr)
+                                ? "the program"
+                                : "a --mem file",
                             last.fault_addr, esp);
   else
     d.message = fmt::format("stack overflow: access at 0x{:08x}, below the 64 KiB stack "

@@ -44,6 +44,9 @@ expect recursion_in_the_sandbox_warns 3 '' "recurse.asm:2: $warning" -- run "$in
 expect recursion_in_the_sandbox_stops_at_the_program 3 'exit: stack_fault' \
   'error: stack overflow: the stack grew down into the program at 0x00400ffc' -- \
   run "$in/recurse_strict.asm"
+expect recursion_in_the_sandbox_stops_at_a_mem_file 3 '' \
+  'error: stack overflow: the stack grew down into a --mem file at 0x007e0ffc' -- \
+  run "$in/recurse.asm" --mem 0x7e0000="$dir/load.bin"
 check recursion_in_the_sandbox_warns_only_once \
   bash -c "'$p5sim' run '$in/recurse_strict.asm' 2>&1 | grep -c warning: | grep -qx 1"
 expect deep_stack_in_the_sandbox_is_a_warning 0 'exit: returned' \

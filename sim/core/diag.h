@@ -40,8 +40,8 @@ struct Diag {
   // Further errors found in the same input (NASM's later errors), each at its own line.
   std::vector<Diag> more;
 
-  // This error, its notes, then the further errors in turn.
-  std::string format() const;
+  // This error, its notes, then the further errors in turn; a warning passes "warning".
+  std::string format(std::string_view severity = "error") const;
 };
 
 }  // namespace p5

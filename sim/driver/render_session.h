@@ -94,7 +94,8 @@ class RenderSession {
   };
   std::optional<Diag> call(Addr entry, const char* name, Cycle& spent,
                            const SpanPixels* pixels = nullptr);
-  Diag left_its_code(const char* name, Diag fetch_fault) const;
+  // A fetch fault of a routine reworded: it ran past the end of its code or jumped to `to`.
+  Diag left_its_code(const char* name, Diag fetch_fault, Addr to) const;
 
   RenderOptions options_;
   std::unique_ptr<RunSession> run_;

@@ -71,6 +71,26 @@ bool holds_code(const Program& p) {
   return false;
 }
 
+constexpr StackRegion kStack{kInitialEsp - 0x10000, kInitialEsp};
+
+std::string at_text(const Insn& in) {
+  return fmt::format("at 0x{:08x}: {}  ({})", in.addr, in.text, in.hex_bytes());
+}
+
+// A source line for a message: without its comment, blanks collapsed, at most 60 characters.
+std::string brief_source(std::string_view line) {
+  line = line.substr(0, line.find(';'));
+  std::string out;
+  for (char ch : line) {
+    const bool blank = ch == ' ' || ch == '\t';
+    if (blank && (out.empty() || out.back() == ' ')) continue;
+    out += blank ? ' ' : ch;
+  }
+  while (!out.empty() && out.back() == ' ') out.pop_back();
+  if (out.size() > 60) out = out.substr(0, 57) + "...";
+  return out;
+}
+
 }  // namespace
 
 void warn_on_stderr(const std::string& text) { fmt::print(stderr, "warning: {}\n", text); }
@@ -97,11 +117,11 @@ std::variant<std::unique_ptr<RunSession>, Diag> RunSession::create(const RunOpti
                                                                : Memory::Mode::Sandbox));
   const Program& p = s->program_;
   s->memory_.map(p.origin(), static_cast<uint32_t>(std::max<size_t>(p.image().size(), 1)));
-  s->memory_.write_block(p.origin(), p.image());
+  s->memory_.load(p.origin(), p.image());
   for (const Program::Section& sec : p.sections())
     if (sec.nobits) s->memory_.map(sec.start, sec.length);  // fresh pages read as zero
   // The stack: 64 KiB below the initial ESP, mapped so that strict mode can use it.
-  s->memory_.map(kInitialEsp - 0x10000, 0x10000);
+  s->memory_.map(kStack.lo, kStack.hi - kStack.lo);
 
   for (const auto& [addr, path] : o.mem_files) {
     auto read = read_mem_file(addr, path);
@@ -115,7 +135,7 @@ std::variant<std::unique_ptr<RunSession>, Diag> RunSession::create(const RunOpti
                          "0x{:08x}-0x{:08x}: its bytes replace the assembled ones",
                          path, addr, last, o.file, p.origin(), p.end() - 1));
     s->memory_.map(addr, static_cast<uint32_t>(last - addr + 1));
-    s->memory_.write_block(addr, bytes);
+    s->memory_.load(addr, bytes);
   }
 
   if (!o.entry.empty()) {
@@ -129,6 +149,7 @@ std::variant<std::unique_ptr<RunSession>, Diag> RunSession::create(const RunOpti
   s->executor_ = std::make_unique<Executor>(s->memory_, o.machine);
   Executor& ex = *s->executor_;
   ex.cpu().reg(Gpr::Esp) = kInitialEsp;
+  ex.set_stack(kStack);
   for (const auto& [name, value] : o.regs) {
     auto g = parse_gpr(name);
     if (!g) return Diag{"", 0, fmt::format("--reg: unknown register '{}'", name), {}};
@@ -149,8 +170,11 @@ Step RunSession::run(const std::function<void(const Step&)>& on_step) {
 
 DiagKind diag_kind_of(StopReason stop) {
   switch (stop) {
-    case StopReason::StepLimit: return DiagKind::StepLimit;
+    case StopReason::StepLimit:
+    case StopReason::DecodeLimit: return DiagKind::StepLimit;
     case StopReason::MemoryFault: return DiagKind::MemoryFault;
+    case StopReason::FetchFault: return DiagKind::FetchFault;
+    case StopReason::StackFault: return DiagKind::StackFault;
     case StopReason::DivideError: return DiagKind::DivideError;
     case StopReason::Unsupported: return DiagKind::UnsupportedInstruction;
     case StopReason::InvalidOpcode: return DiagKind::InvalidOpcode;
@@ -159,7 +183,74 @@ DiagKind diag_kind_of(StopReason stop) {
   }
 }
 
+// Named after the instruction that led there: the branch, or the last one before the gap.
+Diag RunSession::fetch_fault_diag(Addr target) const {
+  const Insn* from = executor_->last_insn();
+  Diag d{program_.source_path(), program_.line_at(target), "", {}, DiagKind::FetchFault, target};
+  d.notes.push_back("code is the program image, --mem files and bytes the program wrote");
+  if (memory_.holds_code(target, 1)) {
+    d.message = fmt::format("the instruction at 0x{:08x} runs past the end of the code", target);
+    return d;
+  }
+  if (!from) {
+    d.message = fmt::format("execution starts at 0x{:08x}, which holds no code", target);
+    return d;
+  }
+  d.line = program_.line_at(from->addr);
+  d.address = from->addr;
+  if (from->addr + from->length == target) {
+    d.message = fmt::format("execution ran past the end of the code at 0x{:08x}", target);
+  } else {
+    const char* what = from->op == Op::Call ? "call" : from->op == Op::Ret ? "return" : "jump";
+    d.message = fmt::format("{} to 0x{:08x}, which holds no code", what, target);
+  }
+  const std::string src = brief_source(program_.source_line(d.line));
+  if (d.line && !src.empty()) d.message += fmt::format(" (from line {}: {})", d.line, src);
+  d.notes.insert(d.notes.begin(), at_text(*from));
+  return d;
+}
+
+Diag RunSession::stack_fault_diag(const Step& last) const {
+  const Insn& in = *last.insn;
+  const Addr esp = executor_->cpu().reg(Gpr::Esp);
+  const StackRegion& st = executor_->stack();
+  Diag d{program_.source_path(), program_.line_at(in.addr), "", {}, DiagKind::StackFault,
+         in.addr};
+  if (last.fault_addr >= st.hi)
+    d.message = fmt::format("stack underflow: access at 0x{:08x}, above the initial ESP "
+                            "0x{:08x} (more pops than pushes?)", last.fault_addr, st.hi);
+  else if (memory_.is_loaded(last.fault_addr))
+    d.message = fmt::format("stack overflow: the stack grew down into {} at 0x{:08x} "
+                            "(ESP = 0x{:08x}; a runaway recursion?)",
+                            program_.contains(last.fault_addr & ~(Memory::kPageSize - 1)) ||
+                                    program_.contains(last.fault_addr)
+                                ? "the program"
+                                : "a --mem file",
+                            last.fault_addr, esp);
+  else
+    d.message = fmt::format("stack overflow: access at 0x{:08x}, below the 64 KiB stack "
+                            "0x{:08x}-0x{:08x} (ESP = 0x{:08x}; a runaway recursion?)",
+                            last.fault_addr, st.lo, st.hi, esp);
+  d.notes.push_back(at_text(in));
+  return d;
+}
+
+std::optional<Diag> RunSession::stack_warning() const {
+  const auto& w = executor_->stack_warning();
+  if (!w) return std::nullopt;
+  const StackRegion& st = executor_->stack();
+  Diag d{program_.source_path(), program_.line_at(w->insn_addr),
+         fmt::format("the stack left its 64 KiB region 0x{:08x}-0x{:08x}: ESP = 0x{:08x}",
+                     st.lo, st.hi, w->esp),
+         {}, DiagKind::StackFault, w->insn_addr};
+  if (const Insn* in = executor_->insn_at(w->insn_addr)) d.notes.push_back(at_text(*in));
+  d.notes.push_back("with --strict-memory this is a stack fault");
+  return d;
+}
+
 Diag RunSession::abort_diag(const Step& last) const {
+  if (last.stop == StopReason::FetchFault) return fetch_fault_diag(last.fault_addr);
+  if (last.stop == StopReason::StackFault) return stack_fault_diag(last);
   const Insn* in = last.insn;
   const Addr at = in ? in->addr : executor_->cpu().eip;
   Diag d{program_.source_path(), program_.line_at(at), "", {}, diag_kind_of(last.stop), at};
@@ -168,9 +259,18 @@ Diag RunSession::abort_diag(const Step& last) const {
       d.message = fmt::format("step limit of {} reached (a runaway loop?); raise it with "
                               "--max-steps", executor_->steps());
       break;
+    case StopReason::DecodeLimit:
+      d.message = fmt::format("p5sim holds {} decoded instructions, its limit (code "
+                              "rewritten without end, or a runaway through memory the "
+                              "program wrote?)", executor_->insn_count());
+      break;
     case StopReason::MemoryFault:
-      d.message = fmt::format("memory fault: access to unmapped address 0x{:08x}",
-                              last.fault_addr);
+      d.message = memory_.out_of_pages()
+                      ? fmt::format("memory fault: the write to 0x{:08x} needs more than the "
+                                    "sandbox's {} MiB (a runaway pointer?)", last.fault_addr,
+                                    Memory::kSandboxPageLimit / 256)
+                      : fmt::format("memory fault: access to unmapped address 0x{:08x}",
+                                    last.fault_addr);
       break;
     case StopReason::DivideError:
       d.message = "divide error (#DE): divisor is zero or the quotient does not fit";
@@ -185,7 +285,7 @@ Diag RunSession::abort_diag(const Step& last) const {
       d.message = std::string(stop_reason_name(last.stop));
   }
   if (in) {
-    d.notes.push_back(fmt::format("at 0x{:08x}: {}  ({})", in->addr, in->text, in->hex_bytes()));
+    d.notes.push_back(at_text(*in));
     const std::string src = program_.source_line(program_.line_at(in->addr));
     if (!src.empty()) d.notes.push_back("source: " + src);
   } else {

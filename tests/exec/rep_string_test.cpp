@@ -35,7 +35,9 @@ TEST(RepString, RepRunsToCompletionAfterOverwritingItself) {
   // cld, three movs, eight iterations, six NOPs, ret.
   EXPECT_EQ(l.executor->steps(), 4u + 8u + 6u + 1u);
   // The bytes it wrote are what runs the next time: two NOPs where the REP was.
-  EXPECT_EQ(l.executor->insn_at(fill).op, Op::Nop);
+  const Insn* rewritten = l.executor->insn_at(fill);
+  ASSERT_NE(rewritten, nullptr);
+  EXPECT_EQ(rewritten->op, Op::Nop);
 }
 
 // Every step of the REP that overwrote itself is the REP: the pipeline sees one

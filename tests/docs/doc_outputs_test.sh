@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The outputs embedded in a document (README.md, docs/*.md): every block after a comment
-# `<!-- output: ARGS -->` must be what `p5sim ARGS` prints (stdout and stderr), run from
+# `<!-- output: ARGS -->` must be what `p5sim ARGS` prints (stdout, then stderr), run from
 # the source tree. A block after `<!-- excerpt: ARGS -->` shows part of it: its lines must
 # be output lines in the same order, a line `...` standing for any number of lines, and a
 # first line `$ build/p5sim ARGS` showing the command. P5SIM_UPDATE_DOCS=1 rewrites the
@@ -11,6 +11,7 @@ p5sim="$1"
 root="$2"
 doc="$3"
 cd "$root" || exit 2
+mkdir -p out  # where the examples write their pictures, as tools/run does
 mapfile -t lines <"$doc"
 
 # excerpt_mismatch ARGS OUTPUT BLOCK-LINES...: succeeds when the block is an excerpt of
@@ -41,6 +42,7 @@ excerpt_mismatch() {
 }
 fence='```'
 diffs=$(mktemp)
+errors=$(mktemp)
 out_lines=()
 passed=0
 failed=0
@@ -66,7 +68,8 @@ while [ "$i" -lt "$n" ]; do
     i=$((i + 1))
   done
   # shellcheck disable=SC2086  # ARGS are words, as written in the doc
-  actual=$("$p5sim" $args 2>&1)
+  # stdout, then stderr: a fixed order, as a terminal shows a run that flushes at exit.
+  actual=$("$p5sim" $args 2>"$errors"; cat "$errors")
   if [ "$kind" = excerpt ]; then
     out_lines+=("${block[@]}")
     if why=$(excerpt_mismatch "$args" "$actual" "${block[@]}"); then
@@ -92,7 +95,7 @@ while [ "$i" -lt "$n" ]; do
     head -40 "$diffs"
   fi
 done
-rm -f "$diffs"
+rm -f "$diffs" "$errors"
 if [ "${P5SIM_UPDATE_DOCS:-0}" = 1 ]; then
   printf '%s\n' "${out_lines[@]}" >"$doc"
   echo "rewrote the output blocks of $doc"

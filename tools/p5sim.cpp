@@ -97,6 +97,7 @@ int run_command(p5::RunOptions options, const std::vector<std::string>& regs,
 struct AnalyzeFlags {
   bool pairs = false, timeline = false, bottlenecks = false, ticks_only = false, json = false;
   bool memory = false;
+  std::string cpu = "p54c-120";
 };
 
 // One analysis run; a Diag (exit code in `code`) when the input or the run failed.
@@ -110,45 +111,77 @@ AnalyzeRun analyze_once(const p5::AnalyzeOptions& o) {
   auto created = p5::AnalyzeSession::create(o);
   if (auto* d = std::get_if<p5::Diag>(&created)) {
     r.error = *d;
-    r.code = kExitInput;
+    r.code = p5::diag_exit_code(d->kind);
     return r;
   }
   r.session = std::move(std::get<std::unique_ptr<p5::AnalyzeSession>>(created));
-  p5::Step last = r.session->run();
-  if (p5::is_abort(last.stop)) {
-    r.error = r.session->session().abort_diag(last);
-    r.code = p5::diag_exit_code(r.error->kind);
-  }
+  r.error = r.session->run();
+  if (r.error) r.code = p5::diag_exit_code(r.error->kind);
   return r;
 }
 
-// --bottlenecks: each effect made free in turn, and what it saves per iteration.
+// --bottlenecks: each effect made free in turn, and what it saves per steady iteration.
 struct Ablation {
-  const char* name;
+  const char* name;  // the JSON key
   void (*apply)(p5::MachineConfig&);
 };
 constexpr Ablation kAblations[] = {
     {"agi", [](p5::MachineConfig& m) { m.agi = false; }},
-    {"branch prediction", [](p5::MachineConfig& m) { m.perfect_btb = true; }},
-    {"prefix decode", [](p5::MachineConfig& m) { m.prefix_clocks = 0; }},
-    {"first-execution pairing", [](p5::MachineConfig& m) { m.first_execution_rule = false; }},
+    {"branch_prediction", [](p5::MachineConfig& m) { m.perfect_btb = true; }},
+    {"prefix_decode", [](p5::MachineConfig& m) { m.prefix_clocks = 0; }},
+    {"first_execution_pairing", [](p5::MachineConfig& m) { m.first_execution_rule = false; }},
+    {"pairing_rules", [](p5::MachineConfig& m) { m.free_pairing_rules = true; }},
+    {"multi_cycle", [](p5::MachineConfig& m) { m.single_clock_ex = true; }},
+    {"dcache", [](p5::MachineConfig& m) { m.free_data_fills = true; }},
+    {"write_buffers", [](p5::MachineConfig& m) { m.free_write_buffers = true; }},
+    {"bank_conflicts", [](p5::MachineConfig& m) { m.bank_conflict_clocks = 0; }},
+    {"misalignment", [](p5::MachineConfig& m) { m.misaligned_clocks = 0; }},
+    {"icache", [](p5::MachineConfig& m) { m.perfect_icache = true; }},
 };
 
-nlohmann::json parameters_json(const p5::AnalyzeSession& s) {
+// Everything that decides the figures: with the machine profile, enough to rerun it.
+nlohmann::json parameters_json(const p5::AnalyzeSession& s, const AnalyzeFlags& f) {
   const auto& o = s.options();
+  const auto& m = o.run.machine;
   nlohmann::json regs = nlohmann::json::object();
   for (const auto& [name, value] : o.run.regs) regs[name] = value;
-  return {{"file", o.run.file},      {"entry", o.run.entry.empty() ? "start" : o.run.entry},
-          {"mode", s.is_loop() ? "loop" : "block"}, {"iterations", o.iterations},
-          {"warmup", s.warmup()},    {"registers", regs},
-          {"max_steps", o.run.max_steps}, {"strict_memory", o.run.strict_memory}};
+  nlohmann::json mem = nlohmann::json::array();
+  for (const auto& [addr, file] : o.run.mem_files) mem.push_back({{"address", addr}, {"file", file}});
+  return {{"file", o.run.file},
+          {"entry", o.run.entry.empty() ? "start" : o.run.entry},
+          {"mode", s.is_loop() ? "loop" : "block"},
+          {"loop_label", o.loop_label.empty() ? nlohmann::json() : nlohmann::json(o.loop_label)},
+          {"iterations", o.iterations},
+          {"warmup", s.warmup()},
+          {"registers", regs},
+          {"mem", mem},
+          {"max_steps", o.run.max_steps},
+          {"strict_memory", o.run.strict_memory},
+          {"cpu", f.cpu},
+          {"perfect_btb", m.perfect_btb},
+          {"no_agi", !m.agi},
+          {"no_pairing", !m.pairing},
+          {"perfect_dcache", m.perfect_dcache},
+          {"perfect_icache", m.perfect_icache},
+          {"timeline_max_iterations", o.timeline_iterations},
+          {"timeline_max_cycles", o.timeline_cycles}};
 }
 
 int analyze_command(p5::AnalyzeOptions options, const std::vector<std::string>& regs,
                     const std::vector<std::string>& mems, const AnalyzeFlags& f) {
   if (!parse_run_inputs(options.run, regs, mems)) return kExitInput;
+  // Only --timeline shows the timeline, so only then are its records kept.
+  if (!f.timeline) options.timeline_iterations = 0;
   AnalyzeRun base = analyze_once(options);
-  if (!base.session) {
+  if (base.error) {
+    // An aborted run has no figures to show: the error alone, as `run` gives it.
+    if (f.json) {
+      nlohmann::json doc = {{"schema", p5::kJsonSchemaVersion},
+                            {"p5sim_version", P5SIM_VERSION},
+                            {"error", p5::error_json(*base.error)}};
+      if (base.session) doc["parameters"] = parameters_json(*base.session, f);
+      std::cout << p5::json_text(doc);
+    }
     fmt::print(stderr, "{}", base.error->format());
     return base.code;
   }
@@ -157,41 +190,51 @@ int analyze_command(p5::AnalyzeOptions options, const std::vector<std::string>& 
   if (f.bottlenecks) {
     for (const Ablation& ab : kAblations) {
       p5::AnalyzeOptions o = options;
+      o.timeline_iterations = 0;
       ab.apply(o.run.machine);
       AnalyzeRun r = analyze_once(o);
-      if (r.session)
-        bottlenecks[ab.name] = a.ticks_per_iteration() - r.session->analysis().ticks_per_iteration();
+      const bool steady = r.session && !r.error && a.has_steady_state() &&
+                          r.session->analysis().has_steady_state();
+      bottlenecks[ab.name] = steady ? nlohmann::json(a.ticks_per_iteration() -
+                                                     r.session->analysis().ticks_per_iteration())
+                                    : nlohmann::json();
     }
   }
   if (f.ticks_only) {
-    fmt::print("{:.2f}\n", a.ticks_per_iteration());
+    if (a.has_steady_state()) fmt::print("{:.2f}\n", a.ticks_per_iteration());
+    else fmt::print("n/a\n");
   } else if (f.json) {
     nlohmann::json doc = p5::analysis_json(a, base.session->code().lines,
-                                           parameters_json(*base.session), options.run.machine,
-                                           true);
+                                           parameters_json(*base.session, f), options.run.machine,
+                                           f.timeline);
     doc["memory"] = p5::memory_json(base.session->pipeline().memory().counters());
     if (f.bottlenecks) doc["bottlenecks"] = bottlenecks;
-    if (base.error) doc["error"] = p5::error_json(*base.error);
     std::cout << p5::json_text(doc);
   } else {
     fmt::print("{} ({} mode)\n\n{}\n{}", options.run.file, base.session->is_loop() ? "loop" : "block",
-               p5::summary_text(a), p5::instruction_info_text(a));
+               p5::summary_text(a), p5::instruction_info_text(a, base.session->code().lines));
     if (f.memory) fmt::print("\n{}", p5::memory_text(a, base.session->pipeline().memory().counters()));
     if (f.pairs) fmt::print("\n{}", p5::pairs_text(a));
     if (f.timeline) fmt::print("\n{}", p5::timeline_text(a));
     if (f.bottlenecks) {
-      fmt::print("\nBottlenecks: cycles per iteration saved if the effect were free\n");
-      for (const auto& [name, saved] : bottlenecks.items())
-        fmt::print("  {:<26} {:>6.2f}\n", name, saved.get<double>());
+      fmt::print("\nBottlenecks: clocks per steady iteration saved if the effect were free\n");
+      for (const Ablation& ab : kAblations) {
+        const auto& saved = bottlenecks[ab.name];
+        fmt::print("  {:<26} {:>6}\n", ab.name,
+                   saved.is_null() ? std::string("n/a") : fmt::format("{:.2f}", saved.get<double>()));
+      }
     }
   }
-  if (base.error) {
-    fmt::print(stderr, "{}", base.error->format());
-    return base.code;
+  const p5::IterationFacts& facts = a.facts();
+  if (a.iterations_done() < options.iterations) {
+    fmt::print(stderr, "note: the code stopped ({}) after {} of {} iterations\n",
+               facts.ended.empty() ? "aborted" : facts.ended, a.iterations_done(), options.iterations);
+    if (a.warmup() < facts.warmup_requested)
+      fmt::print(stderr, "note: warm-up {} instead of {}: the default for a run of {} iterations\n",
+                 a.warmup(), facts.warmup_requested, a.iterations_done());
   }
-  if (a.iterations_done() < options.iterations)
-    fmt::print(stderr, "note: the code stopped after {} of {} iterations\n", a.iterations_done(),
-               options.iterations);
+  if (!a.has_steady_state())
+    fmt::print(stderr, "note: no steady state: no iteration followed the warm-up\n");
   return kExitOk;
 }
 
@@ -235,7 +278,6 @@ int main(int argc, char** argv) {
   p5::AnalyzeOptions analyze;
   std::vector<std::string> a_regs, a_mems;
   AnalyzeFlags a_flags;
-  std::string cpu = "p54c-120";
   bool perfect_btb = false, no_agi = false, no_pairing = false, perfect_dcache = false, perfect_icache = false;
   auto* an = app.add_subcommand("analyze", "predict the timing of a loop or block");
   an->add_option("file", analyze.run.file, "NASM source")->required();
@@ -246,9 +288,15 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   an->add_option("--warmup", analyze.warmup, "iterations left out of the steady state (default min(10, N/4))");
   an->add_option("--timeline-max-iterations", analyze.timeline_iterations,
-                 "iterations shown by --timeline and in --json (default 16)");
+                 "iterations shown by --timeline (default 16, at most 1000)")
+      ->check(CLI::Range(0u, 1000u));
+  an->add_option("--timeline-max-cycles", analyze.timeline_cycles,
+                 "clocks shown by --timeline (default 100, at most 10000)")
+      ->check(CLI::Range(1u, 10000u));
+  an->add_option("--loop-label", analyze.loop_label,
+                 "the backward branch to this label defines an iteration");
   an->add_option("--max-steps", analyze.run.max_steps, "stop with an error after this many steps");
-  an->add_option("--cpu", cpu, "machine preset (p54c-120)")->check(CLI::IsMember({"p54c-120"}));
+  an->add_option("--cpu", a_flags.cpu, "machine preset (p54c-120)")->check(CLI::IsMember({"p54c-120"}));
   an->add_flag("--strict-memory", analyze.run.strict_memory, "fault on unmapped memory");
   an->add_flag("--perfect-btb", perfect_btb, "every branch predicted right");
   an->add_flag("--no-agi", no_agi, "address generation interlocks cost nothing");
@@ -259,8 +307,9 @@ int main(int argc, char** argv) {
   an->add_flag("--pairs", a_flags.pairs, "one row per issue clock of a steady iteration");
   an->add_flag("--timeline", a_flags.timeline, "cycle grid of the first iterations");
   an->add_flag("--bottlenecks", a_flags.bottlenecks, "rerun with each effect free");
-  an->add_flag("--ticks-only", a_flags.ticks_only, "print only the steady ticks per iteration");
-  an->add_flag("--json", a_flags.json, "the report as JSON");
+  auto* ticks_only = an->add_flag("--ticks-only", a_flags.ticks_only,
+                                  "print only the steady ticks per iteration");
+  an->add_flag("--json", a_flags.json, "the report as JSON")->excludes(ticks_only);
 
   p5::cli::RenderFlags rf;
   auto* rc = app.add_subcommand("render", "draw a scene with a loop; compare with the reference");

@@ -80,6 +80,19 @@ struct MachineConfig {
   uint8_t misaligned_clocks = 3;     // "at least 3 extra clocks" [9.8]
   // Executing code right after writing it: "about 19 clocks on P1" [10.5].
   uint16_t smc_clocks = 19;
+
+  // --- Effects made free, one at a time, by `analyze --bottlenecks` (no real machine) ---
+  // Any two instructions pair, except that an NP instruction stays alone and a branch is
+  // the last of its pair: what the pairing rules of 3.1-3.14 cost.
+  bool free_pairing_rules = false;
+  // Every instruction takes one clock in EX: what multi-cycle instructions cost (4.1, 11).
+  bool single_clock_ex = false;
+  // A data line fill arrives at once and leaves the bus free; the tags still change: what
+  // data cache misses cost (9.3, 9.7).
+  bool free_data_fills = false;
+  // A write never waits for a write buffer and drains at once: what the write buffers
+  // cost (9.4).
+  bool free_write_buffers = false;
 };
 
 MachineConfig p54c();  // the preset `p54c-120`, the default

@@ -1,6 +1,9 @@
 #include "driver/analyze_session.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <filesystem>
 
 namespace p5 {
 
@@ -9,58 +12,123 @@ uint32_t AnalyzeSession::warmup() const {
 }
 
 std::variant<std::unique_ptr<AnalyzeSession>, Diag> AnalyzeSession::create(const AnalyzeOptions& o) {
+  if (o.warmup && *o.warmup >= o.iterations)
+    return Diag{"", 0,
+                fmt::format("--warmup {} leaves no steady iteration of --iterations {}", *o.warmup,
+                            o.iterations),
+                {}, DiagKind::Usage};
   auto run = RunSession::create(o.run);
   if (auto* d = std::get_if<Diag>(&run)) return *d;
   std::unique_ptr<AnalyzeSession> a(new AnalyzeSession());
   a->options_ = o;
   a->session_ = std::move(std::get<std::unique_ptr<RunSession>>(run));
   a->code_ = static_code(a->session_->program(), Decoder());
-  a->loop_branch_ = last_backward_branch(a->code_);
+  auto loop = choose_loop(a->session_->program(), a->code_, o.loop_label);
+  if (auto* d = std::get_if<Diag>(&loop)) return *d;
+  a->loop_ = std::get<LoopChoice>(loop);
+  for (const auto& [addr, path] : o.run.mem_files) {
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(path, ec);
+    if (!ec) a->mem_ranges_.emplace_back(addr, addr + static_cast<Addr>(size));
+  }
   a->pipeline_ = std::make_unique<Pipeline>(o.run.machine);
   a->pipeline_->set_replay_slots(o.replay_slots);
   a->analysis_ = std::make_unique<Analysis>(
-      a->code_.insns, Analysis::Options{o.iterations, a->warmup(), o.timeline_iterations});
+      a->code_.insns,
+      Analysis::Options{o.iterations, a->warmup(), o.timeline_iterations, o.timeline_cycles});
   a->pipeline_->set_listener(a->analysis_.get());
   a->session_->executor().set_clock(&a->pipeline_->now());
+  IterationFacts facts;
+  facts.rule = a->is_loop() ? a->loop_.rule : "one pass from the entry to its return";
+  if (a->loop_.branch) {
+    const Program& p = a->session_->program();
+    facts.branch = a->loop_.branch;
+    facts.branch_line = p.line_at(*a->loop_.branch);
+    for (const Insn& in : a->code_.insns)
+      if (in.addr == *a->loop_.branch) facts.branch_text = in.text;
+  }
+  facts.requested = o.iterations;
+  facts.warmup_requested = a->warmup();
+  a->analysis_->set_facts(facts);
   return a;
 }
 
-Step AnalyzeSession::run() {
+bool AnalyzeSession::in_mem_file(Addr a) const {
+  return std::any_of(mem_ranges_.begin(), mem_ranges_.end(),
+                     [a](const auto& r) { return a >= r.first && a < r.second; });
+}
+
+Diag AnalyzeSession::left_code(Addr eip, const Insn* from) const {
+  const Program& p = session_->program();
+  Diag d{p.source_path(), from ? p.line_at(from->addr) : 0, "", {}, DiagKind::FetchFault, eip};
+  if (from && eip == from->addr + from->length && eip == p.end())
+    d.message = fmt::format("fetch fault: the code ran off its end at 0x{:08x} (no ret or hlt "
+                            "ends it)", eip);
+  else
+    d.message = fmt::format("fetch fault: jump to 0x{:08x}, which holds none of the file's code",
+                            eip);
+  if (from) {
+    d.notes.push_back(fmt::format("after 0x{:08x}: {}", from->addr, from->text));
+    const std::string src = p.source_line(p.line_at(from->addr));
+    if (!src.empty()) d.notes.push_back("source: " + src);
+  }
+  return d;
+}
+
+std::optional<Diag> AnalyzeSession::run() {
   Executor& ex = session_->executor();
   const Program& program = session_->program();
   const Addr entry = session_->entry();
   uint32_t iteration = 0;
-  const bool loop = loop_branch_.has_value();
+  const bool loop = is_loop();
   // The sentinel never holds an instruction, so no step matches it in block mode.
-  const Addr loop_addr = loop_branch_.value_or(kReturnSentinel);
+  const Addr loop_addr = loop_.branch.value_or(kReturnSentinel);
   const Addr origin = program.origin();
   const Addr code_size = program.end() - origin;
-  Step last;
+  const Insn* from = nullptr;
+  std::optional<Diag> error;
+  std::string ended;
   while (iteration < options_.iterations) {
     const Addr eip = ex.cpu().eip;
-    if (eip - origin >= code_size && eip != kReturnSentinel) [[unlikely]] {
-      // Leaving the file's code ends a block pass (and a loop run).
-      if (loop) break;
-      ++iteration;
-      ex.cpu().eip = entry;
-      continue;
+    if (eip - origin >= code_size && eip != kReturnSentinel && !in_mem_file(eip)) [[unlikely]] {
+      error = left_code(eip, from);
+      break;
     }
     Step& s = pipeline_->next_step();
     ex.step(s);
     if (s.stop != StopReason::None) [[unlikely]] {
-      last = s;
       if (s.stop == StopReason::Returned && !loop) {
         if (++iteration < options_.iterations) ex.enter(entry);
         continue;
       }
+      if (s.stop == StopReason::Halted) {
+        // HLT is an instruction the executor counts, and so does the analysis; it ends a
+        // block's pass.
+        pipeline_->feed(s, iteration);
+        if (!loop) ++iteration;
+        ended = "hlt";
+      } else if (s.stop == StopReason::Returned) {
+        ended = "returned";
+      } else {
+        error = session_->abort_diag(s);
+      }
       break;
     }
     pipeline_->feed(s, iteration);
+    from = s.insn;
     if (s.insn->addr == loop_addr && !s.fx.rep_continues) ++iteration;
   }
   pipeline_->finish();
-  analysis_->end_of_run();
-  return last;
+  IterationFacts facts = analysis_->facts();
+  uint32_t warmup = this->warmup();
+  if (iteration < options_.iterations) {
+    facts.ended = ended;
+    // A run shorter than asked for gets the default warm-up of its length.
+    warmup = std::min(warmup, std::min<uint32_t>(10, iteration / 4));
+  }
+  analysis_->set_facts(facts);
+  analysis_->end_of_run(iteration, warmup);
+  return error;
 }
 
 }  // namespace p5

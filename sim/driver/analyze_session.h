@@ -15,39 +15,49 @@ struct AnalyzeOptions {
   uint32_t iterations = 100;
   std::optional<uint32_t> warmup;  // default min(10, iterations / 4)
   uint32_t timeline_iterations = 16;
+  uint32_t timeline_cycles = Analysis::kDefaultTimelineCycles;
+  // --loop-label: the backward branch to this label defines an iteration.
+  std::string loop_label;
   // False: every slot is computed from the rules, none replayed from a memo (slower; the
   // check that replaying is a shortcut and not a model).
   bool replay_slots = true;
 };
 
 // `p5sim analyze`: runs the code through executor and pipeline. Code with a backward
-// jmp/jcc/loop is a loop, and an iteration is one execution of the last backward branch
-// in address order (see last_backward_branch); code without one is a block, repeated back
-// to back (as llvm-mca does), an iteration being one pass from the entry until it returns
-// or leaves the file's code.
+// jmp/jcc/loop is a loop, and an iteration is one execution of its defining branch (see
+// choose_loop); what runs after the branch's last execution is the exit tail, counted in
+// the whole-run figures only. Code without one is a block, repeated back to back (as
+// llvm-mca does), an iteration being one pass from the entry until it returns (or halts).
+// Leaving the file's code (a wild jump, running off its end) stops the run with an error.
 class AnalyzeSession {
  public:
   static std::variant<std::unique_ptr<AnalyzeSession>, Diag> create(const AnalyzeOptions& o);
 
-  // Runs to the requested iterations or a stop; returns the last step.
-  Step run();
+  // Runs to the requested iterations or a stop; the error when the run was aborted.
+  std::optional<Diag> run();
 
-  bool is_loop() const { return loop_branch_.has_value(); }
+  bool is_loop() const { return loop_.branch.has_value(); }
+  const LoopChoice& loop() const { return loop_; }
   const Analysis& analysis() const { return *analysis_; }
   const Pipeline& pipeline() const { return *pipeline_; }
   const StaticCode& code() const { return code_; }
   const RunSession& session() const { return *session_; }
   RunSession& session() { return *session_; }
   const AnalyzeOptions& options() const { return options_; }
+  // The warm-up asked for (or the default); the analysis holds the one applied.
   uint32_t warmup() const;
 
  private:
   AnalyzeSession() = default;
+  // The error for an instruction fetch outside the file's code and the --mem files.
+  Diag left_code(Addr eip, const Insn* from) const;
+  bool in_mem_file(Addr a) const;
 
   AnalyzeOptions options_;
   std::unique_ptr<RunSession> session_;
   StaticCode code_;
-  std::optional<Addr> loop_branch_;
+  LoopChoice loop_;
+  std::vector<std::pair<Addr, Addr>> mem_ranges_;  // [begin, end) of each --mem file
   std::unique_ptr<Pipeline> pipeline_;
   std::unique_ptr<Analysis> analysis_;
 };

@@ -1,5 +1,7 @@
 #include "driver/static_code.h"
 
+#include <fmt/format.h>
+
 #include <cctype>
 #include <sstream>
 
@@ -35,6 +37,41 @@ bool is_data_directive(std::string stmt) {
   return false;
 }
 
+bool is_backward_branch(const Insn& in) {
+  return in.is_branch && !in.is_indirect && in.op != Op::Call && in.branch_target <= in.addr;
+}
+
+// The text after a source line's comment marker when it starts with `word`, else null.
+std::optional<std::string> marker(const std::string& line, std::string_view word) {
+  const auto semi = line.find(';');
+  if (semi == std::string::npos) return std::nullopt;
+  std::istringstream s(line.substr(semi + 1));
+  std::string w;
+  s >> w;
+  if (w != word) return std::nullopt;
+  std::string name;
+  s >> name;
+  return name;
+}
+
+// The label a --loop-label names: as written, or a local label (.l) of exactly one
+// non-local label (start.l).
+std::variant<Addr, Diag> loop_label_addr(const Program& p, const std::string& label) {
+  if (auto a = p.symbol(label)) return *a;
+  std::vector<std::string> found;
+  if (label.starts_with('.'))
+    for (const auto& [name, addr] : p.symbols())
+      if (name.size() > label.size() && name.ends_with(label)) found.push_back(name);
+  if (found.size() == 1) return *p.symbol(found.front());
+  Diag d{p.source_path(), 0, fmt::format("--loop-label: no label '{}' in this file", label), {},
+         DiagKind::Usage};
+  if (found.size() > 1) {
+    d.message = fmt::format("--loop-label: '{}' is a local label of several labels", label);
+    d.notes.push_back("name one of: " + fmt::format("{}", fmt::join(found, ", ")));
+  }
+  return d;
+}
+
 }  // namespace
 
 StaticCode static_code(const Program& p, const Decoder& d) {
@@ -59,9 +96,58 @@ StaticCode static_code(const Program& p, const Decoder& d) {
 std::optional<Addr> last_backward_branch(const StaticCode& code) {
   std::optional<Addr> last;
   for (const Insn& in : code.insns)
-    if (in.is_branch && !in.is_indirect && in.op != Op::Call && in.branch_target <= in.addr)
-      last = in.addr;
+    if (is_backward_branch(in)) last = in.addr;
   return last;
+}
+
+std::variant<LoopChoice, Diag> choose_loop(const Program& p, const StaticCode& code,
+                                           const std::string& loop_label) {
+  if (!loop_label.empty()) {
+    auto target = loop_label_addr(p, loop_label);
+    if (auto* d = std::get_if<Diag>(&target)) return *d;
+    std::optional<Addr> last;
+    for (const Insn& in : code.insns)
+      if (is_backward_branch(in) && in.branch_target == std::get<Addr>(target)) last = in.addr;
+    if (!last)
+      return Diag{p.source_path(), p.line_at(std::get<Addr>(target)),
+                  fmt::format("--loop-label: no backward jmp, jcc or loop to '{}'", loop_label),
+                  {}, DiagKind::Usage};
+    return LoopChoice{last, fmt::format("the last backward branch to {}", loop_label)};
+  }
+  // The region markers: at most one region, closed.
+  int begin = 0, end = 0;
+  std::string name;
+  for (int line = 1; line <= p.line_count(); ++line) {
+    const std::string text = p.source_line(line);
+    if (auto n = marker(text, "P5SIM-BEGIN")) {
+      if (begin)
+        return Diag{p.source_path(), line,
+                    fmt::format("a second P5SIM-BEGIN: p5sim measures one region, and one is "
+                                "begun at line {}", begin), {}, DiagKind::Input};
+      begin = line;
+      name = *n;
+    } else if (marker(text, "P5SIM-END")) {
+      if (!begin || end)
+        return Diag{p.source_path(), line, "P5SIM-END without a P5SIM-BEGIN before it", {},
+                    DiagKind::Input};
+      end = line;
+    }
+  }
+  if (!begin) return LoopChoice{last_backward_branch(code), "the last backward branch"};
+  if (!end)
+    return Diag{p.source_path(), begin, "P5SIM-BEGIN without a P5SIM-END after it", {},
+                DiagKind::Input};
+  std::optional<Addr> last;
+  for (size_t i = 0; i < code.insns.size(); ++i)
+    if (code.lines[i] > begin && code.lines[i] < end && is_backward_branch(code.insns[i]))
+      last = code.insns[i].addr;
+  const std::string region = name.empty() ? fmt::format("the region of lines {}-{}", begin, end)
+                                          : fmt::format("region {} (lines {}-{})", name, begin, end);
+  if (!last)
+    return Diag{p.source_path(), begin,
+                fmt::format("{} holds no backward jmp, jcc or loop to count its iterations", region),
+                {}, DiagKind::Input};
+  return LoopChoice{last, "the last backward branch of " + region};
 }
 
 }  // namespace p5

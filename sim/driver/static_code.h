@@ -1,7 +1,10 @@
 #pragma once
 #include <optional>
+#include <string>
+#include <variant>
 #include <vector>
 
+#include "core/diag.h"
 #include "decode/decoder.h"
 #include "decode/program.h"
 
@@ -20,5 +23,18 @@ StaticCode static_code(const Program& p, const Decoder& d);
 // one (a loop rather than a block). Setup code comes before the loop it sets up, so the
 // last backward branch closes the innermost loop of a file like asm/'s.
 std::optional<Addr> last_backward_branch(const StaticCode& code);
+
+// The branch whose executions count the iterations of `p5sim analyze`, and the rule that
+// chose it (for the report).
+struct LoopChoice {
+  std::optional<Addr> branch;  // none: block mode
+  std::string rule;
+};
+// In order: the last backward branch to `loop_label` (--loop-label), the last backward
+// branch between the source's `; P5SIM-BEGIN name` and `; P5SIM-END` lines (as llvm-mca's
+// region markers), else last_backward_branch. A Diag when the label or the region does not
+// name a loop.
+std::variant<LoopChoice, Diag> choose_loop(const Program& p, const StaticCode& code,
+                                           const std::string& loop_label);
 
 }  // namespace p5

@@ -52,7 +52,11 @@ nlohmann::json machine_json(const MachineConfig& m) {
           {"write_buffers", m.write_buffers},
           {"bank_conflict_clocks", m.bank_conflict_clocks},
           {"misaligned_clocks", m.misaligned_clocks},
-          {"smc_clocks", m.smc_clocks}};
+          {"smc_clocks", m.smc_clocks},
+          {"free_pairing_rules", m.free_pairing_rules},
+          {"single_clock_ex", m.single_clock_ex},
+          {"free_data_fills", m.free_data_fills},
+          {"free_write_buffers", m.free_write_buffers}};
 }
 
 namespace {
@@ -76,7 +80,7 @@ nlohmann::json record_json(const Analysis& a, const IssueRecord& r) {
   const bool alone = r.pipe == Pipe::U && r.partner < 0;
   return {{"seq", r.seq},
           {"iteration", r.iteration},
-          {"index", a.index_of(r.insn->addr)},
+          {"index", a.index_of(*r.insn)},
           {"asm", r.insn->text},
           {"cycle", r.cycle},
           {"cycles", r.cycles},
@@ -101,37 +105,61 @@ nlohmann::json memory_json(const MemoryCounters& c) {
 nlohmann::json analysis_json(const Analysis& a, const std::vector<int>& lines,
                              const nlohmann::json& parameters, const MachineConfig& m,
                              bool with_timeline) {
+  const bool steady = a.has_steady_state();
+  // A steady figure, or null when no iteration followed the warm-up.
+  auto steady_figure = [&](double v) { return steady ? nlohmann::json(v) : nlohmann::json(); };
   nlohmann::json stalls = nlohmann::json::object();
   for (int r = 0; r < kStallReasonCount; ++r) {
     const auto reason = static_cast<StallReason>(r);
-    stalls[std::string(stall_info(reason).key)] = a.stalls_per_iteration(reason);
+    stalls[std::string(stall_info(reason).key)] = steady_figure(a.stalls_per_iteration(reason));
   }
   nlohmann::json summary = {
       {"iterations", a.iterations_done()},
-      {"warmup", std::min(a.options().warmup, a.iterations_done())},
+      {"warmup", a.warmup()},
+      {"steady_iterations", a.steady_iterations()},
       {"cycles", a.cycles()},
-      {"ticks_per_iteration", a.ticks_per_iteration()},
+      {"ticks_per_iteration", steady_figure(a.ticks_per_iteration())},
       {"ticks_per_iteration_cold", a.ticks_per_iteration_cold()},
       {"instructions", a.instructions()},
-      {"pair_rate", a.instructions() ? static_cast<double>(a.paired_instructions()) / a.instructions() : 0.0},
+      {"instructions_per_iteration", steady_figure(a.steady_instructions_per_iteration())},
+      {"pair_rate", steady_figure(a.steady_pair_rate())},
+      {"pair_rate_whole_run", a.instructions() ? static_cast<double>(a.paired_instructions()) / a.instructions() : 0.0},
       {"stalls", stalls}};
+  const IterationFacts& f = a.facts();
+  if (!f.rule.empty()) {
+    summary["iterations_requested"] = f.requested;
+    summary["warmup_requested"] = f.warmup_requested;
+    summary["loop"] = f.branch ? nlohmann::json{{"rule", f.rule},
+                                                {"address", *f.branch},
+                                                {"line", f.branch_line},
+                                                {"asm", f.branch_text},
+                                                {"executions", a.iterations_done()}}
+                               : nlohmann::json();
+    summary["block"] = f.branch ? nlohmann::json() : nlohmann::json(f.rule);
+    summary["stopped_early"] = a.iterations_done() < f.requested;
+    summary["ended"] = f.ended.empty() ? nlohmann::json() : nlohmann::json(f.ended);
+  }
   nlohmann::json insns = nlohmann::json::array();
-  for (size_t i = 0; i < a.statics().size(); ++i) {
-    const Insn& in = a.statics()[i];
+  for (size_t i = 0; i < a.rows().size(); ++i) {
+    const Analysis::Row& row = a.rows()[i];
+    const Insn& in = *row.insn;
     const auto& p = a.per_instruction(static_cast<int>(i));
     nlohmann::json refusals = nlohmann::json::object();
     for (size_t k = 0; k < p.refusals.size(); ++k)
       if (p.refusals[k]) refusals[std::string(pair_rule_key(static_cast<PairRule>(k)))] = p.refusals[k];
+    const bool has_line = row.static_index >= 0 && static_cast<size_t>(row.static_index) < lines.size();
     insns.push_back({{"index", i},
                      {"address", in.addr},
+                     {"version", row.version},
                      {"bytes", in.hex_bytes()},
                      {"asm", in.text},
-                     {"line", i < lines.size() ? lines[i] : 0},
+                     {"line", has_line ? nlohmann::json(lines[static_cast<size_t>(row.static_index)]) : nlohmann::json()},
                      {"pair_class", pair_class_name(in.pair)},
                      {"clocks", in.clocks},
                      {"executed", p.executed},
                      {"in_u", p.in_u},
                      {"in_v", p.in_v},
+                     {"alone", p.alone},
                      {"not_paired", refusals},
                      {"accesses", p.accesses},
                      {"l1_misses", p.l1_misses},

@@ -17,15 +17,16 @@ uint32_t front_stall_cycles(const IssueRecord& r) {
   return n;
 }
 
-// The most frequent reason an instruction ran alone in U.
+std::string percent(double share) { return fmt::format("{:.1f}%", 100.0 * share); }
+
+}  // namespace
+
 PairRule main_refusal(const Analysis::PerInstruction& p) {
   size_t best = 0;
   for (size_t i = 1; i < p.refusals.size(); ++i)
     if (p.refusals[i] > p.refusals[best]) best = i;
   return static_cast<PairRule>(best);
 }
-
-}  // namespace
 
 std::string stall_list(const IssueRecord& r) {
   std::string out;
@@ -41,37 +42,69 @@ std::string stall_list(const IssueRecord& r) {
 
 std::string summary_text(const Analysis& a) {
   std::string out;
+  const IterationFacts& f = a.facts();
   const uint32_t n = a.iterations_done();
-  out += fmt::format("Iterations:            {} (warm-up {}, steady {})\n", n,
-                     std::min(a.options().warmup, n), a.steady_iterations());
-  out += fmt::format("Instructions:          {} ({:.2f} per iteration)\n", a.instructions(),
-                     n ? static_cast<double>(a.instructions()) / n : 0.0);
-  out += fmt::format("Total cycles:          {}\n", a.cycles());
-  out += fmt::format("Ticks per iteration:   {:.2f} steady, {:.2f} cold\n", a.ticks_per_iteration(),
+  const bool steady = a.has_steady_state();
+  if (f.branch)
+    out += fmt::format("Loop:                  an iteration is one execution of {} at 0x{:08x} "
+                       "(line {}), {}\n", f.branch_text, *f.branch, f.branch_line, f.rule);
+  else if (!f.rule.empty())
+    out += fmt::format("Block:                 an iteration is {}\n", f.rule);
+  out += fmt::format("Iterations:            {} (warm-up {}, steady {})\n", n, a.warmup(),
+                     a.steady_iterations());
+  if (n < f.requested) {
+    out += fmt::format("Stopped early:         the code {} after {} of {} iterations",
+                       f.ended == "hlt" ? "halted" : f.ended.empty() ? "stopped" : f.ended, n, f.requested);
+    if (a.warmup() < f.warmup_requested) out += fmt::format("; warm-up {} instead of {}", a.warmup(), f.warmup_requested);
+    out += "\n";
+  }
+  const std::string na = "n/a (no steady iteration)";
+  out += fmt::format("Ticks per iteration:   {} steady, {:.2f} cold (whole run)\n",
+                     steady ? fmt::format("{:.2f}", a.ticks_per_iteration()) : na,
                      a.ticks_per_iteration_cold());
-  out += fmt::format("Pair rate:             {:.1f}% of instructions issued in a pair\n",
-                     a.instructions() ? 100.0 * a.paired_instructions() / a.instructions() : 0.0);
+  out += fmt::format("Instructions:          {} per steady iteration; {} in the whole run\n",
+                     steady ? fmt::format("{:.2f}", a.steady_instructions_per_iteration()) : na,
+                     a.instructions());
+  const double whole_rate = a.instructions() ? static_cast<double>(a.paired_instructions()) / a.instructions() : 0.0;
+  out += fmt::format("Pair rate:             {} steady, {} whole run (instructions issued in a pair)\n",
+                     steady ? percent(a.steady_pair_rate()) : na, percent(whole_rate));
+  out += fmt::format("Total cycles:          {} (whole run)\n", a.cycles());
   out += "Stall cycles per iteration (steady):\n";
   for (int r = 0; r < kStallReasonCount; ++r) {
     const auto reason = static_cast<StallReason>(r);
-    out += fmt::format("  {:<18} {:>6.2f}   {}\n", stall_info(reason).key,
-                       a.stalls_per_iteration(reason), stall_info(reason).legend);
+    out += fmt::format("  {:<18} {:>6}   {}\n", stall_info(reason).key,
+                       steady ? fmt::format("{:.2f}", a.stalls_per_iteration(reason)) : "n/a",
+                       stall_info(reason).legend);
   }
   return out;
 }
 
-std::string instruction_info_text(const Analysis& a) {
-  std::string out = fmt::format("{:>4}  {:<8}  {:<5} {:>6} {:>6} {:>6}  {:<18}  {}\n", "idx",
-                                "address", "class", "clocks", "U%", "V%", "alone because", "asm");
-  for (size_t i = 0; i < a.statics().size(); ++i) {
-    const Insn& in = a.statics()[i];
+std::string instruction_info_text(const Analysis& a, const std::vector<int>& lines) {
+  std::string out = fmt::format("{:>5} {:>5}  {:<8}  {:<5} {:>6} {:>9} {:>6} {:>6} {:>9}  {:<24}  {}\n",
+                                "idx", "line", "address", "class", "clocks", "executed", "U%", "V%",
+                                "alone", "alone because (times)", "asm");
+  bool versions = false;
+  for (size_t i = 0; i < a.rows().size(); ++i) {
+    const Analysis::Row& row = a.rows()[i];
+    const Insn& in = *row.insn;
     const auto& p = a.per_instruction(static_cast<int>(i));
     const double u = p.executed ? 100.0 * p.in_u / p.executed : 0;
     const double v = p.executed ? 100.0 * p.in_v / p.executed : 0;
-    const std::string why = p.alone ? std::string(pair_rule_key(main_refusal(p))) : "-";
-    out += fmt::format("{:>4}  {:08x}  {:<5} {:>6} {:>6.1f} {:>6.1f}  {:<18}  {}\n", i, in.addr,
-                       pair_class_name(in.pair), in.clocks, u, v, why, in.text);
+    std::string why = "-";
+    if (p.alone) {
+      const PairRule rule = main_refusal(p);
+      why = fmt::format("{} {}", pair_rule_key(rule), p.refusals[static_cast<size_t>(rule)]);
+    }
+    const int line = row.static_index >= 0 && static_cast<size_t>(row.static_index) < lines.size()
+                         ? lines[static_cast<size_t>(row.static_index)] : 0;
+    versions = versions || row.version > 0;
+    out += fmt::format("{:>5} {:>5}  {:08x}  {:<5} {:>6} {:>9} {:>6.1f} {:>6.1f} {:>9}  {:<24}  {}\n",
+                       fmt::format("{}{}", i, row.version ? "*" : ""), line ? std::to_string(line) : "-",
+                       in.addr, pair_class_name(in.pair), in.clocks, p.executed, u, v, p.alone, why, in.text);
   }
+  if (versions)
+    out += "    * code that ran at that address but is not the file's (written by the program, or "
+           "loaded with --mem)\n";
   return out;
 }
 
@@ -84,13 +117,13 @@ std::string memory_text(const Analysis& a, const MemoryCounters& c) {
   std::string out = fmt::format("{:>4}  {:>9} {:>9} {:>7}", "idx", "accesses", "L1 misses", "hit %");
   for (const auto& col : kColumns) out += fmt::format(" {:>{}}", stall_info(col.reason).key, col.width);
   out += "  asm\n";
-  for (size_t i = 0; i < a.statics().size(); ++i) {
+  for (size_t i = 0; i < a.rows().size(); ++i) {
     const auto& p = a.per_instruction(static_cast<int>(i));
     if (p.accesses == 0) continue;
     const double hits = 100.0 * static_cast<double>(p.accesses - p.l1_misses) / static_cast<double>(p.accesses);
     out += fmt::format("{:>4}  {:>9} {:>9} {:>7.1f}", i, p.accesses, p.l1_misses, hits);
     for (const auto& col : kColumns) out += fmt::format(" {:>{}}", p.caused[static_cast<size_t>(col.reason)], col.width);
-    out += fmt::format("  {}\n", a.statics()[i].text);
+    out += fmt::format("  {}\n", a.rows()[i].insn->text);
   }
   auto rate = [](uint64_t misses, uint64_t all) { return all ? 100.0 * static_cast<double>(misses) / static_cast<double>(all) : 0.0; };
   out += fmt::format("\nL1 data:    {} reads, {} missed ({:.1f}%); {} writes, {} missed ({:.1f}%, no write-allocate)\n",
@@ -101,7 +134,10 @@ std::string memory_text(const Analysis& a, const MemoryCounters& c) {
   out += fmt::format("code cache: {} line fills, {} lines written while cached (self-modifying code)\n",
                      c.code_fills, c.code_writes);
   out += fmt::format("stall clocks per iteration (steady):");
-  const auto add = [&](StallReason r) { out += fmt::format(" {} {:.2f}", stall_info(r).key, a.stalls_per_iteration(r)); };
+  const auto add = [&](StallReason r) {
+    out += a.has_steady_state() ? fmt::format(" {} {:.2f}", stall_info(r).key, a.stalls_per_iteration(r))
+                                : fmt::format(" {} n/a", stall_info(r).key);
+  };
   for (StallReason r : kDataAccessStalls) add(r);
   for (StallReason r : kFetchStalls) add(r);
   return out + "\n";
@@ -109,17 +145,22 @@ std::string memory_text(const Analysis& a, const MemoryCounters& c) {
 
 // One row per clock: the issue clock of each slot shows its U and V instructions and why
 // nothing went to V; the clocks lost before it (flush, AGI, prefix decode) and the extra
-// EX clocks after it get rows of their own that name the reason.
+// EX clocks after it get a row per reason that names it, its clocks folded into a range.
 std::string pairs_text(const Analysis& a) {
   const auto& recs = a.last_iteration();
   if (recs.empty()) return "no complete iteration\n";
   const Cycle base = recs.front().cycle - front_stall_cycles(recs.front());
   std::string out = fmt::format("iteration {} (cycles from its first clock)\n",
                                 recs.front().iteration);
-  auto row = [&](Cycle c, const std::string& u, const std::string& v, const std::string& why) {
-    out += fmt::format("{:>5}  {:<30} {:<30} {}\n", c - base, u, v, why);
+  // The columns are as wide as the widest instruction of the sample.
+  size_t width = 12;
+  for (const IssueRecord& r : recs) width = std::max(width, r.insn->text.size());
+  auto row = [&](Cycle c, uint32_t clocks, const std::string& u, const std::string& v, const std::string& why) {
+    const std::string at = clocks > 1 ? fmt::format("{}-{}", c - base, c - base + clocks - 1)
+                                      : std::to_string(c - base);
+    out += fmt::format("{:>9}  {:<{}} {:<{}} {}\n", at, u, width, v, width, why);
   };
-  out += fmt::format("{:>5}  {:<30} {:<30} {}\n", "cycle", "U pipe", "V pipe",
+  out += fmt::format("{:>9}  {:<{}} {:<{}} {}\n", "cycle", "U pipe", width, "V pipe", width,
                      "why nothing paired / what the clock waits for");
   for (size_t i = 0; i < recs.size(); ++i) {
     const IssueRecord& u = recs[i];
@@ -133,47 +174,72 @@ std::string pairs_text(const Analysis& a) {
       std::string why(stall_info(st.reason).key);
       if (st.gpr != kNoGpr) why += fmt::format(": {} written in the previous clock", gpr_name(st.gpr));
       else if (st.culprit) why += fmt::format(": {}", st.culprit->text);
-      for (uint16_t n = 0; n < st.cycles; ++n) row(c++, "-", "-", why);
+      row(c, st.cycles, "-", "-", why);
+      c += st.cycles;
     }
-    row(c++, u.insn->text, v ? v->insn->text : "-", v ? "" : describe(u.verdict, *u.insn, u.next));
+    row(c++, 1, u.insn->text, v ? v->insn->text : "-", v ? "" : describe(u.verdict, *u.insn, u.next));
     for (int k = 0; k < u.stall_count; ++k) {
       const StallEntry& st = u.stalls[static_cast<size_t>(k)];
       if (before_ex(st.reason)) continue;
       const std::string why = fmt::format("{}: the slot takes {} clocks", stall_info(st.reason).key, u.cycles);
-      for (uint16_t n = 0; n < st.cycles; ++n) row(c++, "...", v ? "..." : "-", why);
+      row(c, st.cycles, "...", v ? "..." : "-", why);
+      c += st.cycles;
     }
   }
+  if (a.sample_dropped())
+    out += fmt::format("(the iteration's first {} instructions; {} more not kept)\n", recs.size(),
+                       a.sample_dropped());
   return out;
 }
 
 std::string timeline_text(const Analysis& a) {
   const auto& recs = a.timeline();
-  std::string out = "Legend: U/V = starts EX in that pipe, = further EX clocks, ~ waits for its "
-                    "pair partner,\n";
+  std::string out = "Legend: U/V = starts EX in that pipe, = further EX clocks of the instruction,\n"
+                    "        ~ waits for its pair partner, and the clocks lost to each reason:\n";
   for (int r = 0; r < kStallReasonCount; ++r) {
     const auto reason = static_cast<StallReason>(r);
-    if (!before_ex(reason)) continue;
+    if (reason == StallReason::MultiCycle || reason == StallReason::ImperfectPair) continue;
     out += fmt::format("        {} = {}\n", stall_info(reason).glyph, stall_info(reason).legend);
   }
   if (recs.empty()) return out;
   Cycle last = 0;
   for (const auto& r : recs) last = std::max<Cycle>(last, r.cycle + r.cycles);
-  out += "\n[seq,idx]  cycle 0.." + std::to_string(last) + "\n";
+  const Cycle width = std::min<Cycle>(last, a.options().timeline_cycles);
+  out += fmt::format("\niter  idx  cycle 0..{}{}\n", width,
+                     width < last || a.timeline_cut()
+                         ? fmt::format(" (cut at --timeline-max-cycles {})", a.options().timeline_cycles)
+                         : "");
+  const IssueRecord* slot_u = nullptr;  // a slot's stalls are all on its U member
   for (const auto& r : recs) {
-    std::string row(static_cast<size_t>(last), ' ');
+    if (r.pipe == Pipe::U) slot_u = &r;
+    const IssueRecord& stalls = r.pipe == Pipe::V && slot_u ? *slot_u : r;
+    std::string row(static_cast<size_t>(width), ' ');
+    auto put = [&](Cycle at, char glyph) {
+      if (at < width) row[static_cast<size_t>(at)] = glyph;
+    };
     // Front stalls sit in the clocks right before EX, flush first.
     Cycle pos = r.cycle;
-    for (int i = r.stall_count - 1; i >= 0; --i) {
-      const StallEntry& s = r.stalls[static_cast<size_t>(i)];
-      if (!before_ex(s.reason)) continue;
-      for (uint16_t k = 0; k < s.cycles && pos > 0; ++k) row[static_cast<size_t>(--pos)] = stall_info(s.reason).glyph;
+    for (int i = stalls.stall_count - 1; i >= 0; --i) {
+      const StallEntry& s = stalls.stalls[static_cast<size_t>(i)];
+      if (!before_ex(s.reason) || r.pipe == Pipe::V) continue;
+      for (uint16_t k = 0; k < s.cycles && pos > 0; ++k) put(--pos, stall_info(s.reason).glyph);
     }
-    const uint16_t own = static_cast<uint16_t>(
-        std::max<int>(1, r.insn->clocks + r.insn->clocks_per_repeat * r.repeats));
-    for (uint16_t k = 0; k < r.cycles; ++k)
-      row[static_cast<size_t>(r.cycle + k)] = k == 0 ? (r.pipe == Pipe::U ? 'U' : 'V') : k < own ? '=' : '~';
-    const std::string tag = fmt::format("[{},{}]", r.seq, a.index_of(r.insn->addr));
-    out += fmt::format("{:<10} {}  {}\n", tag, row, r.insn->text);
+    // EX: the instruction's own clocks, its wait for the partner, then the memory system's.
+    uint32_t memory = 0;
+    for (int i = 0; i < stalls.stall_count; ++i)
+      if (is_memory_stall(stalls.stalls[static_cast<size_t>(i)].reason) && !before_ex(stalls.stalls[static_cast<size_t>(i)].reason))
+        memory += stalls.stalls[static_cast<size_t>(i)].cycles;
+    const uint32_t length = r.cycles > memory ? r.cycles - memory : 1;
+    const uint32_t own = static_cast<uint32_t>(std::max<int>(1, r.insn->clocks + r.insn->clocks_per_repeat * r.repeats));
+    for (uint32_t k = 0; k < length; ++k)
+      put(r.cycle + k, k == 0 ? (r.pipe == Pipe::U ? 'U' : 'V') : k < own ? '=' : '~');
+    Cycle at = r.cycle + length;
+    for (int i = 0; i < stalls.stall_count; ++i) {
+      const StallEntry& s = stalls.stalls[static_cast<size_t>(i)];
+      if (!is_memory_stall(s.reason) || before_ex(s.reason)) continue;
+      for (uint16_t k = 0; k < s.cycles; ++k) put(at++, stall_info(s.reason).glyph);
+    }
+    out += fmt::format("{:>4} {:>4}  {}  {}\n", r.iteration, a.index_of(*r.insn), row, r.insn->text);
   }
   return out;
 }

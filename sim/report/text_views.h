@@ -1,5 +1,6 @@
 #pragma once
 #include <string>
+#include <vector>
 
 #include "report/analysis.h"
 #include "timing/memory_counters.h"
@@ -7,9 +8,13 @@
 namespace p5 {
 
 // The text views of `p5sim analyze` (fmt); each derives everything from the Analysis.
+// Which loop was measured, then the figures, each labelled steady or whole run.
 std::string summary_text(const Analysis& a);
-std::string instruction_info_text(const Analysis& a);
-// One row per issue slot of the last complete iteration: U | V | why nothing paired.
+// One row per instruction (and per other version of the code that ran at an address):
+// lines[i] is the source line of static instruction i.
+std::string instruction_info_text(const Analysis& a, const std::vector<int>& lines);
+// One row per issue slot of the last complete iteration: U | V | why nothing paired; the
+// clocks of one stall fold into one row.
 std::string pairs_text(const Analysis& a);
 // llvm-mca style grid of the first iterations, legend first.
 std::string timeline_text(const Analysis& a);
@@ -18,5 +23,7 @@ std::string timeline_text(const Analysis& a);
 std::string memory_text(const Analysis& a, const MemoryCounters& c);
 // "agi 1 (ebx), prefix 1" for a record's stalls.
 std::string stall_list(const IssueRecord& r);
+// The most frequent reason an instruction ran alone in U.
+PairRule main_refusal(const Analysis::PerInstruction& p);
 
 }  // namespace p5

@@ -46,6 +46,10 @@ Cycle MemoryHierarchy::fill_from_below(Addr a, Cycle t) {
 }
 
 Cycle MemoryHierarchy::fill_data_line(Addr a, Cycle t) {
+  if (m_.free_data_fills) [[unlikely]] {
+    if (auto evicted = l1d_.fill(a); evicted && evicted->dirty) ++counters_.writebacks;
+    return t;
+  }
   // No read miss goes to the bus ahead of the buffered writes (9.4).
   const Cycle arrived = fill_from_below(a, std::max(t, buffers_empty_at()));
   if (auto evicted = l1d_.fill(a); evicted && evicted->dirty) {
@@ -87,12 +91,11 @@ MemoryHierarchy::DataCost MemoryHierarchy::data_access_slow(const MemAccess& a, 
       }
     } else if (hit) {
       // No write to an E/M line while a write buffer is occupied (9.4).
-      const Cycle empty = buffers_empty_at();
+      const Cycle empty = m_.free_write_buffers ? t : buffers_empty_at();
       c.write_buffer = static_cast<uint16_t>(c.write_buffer + clocks_after(t, empty));
       t = std::max(t, empty);
-    } else {
+    } else if (++counters_.write_misses; !m_.free_write_buffers) {
       // No write-allocate: the write waits for a free buffer, then the buffer drains.
-      ++counters_.write_misses;
       Cycle* buffer = first_free_buffer();
       c.write_buffer = static_cast<uint16_t>(c.write_buffer + clocks_after(t, *buffer));
       t = std::max(t, *buffer);

@@ -166,8 +166,8 @@ void Pipeline::compute_slot(const Held& u, const Held* v, PairVerdict verdict, c
   r.add_stall(StallReason::Prefix, static_cast<uint16_t>(front - agi));
   start += front;
 
-  const uint16_t u_clocks = clocks_of(ui, u.repeats);
-  const uint16_t v_clocks = vi ? clocks_of(*vi, 1) : 0;
+  const uint16_t u_clocks = m_.single_clock_ex ? 1 : clocks_of(ui, u.repeats);
+  const uint16_t v_clocks = vi ? (m_.single_clock_ex ? 1 : clocks_of(*vi, 1)) : 0;
   const uint16_t slowest = std::max(u_clocks, v_clocks);
   uint16_t length = slowest;
   if (vi)

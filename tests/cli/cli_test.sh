@@ -42,7 +42,7 @@ expect analyze_names_the_agi 0 'agi: esi written in the previous clock' '' -- an
 expect analyze_json_schema 0 '"schema": 1' '' -- analyze "$dir/agi.asm" --json --perfect-dcache
 expect analyze_json_summary 0 '"ticks_per_iteration": 4\.0' '' -- analyze "$dir/agi.asm" --json --perfect-dcache
 expect analyze_json_stalls 0 '"agi": 1\.0' '' -- analyze "$dir/agi.asm" --json
-expect analyze_json_timeline 0 '"why_not_paired": "' '' -- analyze "$dir/agi.asm" --json
+expect analyze_json_timeline 0 '"why_not_paired": "' '' -- analyze "$dir/agi.asm" --json --timeline
 expect analyze_bottlenecks 0 'agi +1\.00' '' -- analyze "$dir/agi.asm" --bottlenecks
 expect analyze_iterations_counted 0 'Iterations: +40 \(warm-up 10, steady 30\)' '' -- \
   analyze "$dir/agi.asm" --iterations 40
@@ -148,7 +148,7 @@ check tiled_alt_draws_odd_rows_right_to_left first_write_at "$asm/tmap_tiled_alt
 cat >"$scratch/checked.asm" <<'ASM'
 ; RUN: analyze --iterations 20 --perfect-dcache
 ; CHECK: summary.ticks_per_iteration == 5 +- 0
-; CHECK: summary.stalls.agi >= 1
+; CHECK: summary.stalls.agi >= 2
 start:  mov ecx, 10
 .l:     mov ebx, esi
         mov eax, [ebx]
@@ -157,16 +157,16 @@ start:  mov ecx, 10
         ret
 ASM
 expect check_reports_file_line_expected_and_got 1 \
-  'checked.asm:2: error: summary.ticks_per_iteration: expected 5 \+- 0, got 4\.17' '' -- check "$scratch/checked.asm"
+  'checked.asm:2: error: summary.ticks_per_iteration: expected 5 \+- 0, got 4$' '' -- check "$scratch/checked.asm"
 expect check_notes_the_main_stalls_and_their_expectation 1 \
-  'checked.asm:2: note: main stalls per iteration: agi 0\.83 \(expected >= 1, line 3\)' '' -- check "$scratch/checked.asm"
+  'checked.asm:2: note: main stalls per iteration: agi 1\.00 \(expected >= 2, line 3\)' '' -- check "$scratch/checked.asm"
 expect check_counts_passed_and_failed 1 '^0 passed, 2 failed$' '' -- check "$scratch/checked.asm"
 cp "$scratch/checked.asm" "$scratch/updated.asm"
-expect check_update_rewrites_failing_values 0 'updated.asm:3: updated: 1 -> 0\.83' '' -- check --update "$scratch/updated.asm"
+expect check_update_rewrites_failing_values 0 'updated.asm:3: updated: 2 -> 1' '' -- check --update "$scratch/updated.asm"
 expect check_after_update_passes 0 '^2 passed, 0 failed$' '' -- check "$scratch/updated.asm"
 diff <(sed -n 4,9p "$scratch/checked.asm") <(sed -n 4,9p "$scratch/updated.asm") >/dev/null &&
-  grep -qx '; CHECK: summary.ticks_per_iteration == 4.166666666666667 +- 0' "$scratch/updated.asm" &&
-  grep -qx '; CHECK: summary.stalls.agi >= 0.83' "$scratch/updated.asm" &&
+  grep -qx '; CHECK: summary.ticks_per_iteration == 4 +- 0' "$scratch/updated.asm" &&
+  grep -qx '; CHECK: summary.stalls.agi >= 1' "$scratch/updated.asm" &&
   { passed=$((passed + 1)); } || { echo "FAIL check_update_keeps_the_rest_of_the_file"; failed=$((failed + 1)); }
 printf '; RUN: analyze\n; CHECK: summary.cycles < 4\nstart: ret\n' >"$scratch/broken_check.asm"
 expect check_broken_line_is_an_input_error 2 "broken_check.asm:2: error: unknown operator '<'" '' -- check "$scratch/broken_check.asm"

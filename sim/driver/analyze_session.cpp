@@ -39,7 +39,7 @@ std::variant<std::unique_ptr<AnalyzeSession>, Diag> AnalyzeSession::create(const
   a->pipeline_->set_listener(a->analysis_.get());
   a->session_->executor().set_clock(&a->pipeline_->now());
   IterationFacts facts;
-  facts.rule = a->is_loop() ? a->loop_.rule : "one pass from the entry to its return";
+  facts.rule = a->is_loop() ? a->loop_.rule : "one pass from the entry to its return (or hlt)";
   if (a->loop_.branch) {
     const Program& p = a->session_->program();
     facts.branch = a->loop_.branch;
@@ -61,9 +61,9 @@ bool AnalyzeSession::in_mem_file(Addr a) const {
 Diag AnalyzeSession::left_code(Addr eip, const Insn* from) const {
   const Program& p = session_->program();
   Diag d{p.source_path(), from ? p.line_at(from->addr) : 0, "", {}, DiagKind::FetchFault, eip};
-  if (from && eip == from->addr + from->length && eip == p.end())
-    d.message = fmt::format("fetch fault: the code ran off its end at 0x{:08x} (no ret or hlt "
-                            "ends it)", eip);
+  if (from && eip == from->addr + from->length)
+    d.message = fmt::format("fetch fault: the code ran off its end into 0x{:08x}, which holds "
+                            "none of the file's code (no ret or hlt ends it)", eip);
   else
     d.message = fmt::format("fetch fault: jump to 0x{:08x}, which holds none of the file's code",
                             eip);

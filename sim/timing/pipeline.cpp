@@ -170,7 +170,7 @@ void Pipeline::compute_slot(const Held& u, const Held* v, PairVerdict verdict, c
   const uint16_t v_clocks = vi ? (m_.single_clock_ex ? 1 : clocks_of(*vi, 1)) : 0;
   const uint16_t slowest = std::max(u_clocks, v_clocks);
   uint16_t length = slowest;
-  if (vi)
+  if (vi && !m_.single_clock_ex)
     length = std::max<uint16_t>(
         slowest, kPairClocks[static_cast<int>(ui.cycle_class)][static_cast<int>(vi->cycle_class)]);
   r.add_stall(StallReason::MultiCycle, static_cast<uint16_t>(slowest - 1));

@@ -122,8 +122,8 @@ nlohmann::json analysis_json(const Analysis& a, const std::vector<int>& lines,
       {"ticks_per_iteration_cold", a.ticks_per_iteration_cold()},
       {"instructions", a.instructions()},
       {"instructions_per_iteration", steady_figure(a.steady_instructions_per_iteration())},
-      {"pair_rate", steady_figure(a.steady_pair_rate())},
-      {"pair_rate_whole_run", a.instructions() ? static_cast<double>(a.paired_instructions()) / a.instructions() : 0.0},
+      {"pair_rate", a.instructions() ? static_cast<double>(a.paired_instructions()) / a.instructions() : 0.0},
+      {"pair_rate_steady", steady_figure(a.steady_pair_rate())},
       {"stalls", stalls}};
   const IterationFacts& f = a.facts();
   if (!f.rule.empty()) {

@@ -30,15 +30,22 @@ std::unique_ptr<AnalyzeSession> run(AnalyzeOptions o) {
   return std::move(*session);
 }
 
+// 20000 turns of a LOOP before the measured loop: a first iteration of 20005 instructions.
 const char* kLongFirstIteration = R"(start:  mov ecx, 20000
-.init:  dec ecx
-        jnz .init
-        mov ecx, 100
+.init:  loop .init
+        mov edx, 100
 .main:  add eax, 1
-        dec ecx
+        sub edx, 1
         jnz .main
         ret
 )";
+
+// One of the CLI tests' inputs, run with the default options.
+std::unique_ptr<AnalyzeSession> run_input(const std::string& name) {
+  AnalyzeOptions o;
+  o.run.file = std::string(P5SIM_SOURCE_DIR) + "/tests/cli/inputs/" + name;
+  return run(o);
+}
 
 TEST(Analysis, PairsSampleKeepsAtMostItsRecordBudget) {
   AnalyzeOptions o;
@@ -48,7 +55,7 @@ TEST(Analysis, PairsSampleKeepsAtMostItsRecordBudget) {
   ASSERT_TRUE(s);
   const Analysis& a = s->analysis();
   EXPECT_EQ(a.last_iteration().size(), Analysis::kDefaultSampleRecords);
-  EXPECT_EQ(a.last_iteration().size() + a.sample_dropped(), 40003u + 2);
+  EXPECT_EQ(a.last_iteration().size() + a.sample_dropped(), 20005u);
 }
 
 TEST(Analysis, TimelineStopsAtItsClockLimit) {
@@ -66,20 +73,7 @@ TEST(Analysis, TimelineStopsAtItsClockLimit) {
 }
 
 TEST(Analysis, ExitTailIsNotAnIteration) {
-  AnalyzeOptions o;
-  o.run.file = write_source("nested", R"(start:  mov edi, 0x600000
-        mov edx, 10
-.row:   mov ecx, 100
-.px:    mov [edi], al
-        inc edi
-        dec ecx
-        jnz .px
-        add edi, 220
-        dec edx
-        jnz .row
-        ret
-)");
-  auto s = run(o);
+  auto s = run_input("nested.asm");
   ASSERT_TRUE(s);
   const Analysis& a = s->analysis();
   EXPECT_EQ(a.iterations_done(), 10u);
@@ -89,15 +83,7 @@ TEST(Analysis, ExitTailIsNotAnIteration) {
 }
 
 TEST(Analysis, SelfModifiedCodeGetsARowOfItsOwn) {
-  AnalyzeOptions o;
-  o.run.file = write_source("smc", R"(start:  mov ecx, 3
-again:  mov byte [patch+2], 5
-patch:  add eax, 1
-        dec ecx
-        jnz again
-        ret
-)");
-  auto s = run(o);
+  auto s = run_input("smc.asm");
   ASSERT_TRUE(s);
   const Analysis& a = s->analysis();
   bool found = false;

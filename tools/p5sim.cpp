@@ -225,6 +225,9 @@ int analyze_command(p5::AnalyzeOptions options, const std::vector<std::string>& 
       }
     }
   }
+  if (base.session->mem_over_code())
+    fmt::print(stderr, "note: --mem loads over the file's code: the instruction views list the "
+                       "code that ran\n");
   const p5::IterationFacts& facts = a.facts();
   if (a.iterations_done() < options.iterations) {
     fmt::print(stderr, "note: the code stopped ({}) after {} of {} iterations\n",

@@ -58,6 +58,12 @@ bool AnalyzeSession::in_mem_file(Addr a) const {
                      [a](const auto& r) { return a >= r.first && a < r.second; });
 }
 
+bool AnalyzeSession::mem_over_code() const {
+  const Program& p = session_->program();
+  return std::any_of(mem_ranges_.begin(), mem_ranges_.end(),
+                     [&](const auto& r) { return r.first < p.end() && r.second > p.origin(); });
+}
+
 Diag AnalyzeSession::left_code(Addr eip, const Insn* from) const {
   const Program& p = session_->program();
   Diag d{p.source_path(), from ? p.line_at(from->addr) : 0, "", {}, DiagKind::FetchFault, eip};

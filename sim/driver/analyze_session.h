@@ -44,6 +44,8 @@ class AnalyzeSession {
   const RunSession& session() const { return *session_; }
   RunSession& session() { return *session_; }
   const AnalyzeOptions& options() const { return options_; }
+  // A --mem file loaded over the file's code: what runs is not what the source says.
+  bool mem_over_code() const;
   // The warm-up asked for (or the default); the analysis holds the one applied.
   uint32_t warmup() const;
 

@@ -77,7 +77,7 @@ expect SelfModifiedCodeShowsWhatRan 0 '3\* +4  0040000c  UV +1 +3 .*add eax, 5' 
 expect FilesCodeThatNeverRanShowsZero 0 ' 2 +4  0040000c  UV +1 +0 .*add eax, 1' '' -- \
   analyze "$in/smc.asm" --perfect-dcache
 printf '\x90\x90\x90\x90\x90\x90\x90\x90\x90\x90\x90' >"$scratch/nops11.bin"
-expect MemOverTheCodeShowsWhatRan 0 '0040000a  UV +1 +1 .*nop' '' -- \
+expect MemOverTheCodeShowsWhatRan 0 '0040000a  UV +1 +1 .*nop' "note: --mem loads over the file's code" -- \
   analyze "$in/readhi.asm" --mem 0x400000="$scratch/nops11.bin" --iterations 1
 expect MemOverTheCodeJsonHasVersions 0 '"version": 1' '' -- \
   analyze "$in/readhi.asm" --mem 0x400000="$scratch/nops11.bin" --iterations 1 --json

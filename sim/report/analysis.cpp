@@ -138,12 +138,13 @@ void Analysis::count(const SlotRecord& s, uint64_t times, Counts& c) {
       p->refusals[static_cast<size_t>(s.verdict.rule)] += times;
     }
   }
-  const uint64_t n = (s.v ? 2 : 1) * times;
+  // As the executor counts: each iteration of a REP string instruction is a step.
+  const uint64_t n = (s.repeats + (s.v ? 1 : 0)) * times;
   c.instructions += n;
   instructions_ += n;
   if (s.v) {
-    c.paired += n;
-    paired_ += n;
+    c.paired += 2 * times;
+    paired_ += 2 * times;
   }
 }
 
@@ -211,16 +212,15 @@ void Analysis::end_of_run(uint32_t complete, uint32_t warmup) {
   warmup_ = std::min(warmup, options_.warmup);
   if (warmup_ < options_.warmup) warmup_ = std::min(warmup_, kEarlyIterations);
   warmup_ = std::min(warmup_, done_);
-  if (latest_ < done_) {
-    counts_of(latest_ + 1);  // folds the latest iteration into its own counts
-  }
+  if (latest_ < done_) counts_of(latest_ + 1);  // folds the latest iteration into its counts
   steady_ = later_;
   for (uint32_t k = warmup_; k < kEarlyIterations && k < done_; ++k) steady_.add(early_[k]);
   if (warmup_ < options_.warmup) steady_.add(warm_rest_);
-  if (last_iteration_.empty() || (!current_iteration_.empty() && last_iteration_.front().iteration >= done_)) {
+  if (last_iteration_.empty()) {
     last_iteration_.swap(current_iteration_);
     last_dropped_ = current_dropped_;
   }
+  // The exit tail is no iteration to show.
   if (!last_iteration_.empty() && last_iteration_.front().iteration >= done_) {
     last_iteration_.clear();
     last_dropped_ = 0;

@@ -70,6 +70,12 @@ expect RunningOffTheEndIsAFetchFault 3 '' 'ran off its end' -- analyze "$scratch
 printf 'start: mov eax, 1\n hlt\n' >"$scratch/hlt.asm"
 expect HltCountsAsAnInstructionInRun 0 '^instructions: 2$' '' -- run "$scratch/hlt.asm"
 expect HltCountsAsAnInstructionInAnalyze 0 '"instructions": 2,' '' -- analyze "$scratch/hlt.asm" --json
+# Each REP iteration is a step of the executor, and an instruction of analyze's count.
+printf 'start: cld\n mov edi, 0x600000\n mov ecx, 5\n rep stosd\n ret\n' >"$scratch/rep.asm"
+check RepIterationsCountAsTheExecutorCountsThem bash -c \
+  "run=\$('$p5sim' run '$scratch/rep.asm' | sed -n 's/^instructions: //p')
+   analyzed=\$('$p5sim' analyze '$scratch/rep.asm' --iterations 1 --json | python3 -c 'import json,sys; print(json.load(sys.stdin)[\"summary\"][\"instructions\"])')
+   [ -n \"\$run\" ] && [ \"\$run\" = \"\$analyzed\" ]"
 
 # --- What ran, not the file's text (W10) ---
 expect SelfModifiedCodeShowsWhatRan 0 '3\* +4  0040000c  UV +1 +3 .*add eax, 5' '' -- \

@@ -149,12 +149,19 @@ void Analysis::count(const SlotRecord& s, uint64_t times, Counts& c) {
 }
 
 void Analysis::start_iteration(uint32_t iteration) {
-  if (end_iteration_ != UINT32_MAX) iteration_end_[end_iteration_] = total_end_;
-  // push_back, not resize: one iteration at a time is the usual step, and resize's fill
-  // path costs more than the push.
-  while (iteration >= iteration_end_.size())
-    iteration_end_.push_back(iteration_end_.empty() ? 0 : iteration_end_.back());
+  // Every iteration from the current one to this one ends where the last slot seen ends.
+  const uint32_t from = end_iteration_ == UINT32_MAX ? 0 : end_iteration_;
+  for (uint32_t i = from; i < iteration && i < kEarlyIterations; ++i) early_end_[i] = total_end_;
+  if (from < options_.warmup && options_.warmup <= iteration) warmup_end_ = total_end_;
+  if (from < iteration) prev_end_ = total_end_;
   end_iteration_ = iteration;
+}
+
+Cycle Analysis::end_of(uint32_t iteration) const {
+  if (iteration == end_iteration_) return total_end_;
+  if (iteration + 1 == end_iteration_) return prev_end_;
+  if (iteration < kEarlyIterations) return early_end_[iteration];
+  return warmup_end_;  // the only other end a figure asks for
 }
 
 void Analysis::keep(const SlotRecord& s) {
@@ -199,19 +206,19 @@ void Analysis::keep(IssueRecord r) {
 }
 
 void Analysis::end_of_run() {
-  if (end_iteration_ != UINT32_MAX) iteration_end_[end_iteration_] = total_end_;
-  end_of_run(static_cast<uint32_t>(iteration_end_.size()), options_.warmup);
+  end_of_run(end_iteration_ == UINT32_MAX ? 0 : end_iteration_ + 1, options_.warmup);
 }
 
 // The final iteration ends the run, so its last instruction never meets a successor: an
 // earlier one is the better picture of the steady state, when there is one.
 void Analysis::end_of_run(uint32_t complete, uint32_t warmup) {
-  if (end_iteration_ != UINT32_MAX) iteration_end_[end_iteration_] = total_end_;
-  done_ = std::min<uint32_t>(complete, static_cast<uint32_t>(iteration_end_.size()));
+  done_ = std::min<uint32_t>(complete, end_iteration_ == UINT32_MAX ? 0 : end_iteration_ + 1);
   // A shortened warm-up is one of the first iterations, which are counted apart.
   warmup_ = std::min(warmup, options_.warmup);
   if (warmup_ < options_.warmup) warmup_ = std::min(warmup_, kEarlyIterations);
   warmup_ = std::min(warmup_, done_);
+  steady_start_ = warmup_ > 0 ? end_of(warmup_ - 1) : 0;
+  done_end_ = done_ > 0 ? end_of(done_ - 1) : 0;
   if (latest_ < done_) counts_of(latest_ + 1);  // folds the latest iteration into its counts
   steady_ = later_;
   for (uint32_t k = warmup_; k < kEarlyIterations && k < done_; ++k) steady_.add(early_[k]);
@@ -252,12 +259,11 @@ void Analysis::sort_rows() {
 double Analysis::ticks_per_iteration() const {
   if (done_ == 0) return 0;
   if (!has_steady_state()) return ticks_per_iteration_cold();
-  const Cycle start = warmup_ > 0 ? iteration_end_[warmup_ - 1] : 0;
-  return static_cast<double>(iteration_end_[done_ - 1] - start) / steady_iterations();
+  return static_cast<double>(done_end_ - steady_start_) / steady_iterations();
 }
 
 double Analysis::ticks_per_iteration_cold() const {
-  return done_ ? static_cast<double>(iteration_end_[done_ - 1]) / done_ : 0;
+  return done_ ? static_cast<double>(done_end_) / done_ : 0;
 }
 
 double Analysis::stalls_per_iteration(StallReason r) const {

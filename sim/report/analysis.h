@@ -130,8 +130,9 @@ class Analysis : public SlotListener {
   Counts& bulk_counts(uint32_t iteration) { return iteration == latest_ ? latest_counts_ : later_; }
   PerInstruction* per_instruction_of(const Insn* in);  // null: none, or not in the file
   int row_for(const Insn& in);  // finds or adds the row of the code that ran as in
-  // Makes room for iteration's end clock, a new iteration starting at the last end seen.
+  // Stores the ends of the iterations before `iteration`, which starts at the last end seen.
   void start_iteration(uint32_t iteration);
+  Cycle end_of(uint32_t iteration) const;  // of the ones kept (see early_end_)
   // Records that an iteration has run up to clock end. Slots come in issue order, so an
   // iteration's end is the end of its last slot: stored when the next iteration starts
   // (or the run ends), kept in total_end_ until then.
@@ -160,9 +161,13 @@ class Analysis : public SlotListener {
   std::deque<Insn> versions_;  // the rows' copies of code that is not the file's
   std::unordered_map<Addr, std::vector<int>> rows_at_;  // every row of an address with versions
   std::vector<PerInstruction> per_insn_;
-  std::vector<Cycle> iteration_end_;  // end clock of each iteration seen
+  // End clocks of the iterations a figure may need: the first ones, the warm-up's last,
+  // the one before the current, and the current (total_end_).
+  std::array<Cycle, kEarlyIterations> early_end_{};
+  Cycle warmup_end_ = 0, prev_end_ = 0;
   uint32_t end_iteration_ = UINT32_MAX;  // the iteration of the last slot, none yet
   Cycle total_end_ = 0;
+  Cycle steady_start_ = 0, done_end_ = 0;  // the steady state's first clock, the last iteration's end
   uint32_t done_ = 0, warmup_ = 0;
   uint64_t instructions_ = 0;
   uint64_t paired_ = 0;

@@ -46,6 +46,8 @@ expect NoSteadyStateTicksOnlyIsNa 0 '^n/a$' '' -- analyze "$scratch/never.asm" -
 # --- Bounded memory (C4, C8) ---
 check LongInitLoopRunsInBoundedMemory bash -c \
   "ulimit -v 1000000; '$p5sim' analyze '$in/spin_before_loop.asm' --ticks-only | grep -qx 2.00"
+check ManyIterationsRunInBoundedMemory bash -c \
+  "ulimit -v 200000; '$p5sim' analyze '$in/long.asm' --iterations 30000000 --ticks-only | grep -qx 2.00"
 expect SpinStopsAtTheStepLimit 3 '' 'step limit of 10000000 reached' -- \
   analyze "$in/spin_self.asm" --max-steps 10000000
 check SpinStopsInBoundedMemory bash -c \

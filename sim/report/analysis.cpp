@@ -46,6 +46,11 @@ int Analysis::row_for(const Insn& in) {
   if (at.empty() && idx >= 0) at.push_back(idx);
   for (int k : at)
     if (same_code(*rows_[static_cast<size_t>(k)].insn, in)) return idx = k;
+  if (versions_.size() >= kMaxVersions) {
+    // Code rewritten without end: the later versions count with the last one kept.
+    versions_capped_ = true;
+    return at.empty() ? -1 : at.back();
+  }
   uint32_t version = 1;
   for (int k : at) version += rows_[static_cast<size_t>(k)].version > 0;
   // The file's instruction whose bytes hold the address gives the source line.

@@ -32,6 +32,7 @@ class Analysis : public SlotListener {
  public:
   static constexpr uint32_t kDefaultTimelineCycles = 100;
   static constexpr uint32_t kDefaultSampleRecords = 4096;
+  static constexpr size_t kMaxVersions = 4096;  // rows of code that is not the file's
   struct Options {
     uint32_t iterations = 100;
     uint32_t warmup = 10;
@@ -109,6 +110,9 @@ class Analysis : public SlotListener {
   // iteration that another followed, else the only one): the sample --pairs shows, at most
   // sample_records of them.
   const std::vector<IssueRecord>& last_iteration() const { return last_iteration_; }
+  // More versions of the code ran than kMaxVersions: the last row of an address counts
+  // those that came after.
+  bool versions_capped() const { return versions_capped_; }
   // Records of the sample's iteration beyond the budget, not kept.
   uint64_t sample_dropped() const { return last_dropped_; }
 
@@ -160,6 +164,7 @@ class Analysis : public SlotListener {
   std::vector<Row> rows_;
   std::deque<Insn> versions_;  // the rows' copies of code that is not the file's
   std::unordered_map<Addr, std::vector<int>> rows_at_;  // every row of an address with versions
+  bool versions_capped_ = false;
   std::vector<PerInstruction> per_insn_;
   // End clocks of the iterations a figure may need: the first ones, the warm-up's last,
   // the one before the current, and the current (total_end_).

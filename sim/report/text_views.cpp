@@ -105,6 +105,9 @@ std::string instruction_info_text(const Analysis& a, const std::vector<int>& lin
   if (versions)
     out += "    * code that ran at that address but is not the file's (written by the program, or "
            "loaded with --mem)\n";
+  if (a.versions_capped())
+    out += fmt::format("    (more than {} versions ran: the last row of an address counts the later ones)\n",
+                       Analysis::kMaxVersions);
   return out;
 }
 

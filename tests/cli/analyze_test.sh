@@ -89,6 +89,12 @@ expect MemOverTheCodeShowsWhatRan 0 '0040000a  UV +1 +1 .*nop' "note: --mem load
   analyze "$in/readhi.asm" --mem 0x400000="$scratch/nops11.bin" --iterations 1
 expect MemOverTheCodeJsonHasVersions 0 '"version": 1' '' -- \
   analyze "$in/readhi.asm" --mem 0x400000="$scratch/nops11.bin" --iterations 1 --json
+# Code rewritten with a new immediate every iteration: the versions kept are capped.
+printf 'start: mov ecx, 5000\nagain: mov [patch+1], ecx\npatch: mov eax, 0\n dec ecx\n jnz again\n ret\n' >"$scratch/rewrite.asm"
+check RewrittenCodeKeepsAtMostItsVersionBudget bash -c \
+  "'$p5sim' analyze '$scratch/rewrite.asm' --iterations 5000 --perfect-dcache >'$scratch/rewrite.txt' &&
+   grep -q 'more than 4096 versions ran' '$scratch/rewrite.txt' &&
+   [ \$(grep -cE '^ *[0-9]+\\* ' '$scratch/rewrite.txt') -eq 4096 ]"
 
 # --- Views ---
 expect SummarySaysWhichFiguresAreSteady 0 'Pair rate: +100\.0% steady, 99\.[0-9]% whole run' '' -- \

@@ -14,6 +14,7 @@
 #include "report/json_report.h"
 #include "report/text_views.h"
 #include "tools/check_command.h"
+#include "tools/cli_numbers.h"
 #include "tools/render_command.h"
 #include "workloads/scene.h"
 #include "workloads/textures.h"
@@ -23,18 +24,10 @@ namespace {
 using p5::cli::kExitAborted;
 using p5::cli::kExitInput;
 using p5::cli::kExitOk;
-
-// A 32-bit number in C notation (0x10, 16, 020).
-std::optional<uint32_t> parse_u32(const std::string& text) {
-  try {
-    size_t used = 0;
-    unsigned long long v = std::stoull(text, &used, 0);
-    if (used != text.size() || v > 0xFFFFFFFFull) return std::nullopt;
-    return static_cast<uint32_t>(v);
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-}
+using p5::cli::real_above;
+using p5::cli::real_number;
+using p5::cli::whole_number;
+constexpr uint64_t kMaxU32 = 0xFFFFFFFF, kMaxU64 = ~uint64_t{0};
 
 // "NAME=VALUE" for --reg and "ADDR=FILE" for --mem.
 std::optional<std::pair<std::string, std::string>> split_assignment(const std::string& s) {
@@ -48,21 +41,29 @@ bool parse_run_inputs(p5::RunOptions& options, const std::vector<std::string>& r
                       const std::vector<std::string>& mems) {
   for (const auto& r : regs) {
     auto a = split_assignment(r);
-    auto value = a ? parse_u32(a->second) : std::nullopt;
-    if (!value) {
+    if (!a) {
       fmt::print(stderr, "error: --reg expects NAME=VALUE, got '{}'\n", r);
       return false;
     }
-    options.regs.emplace_back(a->first, *value);
+    auto value = p5::cli::parse_reg_value(a->second);
+    if (auto* e = std::get_if<std::string>(&value)) {
+      fmt::print(stderr, "error: --reg {}: {}\n", r, *e);
+      return false;
+    }
+    options.regs.emplace_back(a->first, std::get<uint32_t>(value));
   }
   for (const auto& m : mems) {
     auto a = split_assignment(m);
-    auto addr = a ? parse_u32(a->first) : std::nullopt;
-    if (!addr) {
+    if (!a) {
       fmt::print(stderr, "error: --mem expects ADDR=FILE, got '{}'\n", m);
       return false;
     }
-    options.mem_files.emplace_back(*addr, a->second);
+    auto addr = p5::cli::parse_whole(a->first, 0, 0xFFFFFFFF);
+    if (auto* e = std::get_if<std::string>(&addr)) {
+      fmt::print(stderr, "error: --mem {}: the address {}\n", m, *e);
+      return false;
+    }
+    options.mem_files.emplace_back(static_cast<uint32_t>(std::get<uint64_t>(addr)), a->second);
   }
   return true;
 }
@@ -192,6 +193,7 @@ int analyze_command(p5::AnalyzeOptions options, const std::vector<std::string>& 
       p5::AnalyzeOptions o = options;
       o.timeline_iterations = 0;
       ab.apply(o.run.machine);
+      o.run.warn = nullptr;  // the base run has warned
       AnalyzeRun r = analyze_once(o);
       const bool steady = r.session && !r.error && a.has_steady_state() &&
                           r.session->analysis().has_steady_state();
@@ -261,6 +263,7 @@ int list_command() {
 
 int main(int argc, char** argv) {
   CLI::App app{"p5sim: cycle-approximate Intel Pentium (P54C) pipeline simulator"};
+  app.set_version_flag("--version", std::string("p5sim ") + P5SIM_VERSION);
   app.require_subcommand(1);
 
   p5::RunOptions run;
@@ -272,7 +275,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--entry", run.entry, "label to start at (default: start, else the first byte)");
   run_cmd->add_option("--reg", regs, "initial register value, e.g. --reg eax=0x10 (repeatable)");
   run_cmd->add_option("--mem", mems, "load a file into memory, e.g. --mem 0x10000=tex.bin");
-  run_cmd->add_option("--max-steps", run.max_steps, "stop with an error after this many steps");
+  run_cmd->add_option("--max-steps", run.max_steps, "stop with an error after this many steps")
+      ->check(whole_number(1, kMaxU64));
   run_cmd->add_flag("--strict-memory", run.strict_memory,
                     "fault on unmapped memory instead of reading zeros");
   run_cmd->add_flag("--trace", trace, "print every executed instruction");
@@ -288,17 +292,19 @@ int main(int argc, char** argv) {
   an->add_option("--reg", a_regs, "initial register value, e.g. --reg ebp=320");
   an->add_option("--mem", a_mems, "load a file into memory, e.g. --mem 0x500000=tex.raw");
   an->add_option("--iterations", analyze.iterations, "loop iterations or block repetitions")
-      ->check(CLI::PositiveNumber);
-  an->add_option("--warmup", analyze.warmup, "iterations left out of the steady state (default min(10, N/4))");
+      ->check(whole_number(1, kMaxU32));
+  an->add_option("--warmup", analyze.warmup, "iterations left out of the steady state (default min(10, N/4))")
+      ->check(whole_number(0, kMaxU32));
   an->add_option("--timeline-max-iterations", analyze.timeline_iterations,
                  "iterations shown by --timeline (default 16, at most 1000)")
-      ->check(CLI::Range(0u, 1000u));
+      ->check(whole_number(0, 1000));
   an->add_option("--timeline-max-cycles", analyze.timeline_cycles,
                  "clocks shown by --timeline (default 100, at most 10000)")
-      ->check(CLI::Range(1u, 10000u));
+      ->check(whole_number(1, 10000));
   an->add_option("--loop-label", analyze.loop_label,
                  "the backward branch to this label defines an iteration");
-  an->add_option("--max-steps", analyze.run.max_steps, "stop with an error after this many steps");
+  an->add_option("--max-steps", analyze.run.max_steps, "stop with an error after this many steps")
+      ->check(whole_number(1, kMaxU64));
   an->add_option("--cpu", a_flags.cpu, "machine preset (p54c-120)")->check(CLI::IsMember({"p54c-120"}));
   an->add_flag("--strict-memory", analyze.run.strict_memory, "fault on unmapped memory");
   an->add_flag("--perfect-btb", perfect_btb, "every branch predicted right");
@@ -315,26 +321,20 @@ int main(int argc, char** argv) {
   an->add_flag("--json", a_flags.json, "the report as JSON")->excludes(ticks_only);
 
   p5::cli::RenderFlags rf;
-  auto* rc = app.add_subcommand("render", "draw a scene with a loop; compare with the reference");
-  rc->add_option("--loop", rf.loops, "asm file with a `span` routine, or a name in asm/ (repeat for a table)")
-      ->required();
-  rc->add_option("--scene", rf.scene, "built-in scene or an OBJ file (default quad0)");
-  rc->add_option("--rotate", rf.rotate, "OBJ rotation X,Y,Z in degrees")->delimiter(',')->expected(3);
-  rc->add_option("--distance", rf.distance, "OBJ distance from the camera (default 3)");
-  rc->add_option("--texture", rf.texture, "checker, xor, noise, or a 256x256 8-bit PNG (default xor)");
-  rc->add_option("--png", rf.png, "write the simulated frame");
-  rc->add_option("--heatmap", rf.heatmap, "write the cycles spent per pixel");
-  rc->add_option("--memory-heatmap", rf.memory_heatmap, "write the memory stall cycles per pixel (misses, write buffers)");
-  rc->add_option("--out", rf.out_dir, "with several loops: write LOOP.png, LOOP-heatmap.png and LOOP-memory.png here");
-  rc->add_flag("--prestep", rf.prestep, "pre-step u and v (fatmap section 15)");
-  rc->add_flag("--pursey", rf.pursey, "Mark Pursey's delta formula (section 8)");
-  rc->add_flag("--perfect-dcache", rf.perfect_dcache, "every data access hits L1, writes drain at once");
-  rc->add_flag("--json", rf.json, "the report as JSON");
+  auto* rc = p5::cli::add_render_subcommand(app, rf);
 
   p5::cli::CheckFlags cf;
   auto* ck = app.add_subcommand("check", "run the RUN lines of asm files and evaluate their CHECK lines");
   ck->add_option("paths", cf.paths, "asm files, or directories searched for *.asm")->required();
   ck->add_flag("--update", cf.update, "rewrite the expected values of failing checks with the results");
+  ck->add_flag("--json", cf.json, "the results as one JSON document (messages, checks, runs)");
+  ck->add_flag("--strict", cf.strict,
+               "a warning (a misspelt RUN or CHECK line) fails the run with exit code 2");
+  ck->add_option("--slow", cf.slow, "note each RUN line that takes longer than this many seconds")
+      ->check(CLI::PositiveNumber);
+  ck->add_option("--timeout", cf.timeout,
+                 "stop a RUN line's run after this many seconds (a failure, exit code 3)")
+      ->check(CLI::PositiveNumber);
 
   auto* list = app.add_subcommand("list", "loops, scenes, textures and machine presets");
 

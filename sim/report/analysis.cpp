@@ -143,8 +143,8 @@ void Analysis::count(const SlotRecord& s, uint64_t times, Counts& c) {
       p->refusals[static_cast<size_t>(s.verdict.rule)] += times;
     }
   }
-  // As the executor counts: each iteration of a REP string instruction is a step.
-  const uint64_t n = (s.repeats + (s.v ? 1 : 0)) * times;
+  // As the executor counts its steps: each REP iteration is a slot of its own.
+  const uint64_t n = (s.v ? 2 : 1) * times;
   c.instructions += n;
   instructions_ += n;
   if (s.v) {

@@ -127,17 +127,18 @@ nlohmann::json analysis_json(const Analysis& a, const std::vector<int>& lines,
       {"stalls", stalls}};
   const IterationFacts& f = a.facts();
   if (!f.rule.empty()) {
-    summary["iterations_requested"] = f.requested;
-    summary["warmup_requested"] = f.warmup_requested;
+    summary["requested"] = {{"iterations", f.requested}, {"warmup", f.warmup_requested}};
     summary["loop"] = f.branch ? nlohmann::json{{"rule", f.rule},
                                                 {"address", *f.branch},
                                                 {"line", f.branch_line},
                                                 {"asm", f.branch_text},
                                                 {"executions", a.iterations_done()}}
                                : nlohmann::json();
-    summary["block"] = f.branch ? nlohmann::json() : nlohmann::json(f.rule);
-    summary["stopped_early"] = a.iterations_done() < f.requested;
-    summary["ended"] = f.ended.empty() ? nlohmann::json() : nlohmann::json(f.ended);
+    // How the code stopped before the requested iterations, if it did.
+    summary["stopped"] = a.iterations_done() < f.requested
+                             ? nlohmann::json{{"after", a.iterations_done()},
+                                              {"by", f.ended.empty() ? nlohmann::json() : nlohmann::json(f.ended)}}
+                             : nlohmann::json();
   }
   nlohmann::json insns = nlohmann::json::array();
   for (size_t i = 0; i < a.rows().size(); ++i) {

@@ -233,7 +233,7 @@ std::string timeline_text(const Analysis& a) {
       if (is_memory_stall(stalls.stalls[static_cast<size_t>(i)].reason) && !before_ex(stalls.stalls[static_cast<size_t>(i)].reason))
         memory += stalls.stalls[static_cast<size_t>(i)].cycles;
     const uint32_t length = r.cycles > memory ? r.cycles - memory : 1;
-    const uint32_t own = static_cast<uint32_t>(std::max<int>(1, r.insn->clocks + r.insn->clocks_per_repeat * r.repeats));
+    const uint32_t own = std::max<uint16_t>(1, ex_clocks(*r.insn, r.rep));
     for (uint32_t k = 0; k < length; ++k)
       put(r.cycle + k, k == 0 ? (r.pipe == Pipe::U ? 'U' : 'V') : k < own ? '=' : '~');
     Cycle at = r.cycle + length;

@@ -16,7 +16,7 @@ expect ReportSaysTheCodeStoppedEarly 0 'Stopped early: +the code returned after 
   'note: the code stopped \(returned\) after 10 of 100' -- analyze "$in/nested.asm" "${l1[@]}"
 expect CallInLoopTailExcluded 0 '^5\.00$' '' -- analyze "$in/callsub.asm" --iterations 200 --ticks-only
 expect JsonSaysWhichBranchAndThatItStopped 0 '"executions": 10' '' -- analyze "$in/nested.asm" --json
-expect JsonSaysStoppedEarly 0 '"stopped_early": true' '' -- analyze "$in/nested.asm" --json
+expect JsonSaysStoppedEarly 0 '"by": "returned"' '' -- analyze "$in/nested.asm" --json
 expect LoopLabelPicksTheInnerLoop 0 'Ticks per iteration: +2\.00 steady' '' -- \
   analyze "$in/nested.asm" "${l1[@]}" --loop-label .px
 expect LoopLabelIsReported 0 'the last backward branch to \.px' '' -- \

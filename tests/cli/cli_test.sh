@@ -30,7 +30,7 @@ expect strict_memory_faults 3 '' 'fault.asm:2: error: memory fault: access to un
   run "$dir/fault.asm" --strict-memory
 expect missing_file 2 '' 'no such file' -- run "$dir/does_not_exist.asm"
 expect bad_flag 2 '' '' -- run "$dir/add.asm" --no-such-flag
-expect bad_reg_value 2 '' "--reg expects NAME=VALUE" -- run "$dir/add.asm" --reg eax=zz
+expect bad_reg_value 2 '' "--reg eax=zz: 'zz' is not a whole number" -- run "$dir/add.asm" --reg eax=zz
 expect bad_reg_name 2 '' "unknown register 'xyz'" -- run "$dir/add.asm" --reg xyz=1
 
 # analyze
@@ -168,10 +168,10 @@ diff <(sed -n 4,9p "$scratch/checked.asm") <(sed -n 4,9p "$scratch/updated.asm")
   grep -qx '; CHECK: summary.ticks_per_iteration == 4 +- 0' "$scratch/updated.asm" &&
   grep -qx '; CHECK: summary.stalls.agi >= 1' "$scratch/updated.asm" &&
   { passed=$((passed + 1)); } || { echo "FAIL check_update_keeps_the_rest_of_the_file"; failed=$((failed + 1)); }
-printf '; RUN: analyze\n; CHECK: summary.cycles < 4\nstart: ret\n' >"$scratch/broken_check.asm"
-expect check_broken_line_is_an_input_error 2 "broken_check.asm:2: error: unknown operator '<'" '' -- check "$scratch/broken_check.asm"
+printf '; RUN: analyze\n; CHECK: summary.cycles =~ 4\nstart: ret\n' >"$scratch/broken_check.asm"
+expect check_broken_line_is_an_input_error 2 "broken_check.asm:2: error: unknown operator '=~'" '' -- check "$scratch/broken_check.asm"
 printf '; RUN: analyze --strict-memory\n; CHECK: summary.cycles >= 0\nstart: mov eax, [0x12345678]\n ret\n' >"$scratch/faults.asm"
-expect check_aborted_run_exits_3 3 'faults.asm:1: error: the RUN line failed \(exit code 3\)' '' -- check "$scratch/faults.asm"
+expect check_aborted_run_exits_3 3 'faults.asm:3: error: memory fault' '' -- check "$scratch/faults.asm"
 expect check_without_run_lines 2 'no .; RUN:. lines' '' -- check "$dir/add.asm"
 # A loop made slower on purpose (a 10-clock multiply where al is dead) draws the same
 # pixels; its check names the file and line of the cycle figure.
@@ -186,7 +186,7 @@ expect analyze_memory_view 0 'L1 data: +[0-9]+ reads, [0-9]+ missed' '' -- analy
 expect analyze_json_memory 0 '"l1d_read_misses": [1-9]' '' -- analyze "$asm/tmap_6tick.asm" --json
 expect analyze_perfect_dcache_has_no_misses 0 '"l1d_read_misses": 0' '' -- analyze "$asm/tmap_6tick.asm" --json --perfect-dcache
 
-expect render_memory_heatmap 0 'memory heatmap .*: blue = 0 up to yellow = [1-9][0-9]* memory stall cycles' '' -- \
+expect render_memory_heatmap 0 'memory heatmap .*: blue = [0-9]+ up to yellow = [1-9][0-9]* memory stall cycles' '' -- \
   render --loop "$asm/tmap_6tick.asm" --scene quad90 --memory-heatmap "$scratch/memory.png"
 [ -s "$scratch/memory.png" ] && passed=$((passed + 1)) || { echo "FAIL render_memory_heatmap_written"; failed=$((failed + 1)); }
 

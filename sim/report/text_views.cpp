@@ -19,14 +19,15 @@ uint32_t front_stall_cycles(const IssueRecord& r) {
 
 std::string percent(double share) { return fmt::format("{:.1f}%", 100.0 * share); }
 
-}  // namespace
-
+// The most frequent reason an instruction ran alone in U.
 PairRule main_refusal(const Analysis::PerInstruction& p) {
   size_t best = 0;
   for (size_t i = 1; i < p.refusals.size(); ++i)
     if (p.refusals[i] > p.refusals[best]) best = i;
   return static_cast<PairRule>(best);
 }
+
+}  // namespace
 
 std::string stall_list(const IssueRecord& r) {
   std::string out;

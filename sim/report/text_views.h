@@ -23,7 +23,5 @@ std::string timeline_text(const Analysis& a);
 std::string memory_text(const Analysis& a, const MemoryCounters& c);
 // "agi 1 (ebx), prefix 1" for a record's stalls.
 std::string stall_list(const IssueRecord& r);
-// The most frequent reason an instruction ran alone in U.
-PairRule main_refusal(const Analysis::PerInstruction& p);
 
 }  // namespace p5

@@ -46,23 +46,6 @@ std::variant<std::vector<uint8_t>, Diag> read_mem_file(Addr addr, const std::str
   return bytes;
 }
 
-// A label for --entry: its full name, or a local label (".l") without its parent when only
-// one parent has it.
-std::variant<Addr, Diag> entry_address(const Program& p, const std::string& entry) {
-  if (auto a = p.symbol(entry)) return *a;
-  std::vector<std::string> candidates;
-  if (entry.starts_with('.'))
-    for (const auto& [name, addr] : p.symbols())
-      if (name.size() > entry.size() && name.ends_with(entry)) candidates.push_back(name);
-  if (candidates.size() == 1) return *p.symbol(candidates.front());
-  if (candidates.size() > 1)
-    return Diag{p.source_path(), 0,
-                fmt::format("--entry {}: the local label is in several places, name one of: {}",
-                            entry, fmt::join(candidates, ", ")),
-                {}, DiagKind::Usage};
-  return Diag{p.source_path(), 0, fmt::format("no label '{}' in this file", entry), {}};
-}
-
 // Bytes outside the data sections are code, however they were written (`db` included).
 bool holds_code(const Program& p) {
   for (const Program::Section& sec : p.sections())
@@ -72,6 +55,22 @@ bool holds_code(const Program& p) {
 }
 
 }  // namespace
+
+std::variant<Addr, Diag> label_address(const Program& p, const std::string& label,
+                                       std::string_view option) {
+  if (auto a = p.symbol(label)) return *a;
+  std::vector<std::string> candidates;
+  if (label.starts_with('.'))
+    for (const auto& [name, addr] : p.symbols())
+      if (name.size() > label.size() && name.ends_with(label)) candidates.push_back(name);
+  if (candidates.size() == 1) return *p.symbol(candidates.front());
+  if (candidates.size() > 1)
+    return Diag{p.source_path(), 0,
+                fmt::format("{} {}: the local label is in several places, name one of: {}",
+                            option, label, fmt::join(candidates, ", ")),
+                {}, DiagKind::Usage};
+  return Diag{p.source_path(), 0, fmt::format("{}: no label '{}' in this file", option, label), {}};
+}
 
 void warn_on_stderr(const std::string& text) { fmt::print(stderr, "warning: {}\n", text); }
 
@@ -119,7 +118,7 @@ std::variant<std::unique_ptr<RunSession>, Diag> RunSession::create(const RunOpti
   }
 
   if (!o.entry.empty()) {
-    auto a = entry_address(p, o.entry);
+    auto a = label_address(p, o.entry, "--entry");
     if (auto* d = std::get_if<Diag>(&a)) return *d;
     s->entry_ = std::get<Addr>(a);
   } else {

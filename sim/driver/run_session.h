@@ -54,6 +54,11 @@ class RunSession {
   Addr entry_ = 0;
 };
 
+// The address of a label given to an option (--entry, --loop-label): its full name, or a
+// local label (".l") without its parent when only one parent has it.
+std::variant<Addr, Diag> label_address(const Program& p, const std::string& label,
+                                       std::string_view option);
+
 // The kind of error a stopped run is (the exit code follows from it).
 DiagKind diag_kind_of(StopReason stop);
 

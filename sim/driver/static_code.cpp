@@ -1,5 +1,7 @@
 #include "driver/static_code.h"
 
+#include "driver/run_session.h"
+
 #include <fmt/format.h>
 
 #include <cctype>
@@ -54,24 +56,6 @@ std::optional<std::string> marker(const std::string& line, std::string_view word
   return name;
 }
 
-// The label a --loop-label names: as written, or a local label (.l) of exactly one
-// non-local label (start.l).
-std::variant<Addr, Diag> loop_label_addr(const Program& p, const std::string& label) {
-  if (auto a = p.symbol(label)) return *a;
-  std::vector<std::string> found;
-  if (label.starts_with('.'))
-    for (const auto& [name, addr] : p.symbols())
-      if (name.size() > label.size() && name.ends_with(label)) found.push_back(name);
-  if (found.size() == 1) return *p.symbol(found.front());
-  Diag d{p.source_path(), 0, fmt::format("--loop-label: no label '{}' in this file", label), {},
-         DiagKind::Usage};
-  if (found.size() > 1) {
-    d.message = fmt::format("--loop-label: '{}' is a local label of several labels", label);
-    d.notes.push_back("name one of: " + fmt::format("{}", fmt::join(found, ", ")));
-  }
-  return d;
-}
-
 }  // namespace
 
 StaticCode static_code(const Program& p, const Decoder& d) {
@@ -103,7 +87,7 @@ std::optional<Addr> last_backward_branch(const StaticCode& code) {
 std::variant<LoopChoice, Diag> choose_loop(const Program& p, const StaticCode& code,
                                            const std::string& loop_label) {
   if (!loop_label.empty()) {
-    auto target = loop_label_addr(p, loop_label);
+    auto target = label_address(p, loop_label, "--loop-label");
     if (auto* d = std::get_if<Diag>(&target)) return *d;
     std::optional<Addr> last;
     for (const Insn& in : code.insns)

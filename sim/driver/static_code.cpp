@@ -1,5 +1,9 @@
 #include "driver/static_code.h"
 
+#include "driver/run_session.h"
+
+#include <fmt/format.h>
+
 #include <cctype>
 #include <sstream>
 
@@ -35,6 +39,23 @@ bool is_data_directive(std::string stmt) {
   return false;
 }
 
+bool is_backward_branch(const Insn& in) {
+  return in.is_branch && !in.is_indirect && in.op != Op::Call && in.branch_target <= in.addr;
+}
+
+// The text after a source line's comment marker when it starts with `word`, else null.
+std::optional<std::string> marker(const std::string& line, std::string_view word) {
+  const auto semi = line.find(';');
+  if (semi == std::string::npos) return std::nullopt;
+  std::istringstream s(line.substr(semi + 1));
+  std::string w;
+  s >> w;
+  if (w != word) return std::nullopt;
+  std::string name;
+  s >> name;
+  return name;
+}
+
 }  // namespace
 
 StaticCode static_code(const Program& p, const Decoder& d) {
@@ -59,9 +80,58 @@ StaticCode static_code(const Program& p, const Decoder& d) {
 std::optional<Addr> last_backward_branch(const StaticCode& code) {
   std::optional<Addr> last;
   for (const Insn& in : code.insns)
-    if (in.is_branch && !in.is_indirect && in.op != Op::Call && in.branch_target <= in.addr)
-      last = in.addr;
+    if (is_backward_branch(in)) last = in.addr;
   return last;
+}
+
+std::variant<LoopChoice, Diag> choose_loop(const Program& p, const StaticCode& code,
+                                           const std::string& loop_label) {
+  if (!loop_label.empty()) {
+    auto target = label_address(p, loop_label, "--loop-label");
+    if (auto* d = std::get_if<Diag>(&target)) return *d;
+    std::optional<Addr> last;
+    for (const Insn& in : code.insns)
+      if (is_backward_branch(in) && in.branch_target == std::get<Addr>(target)) last = in.addr;
+    if (!last)
+      return Diag{p.source_path(), p.line_at(std::get<Addr>(target)),
+                  fmt::format("--loop-label: no backward jmp, jcc or loop to '{}'", loop_label),
+                  {}, DiagKind::Usage};
+    return LoopChoice{last, fmt::format("the last backward branch to {}", loop_label)};
+  }
+  // The region markers: at most one region, closed.
+  int begin = 0, end = 0;
+  std::string name;
+  for (int line = 1; line <= p.line_count(); ++line) {
+    const std::string text = p.source_line(line);
+    if (auto n = marker(text, "P5SIM-BEGIN")) {
+      if (begin)
+        return Diag{p.source_path(), line,
+                    fmt::format("a second P5SIM-BEGIN: p5sim measures one region, and one is "
+                                "begun at line {}", begin), {}, DiagKind::Input};
+      begin = line;
+      name = *n;
+    } else if (marker(text, "P5SIM-END")) {
+      if (!begin || end)
+        return Diag{p.source_path(), line, "P5SIM-END without a P5SIM-BEGIN before it", {},
+                    DiagKind::Input};
+      end = line;
+    }
+  }
+  if (!begin) return LoopChoice{last_backward_branch(code), "the last backward branch"};
+  if (!end)
+    return Diag{p.source_path(), begin, "P5SIM-BEGIN without a P5SIM-END after it", {},
+                DiagKind::Input};
+  std::optional<Addr> last;
+  for (size_t i = 0; i < code.insns.size(); ++i)
+    if (code.lines[i] > begin && code.lines[i] < end && is_backward_branch(code.insns[i]))
+      last = code.insns[i].addr;
+  const std::string region = name.empty() ? fmt::format("the region of lines {}-{}", begin, end)
+                                          : fmt::format("region {} (lines {}-{})", name, begin, end);
+  if (!last)
+    return Diag{p.source_path(), begin,
+                fmt::format("{} holds no backward jmp, jcc or loop to count its iterations", region),
+                {}, DiagKind::Input};
+  return LoopChoice{last, "the last backward branch of " + region};
 }
 
 }  // namespace p5

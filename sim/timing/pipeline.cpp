@@ -166,11 +166,11 @@ void Pipeline::compute_slot(const Held& u, const Held* v, PairVerdict verdict, c
   r.add_stall(StallReason::Prefix, static_cast<uint16_t>(front - agi));
   start += front;
 
-  const uint16_t u_clocks = ex_clocks(ui, u.rep);
-  const uint16_t v_clocks = vi ? ex_clocks(*vi, RepPart::None) : 0;
+  const uint16_t u_clocks = m_.single_clock_ex ? 1 : ex_clocks(ui, u.rep);
+  const uint16_t v_clocks = vi ? (m_.single_clock_ex ? 1 : ex_clocks(*vi, RepPart::None)) : 0;
   const uint16_t slowest = std::max(u_clocks, v_clocks);
   uint16_t length = slowest;
-  if (vi)
+  if (vi && !m_.single_clock_ex)
     length = std::max<uint16_t>(
         slowest, kPairClocks[static_cast<int>(ui.cycle_class)][static_cast<int>(vi->cycle_class)]);
   r.add_stall(StallReason::MultiCycle, static_cast<uint16_t>(slowest - 1));

@@ -79,7 +79,8 @@ expect MemRunsPastTheTopOfMemory 2 '' '16 bytes from 0xfffffff8 runs past 0xFFFF
   run "$in/readhi.asm" --mem 0xfffffff8="$in/nops.bin"
 expect MemMissingFile 2 '' 'nowhere.bin: error: --mem: no such file' -- \
   run "$in/readhi.asm" --mem 0x500000="$scratch/nowhere.bin"
-expect MemOverTheImageWarns 0 '' \
+# The 16 NOPs run off the end of the code: analyze reports that as a fetch fault.
+expect MemOverTheImageWarns 3 '' \
   'warning: --mem .*nops.bin at 0x00400000-0x0040000f overlaps the program image of .*readhi.asm at 0x00400000-0x0040000b' -- \
   analyze "$in/readhi.asm" --mem 0x400000="$in/nops.bin" --iterations 1
 expect MemOverImageDataWarnsInRun 0 'eax=90909090' 'warning: --mem .*overlaps the program image' -- \

@@ -9,7 +9,7 @@ rep="$dir/../report/rep"
 expect run_counts_each_rep_iteration 0 '"instructions": 11,' '' -- run "$rep/repstos5.asm" --json
 expect analyze_counts_each_rep_iteration 0 '"instructions": 11,' '' -- \
   analyze "$rep/repstos5.asm" --iterations 1 --json
-expect analyze_summary_counts_each_rep_iteration 0 'Instructions: +11 ' '' -- \
+expect analyze_summary_counts_each_rep_iteration 0 'Instructions: .* 11 in the whole run' '' -- \
   analyze "$rep/repstos5.asm" --iterations 1
 # The memory view's row of rep stosd: five accesses, five L1 misses (no write-allocate).
 expect every_rep_iteration_reaches_the_memory_system 0 \

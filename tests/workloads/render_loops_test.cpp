@@ -12,6 +12,8 @@
 #include <tuple>
 #include <vector>
 
+#include <unistd.h>
+
 #include "driver/render_session.h"
 #include "workloads/textures.h"
 
@@ -167,7 +169,9 @@ TEST(MemoryClaims, DwordWritesCutTheWriteMissesPerPixelToAQuarter) {
 // Renders `scene` with a loop given as source text, stopping each call after max_steps.
 std::variant<RenderSession::Result, Diag>
 render_text(const std::string& source, const workloads::Scene& scene, uint64_t max_steps = 10'000) {
-  const fs::path path = fs::temp_directory_path() / "p5sim-render-session-test.asm";
+  // ctest runs each test in a process of its own, in parallel: one file per process.
+  const fs::path path =
+      fs::temp_directory_path() / ("p5sim-render-session-test-" + std::to_string(getpid()) + ".asm");
   std::ofstream(path) << source;
   RenderOptions o;
   o.loop_file = path.string();

@@ -34,46 +34,47 @@ std::optional<std::pair<std::string, std::string>> split_assignment(const std::s
   return std::pair{s.substr(0, eq), s.substr(eq + 1)};
 }
 
-// --reg and --mem values into RunOptions; false (after printing why) when malformed.
-bool parse_run_inputs(p5::RunOptions& options, const std::vector<std::string>& regs,
-                      const std::vector<std::string>& mems) {
+// --reg and --mem values into RunOptions; the usage error when one is malformed.
+std::optional<p5::Diag> parse_run_inputs(p5::RunOptions& options,
+                                         const std::vector<std::string>& regs,
+                                         const std::vector<std::string>& mems) {
+  auto usage = [](std::string message) {
+    return p5::Diag{"", 0, std::move(message), {}, p5::DiagKind::Usage};
+  };
   for (const auto& r : regs) {
     auto a = split_assignment(r);
-    if (!a) {
-      fmt::print(stderr, "error: --reg expects NAME=VALUE, got '{}'\n", r);
-      return false;
-    }
+    if (!a) return usage(fmt::format("--reg expects NAME=VALUE, got '{}'", r));
     auto value = p5::cli::parse_reg_value(a->second);
-    if (auto* e = std::get_if<std::string>(&value)) {
-      fmt::print(stderr, "error: --reg {}: {}\n", r, *e);
-      return false;
-    }
+    if (auto* e = std::get_if<std::string>(&value)) return usage(fmt::format("--reg {}: {}", r, *e));
     options.regs.emplace_back(a->first, std::get<uint32_t>(value));
   }
   for (const auto& m : mems) {
     auto a = split_assignment(m);
-    if (!a) {
-      fmt::print(stderr, "error: --mem expects ADDR=FILE, got '{}'\n", m);
-      return false;
-    }
+    if (!a) return usage(fmt::format("--mem expects ADDR=FILE, got '{}'", m));
     auto addr = p5::cli::parse_whole(a->first, 0, 0xFFFFFFFF);
-    if (auto* e = std::get_if<std::string>(&addr)) {
-      fmt::print(stderr, "error: --mem {}: the address {}\n", m, *e);
-      return false;
-    }
+    if (auto* e = std::get_if<std::string>(&addr))
+      return usage(fmt::format("--mem {}: the address {}", m, *e));
     options.mem_files.emplace_back(static_cast<uint32_t>(std::get<uint64_t>(addr)), a->second);
   }
-  return true;
+  return std::nullopt;
+}
+
+// An error before anything ran: the diagnostic on stderr and, with --json, stdout's one
+// document holding the `error` object.
+int input_error(const p5::Diag& d, bool json) {
+  if (json)
+    std::cout << p5::json_text({{"schema", p5::kJsonSchemaVersion},
+                                {"p5sim_version", P5SIM_VERSION},
+                                {"error", p5::error_json(d)}});
+  fmt::print(stderr, "{}", d.format());
+  return p5::diag_exit_code(d.kind);
 }
 
 int run_command(p5::RunOptions options, const std::vector<std::string>& regs,
                 const std::vector<std::string>& mems, bool trace, bool json) {
-  if (!parse_run_inputs(options, regs, mems)) return kExitInput;
+  if (auto d = parse_run_inputs(options, regs, mems)) return input_error(*d, json);
   auto created = p5::RunSession::create(options);
-  if (auto* d = std::get_if<p5::Diag>(&created)) {
-    fmt::print(stderr, "{}", d->format());
-    return kExitInput;
-  }
+  if (auto* d = std::get_if<p5::Diag>(&created)) return input_error(*d, json);
   auto& session = *std::get<std::unique_ptr<p5::RunSession>>(created);
   auto& ex = session.executor();
   p5::RunOutcome o;
@@ -179,7 +180,7 @@ nlohmann::json parameters_json(const p5::AnalyzeSession& s, const AnalyzeFlags& 
 
 int analyze_command(p5::AnalyzeOptions options, const std::vector<std::string>& regs,
                     const std::vector<std::string>& mems, const AnalyzeFlags& f) {
-  if (!parse_run_inputs(options.run, regs, mems)) return kExitInput;
+  if (auto d = parse_run_inputs(options.run, regs, mems)) return input_error(*d, f.json);
   // Only --timeline shows the timeline, so only then are its records kept.
   if (!f.timeline) options.timeline_iterations = 0;
   AnalyzeRun base = analyze_once(options);
@@ -352,8 +353,11 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    int rc = app.exit(e);
-    return rc == 0 ? kExitOk : kExitInput;
+    const bool json = std::any_of(argv + 1, argv + argc,
+                                  [](const char* a) { return std::string_view(a) == "--json"; });
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    return input_error(
+        {"", 0, e.what(), {"run with --help for more information"}, p5::DiagKind::Usage}, json);
   }
   if (run_cmd->parsed()) return run_command(run, regs, mems, trace, json);
   if (rc->parsed()) return p5::cli::render_command(rf);

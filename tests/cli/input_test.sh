@@ -100,7 +100,7 @@ expect EntryAmbiguousLocalLabelListsTheCandidates 2 '' \
 expect EntryFullLocalName 0 'eax=00000000' '' -- run "$scratch/two_locals.asm" --entry other.l
 
 # ---- numeric options ----
-expect MaxStepsNegative 2 '' "^--max-steps: '-1' is negative; the value must be at least 1$" -- \
+expect MaxStepsNegative 2 '' "^error: --max-steps: '-1' is negative; the value must be at least 1$" -- \
   run "$dir/runaway.asm" --max-steps -1
 expect MaxStepsOverflow 2 '' "--max-steps: '18446744073709551616' is too large" -- \
   run "$dir/runaway.asm" --max-steps 18446744073709551616
@@ -109,7 +109,7 @@ expect MaxStepsJunk 2 '' "--max-steps: '99999999999999999999999' is too large" -
 expect MaxStepsZero 2 '' "--max-steps: '0' is too small; the value must be at least 1" -- \
   run "$dir/add.asm" --max-steps 0
 expect MaxStepsHex 3 '' 'step limit of 16 reached' -- run "$dir/runaway.asm" --max-steps 0x10
-expect IterationsZeroMustBeAtLeastOne 2 '' "^--iterations: '0' is too small; the value must be at least 1$" -- \
+expect IterationsZeroMustBeAtLeastOne 2 '' "^error: --iterations: '0' is too small; the value must be at least 1$" -- \
   analyze "$dir/add.asm" --iterations 0
 cp "$err" "$scratch/iterations.txt"
 check IterationsMessageHasNoDblMax fails grep -q '179769' "$scratch/iterations.txt"

@@ -162,7 +162,9 @@ std::string pairs_text(const Analysis& a) {
   auto row = [&](Cycle c, uint32_t clocks, const std::string& u, const std::string& v, const std::string& why) {
     const std::string at = clocks > 1 ? fmt::format("{}-{}", c - base, c - base + clocks - 1)
                                       : std::to_string(c - base);
-    out += fmt::format("{:>9}  {:<{}} {:<{}} {}\n", at, u, width, v, width, why);
+    std::string line = fmt::format("{:>9}  {:<{}} {:<{}} {}", at, u, width, v, width, why);
+    line.erase(line.find_last_not_of(' ') + 1);  // a paired row has no reason to pad
+    out += line + "\n";
   };
   out += fmt::format("{:>9}  {:<{}} {:<{}} {}\n", "cycle", "U pipe", width, "V pipe", width,
                      "why nothing paired / what the clock waits for");

@@ -1,4 +1,4 @@
-add_executable(p5sim p5sim.cpp render_command.cpp check_command.cpp cli_numbers.cpp)
+add_executable(p5sim p5sim.cpp render_command.cpp check_command.cpp machine_flags.cpp cli_numbers.cpp)
 target_link_libraries(p5sim PRIVATE p5_driver CLI11::CLI11)
 target_include_directories(p5sim PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(p5sim PRIVATE P5SIM_ASM_DIR="${CMAKE_SOURCE_DIR}/asm")

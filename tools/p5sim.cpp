@@ -14,6 +14,7 @@
 #include "report/json_report.h"
 #include "report/text_views.h"
 #include "tools/check_command.h"
+#include "tools/machine_flags.h"
 #include "tools/cli_numbers.h"
 #include "tools/render_command.h"
 #include "workloads/scene.h"
@@ -108,7 +109,7 @@ int run_command(p5::RunOptions options, const std::vector<std::string>& regs,
 struct AnalyzeFlags {
   bool pairs = false, timeline = false, bottlenecks = false, ticks_only = false, json = false;
   bool memory = false;
-  std::string cpu = "p54c-120";
+  p5::cli::MachineFlags machine;
 };
 
 // One analysis run; a Diag (exit code in `code`) when the input or the run failed.
@@ -153,12 +154,11 @@ constexpr Ablation kAblations[] = {
 // Everything that decides the figures: with the machine profile, enough to rerun it.
 nlohmann::json parameters_json(const p5::AnalyzeSession& s, const AnalyzeFlags& f) {
   const auto& o = s.options();
-  const auto& m = o.run.machine;
   nlohmann::json regs = nlohmann::json::object();
   for (const auto& [name, value] : o.run.regs) regs[name] = value;
   nlohmann::json mem = nlohmann::json::array();
   for (const auto& [addr, file] : o.run.mem_files) mem.push_back({{"address", addr}, {"file", file}});
-  return {{"file", o.run.file},
+  nlohmann::json p = {{"file", o.run.file},
           {"entry", o.run.entry.empty() ? "start" : o.run.entry},
           {"mode", s.is_loop() ? "loop" : "block"},
           {"loop_label", o.loop_label.empty() ? nlohmann::json() : nlohmann::json(o.loop_label)},
@@ -168,14 +168,10 @@ nlohmann::json parameters_json(const p5::AnalyzeSession& s, const AnalyzeFlags& 
           {"mem", mem},
           {"max_steps", o.run.max_steps},
           {"strict_memory", o.run.strict_memory},
-          {"cpu", f.cpu},
-          {"perfect_btb", m.perfect_btb},
-          {"no_agi", !m.agi},
-          {"no_pairing", !m.pairing},
-          {"perfect_dcache", m.perfect_dcache},
-          {"perfect_icache", m.perfect_icache},
           {"timeline_max_iterations", o.timeline_iterations},
           {"timeline_max_cycles", o.timeline_cycles}};
+  f.machine.add_parameters(p);
+  return p;
 }
 
 int analyze_command(p5::AnalyzeOptions options, const std::vector<std::string>& regs,
@@ -297,7 +293,6 @@ int main(int argc, char** argv) {
   p5::AnalyzeOptions analyze;
   std::vector<std::string> a_regs, a_mems;
   AnalyzeFlags a_flags;
-  bool perfect_btb = false, no_agi = false, no_pairing = false, perfect_dcache = false, perfect_icache = false;
   auto* an = app.add_subcommand("analyze", "predict the timing of a loop or block");
   an->add_option("file", analyze.run.file, "NASM source")->required();
   an->add_option("--entry", analyze.run.entry, "label to start at (default: start)");
@@ -317,13 +312,8 @@ int main(int argc, char** argv) {
                  "the backward branch to this label defines an iteration");
   an->add_option("--max-steps", analyze.run.max_steps, "stop with an error after this many steps")
       ->check(whole_number(1, kMaxU64));
-  an->add_option("--cpu", a_flags.cpu, "machine preset (p54c-120)")->check(CLI::IsMember({"p54c-120"}));
   an->add_flag("--strict-memory", analyze.run.strict_memory, "fault on unmapped memory");
-  an->add_flag("--perfect-btb", perfect_btb, "every branch predicted right");
-  an->add_flag("--no-agi", no_agi, "address generation interlocks cost nothing");
-  an->add_flag("--no-pairing", no_pairing, "never pair (what pairing buys)");
-  an->add_flag("--perfect-dcache", perfect_dcache, "every data access hits L1, writes drain at once");
-  an->add_flag("--perfect-icache", perfect_icache, "every code fetch hits the code cache");
+  a_flags.machine.add_to(*an);
   an->add_flag("--memory", a_flags.memory, "per instruction: accesses, L1 misses and the clocks memory cost");
   an->add_flag("--pairs", a_flags.pairs, "one row per issue clock of a steady iteration");
   an->add_flag("--timeline", a_flags.timeline, "cycle grid of the first iterations");
@@ -364,11 +354,7 @@ int main(int argc, char** argv) {
   if (list->parsed()) return list_command();
   if (ck->parsed()) return p5::cli::check_command(cf);
   if (an->parsed()) {
-    analyze.run.machine.perfect_btb = perfect_btb;
-    analyze.run.machine.agi = !no_agi;
-    analyze.run.machine.pairing = !no_pairing;
-    analyze.run.machine.perfect_dcache = perfect_dcache;
-    analyze.run.machine.perfect_icache = perfect_icache;
+    analyze.run.machine = a_flags.machine.config();
     return analyze_command(analyze, a_regs, a_mems, a_flags);
   }
   return kExitInput;

@@ -59,16 +59,6 @@ Diag obj_error(const std::string& path, const std::string& e) {
   return d;
 }
 
-MachineConfig machine_of(const RenderFlags& f) {
-  MachineConfig m = p54c();
-  m.perfect_dcache = f.perfect_dcache;
-  m.perfect_icache = f.perfect_icache;
-  m.perfect_btb = f.perfect_btb;
-  m.agi = !f.no_agi;
-  m.pairing = !f.no_pairing;
-  return m;
-}
-
 // The options that make sense only together, and the values in range.
 std::optional<Diag> validate(const RenderFlags& f) {
   for (double a : f.rotate)
@@ -143,7 +133,7 @@ std::optional<Diag> prepare(const RenderFlags& f, Inputs& in) {
   }
   o.raster.prestep = f.prestep;
   if (f.pursey) o.raster.formula = wl::DeltaFormula::Pursey;
-  o.machine = machine_of(f);
+  o.machine = f.machine.config();
   if (f.max_steps) o.max_steps_per_span = f.max_steps;
   for (const wl::Triangle& t : o.scene.triangles)
     wl::draw_texture_triangle(
@@ -196,13 +186,8 @@ nlohmann::json parameters_json(const RenderFlags& f, const Inputs& in) {
                       {"texture", f.texture},
                       {"prestep", f.prestep},
                       {"formula", f.pursey ? "pursey" : "longest_scanline"},
-                      {"cpu", f.cpu},
-                      {"perfect_dcache", f.perfect_dcache},
-                      {"perfect_icache", f.perfect_icache},
-                      {"perfect_btb", f.perfect_btb},
-                      {"no_agi", f.no_agi},
-                      {"no_pairing", f.no_pairing},
                       {"max_steps", o.max_steps_per_span}};
+  f.machine.add_parameters(p);
   if (in.placement) {
     p["rotate"] = {in.placement->rotate_x, in.placement->rotate_y, in.placement->rotate_z};
     p["distance"] = in.placement->distance;
@@ -518,13 +503,7 @@ CLI::App* add_render_subcommand(CLI::App& app, RenderFlags& f) {
       ->type_name("N");
   rc->add_flag("--prestep", f.prestep, "pre-step u and v (fatmap section 15)");
   rc->add_flag("--pursey", f.pursey, "Mark Pursey's delta formula (section 8)");
-  rc->add_option("--cpu", f.cpu, "machine preset (p54c-120)")->check(CLI::IsMember({"p54c-120"}));
-  rc->add_flag("--perfect-dcache", f.perfect_dcache,
-               "every data access hits L1, writes drain at once");
-  rc->add_flag("--perfect-icache", f.perfect_icache, "every code fetch hits the code cache");
-  rc->add_flag("--perfect-btb", f.perfect_btb, "every branch predicted right");
-  rc->add_flag("--no-agi", f.no_agi, "address generation interlocks cost nothing");
-  rc->add_flag("--no-pairing", f.no_pairing, "never pair (what pairing buys)");
+  f.machine.add_to(*rc);
   rc->add_flag("--json", f.json, "the report as JSON");
   return rc;
 }

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "tools/machine_flags.h"
+
 namespace CLI {
 class App;
 }
@@ -23,10 +25,7 @@ struct RenderFlags {
   std::optional<double> distance;  // none: the scene's own (3 for an OBJ file)
   uint64_t max_steps = 0;          // per span call; 0: the default
   bool json = false, prestep = false, pursey = false;
-  // The machine, as `p5sim analyze` takes it.
-  std::string cpu = "p54c-120";
-  bool perfect_dcache = false, perfect_icache = false, perfect_btb = false, no_agi = false,
-       no_pairing = false;
+  MachineFlags machine;  // as `p5sim analyze` takes it
 };
 
 // Declares `p5sim render` and its options on the app, filling f when parsed.

@@ -368,6 +368,13 @@ std::string write_lines(const std::string& file, const std::vector<std::string>&
 
 // One file: its RUN blocks run and checked; failing values rewritten when update is set.
 void check_file(const std::string& file, bool update, Tally& t) {
+  std::error_code ec;
+  if (fs::exists(file, ec) && !fs::is_regular_file(file, ec)) {
+    // A FIFO or a device could be read forever.
+    t.say("error", {file, 0, "not a regular file", {}});
+    t.fail(kExitInput);
+    return;
+  }
   std::ifstream in(file, std::ios::binary);
   if (!in) {
     t.say("error", {file, 0, fmt::format("cannot read the file: {}", std::strerror(errno)), {}});

@@ -11,6 +11,11 @@ nlohmann::json error_json(const Diag& d) {
                       {"line", d.line > 0 ? nlohmann::json(d.line) : nlohmann::json()},
                       {"address", d.address ? nlohmann::json(*d.address) : nlohmann::json()},
                       {"notes", d.notes}};
+  // NASM's later errors, each at its own line.
+  if (!d.more.empty()) {
+    e["more"] = nlohmann::json::array();
+    for (const Diag& m : d.more) e["more"].push_back(error_json(m));
+  }
   return e;
 }
 

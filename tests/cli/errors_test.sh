@@ -65,6 +65,17 @@ both_forms step_limit 3 'runaway.asm:[12]: error: step limit' analyze "$dir/runa
 both_forms hlt 3 'span executed hlt' render --loop "$scratch/span_hlt_loop.asm"
 both_forms unsupported_instruction 2 'unsupported instruction' render --loop "$scratch/span_cmov.asm"
 
+# NASM's later errors come in the JSON too, each at its own line.
+printf 'start: mov eax, 1\n  foo eax\n  mov ebx, [ecx+edx*3]\n  ret\n' >"$scratch/two_errors.asm"
+later_errors_in_json() {
+  "$p5sim" run "$scratch/two_errors.asm" --json 2>/dev/null |
+    python3 -c 'import json, sys; e = json.load(sys.stdin)["error"]; assert (e["line"], [m["line"] for m in e["more"]]) == (2, [3]), e'
+}
+check nasm_later_errors_in_json later_errors_in_json
+# A FIFO given to check is refused, not read forever.
+mkfifo "$scratch/fifo.asm"
+expect check_refuses_a_fifo 2 'fifo.asm: error: not a regular file' '' -- check "$scratch/fifo.asm"
+
 # The text form of an aborted analysis is the diagnostic alone: no half report.
 prints_nothing() { [ -z "$("$p5sim" "$@" 2>/dev/null)" ]; }
 check analyze_error_prints_no_report prints_nothing analyze "$dir/divide.asm"

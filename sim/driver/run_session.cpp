@@ -283,9 +283,11 @@ Diag RunSession::abort_diag(const Step& last) const {
     default:
       d.message = std::string(stop_reason_name(last.stop));
   }
-  if (in) {
-    d.notes.push_back(at_text(*in));
-    const std::string src = program_.source_line(program_.line_at(in->addr));
+  // A step limit stops before its next instruction: name that one.
+  const Insn* shown = in ? in : executor_->insn_at(at);
+  if (shown) {
+    d.notes.push_back((in ? "" : "next: ") + at_text(*shown));
+    const std::string src = program_.source_line(program_.line_at(shown->addr));
     if (!src.empty()) d.notes.push_back("source: " + src);
   } else {
     d.notes.push_back(fmt::format("eip = 0x{:08x}", at));

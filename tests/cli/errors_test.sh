@@ -65,6 +65,10 @@ both_forms step_limit 3 'runaway.asm:[12]: error: step limit' analyze "$dir/runa
 both_forms hlt 3 'span executed hlt' render --loop "$scratch/span_hlt_loop.asm"
 both_forms unsupported_instruction 2 'unsupported instruction' render --loop "$scratch/span_cmov.asm"
 
+# A step limit names the instruction it stopped before, and its source line.
+expect step_limit_names_the_next_instruction 3 '' 'note: next: at 0x00400000: inc eax' -- \
+  run "$dir/runaway.asm" --max-steps 1000
+
 # NASM's later errors come in the JSON too, each at its own line.
 printf 'start: mov eax, 1\n  foo eax\n  mov ebx, [ecx+edx*3]\n  ret\n' >"$scratch/two_errors.asm"
 later_errors_in_json() {

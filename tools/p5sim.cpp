@@ -22,7 +22,6 @@
 
 namespace {
 
-using p5::cli::kExitAborted;
 using p5::cli::kExitInput;
 using p5::cli::kExitOk;
 using p5::cli::whole_number;
@@ -112,23 +111,20 @@ struct AnalyzeFlags {
   p5::cli::MachineFlags machine;
 };
 
-// One analysis run; a Diag (exit code in `code`) when the input or the run failed.
+// One analysis run; a Diag when the input or the run failed (its kind gives the exit code).
 struct AnalyzeRun {
   std::unique_ptr<p5::AnalyzeSession> session;
   std::optional<p5::Diag> error;
-  int code = kExitOk;
 };
 AnalyzeRun analyze_once(const p5::AnalyzeOptions& o) {
   AnalyzeRun r;
   auto created = p5::AnalyzeSession::create(o);
   if (auto* d = std::get_if<p5::Diag>(&created)) {
     r.error = *d;
-    r.code = p5::diag_exit_code(d->kind);
     return r;
   }
   r.session = std::move(std::get<std::unique_ptr<p5::AnalyzeSession>>(created));
   r.error = r.session->run();
-  if (r.error) r.code = p5::diag_exit_code(r.error->kind);
   return r;
 }
 
@@ -192,7 +188,7 @@ int analyze_command(p5::AnalyzeOptions options, const std::vector<std::string>& 
       std::cout << p5::json_text(doc);
     }
     fmt::print(stderr, "{}", base.error->format());
-    return base.code;
+    return p5::diag_exit_code(base.error->kind);
   }
   const p5::Analysis& a = base.session->analysis();
   nlohmann::json bottlenecks = nlohmann::json::object();

@@ -9,6 +9,15 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
 
+# The fuzzing build (tools/fuzz, clang only): every library with AddressSanitizer, UBSan
+# and libFuzzer's coverage, and the targets of tests/fuzz.
+option(P5SIM_FUZZ "Build the libFuzzer targets of tests/fuzz under ASan and UBSan" OFF)
+if(P5SIM_FUZZ)
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAPSTONE REQUIRED IMPORTED_TARGET capstone)
 find_package(fmt REQUIRED)
@@ -23,6 +32,9 @@ add_subdirectory(sim)
 add_subdirectory(workloads)
 add_subdirectory(asm)
 add_subdirectory(tools)
+if(P5SIM_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 option(P5SIM_BUILD_TESTS "Build the test suite" ON)
 if(P5SIM_BUILD_TESTS)

@@ -1,9 +1,11 @@
 # libFuzzer targets (tools/fuzz builds them with clang, ASan and UBSan): one file each,
 # named after what it feeds arbitrary input to.
-set(P5SIM_FUZZ_TARGETS check_lines)
+set(P5SIM_FUZZ_TARGETS check_lines obj_scene)
+set(P5SIM_FUZZ_LIBS_check_lines p5_report)
+set(P5SIM_FUZZ_LIBS_obj_scene p5_workloads)
 foreach(target ${P5SIM_FUZZ_TARGETS})
   add_executable(fuzz_${target} ${target}_fuzz.cpp)
-  target_link_libraries(fuzz_${target} PRIVATE p5_report)
+  target_link_libraries(fuzz_${target} PRIVATE ${P5SIM_FUZZ_LIBS_${target}})
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   set_target_properties(fuzz_${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 endforeach()

@@ -52,7 +52,12 @@ std::variant<PalettedTexture, std::string> read_texture_png(const std::string& p
       png_create_read_struct(PNG_LIBPNG_VER_STRING, &messages, on_png_error, on_png_warning);
   if (!png) return path + ": cannot read the PNG (libpng could not start)";
   png_infop info = png_create_info_struct(png);
-  // libpng reports errors by longjmp; everything that needs freeing is freed below.
+  // libpng reports errors by longjmp, which skips the destructors of what was made after
+  // the setjmp: every object with one is made before it, and libpng's are freed below.
+  PalettedTexture out{Texture{}, gray_palette()};
+  std::vector<png_bytep> rows(256);
+  for (int y = 0; y < 256; ++y) rows[static_cast<size_t>(y)] = &out.texture.texels[static_cast<size_t>(y * 256)];
+  std::string problem;
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_read_struct(&png, &info, nullptr);
     return path + ": " + failure("corrupt PNG data", messages);
@@ -62,7 +67,6 @@ std::variant<PalettedTexture, std::string> read_texture_png(const std::string& p
   png_read_info(png, info);
   const png_uint_32 w = png_get_image_width(png, info), h = png_get_image_height(png, info);
   const int depth = png_get_bit_depth(png, info), type = png_get_color_type(png, info);
-  std::string problem;
   if (w != 256 || h != 256) problem = "must be 256x256, is " + std::to_string(w) + "x" + std::to_string(h);
   else if (depth != 8 || (type != PNG_COLOR_TYPE_GRAY && type != PNG_COLOR_TYPE_PALETTE))
     problem = "must be 8-bit grayscale or 8-bit paletted";
@@ -70,7 +74,6 @@ std::variant<PalettedTexture, std::string> read_texture_png(const std::string& p
     png_destroy_read_struct(&png, &info, nullptr);
     return path + ": " + problem;
   }
-  PalettedTexture out{Texture{}, gray_palette()};
   if (type == PNG_COLOR_TYPE_PALETTE) {
     png_colorp colors = nullptr;
     int count = 0;
@@ -78,8 +81,6 @@ std::variant<PalettedTexture, std::string> read_texture_png(const std::string& p
     for (int i = 0; i < count && i < 256; ++i)
       out.palette[static_cast<size_t>(i)] = {colors[i].red, colors[i].green, colors[i].blue};
   }
-  std::vector<png_bytep> rows(256);
-  for (int y = 0; y < 256; ++y) rows[static_cast<size_t>(y)] = &out.texture.texels[static_cast<size_t>(y * 256)];
   png_read_image(png, rows.data());
   png_destroy_read_struct(&png, &info, nullptr);
   return out;

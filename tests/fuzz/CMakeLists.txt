@@ -1,8 +1,9 @@
 # libFuzzer targets (tools/fuzz builds them with clang, ASan and UBSan): one file each,
 # named after what it feeds arbitrary input to.
-set(P5SIM_FUZZ_TARGETS check_lines obj_scene)
+set(P5SIM_FUZZ_TARGETS check_lines obj_scene png_texture)
 set(P5SIM_FUZZ_LIBS_check_lines p5_report)
 set(P5SIM_FUZZ_LIBS_obj_scene p5_workloads)
+set(P5SIM_FUZZ_LIBS_png_texture p5_workloads)
 foreach(target ${P5SIM_FUZZ_TARGETS})
   add_executable(fuzz_${target} ${target}_fuzz.cpp)
   target_link_libraries(fuzz_${target} PRIVATE ${P5SIM_FUZZ_LIBS_${target}})

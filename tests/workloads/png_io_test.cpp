@@ -73,5 +73,14 @@ TEST(Png, ACorruptFileIsOneErrorAndLibpngPrintsNothing) {
   EXPECT_EQ(printed, "");
 }
 
+// A fuzz finding: the image data fails its checksum while the rows are being read, after
+// the texture was made (the loader then leaked it, the longjmp skipping its destructor).
+TEST(Png, ACorruptImageBodyIsOneError) {
+  const std::string path = std::string(P5SIM_SOURCE_DIR) + "/tests/workloads/inputs/corrupt_image_data.png";
+  auto r = read_texture_png(path);
+  ASSERT_TRUE(std::holds_alternative<std::string>(r));
+  EXPECT_EQ(std::get<std::string>(r), path + ": corrupt PNG data (libpng: IDAT: incorrect data check)");
+}
+
 }  // namespace
 }  // namespace p5::workloads

@@ -1,0 +1,117 @@
+// Arbitrary code bytes through the decoder, the executor and the timing model, in both
+// memory modes and with and without the memory system, step-limited: no crash, no
+// undefined behaviour (the build adds ASan and UBSan), and replaying remembered slots
+// gives the same clocks, stalls and final state as computing every slot from the rules.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <span>
+
+#include "exec/executor.h"
+#include "timing/pipeline.h"
+
+namespace p5 {
+namespace {
+
+// Sums what the views would count, slot by slot and in bulk alike.
+class Totals : public SlotListener {
+ public:
+  void on_slot(const SlotRecord& s) override { count(s, 1); }
+  uint32_t bulk_from_iteration() const override { return 0; }
+  void on_repeats(const SlotRecord& s, uint64_t times) override { count(s, times); }
+  void on_progress(uint32_t, Cycle) override {}  // the clock is compared on its own
+  void on_memory_stalls(const SlotRecord& s, uint64_t times) override { stalls(s, times); }
+
+  bool same_as(const Totals& o) const {
+    return slots_ == o.slots_ && paired_ == o.paired_ && by_reason_ == o.by_reason_;
+  }
+
+ private:
+  void count(const SlotRecord& s, uint64_t times) {
+    slots_ += times;
+    paired_ += s.v ? times : 0;
+    stalls(s, times);
+  }
+  void stalls(const SlotRecord& s, uint64_t times) {
+    for (int i = 0; i < s.stall_count; ++i) {
+      const StallEntry& e = s.stalls[static_cast<size_t>(i)];
+      by_reason_[static_cast<size_t>(e.reason)] += e.cycles * times;
+    }
+  }
+  uint64_t slots_ = 0, paired_ = 0;
+  std::array<uint64_t, kStallReasonCount> by_reason_{};
+};
+
+struct Outcome {
+  Totals totals;
+  Cycle clock = 0;
+  uint64_t steps = 0;
+  StopReason stop = StopReason::None;
+  std::array<uint32_t, kGprCount> gpr{};
+  uint32_t eip = 0, eflags = 0;
+};
+
+Outcome run(std::span<const uint8_t> code, Memory::Mode mode, bool memory_system, bool replay) {
+  Memory mem(mode);
+  mem.load(kLoadAddress, code);
+  mem.map(kInitialEsp - 0x10000, 0x10000);
+  MachineConfig m = p54c();
+  m.perfect_dcache = m.perfect_icache = !memory_system;
+  Executor ex(mem, m);
+  ex.cpu().reg(Gpr::Esp) = kInitialEsp;
+  ex.set_stack({kInitialEsp - 0x10000, kInitialEsp});
+  ex.set_step_limit(20'000);
+  ex.enter(kLoadAddress);
+  Pipeline pipeline(m);
+  pipeline.set_replay_slots(replay);
+  Outcome o;
+  pipeline.set_listener(&o.totals);
+  ex.set_clock(&pipeline.now());
+  for (;;) {
+    Step& s = pipeline.next_step();
+    ex.step(s);
+    if (s.stop != StopReason::None) {
+      o.stop = s.stop;
+      break;
+    }
+    // An iteration every 64 steps, so that slots are also counted in bulk.
+    pipeline.feed(s, static_cast<uint32_t>(ex.steps() / 64));
+  }
+  pipeline.finish();
+  o.clock = pipeline.now();
+  o.steps = ex.steps();
+  for (uint8_t g = 0; g < kGprCount; ++g) o.gpr[g] = ex.cpu().gpr[g];
+  o.eip = ex.cpu().eip;
+  o.eflags = ex.cpu().eflags;
+  return o;
+}
+
+}  // namespace
+}  // namespace p5
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  if (size < 1) return 0;
+  // The first byte picks the machine; the rest is the code.
+  const auto mode = (data[0] & 1) ? p5::Memory::Mode::Strict : p5::Memory::Mode::Sandbox;
+  const bool memory_system = data[0] & 2;
+  const std::span<const uint8_t> code(data + 1, size - 1);
+  const p5::Outcome replayed = p5::run(code, mode, memory_system, true);
+  const p5::Outcome computed = p5::run(code, mode, memory_system, false);
+  if (!replayed.totals.same_as(computed.totals) || replayed.clock != computed.clock ||
+      replayed.steps != computed.steps || replayed.stop != computed.stop ||
+      replayed.gpr != computed.gpr || replayed.eip != computed.eip ||
+      replayed.eflags != computed.eflags) {
+    std::fprintf(stderr,
+                 "replayed and computed slots differ: clock %llu / %llu, steps %llu / %llu, "
+                 "slot totals %s\n",
+                 static_cast<unsigned long long>(replayed.clock),
+                 static_cast<unsigned long long>(computed.clock),
+                 static_cast<unsigned long long>(replayed.steps),
+                 static_cast<unsigned long long>(computed.steps),
+                 replayed.totals.same_as(computed.totals) ? "equal" : "differ");
+    std::abort();  // replay is a shortcut, never a model of its own
+  }
+  return 0;
+}

@@ -1,25 +1,20 @@
 // The OBJ loader, the projection and the reference rasterizer on arbitrary text: no crash,
 // no undefined behaviour (the build adds ASan and UBSan), and every span the rasterizer
 // gives stays on the 320x200 screen.
-#include <unistd.h>
-
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <string>
 
+#include "fuzz_input_file.h"
 #include "workloads/rasterizer.h"
 #include "workloads/scene.h"
 
 namespace wl = p5::workloads;
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  // load_obj reads a file: one per process, so that parallel fuzzers do not share it.
-  static const std::string path = "/tmp/p5sim-fuzz-" + std::to_string(getpid()) + ".obj";
-  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(data),
-                                              static_cast<std::streamsize>(size));
+  const std::string path = p5::fuzz::input_file(data, size, ".obj");
   auto loaded = wl::load_obj(path);
   std::remove(path.c_str());
   auto* mesh = std::get_if<wl::Mesh>(&loaded);

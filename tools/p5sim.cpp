@@ -1,5 +1,5 @@
-// The p5sim command line. Exit codes: 0 success, 1 check failed or pixels differ,
-// 2 usage or input error, 3 simulation aborted.
+#include "tools/p5sim.h"
+
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -265,7 +265,7 @@ int list_command() {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int p5::cli::run_command_line(int argc, char** argv) {
   CLI::App app{"p5sim: cycle-approximate Intel Pentium (P54C) pipeline simulator"};
   app.set_version_flag("--version", std::string("p5sim ") + P5SIM_VERSION);
   app.require_subcommand(1);

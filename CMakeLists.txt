@@ -9,13 +9,18 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
 
-# The fuzzing build (tools/fuzz, clang only): every library with AddressSanitizer, UBSan
-# and libFuzzer's coverage, and the targets of tests/fuzz.
+# The sanitized build (tools/test's second run, in build-sanitize/) and the fuzzing build
+# (tools/fuzz, clang only): everything with AddressSanitizer and UBSan, any finding fatal;
+# the fuzzing build adds libFuzzer's coverage and the targets of tests/fuzz.
+option(P5SIM_SANITIZE "Build everything under ASan and UBSan" OFF)
 option(P5SIM_FUZZ "Build the libFuzzer targets of tests/fuzz under ASan and UBSan" OFF)
-if(P5SIM_FUZZ)
-  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=all
+if(P5SIM_SANITIZE OR P5SIM_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(P5SIM_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(PkgConfig REQUIRED)

@@ -44,7 +44,7 @@ target_link_libraries(p5_render_tests PRIVATE p5_driver GTest::gtest_main)
 target_compile_definitions(p5_render_tests PRIVATE P5SIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 include(GoogleTest)
-gtest_discover_tests(p5_unit_tests)
+gtest_discover_tests(p5_unit_tests PROPERTIES LABELS unit)
 gtest_discover_tests(p5_diff_tests PROPERTIES LABELS diff)
 # Listed when ctest runs, so that a loop added to asm/ after the build is tested too.
 gtest_discover_tests(p5_render_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS render)
@@ -54,6 +54,7 @@ file(GLOB P5SIM_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_te
 foreach(script ${P5SIM_CLI_TESTS})
   get_filename_component(script_name ${script} NAME_WE)
   add_test(NAME ${script_name} COMMAND ${script} $<TARGET_FILE:p5sim> ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+  set_tests_properties(${script_name} PROPERTIES LABELS cli)
 endforeach()
 
 # Golden files of the analyze text views.

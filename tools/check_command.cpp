@@ -199,6 +199,7 @@ std::string keys_note(const nlohmann::json& report, std::string prefix) {
 struct Tally {
   bool json = false;
   double slow = 0, timeout = 0;
+  size_t max_checks = kDefaultMaxCheckLines;
   int passed = 0, failed = 0, updated = 0, warnings = 0, code = kExitOk;
   nlohmann::json messages = nlohmann::json::array(), checks = nlohmann::json::array(),
                  runs = nlohmann::json::array();
@@ -384,7 +385,7 @@ void check_file(const std::string& file, bool update, Tally& t) {
   std::stringstream buf;
   buf << in.rdbuf();
   const std::string text = buf.str();
-  const ParsedChecks parsed = parse_checks(file, text);
+  const ParsedChecks parsed = parse_checks(file, text, t.max_checks);
   for (const Diag& w : parsed.warnings) t.say("warning", w);
   t.warnings += static_cast<int>(parsed.warnings.size());
   if (!parsed.errors.empty()) {
@@ -471,6 +472,7 @@ int check_command(const CheckFlags& f) {
   t.json = f.json;
   t.slow = f.slow;
   t.timeout = f.timeout;
+  t.max_checks = f.max_checks;
   std::vector<std::string> files;
   for (const std::string& p : f.paths) {
     std::error_code ec;

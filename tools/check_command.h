@@ -2,6 +2,8 @@
 #include <string>
 #include <vector>
 
+#include "report/checks.h"
+
 namespace p5::cli {
 
 struct CheckFlags {
@@ -11,6 +13,7 @@ struct CheckFlags {
   bool strict = false;             // warnings fail the run (exit code 2)
   double slow = 0;                 // note RUN lines that take longer (seconds; 0: never)
   double timeout = 0;              // stop a RUN line's run after this long (seconds; 0: never)
+  size_t max_checks = kDefaultMaxCheckLines;  // RUN and CHECK lines per file
 };
 
 // `p5sim check`: runs each file's RUN lines (this binary with --json), evaluates the CHECK

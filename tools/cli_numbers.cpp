@@ -57,6 +57,15 @@ CLI::Validator whole_number(uint64_t min, uint64_t max) {
       min == 0 ? std::string() : fmt::format(">= {}", min));
 }
 
+void add_memory_limit(CLI::App& command, uint32_t& mib) {
+  command
+      .add_option("--max-memory", mib,
+                  fmt::format("MiB the sandbox allocates for the program's writes, at most "
+                              "(default {}); a write past it is a memory fault", mib))
+      ->check(whole_number(1, 4096))
+      ->type_name("MIB");
+}
+
 CLI::Validator real_number() {
   return CLI::Validator(
       [](std::string& value) -> std::string {

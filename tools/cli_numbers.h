@@ -25,4 +25,8 @@ CLI::Validator whole_number(uint64_t min, uint64_t max);
 // A CLI11 check for a real-number option: a number, and finite.
 CLI::Validator real_number();
 
+// --max-memory MIB: the memory the sandbox allocates for a program's writes (run, analyze
+// and render alike).
+void add_memory_limit(CLI::App& command, uint32_t& mib);
+
 }  // namespace p5::cli

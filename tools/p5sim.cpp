@@ -70,21 +70,40 @@ int input_error(const p5::Diag& d, bool json) {
   return p5::diag_exit_code(d.kind);
 }
 
+// --trace: a line per step, up to a bound of its own (the step limit allows far more).
+struct TraceFlags {
+  bool on = false;
+  uint64_t max_lines = 1'000'000;
+};
+
 int run_command(p5::RunOptions options, const std::vector<std::string>& regs,
-                const std::vector<std::string>& mems, bool trace, bool json) {
+                const std::vector<std::string>& mems, TraceFlags trace, bool json) {
   if (auto d = parse_run_inputs(options, regs, mems)) return input_error(*d, json);
   auto created = p5::RunSession::create(options);
   if (auto* d = std::get_if<p5::Diag>(&created)) return input_error(*d, json);
   auto& session = *std::get<std::unique_ptr<p5::RunSession>>(created);
   auto& ex = session.executor();
   p5::RunOutcome o;
-  if (trace && json) o.trace = nlohmann::json::array();
+  if (trace.on && json) o.trace = nlohmann::json::array();
   bool rdtsc = false;
+  uint64_t traced = 0, untraced = 0;
   o.last = session.run([&](const p5::Step& s) {
     rdtsc |= s.insn->op == p5::Op::Rdtsc;
+    if (!trace.on) return;
+    if (traced == trace.max_lines) {
+      ++untraced;
+      return;
+    }
+    ++traced;
     if (o.trace) o.trace->push_back(p5::trace_json(session.program(), ex.cpu(), s));
-    else if (trace) fmt::print("{}\n", p5::format_trace_line(session.program(), ex.cpu(), s));
+    else fmt::print("{}\n", p5::format_trace_line(session.program(), ex.cpu(), s));
   });
+  if (untraced)
+    o.warnings.push_back({options.file, 0,
+                          fmt::format("the trace shows the first {} instructions, not the {} "
+                                      "after them; raise the limit with --trace-max-lines",
+                                      traced, untraced),
+                          {}});
   o.steps = ex.steps();
   if (p5::is_abort(o.last.stop)) o.error = session.abort_diag(o.last);
   if (auto w = session.stack_warning()) o.warnings.push_back(*w);
@@ -163,6 +182,7 @@ nlohmann::json parameters_json(const p5::AnalyzeSession& s, const AnalyzeFlags& 
           {"registers", regs},
           {"mem", mem},
           {"max_steps", o.run.max_steps},
+          {"max_memory_mib", o.run.max_memory_mib},
           {"strict_memory", o.run.strict_memory},
           {"timeline_max_iterations", o.timeline_iterations},
           {"timeline_max_cycles", o.timeline_cycles}};
@@ -272,7 +292,8 @@ int p5::cli::run_command_line(int argc, char** argv) {
 
   p5::RunOptions run;
   std::vector<std::string> regs, mems;
-  bool trace = false, json = false;
+  TraceFlags trace;
+  bool json = false;
   auto* run_cmd = app.add_subcommand("run", "execute a NASM file functionally");
   run_cmd->add_option("file", run.file, "NASM source (32-bit, no org: p5sim loads it at 0x400000)")
       ->required();
@@ -281,9 +302,15 @@ int p5::cli::run_command_line(int argc, char** argv) {
   run_cmd->add_option("--mem", mems, "load a file into memory, e.g. --mem 0x10000=tex.bin");
   run_cmd->add_option("--max-steps", run.max_steps, "stop with an error after this many steps")
       ->check(whole_number(1, kMaxU64));
+  p5::cli::add_memory_limit(*run_cmd, run.max_memory_mib);
   run_cmd->add_flag("--strict-memory", run.strict_memory,
                     "fault on unmapped memory instead of reading zeros");
-  run_cmd->add_flag("--trace", trace, "print every executed instruction");
+  run_cmd->add_flag("--trace", trace.on, "print every executed instruction");
+  run_cmd->add_option("--trace-max-lines", trace.max_lines,
+                      fmt::format("instructions --trace prints, at most (default {})",
+                                  trace.max_lines))
+      ->check(whole_number(1, kMaxU64))
+      ->type_name("N");
   run_cmd->add_flag("--json", json, "print the result as JSON");
 
   p5::AnalyzeOptions analyze;
@@ -309,6 +336,7 @@ int p5::cli::run_command_line(int argc, char** argv) {
   an->add_option("--max-steps", analyze.run.max_steps, "stop with an error after this many steps")
       ->check(whole_number(1, kMaxU64));
   an->add_flag("--strict-memory", analyze.run.strict_memory, "fault on unmapped memory");
+  p5::cli::add_memory_limit(*an, analyze.run.max_memory_mib);
   a_flags.machine.add_to(*an);
   an->add_flag("--memory", a_flags.memory, "per instruction: accesses, L1 misses and the clocks memory cost");
   an->add_flag("--pairs", a_flags.pairs, "one row per issue clock of a steady iteration");
@@ -333,6 +361,12 @@ int p5::cli::run_command_line(int argc, char** argv) {
   ck->add_option("--timeout", cf.timeout,
                  "stop a RUN line's run after this many seconds (a failure, exit code 3)")
       ->check(CLI::PositiveNumber);
+
+  ck->add_option("--max-checks", cf.max_checks,
+                 fmt::format("RUN and CHECK lines a file may hold, at most (default {})",
+                             p5::kDefaultMaxCheckLines))
+      ->check(whole_number(1, 100'000'000))
+      ->type_name("N");
 
   auto* list = app.add_subcommand("list", "loops, scenes, textures and machine presets");
 

@@ -114,7 +114,7 @@ std::optional<Diag> prepare(const RenderFlags& f, Inputs& in) {
   if (builtin) {
     o.scene = *wl::builtin_scene(f.scene, placed ? in.placement : std::nullopt);
   } else {
-    auto mesh = wl::load_obj(f.scene);
+    auto mesh = wl::load_obj(f.scene, f.max_faces);
     if (auto* e = std::get_if<std::string>(&mesh)) return obj_error(f.scene, *e);
     o.scene = {f.scene, "OBJ file", {}, {}};
     o.scene.triangles = wl::project(std::get<wl::Mesh>(mesh), *in.placement, &o.scene.culled);
@@ -135,6 +135,7 @@ std::optional<Diag> prepare(const RenderFlags& f, Inputs& in) {
   if (f.pursey) o.raster.formula = wl::DeltaFormula::Pursey;
   o.machine = f.machine.config();
   if (f.max_steps) o.max_steps_per_span = f.max_steps;
+  o.max_memory_mib = f.max_memory_mib;
   for (const wl::Triangle& t : o.scene.triangles)
     wl::draw_texture_triangle(
         t, o.raster, [&](const wl::Span& s) { in.pixels += static_cast<uint64_t>(s.width); });
@@ -186,7 +187,9 @@ nlohmann::json parameters_json(const RenderFlags& f, const Inputs& in) {
                       {"texture", f.texture},
                       {"prestep", f.prestep},
                       {"formula", f.pursey ? "pursey" : "longest_scanline"},
-                      {"max_steps", o.max_steps_per_span}};
+                      {"max_steps", o.max_steps_per_span},
+                      {"max_memory_mib", o.max_memory_mib},
+                      {"max_faces", f.max_faces}};
   f.machine.add_parameters(p);
   if (in.placement) {
     p["rotate"] = {in.placement->rotate_x, in.placement->rotate_y, in.placement->rotate_z};
@@ -500,6 +503,12 @@ CLI::App* add_render_subcommand(CLI::App& app, RenderFlags& f) {
         fmt::format("stop with an error when a span call runs this many steps (default {})",
                     RenderOptions::kDefaultMaxStepsPerSpan))
       ->check(whole_number(1, ~uint64_t{0}))
+      ->type_name("N");
+  add_memory_limit(*rc, f.max_memory_mib);
+  rc->add_option("--max-faces", f.max_faces,
+                 fmt::format("triangles an OBJ file may hold, at most (default {})",
+                             wl::kDefaultMaxFaces))
+      ->check(whole_number(1, 100'000'000))
       ->type_name("N");
   rc->add_flag("--prestep", f.prestep, "pre-step u and v (fatmap section 15)");
   rc->add_flag("--pursey", f.pursey, "Mark Pursey's delta formula (section 8)");

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "driver/render_session.h"
 #include "tools/machine_flags.h"
 
 namespace CLI {
@@ -24,6 +25,8 @@ struct RenderFlags {
   std::vector<double> rotate;      // empty: the scene's own
   std::optional<double> distance;  // none: the scene's own (3 for an OBJ file)
   uint64_t max_steps = 0;          // per span call; 0: the default
+  uint32_t max_memory_mib = RenderOptions{}.max_memory_mib;
+  size_t max_faces = workloads::kDefaultMaxFaces;  // of an OBJ file
   bool json = false, prestep = false, pursey = false;
   MachineFlags machine;  // as `p5sim analyze` takes it
 };

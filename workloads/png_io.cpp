@@ -34,6 +34,16 @@ std::string failure(const std::string& what, const PngMessages& m) {
   return why.empty() ? what : what + " (libpng: " + why + ")";
 }
 
+// Why the image is not a texture, from its header; empty when it is one.
+std::string texture_header_problem(png_structp png, png_infop info) {
+  const png_uint_32 w = png_get_image_width(png, info), h = png_get_image_height(png, info);
+  const int depth = png_get_bit_depth(png, info), type = png_get_color_type(png, info);
+  if (w != 256 || h != 256) return "must be 256x256, is " + std::to_string(w) + "x" + std::to_string(h);
+  if (depth != 8 || (type != PNG_COLOR_TYPE_GRAY && type != PNG_COLOR_TYPE_PALETTE))
+    return "must be 8-bit grayscale or 8-bit paletted";
+  return {};
+}
+
 }  // namespace
 
 Palette gray_palette() {
@@ -53,11 +63,11 @@ std::variant<PalettedTexture, std::string> read_texture_png(const std::string& p
   if (!png) return path + ": cannot read the PNG (libpng could not start)";
   png_infop info = png_create_info_struct(png);
   // libpng reports errors by longjmp, which skips the destructors of what was made after
-  // the setjmp: every object with one is made before it, and libpng's are freed below.
+  // the setjmp: every object with one that lives across a libpng call is made before it
+  // (and not changed after it), and libpng's are freed below.
   PalettedTexture out{Texture{}, gray_palette()};
   std::vector<png_bytep> rows(256);
   for (int y = 0; y < 256; ++y) rows[static_cast<size_t>(y)] = &out.texture.texels[static_cast<size_t>(y * 256)];
-  std::string problem;
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_read_struct(&png, &info, nullptr);
     return path + ": " + failure("corrupt PNG data", messages);
@@ -65,16 +75,11 @@ std::variant<PalettedTexture, std::string> read_texture_png(const std::string& p
   png_init_io(png, f.get());
   png_set_sig_bytes(png, 8);
   png_read_info(png, info);
-  const png_uint_32 w = png_get_image_width(png, info), h = png_get_image_height(png, info);
-  const int depth = png_get_bit_depth(png, info), type = png_get_color_type(png, info);
-  if (w != 256 || h != 256) problem = "must be 256x256, is " + std::to_string(w) + "x" + std::to_string(h);
-  else if (depth != 8 || (type != PNG_COLOR_TYPE_GRAY && type != PNG_COLOR_TYPE_PALETTE))
-    problem = "must be 8-bit grayscale or 8-bit paletted";
-  if (!problem.empty()) {
+  if (const std::string problem = texture_header_problem(png, info); !problem.empty()) {
     png_destroy_read_struct(&png, &info, nullptr);
     return path + ": " + problem;
   }
-  if (type == PNG_COLOR_TYPE_PALETTE) {
+  if (png_get_color_type(png, info) == PNG_COLOR_TYPE_PALETTE) {
     png_colorp colors = nullptr;
     int count = 0;
     png_get_PLTE(png, info, &colors, &count);

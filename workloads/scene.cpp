@@ -216,7 +216,7 @@ std::optional<Scene> builtin_scene(const std::string& name,
   return std::nullopt;
 }
 
-std::variant<Mesh, std::string> load_obj(const std::string& path) {
+std::variant<Mesh, std::string> load_obj(const std::string& path, size_t max_faces) {
   std::ifstream f(path);
   if (!f) return path + ": cannot read the file";
   Mesh m;
@@ -226,6 +226,10 @@ std::variant<Mesh, std::string> load_obj(const std::string& path) {
   auto error = [&](const std::string& what) { return path + ":" + std::to_string(line_no) + ": " + what; };
   // Resolves a 1-based (or negative, relative) OBJ index into a table of `count`.
   auto resolve = [](long i, size_t count) -> long { return i < 0 ? static_cast<long>(count) + i : i - 1; };
+  auto too_many = [&](const char* what, size_t limit) {
+    return error("more than " + std::to_string(limit) + " " + what +
+                 " (a limit: raise it with --max-faces)");
+  };
   for (std::string line; std::getline(f, line);) {
     ++line_no;
     std::istringstream s(line);
@@ -236,16 +240,20 @@ std::variant<Mesh, std::string> load_obj(const std::string& path) {
       if (!(s >> p[0] >> p[1] >> p[2])) return error("'v' needs three numbers");
       if (!within(p, kMaxCoordinate))
         return error("'v' coordinates must be finite and within +-" + bound(kMaxCoordinate));
+      if (positions.size() == 3 * max_faces) return too_many("vertices (3 per face)", 3 * max_faces);
       positions.push_back(p);
     } else if (kind == "vt") {
       std::array<double, 2> t{};
       if (!(s >> t[0] >> t[1])) return error("'vt' needs two numbers");
       if (!within(t, kMaxTexcoord))
         return error("'vt' coordinates must be finite and within +-" + bound(kMaxTexcoord));
+      if (texcoords.size() == 3 * max_faces)
+        return too_many("texture coordinates (3 per face)", 3 * max_faces);
       texcoords.push_back(t);
     } else if (kind == "f") {
       std::vector<int> corners;
       for (std::string token; s >> token;) {
+        if (m.faces.size() + corners.size() >= max_faces + 2) return too_many("faces", max_faces);
         long vi = 0, ti = 0;
         char slash = 0;
         std::istringstream ts(token);

@@ -70,8 +70,11 @@ std::optional<Scene> builtin_scene(const std::string& name,
 std::optional<Placement> builtin_placement(const std::string& name);
 
 // A Wavefront OBJ file (v, vt, f; polygons triangulated as fans). Coordinates must be
-// finite and within the bounds above. Errors name the file and line: "file:12: face refers
-// to vertex 9 of 8".
-std::variant<Mesh, std::string> load_obj(const std::string& path);
+// finite and within the bounds above; at most max_faces triangles, and 3 * max_faces each
+// of v and vt lines, so that a hostile file cannot take the host's memory. Errors name the
+// file and line: "file:12: face refers to vertex 9 of 8".
+inline constexpr size_t kDefaultMaxFaces = 100'000;
+std::variant<Mesh, std::string> load_obj(const std::string& path,
+                                         size_t max_faces = kDefaultMaxFaces);
 
 }  // namespace p5::workloads

@@ -45,6 +45,7 @@ std::variant<std::unique_ptr<RenderSession>, Diag> RenderSession::create(RenderO
   run.entry = "span";
   run.machine = o.machine;
   run.max_steps = UINT64_MAX;  // the limit applies per scanline, below
+  run.max_memory_mib = o.max_memory_mib;
   auto created = RunSession::create(run);
   if (auto* d = std::get_if<Diag>(&created)) {
     if (d->message.rfind("no label 'span'", 0) == 0)

@@ -24,6 +24,7 @@ struct RenderOptions {
   // Per call of `span` (or `triangle`): a routine that has not returned by then is a runaway.
   uint64_t max_steps_per_span = kDefaultMaxStepsPerSpan;
   static constexpr uint64_t kDefaultMaxStepsPerSpan = 1'000'000;
+  uint32_t max_memory_mib = RunOptions{}.max_memory_mib;
 };
 
 // `p5sim render`: the reference rasterizer walks the scene; for every scanline the reference

@@ -115,6 +115,7 @@ std::variant<std::unique_ptr<RunSession>, Diag> RunSession::create(const RunOpti
                                                o.strict_memory ? Memory::Mode::Strict
                                                                : Memory::Mode::Sandbox));
   const Program& p = s->program_;
+  s->memory_.set_page_limit(o.max_memory_mib * Memory::kPagesPerMiB);
   s->memory_.map(p.origin(), static_cast<uint32_t>(std::max<size_t>(p.image().size(), 1)));
   s->memory_.load(p.origin(), p.image());
   for (const Program::Section& sec : p.sections())
@@ -266,8 +267,9 @@ Diag RunSession::abort_diag(const Step& last) const {
     case StopReason::MemoryFault:
       d.message = memory_.out_of_pages()
                       ? fmt::format("memory fault: the write to 0x{:08x} needs more than the "
-                                    "sandbox's {} MiB (a runaway pointer?)", last.fault_addr,
-                                    Memory::kSandboxPageLimit / 256)
+                                    "sandbox's {} MiB (a runaway pointer?); raise it with "
+                                    "--max-memory", last.fault_addr,
+                                    memory_.page_limit() / Memory::kPagesPerMiB)
                       : fmt::format("memory fault: access to unmapped address 0x{:08x}",
                                     last.fault_addr);
       break;

@@ -21,6 +21,7 @@ struct RunOptions {
   std::vector<std::pair<std::string, uint32_t>> regs;  // "eax" = value
   std::vector<std::pair<Addr, std::string>> mem_files;  // load file contents at address
   uint64_t max_steps = Executor::kDefaultStepLimit;
+  uint32_t max_memory_mib = Memory::kDefaultPageLimit / Memory::kPagesPerMiB;  // sandbox writes
   bool strict_memory = false;  // unmapped accesses fault instead of reading zero
   MachineConfig machine = p54c();
   // Where warnings about the inputs go (a --mem file over the program); none when empty.

@@ -72,7 +72,7 @@ bool Memory::write_slow(Addr addr, unsigned size, uint64_t value) {
     if (mode_ == Mode::Strict) return false;
     if (i == 0 || ((addr + i) & (kPageSize - 1)) == 0) ++fresh;
   }
-  if (fresh && written_pages_ + fresh > kSandboxPageLimit) {
+  if (fresh && written_pages_ + fresh > page_limit_) {
     out_of_pages_ = true;
     return false;
   }

@@ -28,11 +28,15 @@ class Memory {
   static constexpr uint32_t kPageSize = 1u << kPageBits;
 
   enum class Mode : uint8_t { Sandbox, Strict };
-  // Pages the sandbox allocates for the program's writes, at most: 256 MiB, four times a
-  // well-equipped Pentium PC's memory. A write that needs one more faults, so that a
-  // runaway pointer ends the run instead of taking the host's memory.
-  static constexpr uint32_t kSandboxPageLimit = 0x10000;
+  // Pages the sandbox allocates for the program's writes, at most, unless set_page_limit()
+  // says otherwise: 256 MiB, four times a well-equipped Pentium PC's memory. A write that
+  // needs one more faults, so that a runaway pointer ends the run instead of taking the
+  // host's memory.
+  static constexpr uint32_t kDefaultPageLimit = 0x10000;
+  static constexpr uint32_t kPagesPerMiB = (1u << 20) / kPageSize;
   explicit Memory(Mode mode = Mode::Sandbox);
+  void set_page_limit(uint32_t pages) { page_limit_ = pages; }
+  uint32_t page_limit() const { return page_limit_; }
 
   // Makes [addr, addr+size) accessible in strict mode (contents zero unless written).
   void map(Addr addr, uint32_t size);
@@ -84,7 +88,7 @@ class Memory {
   void clear_guard(Addr addr);
   std::optional<Addr> guard_write() const { return guard_write_; }
 
-  // A write faulted because the sandbox reached kSandboxPageLimit.
+  // A write faulted because the sandbox reached its page limit.
   bool out_of_pages() const { return out_of_pages_; }
 
   // A write reported something (a code write or a guard write) since clear_events().
@@ -158,6 +162,7 @@ class Memory {
   std::optional<Addr> guard_write_;
   bool has_events_ = false;
   uint32_t written_pages_ = 0;  // allocated by write_slow
+  uint32_t page_limit_ = kDefaultPageLimit;
   bool out_of_pages_ = false;
   mutable std::array<TlbEntry, kTlbEntries> tlb_{};
 };

@@ -221,7 +221,7 @@ std::variant<Check, Diag> parse_check(const std::string& file, int number, const
 
 }  // namespace
 
-ParsedChecks parse_checks(const std::string& file, const std::string& text) {
+ParsedChecks parse_checks(const std::string& file, const std::string& text, size_t max_lines) {
   ParsedChecks p;
   auto diag = [&](int number, std::string message, std::vector<std::string> notes = {}) {
     return Diag{file, number, std::move(message), std::move(notes)};
@@ -232,7 +232,14 @@ ParsedChecks parse_checks(const std::string& file, const std::string& text) {
   }
   std::istringstream in(text);
   std::string line;
+  size_t check_count = 0;
   for (int number = 1; std::getline(in, line); ++number) {
+    if (p.blocks.size() + check_count + p.errors.size() + p.warnings.size() > max_lines) {
+      p.errors.push_back(diag(number - 1,
+                              fmt::format("more than {} RUN and CHECK lines in one file (a "
+                                          "limit: raise it with --max-checks)", max_lines)));
+      return p;
+    }
     if (!line.empty() && line.back() == '\r') line.pop_back();
     const size_t skip = number == 1 && line.starts_with(kBom) ? kBom.size() : 0;
     const size_t start = line.find_first_not_of(" \t", skip);
@@ -282,6 +289,7 @@ ParsedChecks parse_checks(const std::string& file, const std::string& text) {
         p.errors.push_back(std::move(*d));
       else
         p.blocks.back().checks.push_back(std::move(std::get<Check>(c)));
+      ++check_count;
       continue;
     }
     if (const auto l = lookalike(line, at))

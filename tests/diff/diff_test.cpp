@@ -24,8 +24,9 @@
 // other undefined results in reach (16-bit SHLD/SHRD by more than 16, 16-bit BSWAP) are
 // not generated.
 //
-// Long mode: P5SIM_DIFF_LONG=1 runs LongRandomRunMatchesUnicorn (100,000 sequences from
-// another seed); without it that test is skipped.
+// Long mode: P5SIM_DIFF_LONG=1 runs LongRandomRunMatchesUnicorn (1,000,000 sequences from
+// other seeds, assembled in chunks); without it that test is skipped. Every run checks that
+// every op and every operand form was executed.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -55,7 +56,8 @@ namespace {
 using eflags::kUserWritable;
 
 constexpr int kDefaultSequences = 6000;
-constexpr int kLongSequences = 100'000;
+constexpr int kLongSequences = 1'000'000;
+constexpr int kLongChunk = 50'000;  // sequences per generated file: NASM's time stays linear
 constexpr int kMaxLength = 20;
 constexpr uint64_t kDefaultSeed = 0x5eed'0001;
 constexpr uint64_t kLongSeed = 0x5eed'0002;
@@ -67,6 +69,37 @@ constexpr int kSequencesPerMachine = 10'000;
 struct Region {
   Addr addr;
   uint32_t size;
+};
+
+// What the executed instructions covered: each (op, operand form, operand size).
+class Coverage {
+ public:
+  void add(const Insn& in) { ++counts_[index(in.op, in.form, in.op_size)]; }
+  void merge(const Coverage& o) {
+    for (size_t i = 0; i < counts_.size(); ++i) counts_[i] += o.counts_[i];
+  }
+  uint64_t of_op(Op op) const { return sum([&](Op o, Form, unsigned) { return o == op; }); }
+  uint64_t of_form(Form form) const { return sum([&](Op, Form f, unsigned) { return f == form; }); }
+  size_t shapes() const { return static_cast<size_t>(std::count_if(counts_.begin(), counts_.end(), [](uint64_t c) { return c > 0; })); }
+
+ private:
+  static constexpr int kForms = static_cast<int>(Form::Other) + 1;
+  static constexpr unsigned kSizes[] = {1, 2, 4};
+  static size_t index(Op op, Form form, unsigned size) {
+    const size_t s = size == 1 ? 0 : size == 2 ? 1 : 2;
+    return (static_cast<size_t>(op) * kForms + static_cast<size_t>(form)) * 3 + s;
+  }
+  template <class Pred>
+  uint64_t sum(Pred pred) const {
+    uint64_t n = 0;
+    for (int op = 0; op < kOpCount; ++op)
+      for (int f = 0; f < kForms; ++f)
+        for (unsigned size : kSizes)
+          if (pred(static_cast<Op>(op), static_cast<Form>(f), size))
+            n += counts_[index(static_cast<Op>(op), static_cast<Form>(f), size)];
+    return n;
+  }
+  std::array<uint64_t, static_cast<size_t>(kOpCount) * kForms * 3> counts_{};
 };
 
 // ---- flags ----
@@ -210,7 +243,7 @@ class Lockstep {
     Step s;
     for (int i = 0;; ++i) {
       s = ex_.step();
-      if (s.insn) ++op_counts_[static_cast<size_t>(s.insn->op)];
+      if (s.insn) coverage_.add(*s.insn);
       if (s.stop != StopReason::None) break;
       effect.undefined |= s.fx.undefined_flags;
       for (int a = 0; a < s.fx.access_count; ++a)
@@ -259,7 +292,7 @@ class Lockstep {
   const CpuState& before() const { return before_; }
   const CpuState& oracle_before() const { return oracle_before_; }
   FlagSet undefined_before() const { return undefined_before_; }
-  const std::array<uint64_t, kOpCount>& op_counts() const { return op_counts_; }
+  const Coverage& coverage() const { return coverage_; }
   uint64_t instructions() const { return instructions_; }
 
  private:
@@ -272,7 +305,7 @@ class Lockstep {
   CpuState before_, oracle_before_;
   FlagSet undefined_before_;
   std::vector<MemAccess> writes_;
-  std::array<uint64_t, kOpCount> op_counts_{};
+  Coverage coverage_;
   uint64_t instructions_ = 0;
 };
 
@@ -309,17 +342,23 @@ std::string source_excerpt(const Program& program, int first, int last) {
   return out;
 }
 
-std::string op_coverage_gaps(const std::array<uint64_t, kOpCount>& counts) {
+// The ops and the operand forms that no executed instruction had.
+std::string coverage_gaps(const Coverage& c) {
   std::string missing;
+  auto add = [&](std::string_view what) {
+    missing += std::string(missing.empty() ? "" : ", ") + std::string(what);
+  };
   for (int i = 0; i < kOpCount; ++i) {
     const Op op = static_cast<Op>(i);
     // HLT stops the run, CPUID and RDTSC report p5sim's own machine and clock.
     if (op == Op::Hlt || op == Op::Cpuid || op == Op::Rdtsc || op == Op::Unsupported ||
         op == Op::Invalid)
       continue;
-    if (counts[static_cast<size_t>(i)] == 0)
-      missing += std::string(missing.empty() ? "" : ", ") + std::string(op_name(op));
+    if (c.of_op(op) == 0) add(op_name(op));
   }
+  // Form::Other is the decoder's catch-all for operand lists outside the named forms.
+  for (int f = 0; f < static_cast<int>(Form::Other); ++f)
+    if (c.of_form(static_cast<Form>(f)) == 0) add(fmt::format("form '{}'", form_name(static_cast<Form>(f))));
   return missing;
 }
 
@@ -393,7 +432,15 @@ std::string run_sequence(SequenceMachine& m, const Program& program, const Gener
   return fail(text);
 }
 
-void run_random_sequences(uint64_t seed, int count) {
+// What a run of generated files has executed and found so far.
+struct RunTotals {
+  Coverage coverage;
+  uint64_t instructions = 0;
+  int failed = 0;
+};
+
+// One generated file of count sequences, run in lockstep.
+void run_random_file(uint64_t seed, int count, RunTotals& totals) {
   const auto t0 = std::chrono::steady_clock::now();
   const GeneratedRun run = SequenceGenerator(seed).generate(count, kMaxLength);
   // One file per process (another build may run the same test at the same time), kept
@@ -412,16 +459,12 @@ void run_random_sequences(uint64_t seed, int count) {
   // grow to, and one after a divergence keeps Unicorn's state after an error from
   // spilling into the next sequence.
   std::unique_ptr<SequenceMachine> m;
-  std::array<uint64_t, kOpCount> op_counts{};
-  uint64_t instructions = 0;
   auto retire = [&] {
     if (!m) return;
-    for (int i = 0; i < kOpCount; ++i)
-      op_counts[static_cast<size_t>(i)] += m->ls.op_counts()[static_cast<size_t>(i)];
-    instructions += m->ls.instructions();
+    totals.coverage.merge(m->ls.coverage());
+    totals.instructions += m->ls.instructions();
     m.reset();
   };
-  int failed = 0;
   for (const GeneratedSequence& seq : run.sequences) {
     if (seq.index % kSequencesPerMachine == 0) retire();
     if (!m) m = std::make_unique<SequenceMachine>(program);
@@ -436,19 +479,15 @@ void run_random_sequences(uint64_t seed, int count) {
     }
     retire();
     ADD_FAILURE() << problem;
-    if (++failed >= kMaxReportedSequences) {
-      ADD_FAILURE() << "stopping after " << failed << " diverging sequences";
+    if (++totals.failed >= kMaxReportedSequences) {
+      ADD_FAILURE() << "stopping after " << totals.failed << " diverging sequences";
       break;
     }
   }
   retire();
-  const std::string missing = op_coverage_gaps(op_counts);
-  EXPECT_TRUE(missing.empty()) << "ops never executed by the generated sequences: " << missing;
   const auto t2 = std::chrono::steady_clock::now();
-  std::printf("[ diff     ] seed 0x%llx: %d sequences, %llu instructions; generate and assemble "
-              "%.1f s, run %.1f s\n",
+  std::printf("[ diff     ] seed 0x%llx: %d sequences; generate and assemble %.1f s, run %.1f s\n",
               static_cast<unsigned long long>(seed), count,
-              static_cast<unsigned long long>(instructions),
               std::chrono::duration<double>(t1 - t0).count(),
               std::chrono::duration<double>(t2 - t1).count());
   if (testing::Test::HasFailure())
@@ -457,14 +496,26 @@ void run_random_sequences(uint64_t seed, int count) {
     std::filesystem::remove(path);
 }
 
+// count sequences in files of at most chunk each (seeds from seed up), then the coverage:
+// every op and every operand form executed.
+void run_random_sequences(uint64_t seed, int count, int chunk) {
+  RunTotals totals;
+  for (int done = 0; done < count && totals.failed < kMaxReportedSequences; done += chunk)
+    run_random_file(seed++, std::min(chunk, count - done), totals);
+  const std::string missing = coverage_gaps(totals.coverage);
+  EXPECT_TRUE(missing.empty()) << "never executed by the generated sequences: " << missing;
+  std::printf("[ diff     ] %d sequences, %llu instructions, %zu (op, form, size) shapes\n", count,
+              static_cast<unsigned long long>(totals.instructions), totals.coverage.shapes());
+}
+
 TEST(Differential, RandomSequencesMatchUnicorn) {
-  run_random_sequences(kDefaultSeed, kDefaultSequences);
+  run_random_sequences(kDefaultSeed, kDefaultSequences, kDefaultSequences);
 }
 
 TEST(Differential, LongRandomRunMatchesUnicorn) {
   const char* flag = std::getenv("P5SIM_DIFF_LONG");
   if (!flag || std::string(flag) != "1") GTEST_SKIP() << "set P5SIM_DIFF_LONG=1 to run it";
-  run_random_sequences(kLongSeed, kLongSequences);
+  run_random_sequences(kLongSeed, kLongSequences, kLongChunk);
 }
 
 // ---- divide errors ----

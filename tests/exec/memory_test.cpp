@@ -112,8 +112,9 @@ TEST(Memory, AGuardPageReportsTheFirstWriteIntoItInTheSandboxOnly) {
 
 TEST(Memory, TheSandboxAllocatesAtMostItsPageLimitForWrites) {
   Memory m;
+  m.set_page_limit(300);
   m.map(0x7F0000, 0x10000);  // mapped pages do not count
-  for (uint32_t p = 0; p < Memory::kSandboxPageLimit; ++p)
+  for (uint32_t p = 0; p < 300; ++p)
     ASSERT_TRUE(m.write(0x10000000 + p * Memory::kPageSize, 1, 1)) << p;
   EXPECT_FALSE(m.out_of_pages());
   EXPECT_TRUE(m.write(0x10000000, 4, 2));  // an allocated page

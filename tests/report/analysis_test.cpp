@@ -89,7 +89,9 @@ TEST(Analysis, SelfModifiedCodeGetsARowOfItsOwn) {
   bool found = false;
   for (size_t i = 0; i < a.rows().size(); ++i) {
     const Analysis::Row& row = a.rows()[i];
-    if (row.insn->text == "add eax, 1") EXPECT_EQ(a.per_instruction(static_cast<int>(i)).executed, 0u);
+    if (row.insn->text == "add eax, 1") {
+      EXPECT_EQ(a.per_instruction(static_cast<int>(i)).executed, 0u);
+    }
     if (row.insn->text == "add eax, 5") {
       found = true;
       EXPECT_EQ(row.version, 1u);

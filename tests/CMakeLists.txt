@@ -55,6 +55,9 @@ foreach(script ${P5SIM_CLI_TESTS})
   get_filename_component(script_name ${script} NAME_WE)
   add_test(NAME ${script_name} COMMAND ${script} $<TARGET_FILE:p5sim> ${CMAKE_CURRENT_SOURCE_DIR}/cli)
   set_tests_properties(${script_name} PROPERTIES LABELS cli)
+  if(P5SIM_SANITIZE)
+    set_tests_properties(${script_name} PROPERTIES ENVIRONMENT P5SIM_SANITIZED=1)
+  endif()
 endforeach()
 
 # Golden files of the analyze text views.

@@ -44,13 +44,13 @@ expect NoSteadyStateIsNullInJson 0 '"ticks_per_iteration": null' '' -- analyze "
 expect NoSteadyStateTicksOnlyIsNa 0 '^n/a$' '' -- analyze "$scratch/never.asm" --reg ecx=0 --ticks-only
 
 # --- Bounded memory (C4, C8) ---
-check LongInitLoopRunsInBoundedMemory bash -c \
+bounded LongInitLoopRunsInBoundedMemory \
   "ulimit -v 1000000; '$p5sim' analyze '$in/spin_before_loop.asm' --ticks-only | grep -qx 2.00"
-check ManyIterationsRunInBoundedMemory bash -c \
+bounded ManyIterationsRunInBoundedMemory \
   "ulimit -v 200000; '$p5sim' analyze '$in/long.asm' --iterations 30000000 --ticks-only | grep -qx 2.00"
 expect SpinStopsAtTheStepLimit 3 '' 'step limit of 10000000 reached' -- \
   analyze "$in/spin_self.asm" --max-steps 10000000
-check SpinStopsInBoundedMemory bash -c \
+bounded SpinStopsInBoundedMemory \
   "ulimit -v 1000000; '$p5sim' analyze '$in/spin_self.asm' --max-steps 20000000; [ \$? -eq 3 ]"
 expect TimelineIterationsAreCapped 2 '' 'timeline-max-iterations' -- \
   analyze "$in/long.asm" --iterations 3000 --timeline --timeline-max-iterations 3000000

@@ -1,11 +1,12 @@
 # Shared by the CLI test scripts: `source cli_lib.sh P5SIM DIR`. Sets p5sim, dir (this
 # folder), asm (the project's asm/), scratch (a temporary folder removed on exit), and
-# provides expect, check, fails and finish (the closing "N passed, N failed" line).
+# provides expect, check, bounded, fails and finish (the closing "N passed, N failed" line).
 set -u
 p5sim="$1"
 dir="$2"
 passed=0
 failed=0
+skipped=0
 asm="$dir/../../asm"
 out=$(mktemp)
 err=$(mktemp)
@@ -49,7 +50,20 @@ check() {
 }
 fails() { ! "$@"; }
 
+# bounded NAME SCRIPT: a check of a memory or time bound (`ulimit -v`, `timeout`) run by
+# bash. The sanitizers reserve terabytes of address space and slow the code several times,
+# so in the sanitized run (P5SIM_SANITIZED=1) such a check is skipped, and says so; the
+# Release run makes it.
+bounded() {
+  if [ "${P5SIM_SANITIZED:-0}" = 1 ]; then
+    echo "skipped under the sanitizers: $1"
+    skipped=$((skipped + 1))
+    return
+  fi
+  check "$1" bash -c "$2"
+}
+
 finish() {
-  echo "$passed passed, $failed failed"
+  echo "$passed passed, $failed failed$([ "$skipped" -eq 0 ] || echo ", $skipped skipped")"
   [ "$failed" -eq 0 ]
 }

@@ -19,8 +19,8 @@ for mode in "" --strict-memory; do
   expect "self_modifying_code_runs${mode}" 0 'eax=0000000f' '' -- run "$in/smc.asm" $mode
 done
 # A wild jump stops at once: no runaway through zero memory.
-check wild_jump_stops_within_a_second_in_1_GB \
-  bash -c "ulimit -v 1000000; timeout 1 '$p5sim' run '$in/wildjmp.asm'; [ \$? -eq 3 ]"
+bounded wild_jump_stops_within_a_second_in_1_GB \
+  "ulimit -v 1000000; timeout 1 '$p5sim' run '$in/wildjmp.asm'; [ \$? -eq 3 ]"
 
 # A runaway pointer ends at the sandbox's memory limit, not at the host's.
 expect runaway_pointer_stops_at_the_sandbox_limit 3 'exit: memory_fault' \

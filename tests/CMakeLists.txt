@@ -25,7 +25,7 @@ add_executable(p5_unit_tests
   workloads/texel_error_test.cpp
   workloads/palmer_span_test.cpp
   report/checks_test.cpp
-  report/bulk_counting_test.cpp
+  timing/replay_equivalence_test.cpp
   report/analysis_test.cpp)
 target_link_libraries(p5_unit_tests PRIVATE p5_test_support p5_workloads p5_report p5_driver GTest::gtest_main)
 target_compile_definitions(p5_unit_tests PRIVATE

@@ -53,6 +53,17 @@ Figures analyze(const std::string& file, bool perfect_dcache, uint32_t timeline_
   return f;
 }
 
+// For a failure message; the comparison itself is MemoryCounters' own, of every counter.
+std::string counters_text(const MemoryCounters& m) {
+  return "reads " + std::to_string(m.reads) + ", read misses " + std::to_string(m.read_misses) +
+         ", writes " + std::to_string(m.writes) + ", write misses " +
+         std::to_string(m.write_misses) + ", L2 hits " + std::to_string(m.l2_hits) +
+         ", L2 misses " + std::to_string(m.l2_misses) + ", writebacks " +
+         std::to_string(m.writebacks) + ", misaligned " + std::to_string(m.misaligned) +
+         ", code fills " + std::to_string(m.code_fills) + ", code writes " +
+         std::to_string(m.code_writes);
+}
+
 void expect_same(const Figures& bulk, const Figures& each, const std::string& what) {
   SCOPED_TRACE(what);
   EXPECT_EQ(bulk.iterations, each.iterations);
@@ -77,10 +88,9 @@ void expect_same(const Figures& bulk, const Figures& each, const std::string& wh
     EXPECT_EQ(b.l1_misses, e.l1_misses);
     EXPECT_EQ(b.caused, e.caused);
   }
-  EXPECT_EQ(bulk.memory.reads, each.memory.reads);
-  EXPECT_EQ(bulk.memory.writes, each.memory.writes);
-  EXPECT_EQ(bulk.memory.read_misses, each.memory.read_misses);
-  EXPECT_EQ(bulk.memory.write_misses, each.memory.write_misses);
+  EXPECT_TRUE(bulk.memory == each.memory) << "memory counters differ:\n  "
+                                          << counters_text(bulk.memory) << "\n  "
+                                          << counters_text(each.memory);
 }
 
 // Each file of the directories below P5SIM_SOURCE_DIR, with all data in L1 and with the
@@ -107,20 +117,20 @@ int expect_same_figures_for_files_in(std::initializer_list<const char*> dirs) {
 
 // Every loop and tutorial file of asm/: the loops' steady state is where the bulk path
 // runs, with and without memory stalls.
-TEST(BulkCounting, EveryFigureMatchesSlotBySlotCountingAndComputing) {
+TEST(ReplayEquivalence, EveryFigureMatchesSlotBySlotCountingAndComputing) {
   EXPECT_GT(expect_same_figures_for_files_in({"/asm", "/asm/rules"}), 40);
 }
 
 // REP string loops (tests/report/rep/): each iteration of a REP is a slot, its further
 // iterations replayed from one memo and their write misses from one charge memo
 // (P5-TIMING 11, 9.4), and none of it in a trace.
-TEST(BulkCounting, RepStringFiguresMatchSlotBySlotCountingAndComputing) {
+TEST(ReplayEquivalence, RepStringFiguresMatchSlotBySlotCountingAndComputing) {
   EXPECT_GE(expect_same_figures_for_files_in({"/tests/report/rep"}), 8);
 }
 
 // A remembered slot's timing depends on the BTB entry at its key, which other slots can
 // change: replaying it must wait for a prediction like the one it was computed with.
-TEST(BulkCounting, ASlotIsReplayedOnlyWithTheBtbPredictionItWasComputedWith) {
+TEST(ReplayEquivalence, ASlotIsReplayedOnlyWithTheBtbPredictionItWasComputedWith) {
   const std::string file = std::string(P5SIM_SOURCE_DIR) + "/tests/report/shared_btb_key.asm";
   const Figures replayed = analyze(file, true, 16);
   expect_same(replayed, analyze(file, true, 16, false), file);

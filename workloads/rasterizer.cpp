@@ -6,9 +6,6 @@
 namespace p5::workloads {
 namespace {
 
-// The C code of the seed computes in 32-bit int; overflow wraps on the x86 it targets.
-int32_t wrap(int64_t v) { return static_cast<int32_t>(static_cast<uint32_t>(v)); }
-
 struct Edge {
   const Vertex* chain[3] = {};
   int section = 0;
@@ -38,10 +35,10 @@ struct Edge {
       if (--section <= 0) return false;
       return begin_section(with_uv) > 0;
     }
-    x += dx;
+    x = wrap(int64_t{x} + dx);
     if (with_uv) {
-      u += du;
-      v += dv;
+      u = wrap(int64_t{u} + du);
+      v = wrap(int64_t{v} + dv);
     }
     return true;
   }

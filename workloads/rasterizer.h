@@ -57,6 +57,10 @@ int draw_texture_triangle(const std::array<Vertex, 3>& vertices, const RasterOpt
 int draw_texture_triangle(const std::array<Vertex, 3>& vertices, const RasterOptions& options,
                           const SetupSink& on_setup, const SpanSink& sink);
 
+// The seed's C code computes in 32-bit int, and the loops in 32-bit registers: overflow
+// wraps on the x86 they target. The references compute wider and wrap with this.
+inline int32_t wrap(int64_t v) { return static_cast<int32_t>(static_cast<uint32_t>(v)); }
+
 // The seed's shl10idiv: a 26:6 value times 2^10 (so 16:16 over a 16:16 divisor) in 64
 // bits, divided as IDIV does (truncating toward zero).
 int32_t shl10idiv(int32_t x, int32_t y);

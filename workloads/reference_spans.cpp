@@ -9,12 +9,13 @@ namespace p5::workloads {
 // Pixel i of a 24:8 loop: u and v stepped i times by the 24:8 deltas (which drop the low
 // 8 bits of dudx, dvdx: the seed's "shaky textures").
 TexelPos texel_24_8(const Span& s, int i) {
-  const int32_t u = (s.u >> 8) + i * (s.dudx >> 8), v = (s.v >> 8) + i * (s.dvdx >> 8);
+  const int32_t u = wrap((s.u >> 8) + int64_t{i} * (s.dudx >> 8)),
+                v = wrap((s.v >> 8) + int64_t{i} * (s.dvdx >> 8));
   return {(u >> 8) & 0xFF, (v >> 8) & 0xFF};
 }
 
 TexelPos texel_16_16(const Span& s, int i) {
-  const int32_t u = s.u + i * s.dudx, v = s.v + i * s.dvdx;
+  const int32_t u = wrap(s.u + int64_t{i} * s.dudx), v = wrap(s.v + int64_t{i} * s.dvdx);
   return {(u >> 16) & 0xFF, (v >> 16) & 0xFF};
 }
 
@@ -37,8 +38,8 @@ std::vector<int32_t> lookup_table(const TriangleSetup& t, int length) {
   int32_t u = 0, v = 0;
   for (int32_t& entry : table) {
     entry = (v & ~0xFF) | ((u >> 8) & 0xFF);
-    u += du;
-    v += dv;
+    u = wrap(int64_t{u} + du);
+    v = wrap(int64_t{v} + dv);
   }
   return table;
 }
@@ -46,7 +47,8 @@ std::vector<int32_t> lookup_table(const TriangleSetup& t, int length) {
 namespace {
 
 int32_t lookup_offset(const Span& s, const std::vector<int32_t>& table, int i) {
-  return ((s.u >> 16) & 0xFF) + ((s.v >> 16) & 0xFF) * 256 + table[static_cast<size_t>(i)];
+  return wrap(((s.u >> 16) & 0xFF) + ((s.v >> 16) & 0xFF) * 256 +
+              int64_t{table[static_cast<size_t>(i)]});
 }
 
 }  // namespace

@@ -1,14 +1,17 @@
-// The OBJ loader, the projection and the reference rasterizer on arbitrary text: no crash,
-// no undefined behaviour (the build adds ASan and UBSan), and every span the rasterizer
-// gives stays on the 320x200 screen.
+// The OBJ loader, the projection, the reference rasterizer and every reference span on
+// arbitrary text: no crash, no undefined behaviour (the build adds ASan and UBSan), and
+// every span the rasterizer gives stays on the 320x200 screen.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "fuzz_input_file.h"
 #include "workloads/rasterizer.h"
+#include "workloads/reference_spans.h"
 #include "workloads/scene.h"
 
 namespace wl = p5::workloads;
@@ -20,9 +23,25 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   auto* mesh = std::get_if<wl::Mesh>(&loaded);
   if (!mesh) return 0;
   wl::Culled culled;
+  static const wl::Texture texture;
+  static const std::vector<uint8_t> tiled = wl::tiled_layout(texture);
+  wl::Frame frame;
+  std::vector<int32_t> table;
   for (const wl::Triangle& t : wl::project(*mesh, wl::Placement{}, &culled))
-    wl::draw_texture_triangle(t, wl::RasterOptions{}, [](const wl::Span& s) {
-      if (s.y < 0 || s.y >= 200 || s.x < 0 || s.width <= 0 || s.x + s.width > 320) std::abort();
-    });
+    wl::draw_texture_triangle(
+        t, wl::RasterOptions{},
+        [&](const wl::TriangleSetup& setup) {
+          table = wl::lookup_table(setup, std::min(setup.longest_width, wl::Frame::kWidth + 1));
+        },
+        [&](const wl::Span& s) {
+          if (s.y < 0 || s.y >= 200 || s.x < 0 || s.width <= 0 || s.x + s.width > 320)
+            std::abort();
+          wl::span_24_8(s, texture, frame);
+          wl::span_16_16(s, texture, frame);
+          wl::span_lookup(s, table, texture, frame);
+          wl::span_palmer(s, wl::PalmerDirection::RightToLeft, texture, frame);
+          wl::span_palmer(s, wl::PalmerDirection::LeftToRight, texture, frame);
+          wl::span_tiled(s, tiled, frame);
+        });
   return 0;
 }

@@ -7,10 +7,12 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <random>
 #include <vector>
 
 #include "workloads/reference_spans.h"
+#include "workloads/scene.h"
 
 namespace p5::workloads {
 namespace {
@@ -277,6 +279,33 @@ TEST(TiledTexture, TheTiledSpanDrawsThe16_16SpansTexels) {
 }
 
 TEST(TiledTexture, TiledIsAReferenceKind) { EXPECT_EQ(parse_span_kind("tiled"), SpanKind::Tiled); }
+
+// Texture steps so large that u and v pass 2^31 along an edge and across a span (an OBJ
+// file found by the obj_scene fuzz target): the seed's 32-bit arithmetic wraps, and so must
+// the reference's, without the signed overflow that the sanitized test run would stop at.
+TEST(Rasterizer, HugeTextureStepsWrapAsThe32BitCodeDoes) {
+  auto loaded = load_obj(std::string(P5SIM_SOURCE_DIR) + "/tests/workloads/inputs/huge_texture_steps.obj");
+  ASSERT_TRUE(std::holds_alternative<Mesh>(loaded)) << std::get<std::string>(loaded);
+  int spans = 0, wrapped = 0;
+  for (const Triangle& t : project(std::get<Mesh>(loaded), Placement{})) {
+    std::optional<int32_t> previous_v;  // the scanline above's, down the left edge
+    draw_texture_triangle(t, RasterOptions{}, [&](const Span& s) {
+      ++spans;
+      // v stepped down the edge by less than 2^31 a line: a jump of more is a wrap.
+      if (previous_v && std::abs(int64_t{s.v} - *previous_v) > (int64_t{1} << 31)) ++wrapped;
+      previous_v = s.v;
+      for (int i = 0; i < s.width; ++i) {
+        const uint32_t u = static_cast<uint32_t>(s.u) + static_cast<uint32_t>(i) * static_cast<uint32_t>(s.dudx);
+        const uint32_t v = static_cast<uint32_t>(s.v) + static_cast<uint32_t>(i) * static_cast<uint32_t>(s.dvdx);
+        const TexelPos p = texel_16_16(s, i);
+        ASSERT_EQ(p.u, static_cast<int>((u >> 16) & 0xFF));
+        ASSERT_EQ(p.v, static_cast<int>((v >> 16) & 0xFF));
+      }
+    });
+  }
+  EXPECT_GT(spans, 10);
+  EXPECT_GT(wrapped, 0);  // the file does reach the wrap
+}
 
 }  // namespace
 }  // namespace p5::workloads

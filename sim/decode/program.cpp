@@ -239,7 +239,12 @@ std::variant<std::vector<Program::LineStart>, Diag> parse_listing(
   const Placer placer{sections, image, origin};
   int top_line = 0;
   bool continues = false;  // the previous row's bytes went on: a '-' at column 34
-  for (const auto& row : split_lines(text)) {
+  for (const auto& line_row : split_lines(text)) {
+    // The line number is 6 columns wide, right-aligned, and wider past line 999999: the
+    // columns after it move right by as much. Read the row as if it were 6 wide.
+    const size_t digits_end = line_row.find(' ', line_row.find_first_not_of(' '));
+    const size_t widen = digits_end != std::string::npos && digits_end > 6 ? digits_end - 6 : 0;
+    const std::string row = line_row.substr(widen);
     if (row.size() < 7 || !std::isdigit(static_cast<unsigned char>(row[5]))) continue;
     const bool continuation = continues;
     continues = row.size() > 34 && row[34] == '-';
@@ -248,7 +253,7 @@ std::variant<std::vector<Program::LineStart>, Diag> parse_listing(
     // Continuation rows of a long data line end before column 36.
     if (!nested && row.size() > 36)
       top_line = static_cast<int>(
-          std::min<uint64_t>(number(words(row)[0], 10).value_or(0), INT_MAX));
+          std::min<uint64_t>(number(words(line_row)[0], 10).value_or(0), INT_MAX));
     const std::string statement = row.size() > 40 ? row.substr(40) : "";
     if (is_raw_bits_other_than_32(statement))
       return Diag{source_path, top_line, "p5sim runs 32-bit code only: remove the bits directive",

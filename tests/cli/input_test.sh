@@ -164,4 +164,9 @@ expect Latin1NameCheck 0 '3 passed, 0 failed' '' -- check "$checked"
 expect Latin1NameCheckDirectory 0 '3 passed, 0 failed' '' -- check "$scratch/checked"
 
 check NasmTemporaryFoldersAreRemoved test -z "$(ls -A "$TMPDIR")"
+# Past line 999999 NASM's listing widens its line-number column: lines still map.
+{ yes '' | head -1000000; printf 'start: mov eax, 1\n add eax, 2\n ret\n'; } > "$scratch/million.asm"
+expect lines_past_a_million_map_to_their_source 0 'add eax, 2 +eax=00000003 +; line 1000002$' '' -- \
+  run "$scratch/million.asm" --trace
+
 finish

@@ -372,8 +372,10 @@ struct SequenceMachine {
     mem.map(program.origin(), static_cast<uint32_t>(image.size()));
     mem.load(program.origin(), image);
     // Unicorn stops a counted run when it fetches the next instruction, which may lie
-    // just past the image.
-    uc.map(program.origin(), static_cast<uint32_t>(image.size()) + 16);
+    // just past the image, and its translator reads on past the image's last page: a
+    // jump into the last bytes of the image's last page otherwise fails to fetch there
+    // (found by the long run), so one more page is mapped.
+    uc.map(program.origin(), static_cast<uint32_t>(image.size()) + 0x1000);
     uc.write(program.origin(), image);
     for (Region r :
          {Region{kDiffDataBase, kDiffDataSize}, Region{kDiffStackBase, kDiffStackSize}}) {

@@ -25,7 +25,8 @@
 // not generated.
 //
 // Long mode: P5SIM_DIFF_LONG=1 runs LongRandomRunMatchesUnicorn (1,000,000 sequences from
-// other seeds, assembled in chunks); without it that test is skipped. Every run checks that
+// other seeds, assembled in files of 50,000; P5SIM_DIFF_LONG=file:N runs only file N);
+// without it that test is skipped. Every run checks that
 // every op and every operand form was executed.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -514,10 +515,15 @@ TEST(Differential, RandomSequencesMatchUnicorn) {
   run_random_sequences(kDefaultSeed, kDefaultSequences, kDefaultSequences);
 }
 
+// P5SIM_DIFF_LONG=1 runs all of it; P5SIM_DIFF_LONG=file:N only its file N (from 0), to
+// look again at a divergence the whole run reported.
 TEST(Differential, LongRandomRunMatchesUnicorn) {
   const char* flag = std::getenv("P5SIM_DIFF_LONG");
-  if (!flag || std::string(flag) != "1") GTEST_SKIP() << "set P5SIM_DIFF_LONG=1 to run it";
-  run_random_sequences(kLongSeed, kLongSequences, kLongChunk);
+  const std::string mode = flag ? flag : "";
+  if (mode == "1") return run_random_sequences(kLongSeed, kLongSequences, kLongChunk);
+  if (mode.starts_with("file:"))
+    return run_random_sequences(kLongSeed + std::stoul(mode.substr(5)), kLongChunk, kLongChunk);
+  GTEST_SKIP() << "set P5SIM_DIFF_LONG=1 to run it";
 }
 
 // ---- divide errors ----

@@ -1,6 +1,8 @@
 // Arbitrary command lines (the input's NUL-separated words) through p5sim in the process,
 // run in a folder of small inputs of every kind: no crash, no undefined behaviour, an exit
 // code of 0 to 3, and every failure says why (`check` prints its messages on stdout).
+// Paths stay in the folder: a word with ".." or an absolute path would have p5sim read
+// (or `check` run) whatever the host holds there, which tests the host, not p5sim.
 #include <unistd.h>
 
 #include <cstddef>
@@ -62,6 +64,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     args.emplace_back(rest.substr(0, nul));
     rest = nul == std::string_view::npos ? std::string_view() : rest.substr(nul + 1);
   }
+  for (const std::string& a : args)
+    if (a.find("..") != std::string::npos || a.starts_with('/') || a.find("=/") != std::string::npos)
+      return 0;
   restore_inputs();
   const p5::fuzz::CommandResult r = p5::fuzz::run_p5sim(args);
   const bool said_why = (r.out + r.err).find("error") != std::string::npos;

@@ -23,8 +23,10 @@ add_library(p5_records STATIC timing/stall_reason.cpp timing/pair_verdict.cpp)
 target_link_libraries(p5_records PUBLIC p5_decode)
 
 add_library(p5_timing STATIC timing/pairing.cpp timing/btb.cpp timing/cache_tags.cpp
-                             timing/memory_hierarchy.cpp
-                             timing/pipeline.cpp)
+                             timing/memory_hierarchy.cpp timing/branch_resolver.cpp
+                             timing/memory_charge.cpp timing/slot_rules.cpp timing/pipeline.cpp
+                             timing/replay/charge_memo.cpp timing/replay/bulk_teller.cpp
+                             timing/replay/steady_trace.cpp)
 target_link_libraries(p5_timing PUBLIC p5_exec p5_records)
 
 add_library(p5_report STATIC report/analysis.cpp report/text_views.cpp report/json_report.cpp

@@ -107,7 +107,7 @@ class RenderSession {
   uint32_t warmup_ = 0;
   // Passes the span routines' slots to the analysis, not the triangle routine's: each
   // call ends with Pipeline::finish(), so a call's records all arrive during the call.
-  struct SpanRecords : SlotListener {
+  struct SpanRecords : BulkSlotListener {
     Analysis* analysis = nullptr;
     bool in_span = false;
     Cycle memory_cycles = 0;  // the span routines' memory stall clocks so far

@@ -28,7 +28,7 @@ struct IterationFacts {
 // Steady-state figures exclude the warm-up iterations (rule 4: warm-up is subtraction).
 // Memory is bounded by the options, not by the length of the run: the timeline by its
 // iterations and clocks, the --pairs sample by a record budget.
-class Analysis : public SlotListener {
+class Analysis : public BulkSlotListener {
  public:
   static constexpr uint32_t kDefaultTimelineCycles = 100;
   static constexpr uint32_t kDefaultSampleRecords = 4096;

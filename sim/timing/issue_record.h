@@ -103,15 +103,20 @@ struct SlotRecord {
   IssueRecord v_record() const;  // only when v is set
 };
 
-// Views and counters receive every slot as it is issued, or, past the iteration the
-// listener names, the slots that repeat a remembered one in bulk: a loop's steady state
-// is mostly such repeats, and counting them one by one would cost more than simulating.
+// Views, counters and tests receive every slot as it is issued.
 class SlotListener {
  public:
   virtual ~SlotListener() = default;
   virtual void on_slot(const SlotRecord& s) = 0;
+};
+
+// A listener that also takes, past the iteration it names, the slots that repeat a
+// remembered one in bulk: a loop's steady state is mostly such repeats, and counting them
+// one by one would cost more than simulating.
+class BulkSlotListener : public SlotListener {
+ public:
   // Slots whose U belongs to this iteration or a later one may come in bulk.
-  virtual uint32_t bulk_from_iteration() const { return UINT32_MAX; }
+  virtual uint32_t bulk_from_iteration() const = 0;
   // `times` slots issued as s was (its seq, cycle and iterations are those of an earlier
   // one), in any order with the other calls: they only count.
   virtual void on_repeats(const SlotRecord& s, uint64_t times) = 0;

@@ -1,9 +1,6 @@
 #pragma once
 #include <array>
 #include <cstdint>
-#include <cstring>
-#include <type_traits>
-#include <utility>
 #include <vector>
 
 #include "core/machine_config.h"
@@ -40,6 +37,28 @@ class MemoryHierarchy {
     }
     return data_access_slow(a, now, may_touch_code);
   }
+  // Clocks before the instruction at [addr, addr + length) can be fetched at `now`: fills
+  // of its lines not in the code cache, and the cost of running code just written.
+  struct FetchCost {
+    uint16_t icache = 0;
+    uint16_t smc = 0;
+  };
+  FetchCost fetch(Addr addr, uint32_t length, Cycle now) {
+    if (free_fetch(addr, length)) return {};
+    return fetch_lines(addr, length, now);
+  }
+  // Code lines dropped from the code cache since the last call (evicted or written):
+  // their instruction-length marks go with them (3.13).
+  std::vector<Addr> take_dropped_code_lines();
+  bool code_lines_dropped() const { return !dropped_code_.empty(); }
+
+  const MemoryCounters& counters() const { return counters_; }
+
+ private:
+  // The replay machinery's view (replay/memory_replay.h): which accesses and fetches are
+  // free, the write queue, the code epoch.
+  friend struct MemoryReplay;
+
   // Free: the common access, which costs nothing and changes only a counter: an aligned
   // read of a line present and the most recently used of its set, or, with
   // --perfect-dcache, any aligned access that no code cache snoop sees.
@@ -52,47 +71,10 @@ class MemoryHierarchy {
     if (!a.write) return l1d_.is_mru(a.addr) ? AccessKind::Free : AccessKind::Other;
     return may_touch_code || l1d_.contains(a.addr) ? AccessKind::Other : AccessKind::PlainWriteMiss;
   }
-  // What data_access counts of free accesses and of plain write misses.
+  // What data_access counts of free accesses.
   void count_free_accesses(uint32_t reads, uint32_t writes) {
     counters_.reads += reads;
     counters_.writes += writes;
-  }
-  void count_plain_write_misses(uint32_t n) {
-    counters_.writes += n;
-    counters_.write_misses += n;
-  }
-  // The write buffers and the bus as seen from clock `from`: the clocks until each is
-  // free, none for a past time (every later access comes at `from` or after, so past
-  // times are all alike), the buffers in order (they are interchangeable). Plain write
-  // misses from equal queues cost the same and leave equal queues.
-  struct WriteQueue {
-    std::array<uint32_t, MachineConfig::write_buffers> buffers{};
-    uint32_t bus = 0;
-    // Bytewise: no padding, so equal queues are equal bytes.
-    bool operator==(const WriteQueue& o) const { return std::memcmp(this, &o, sizeof o) == 0; }
-  };
-  static_assert(std::has_unique_object_representations_v<WriteQueue>);
-  WriteQueue write_queue(Cycle from) const {
-    static_assert(MachineConfig::write_buffers == 2, "the queue's order is one comparison");
-    WriteQueue q{{clocks_after(from, buffer_free_at_[0]), clocks_after(from, buffer_free_at_[1])},
-                 clocks_after(from, bus_free_at_)};
-    if (q.buffers[0] > q.buffers[1]) std::swap(q.buffers[0], q.buffers[1]);
-    return q;
-  }
-  void set_write_queue(Cycle from, const WriteQueue& q) {
-    for (size_t i = 0; i < q.buffers.size(); ++i) buffer_free_at_[i] = from + q.buffers[i];
-    bus_free_at_ = from + q.bus;
-  }
-
-  // Clocks before the instruction at [addr, addr + length) can be fetched at `now`: fills
-  // of its lines not in the code cache, and the cost of running code just written.
-  struct FetchCost {
-    uint16_t icache = 0;
-    uint16_t smc = 0;
-  };
-  FetchCost fetch(Addr addr, uint32_t length, Cycle now) {
-    if (free_fetch(addr, length)) return {};
-    return fetch_lines(addr, length, now);
   }
   // The common fetch costs nothing and changes nothing: the instruction lies in a line
   // fetched last (present and the most recently used of its set).
@@ -101,17 +83,6 @@ class MemoryHierarchy {
     return m_.perfect_icache ||
            ((line == hot_code_line_[0] || line == hot_code_line_[1]) && line == l1i_.line_of(addr + length - 1));
   }
-  // Changes whenever the lines free_fetch finds change: a fetch found free stays free
-  // while this stays the same.
-  uint64_t code_epoch() const { return code_epoch_; }
-  // Code lines dropped from the code cache since the last call (evicted or written):
-  // their instruction-length marks go with them (3.13).
-  std::vector<Addr> take_dropped_code_lines();
-  bool code_lines_dropped() const { return !dropped_code_.empty(); }
-
-  const MemoryCounters& counters() const { return counters_; }
-
- private:
   static uint32_t clocks_after(Cycle from, Cycle to) { return static_cast<uint32_t>(to > from ? to - from : 0); }
   DataCost data_access_slow(const MemAccess& a, Cycle now, bool may_touch_code);
   FetchCost fetch_lines(Addr addr, uint32_t length, Cycle now);
@@ -133,6 +104,8 @@ class MemoryHierarchy {
   // repeat fetch: the last two lines (no line starts at kNoLine).
   static constexpr Addr kNoLine = 1;
   std::array<Addr, 2> hot_code_line_{kNoLine, kNoLine};
+  // Changes whenever the lines free_fetch finds change: a fetch found free stays free
+  // while this stays the same.
   uint64_t code_epoch_ = 1;
 };
 

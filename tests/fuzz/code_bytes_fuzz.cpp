@@ -16,7 +16,7 @@ namespace p5 {
 namespace {
 
 // Sums what the views would count, slot by slot and in bulk alike.
-class Totals : public SlotListener {
+class Totals : public BulkSlotListener {
  public:
   void on_slot(const SlotRecord& s) override { count(s, 1); }
   uint32_t bulk_from_iteration() const override { return 0; }

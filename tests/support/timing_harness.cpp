@@ -15,10 +15,6 @@ struct Collector : SlotListener {
     records.push_back(s.u_record());
     if (s.v) records.push_back(s.v_record());
   }
-  // Takes every slot one by one (bulk_from_iteration is left at never).
-  void on_repeats(const SlotRecord&, uint64_t) override { ADD_FAILURE() << "a bulk slot"; }
-  void on_progress(uint32_t, Cycle) override { ADD_FAILURE() << "a bulk slot"; }
-  void on_memory_stalls(const SlotRecord&, uint64_t) override { ADD_FAILURE() << "a bulk slot"; }
   std::vector<IssueRecord> records;
 };
 

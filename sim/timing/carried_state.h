@@ -1,0 +1,34 @@
+#pragma once
+#include <cstdint>
+#include <cstring>
+#include <type_traits>
+
+#include "core/reg.h"
+#include "core/types.h"
+#include "decode/insn.h"
+#include "timing/stall_reason.h"
+
+namespace p5 {
+
+// What a slot's timing depends on besides its own instructions and its steps: what the
+// slots before it left behind. Every rule's cross-slot state lives here and nowhere else:
+// the replay of a remembered slot (replay/slot_memo.h) compares this struct, so a rule
+// that kept such state in a plain Pipeline member would replay wrongly. Read-only state
+// outside it (the BTB, the code cache) must be versioned and checked in
+// SlotMemo::matches instead.
+struct CarriedState {
+  const Insn* flush_culprit = nullptr;
+  RegSet prev_writes;          // AGI producers (6.1)
+  Addr prev_u_addr = 0;        // BTB key for this slot (8.5)
+  uint16_t flush = 0;          // penalty clocks before this slot starts
+  uint16_t shadow_credit = 0;  // clocks that can hide prefix decode (7.2)
+  uint8_t shadow_slots_left = 0;
+  StallReason flush_reason = StallReason::Mispredict;
+  bool have_prev_slot = false;
+  bool prev_mispredicted = false;  // for the consecutive-branch rule (8.6)
+  // Compared bytewise on every replay: no padding, so equal states are equal bytes.
+  bool same_as(const CarriedState& o) const { return std::memcmp(this, &o, sizeof o) == 0; }
+};
+static_assert(std::has_unique_object_representations_v<CarriedState>);
+
+}  // namespace p5

@@ -26,14 +26,20 @@ add_executable(p5_unit_tests
   workloads/palmer_span_test.cpp
   report/checks_test.cpp
   timing/replay_equivalence_test.cpp
+  timing/random_loop_replay_test.cpp
   report/analysis_test.cpp)
-target_link_libraries(p5_unit_tests PRIVATE p5_test_support p5_workloads p5_report p5_driver GTest::gtest_main)
+target_link_libraries(p5_unit_tests PRIVATE p5_test_support p5_sequence_generator p5_workloads
+                                            p5_report p5_driver GTest::gtest_main)
 target_compile_definitions(p5_unit_tests PRIVATE
   P5SIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
-add_executable(p5_diff_tests diff/diff_test.cpp diff/sequence_generator.cpp
-  diff/sequence_generator.h)
-target_link_libraries(p5_diff_tests PRIVATE p5_test_support GTest::gtest_main)
+# Random instruction sequences: the differential tests' input, and loops for the replay test.
+add_library(p5_sequence_generator STATIC diff/sequence_generator.cpp)
+target_include_directories(p5_sequence_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(p5_sequence_generator PUBLIC p5_exec fmt::fmt)
+
+add_executable(p5_diff_tests diff/diff_test.cpp)
+target_link_libraries(p5_diff_tests PRIVATE p5_test_support p5_sequence_generator GTest::gtest_main)
 target_compile_definitions(p5_diff_tests PRIVATE
   P5SIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" P5SIM_ASM_BUILD_DIR="${CMAKE_BINARY_DIR}/asm")
 add_dependencies(p5_diff_tests p5sim_asm)

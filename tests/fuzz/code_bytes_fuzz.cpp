@@ -11,41 +11,13 @@
 
 #include "exec/executor.h"
 #include "timing/pipeline.h"
+#include "../support/slot_totals.h"
 
 namespace p5 {
 namespace {
 
-// Sums what the views would count, slot by slot and in bulk alike.
-class Totals : public BulkSlotListener {
- public:
-  void on_slot(const SlotRecord& s) override { count(s, 1); }
-  uint32_t bulk_from_iteration() const override { return 0; }
-  void on_repeats(const SlotRecord& s, uint64_t times) override { count(s, times); }
-  void on_progress(uint32_t, Cycle) override {}  // the clock is compared on its own
-  void on_memory_stalls(const SlotRecord& s, uint64_t times) override { stalls(s, times); }
-
-  bool same_as(const Totals& o) const {
-    return slots_ == o.slots_ && paired_ == o.paired_ && by_reason_ == o.by_reason_;
-  }
-
- private:
-  void count(const SlotRecord& s, uint64_t times) {
-    slots_ += times;
-    paired_ += s.v ? times : 0;
-    stalls(s, times);
-  }
-  void stalls(const SlotRecord& s, uint64_t times) {
-    for (int i = 0; i < s.stall_count; ++i) {
-      const StallEntry& e = s.stalls[static_cast<size_t>(i)];
-      by_reason_[static_cast<size_t>(e.reason)] += e.cycles * times;
-    }
-  }
-  uint64_t slots_ = 0, paired_ = 0;
-  std::array<uint64_t, kStallReasonCount> by_reason_{};
-};
-
 struct Outcome {
-  Totals totals;
+  test::SlotTotals totals{0};  // in bulk from the first iteration
   Cycle clock = 0;
   uint64_t steps = 0;
   StopReason stop = StopReason::None;

@@ -37,7 +37,7 @@ std::variant<std::unique_ptr<AnalyzeSession>, Diag> AnalyzeSession::create(const
       a->code_.insns,
       Analysis::Options{o.iterations, a->warmup(), o.timeline_iterations, o.timeline_cycles});
   a->pipeline_->set_listener(a->analysis_.get());
-  a->session_->executor().set_clock(&a->pipeline_->now());
+  a->session_->executor().set_time_stamp_counter(TimeStampCounter(&a->pipeline_->now()));
   IterationFacts facts;
   facts.rule = a->is_loop() ? a->loop_.rule : "one pass from the entry to its return (or hlt)";
   if (a->loop_.branch) {

@@ -84,7 +84,7 @@ std::variant<std::unique_ptr<RenderSession>, Diag> RenderSession::create(RenderO
       std::make_unique<Analysis>(s->code_.insns, Analysis::Options{UINT32_MAX, s->warmup_, 0});
   s->span_records_.analysis = s->analysis_.get();
   s->pipeline_->set_listener(&s->span_records_);
-  s->run_->executor().set_clock(&s->pipeline_->now());
+  s->run_->executor().set_time_stamp_counter(TimeStampCounter(&s->pipeline_->now()));
   // A tiled loop finds the texture in its tiles (section 20), every other loop row by row.
   const bool tiled = s->reference_kind_ == workloads::SpanKind::Tiled;
   if (tiled) s->tiled_texture_ = workloads::tiled_layout(s->options_.texture);

@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "core/machine_config.h"
+#include "core/time_stamp_counter.h"
 #include "exec/context.h"
 #include "exec/cpu_state.h"
 #include "exec/effects.h"
@@ -44,9 +45,9 @@ class Executor {
 
   void set_step_limit(uint64_t limit) { step_limit_ = limit; }
   uint64_t steps() const { return steps_; }
-  // RDTSC reads this counter when set (the simulated clock); otherwise the step count.
-  void set_clock(const uint64_t* cycles) { clock_ = cycles; }
-  uint64_t clock() const { return clock_ ? *clock_ : steps_; }
+  // What RDTSC reads; by default the step count.
+  void set_time_stamp_counter(TimeStampCounter tsc) { tsc_ = tsc; }
+  uint64_t time_stamp() const { return tsc_.read(steps_); }
 
   // Pushes the sentinel return address and points EIP at entry.
   void enter(Addr entry);
@@ -118,7 +119,7 @@ class Executor {
   PredecodeCache cache_;
   uint64_t steps_ = 0;
   uint64_t step_limit_ = kDefaultStepLimit;
-  const uint64_t* clock_ = nullptr;
+  TimeStampCounter tsc_;
   // A REP string instruction that wrote over its own bytes runs on from this entry, as the
   // P5 finishes it from microcode: its next iteration is the step that makes steps_ equal
   // rep_step_ (dropped entries stay alive).

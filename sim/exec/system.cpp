@@ -38,8 +38,9 @@ void exec_Cpuid(Context& c) {
 }
 
 void exec_Rdtsc(Context& c) {
-  c.set_gpr(Gpr::Eax, static_cast<uint32_t>(c.machine.clock()));
-  c.set_gpr(Gpr::Edx, static_cast<uint32_t>(c.machine.clock() >> 32));
+  const uint64_t t = c.machine.time_stamp();
+  c.set_gpr(Gpr::Eax, static_cast<uint32_t>(t));
+  c.set_gpr(Gpr::Edx, static_cast<uint32_t>(t >> 32));
 }
 
 void exec_Hlt(Context& c) { c.stop = StopReason::Halted; }

@@ -255,7 +255,7 @@ TEST(Executor, RdtscReadsTheClockSource) {
   EXPECT_EQ(l.executor->cpu().reg(Gpr::Eax), 2u);  // without timing: the step count
   auto t = load_snippet("start: rdtsc\n ret");
   const uint64_t cycles = 0x100000005ull;
-  t.executor->set_clock(&cycles);
+  t.executor->set_time_stamp_counter(TimeStampCounter(&cycles));
   run_snippet(t);
   EXPECT_EQ(t.executor->cpu().reg(Gpr::Eax), 5u);
   EXPECT_EQ(t.executor->cpu().reg(Gpr::Edx), 1u);

@@ -68,7 +68,7 @@ Outcome run(std::span<const uint8_t> code, Memory::Mode mode, bool memory_system
   pipeline.set_replay_slots(replay);
   Outcome o;
   pipeline.set_listener(&o.totals);
-  ex.set_clock(&pipeline.now());
+  ex.set_time_stamp_counter(TimeStampCounter(&pipeline.now()));
   for (;;) {
     Step& s = pipeline.next_step();
     ex.step(s);

@@ -35,7 +35,7 @@ IssueTrace issue(const std::string& nasm, MachineConfig m, int runs) {
   t.collector = std::move(collector);
   t.pipeline->set_listener(t.collector.get());
   Executor& ex = *t.loaded.executor;
-  ex.set_clock(&t.pipeline->now());
+  ex.set_time_stamp_counter(TimeStampCounter(&t.pipeline->now()));
   ex.set_step_limit(kStepLimit);
   const Addr entry = t.loaded.program->symbol("start").value_or(t.loaded.program->origin());
   for (int k = 0; k < runs; ++k) {

@@ -193,7 +193,7 @@ INSTANTIATE_TEST_SUITE_P(Memory, PipelineSlots, testing::Values(false, true),
 TEST(PipelineTiming, RdtscReadsThePipelineClock) {
   auto l = test::load_snippet("start: mov ecx, 3\n imul ecx\n nop\n rdtsc\n hlt");
   Pipeline pipeline(test::l1_machine());
-  l.executor->set_clock(&pipeline.now());
+  l.executor->set_time_stamp_counter(TimeStampCounter(&pipeline.now()));
   bool seen = false;
   for (;;) {
     const Step s = l.executor->step();

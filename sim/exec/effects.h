@@ -33,6 +33,17 @@ struct Effects {
   // The step wrote into a page holding decoded code: only such writes can hit the code
   // cache, so only they are snooped (P5-TIMING 10.4).
   bool wrote_code = false;
+
+  // Readies a reused Effects for the next step: resets every field a step may leave
+  // unwritten. The accesses past access_count are never read, next_eip is set by every
+  // step and string_down by every string step, and only a string step reads it.
+  void begin_step() {
+    access_count = 0;
+    branch_taken = false;
+    rep_continues = false;
+    undefined_flags = FlagSet();
+    wrote_code = false;
+  }
 };
 
 enum class StopReason : uint8_t {

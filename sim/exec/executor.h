@@ -69,11 +69,7 @@ class Executor {
   // The same into a step the caller keeps (the pipeline holds one back without a copy).
   // Inline: it is the simulator's innermost loop; what is rare is out of line.
   void step(Step& s) {
-    s.fx.access_count = 0;
-    s.fx.branch_taken = false;
-    s.fx.rep_continues = false;
-    s.fx.undefined_flags = FlagSet();
-    s.fx.wrote_code = false;
+    s.fx.begin_step();
     s.stop = StopReason::None;
     s.fault_addr = 0;
     const PredecodeCache::Entry* e = cache_.cached(cpu_.eip);

@@ -2,6 +2,10 @@
 #include <functional>
 
 #include "exec/arith_flags.h"
+#include "exec/context.h"
+#include "exec/handlers.h"
+#include "exec/operand_access.h"
+#include "exec/shapes.h"
 
 namespace p5 {
 namespace {

@@ -1,7 +1,37 @@
 #pragma once
-#include "exec/context.h"
+#include <array>
+#include <cstdint>
+
+#include "core/flags.h"
+#include "decode/insn.h"
 
 namespace p5 {
+
+// Sizes are 1, 2 or 4 bytes; 64-bit arithmetic makes the dword mask need no branch.
+constexpr uint32_t size_mask(unsigned size) {
+  return static_cast<uint32_t>((uint64_t{1} << (8 * size)) - 1);
+}
+constexpr uint32_t sign_bit(unsigned size) { return 1u << (8 * size - 1); }
+constexpr int32_t sign_extend(uint32_t v, unsigned size) {
+  return size >= 4 ? static_cast<int32_t>(v)
+                   : static_cast<int32_t>(v << (32 - 8 * size)) >> (32 - 8 * size);
+}
+
+// PF of each low byte: set when the byte has an even number of one bits.
+inline constexpr std::array<uint8_t, 256> kParityFlag = [] {
+  std::array<uint8_t, 256> t{};
+  for (unsigned i = 0; i < 256; ++i)
+    t[i] = __builtin_parity(i) ? 0 : static_cast<uint8_t>(eflags::PF);
+  return t;
+}();
+
+// ZF, SF and PF of a result, without branches: SF is the sign bit moved to bit 7.
+inline uint32_t zsp_flags(uint32_t result, unsigned size) {
+  static_assert(eflags::SF == 0x80);
+  result &= size_mask(size);
+  return (result == 0 ? eflags::ZF : 0) | ((result >> (8 * size - 8)) & eflags::SF) |
+         kParityFlag[result & 0xFF];
+}
 
 // Result and EFLAGS of the adder, the way ADD/ADC/SUB/SBB/CMP/NEG/INC/DEC define them.
 struct ArithResult {

@@ -1,5 +1,8 @@
 // BT/BTS/BTR/BTC and BSF/BSR.
+#include "exec/arith_flags.h"
 #include "exec/context.h"
+#include "exec/handlers.h"
+#include "exec/operand_access.h"
 
 namespace p5 {
 namespace {

@@ -4,6 +4,9 @@
 #include <utility>
 
 #include "exec/arith_flags.h"
+#include "exec/context.h"
+#include "exec/handlers.h"
+#include "exec/operand_access.h"
 
 namespace p5 {
 namespace {

@@ -1,6 +1,10 @@
 // Data movement and exchange: MOV/MOVZX/MOVSX/LEA, XCHG/XADD/CMPXCHG(8B), BSWAP,
 // sign extension of the accumulator, SETcc, XLAT.
 #include "exec/arith_flags.h"
+#include "exec/context.h"
+#include "exec/handlers.h"
+#include "exec/operand_access.h"
+#include "exec/shapes.h"
 
 namespace p5 {
 namespace {

@@ -1,5 +1,8 @@
 #include "exec/executor.h"
 
+#include "exec/context.h"
+#include "exec/handlers.h"
+
 namespace p5 {
 namespace {
 

@@ -4,7 +4,7 @@
 namespace p5 {
 
 struct Context;
-// Executes one decoded instruction (exec/context.h has the bodies).
+// Executes one decoded instruction (handlers.h declares the bodies).
 using Handler = void (*)(Context&);
 // The handler for a decoded instruction: chosen once, when it is decoded.
 Handler handler_for(const Insn& in);

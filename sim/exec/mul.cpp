@@ -2,7 +2,10 @@
 // result does not fit the low half; SF/ZF/AF/PF are undefined (p5sim sets them from the
 // low half). Divides leave all flags unchanged (they are undefined) and raise #DE on a
 // zero divisor or a quotient that does not fit.
+#include "exec/arith_flags.h"
 #include "exec/context.h"
+#include "exec/handlers.h"
+#include "exec/operand_access.h"
 
 namespace p5 {
 namespace {

@@ -1,7 +1,10 @@
 // Shifts and rotates, SHLD/SHRD. Counts are masked to 5 bits; a zero count changes
 // nothing, flags included. OF is defined only for 1-bit counts, CF only for counts up to
 // the operand width: the step reports the rest as undefined.
+#include "exec/arith_flags.h"
 #include "exec/context.h"
+#include "exec/handlers.h"
+#include "exec/operand_access.h"
 
 namespace p5 {
 namespace {

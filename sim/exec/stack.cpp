@@ -1,6 +1,8 @@
 // PUSH/POP in all forms, PUSHAD/POPAD, PUSHFD/POPFD, LEAVE. The operand-size attribute
 // (66h) selects 2- or 4-byte stack slots.
 #include "exec/context.h"
+#include "exec/handlers.h"
+#include "exec/operand_access.h"
 
 namespace p5 {
 

@@ -3,6 +3,8 @@
 // iteration's memory accesses reach the timing model. The executor runs every iteration
 // from the instruction decoded for the first (Executor::step), as the P5's microcode does.
 #include "exec/arith_flags.h"
+#include "exec/context.h"
+#include "exec/handlers.h"
 
 namespace p5 {
 namespace {

@@ -1,6 +1,7 @@
 // Flag instructions, LAHF/SAHF, NOP, CPUID, RDTSC, HLT.
 #include "exec/context.h"
 #include "exec/executor.h"
+#include "exec/handlers.h"
 
 namespace p5 {
 

@@ -6,7 +6,7 @@
 
 #include <set>
 
-#include "exec/context.h"
+#include "exec/handlers.h"
 
 #include "support/nasm_snippet.h"
 
@@ -262,7 +262,7 @@ TEST(Executor, RdtscReadsTheClockSource) {
 }
 
 // The common ALU and MOV instructions run a body compiled for their operand form and
-// size, chosen when they are decoded (context.h, shaped_ops.def); other ops run the body
+// size, chosen when they are decoded (shapes.h, shaped_ops.def); other ops run the body
 // that reads the form at run time. The random differential tests check what they compute.
 TEST(Executor, CommonFormsRunABodyOfTheirOwnShape) {
   auto l = load_snippet(

@@ -13,33 +13,29 @@ namespace {
 using eflags::kArith;
 
 // Reads both operands, then, unless a read faulted, writes f's result (when store) and the
-// flags in mask. f(a, b, size) gets the operand size as a constant.
+// flags in mask. f(a, b, size) gets the shape's operand size, a constant once inlined.
 template <typename S, typename F>
 void binary(Context& c, uint32_t mask, bool store, F f) {
-  with_operand_size<S>(c, [&](auto size) {
-    with_operand_kinds<S>(c, [&](auto dst, auto src) {
-      using Dst = decltype(dst);
-      using Src = decltype(src);
-      const uint32_t a = Dst::read(c, 0), b = Src::read(c, 1);
-      if (!reads_ok<Dst, Src>(c)) return;
-      const ArithResult r = f(a, b, size);
-      if (store) Dst::write(c, 0, r.value);
-      c.set_flags(mask, r.flags);
-    });
+  with_operand_kinds<S>([&](auto dst, auto src) {
+    using Dst = decltype(dst);
+    using Src = decltype(src);
+    const uint32_t a = Dst::read(c, 0), b = Src::read(c, 1);
+    if (!reads_ok<Dst, Src>(c)) return;
+    const ArithResult r = f(a, b, S::size);
+    if (store) Dst::write(c, 0, r.value);
+    c.set_flags(mask, r.flags);
   });
 }
 
 template <typename S, typename F>
 void unary(Context& c, uint32_t mask, F f) {
-  with_operand_size<S>(c, [&](auto size) {
-    with_operand_kind<S>(c, [&](auto target) {
-      using Target = decltype(target);
-      const uint32_t a = Target::read(c, 0);
-      if (!reads_ok<Target>(c)) return;
-      const ArithResult r = f(a, size);
-      Target::write(c, 0, r.value);
-      c.set_flags(mask, r.flags);
-    });
+  with_operand_kinds<S>([&](auto target) {
+    using Target = decltype(target);
+    const uint32_t a = Target::read(c, 0);
+    if (!reads_ok<Target>(c)) return;
+    const ArithResult r = f(a, S::size);
+    Target::write(c, 0, r.value);
+    c.set_flags(mask, r.flags);
   });
 }
 
@@ -111,18 +107,20 @@ using TestBody = LogicOp<std::bit_and<uint32_t>, false>;
 
 }  // namespace
 
-P5_SHAPED_OP(Add, AddBody, BinaryForms)
-P5_SHAPED_OP(Adc, AdcBody, BinaryForms)
-P5_SHAPED_OP(Sub, SubBody, BinaryForms)
-P5_SHAPED_OP(Sbb, SbbBody, BinaryForms)
-P5_SHAPED_OP(Cmp, CmpBody, BinaryForms)
-P5_SHAPED_OP(And, AndBody, BinaryForms)
-P5_SHAPED_OP(Or, OrBody, BinaryForms)
-P5_SHAPED_OP(Xor, XorBody, BinaryForms)
-P5_SHAPED_OP(Test, TestBody, BinaryForms)
-P5_SHAPED_OP(Inc, IncOp, UnaryForms)
-P5_SHAPED_OP(Dec, DecOp, UnaryForms)
-P5_SHAPED_OP(Neg, NegOp, UnaryForms)
-P5_SHAPED_OP(Not, NotOp, UnaryForms)
+// Each shaped op's handler (shaped_ops.def): its body compiled for the instruction's form
+// and operand size.
+Handler shaped_Add(const Insn& in) { return shaped_handler<AddBody>(in, BinaryForms{}); }
+Handler shaped_Adc(const Insn& in) { return shaped_handler<AdcBody>(in, BinaryForms{}); }
+Handler shaped_Sub(const Insn& in) { return shaped_handler<SubBody>(in, BinaryForms{}); }
+Handler shaped_Sbb(const Insn& in) { return shaped_handler<SbbBody>(in, BinaryForms{}); }
+Handler shaped_Cmp(const Insn& in) { return shaped_handler<CmpBody>(in, BinaryForms{}); }
+Handler shaped_And(const Insn& in) { return shaped_handler<AndBody>(in, BinaryForms{}); }
+Handler shaped_Or(const Insn& in) { return shaped_handler<OrBody>(in, BinaryForms{}); }
+Handler shaped_Xor(const Insn& in) { return shaped_handler<XorBody>(in, BinaryForms{}); }
+Handler shaped_Test(const Insn& in) { return shaped_handler<TestBody>(in, BinaryForms{}); }
+Handler shaped_Inc(const Insn& in) { return shaped_handler<IncOp>(in, UnaryForms{}); }
+Handler shaped_Dec(const Insn& in) { return shaped_handler<DecOp>(in, UnaryForms{}); }
+Handler shaped_Neg(const Insn& in) { return shaped_handler<NegOp>(in, UnaryForms{}); }
+Handler shaped_Not(const Insn& in) { return shaped_handler<NotOp>(in, UnaryForms{}); }
 
 }  // namespace p5

@@ -23,19 +23,6 @@ void loop_if(Context& c, bool extra_condition) {
   if (ecx != 0 && extra_condition) c.jump(c.in.branch_target);
 }
 
-}  // namespace
-
-void exec_Jmp(Context& c) {
-  const Addr t = target_of(c);
-  if (c.ok()) c.jump(t);
-}
-
-void exec_Jcc(Context& c) {
-  if (cond_holds(c.in.cond, c.cpu.eflags)) c.jump(c.in.branch_target);
-}
-
-namespace {
-
 // A loop ends in a Jcc: a body per condition tests its flags without a dispatch.
 template <Cond C>
 void jcc(Context& c) {
@@ -49,8 +36,15 @@ constexpr auto kJccBodies = jcc_bodies(std::make_index_sequence<static_cast<size
 
 }  // namespace
 
+// Jcc's handler (shaped_ops.def): the body of its condition, or null (an instruction p5sim
+// cannot run) for a Jcc without one, which the decoder never makes.
 Handler shaped_Jcc(const Insn& in) {
   return in.cond < Cond::None ? kJccBodies[static_cast<size_t>(in.cond)] : nullptr;
+}
+
+void exec_Jmp(Context& c) {
+  const Addr t = target_of(c);
+  if (c.ok()) c.jump(t);
 }
 
 void exec_Call(Context& c) {

@@ -13,31 +13,29 @@ RegRef accumulator(unsigned size) {
   return {0, size == 1 ? Lane::Low8 : size == 2 ? Lane::Word : Lane::Dword};
 }
 
-// Writes f(source) to the destination unless the source's read faulted.
-template <typename S, typename F>
-void transfer(Context& c, F f) {
-  with_operand_kinds<S>(c, [&](auto dst, auto src) {
-    using Dst = decltype(dst);
-    using Src = decltype(src);
-    const uint32_t v = Src::read(c, 1);
-    if (reads_ok<Src>(c)) Dst::write(c, 0, f(v));
-  });
-}
-
-// Flattened as the ALU bodies are (alu.cpp).
+// Writes the source to the destination unless the source's read faulted. Flattened as the
+// ALU bodies are (alu.cpp).
 struct MovOp {
   template <typename S>
-  [[gnu::flatten]] static void run(Context& c) { transfer<S>(c, [](uint32_t v) { return v; }); }
+  [[gnu::flatten]] static void run(Context& c) {
+    with_operand_kinds<S>([&](auto dst, auto src) {
+      using Dst = decltype(dst);
+      using Src = decltype(src);
+      const uint32_t v = Src::read(c, 1);
+      if (reads_ok<Src>(c)) Dst::write(c, 0, v);
+    });
+  }
 };
 
 }  // namespace
 
-P5_SHAPED_OP(Mov, MovOp, BinaryForms)
-[[gnu::flatten]] void exec_Movzx(Context& c) { transfer<AnyShape>(c, [](uint32_t v) { return v; }); }
-[[gnu::flatten]] void exec_Movsx(Context& c) {
-  transfer<AnyShape>(c, [&](uint32_t v) {
-    return static_cast<uint32_t>(sign_extend(v, c.in.operand(1).size));
-  });
+// MOV's handler (shaped_ops.def): its body compiled for the instruction's form and size.
+Handler shaped_Mov(const Insn& in) { return shaped_handler<MovOp>(in, BinaryForms{}); }
+
+// The source's read zero-extends it; after a faulting read the write is dropped.
+void exec_Movzx(Context& c) { c.write(0, c.read(1)); }
+void exec_Movsx(Context& c) {
+  c.write(0, static_cast<uint32_t>(sign_extend(c.read(1), c.in.operand(1).size)));
 }
 void exec_Lea(Context& c) { c.write(0, c.effective_address(c.in.operand(1).mem)); }
 

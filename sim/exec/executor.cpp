@@ -1,13 +1,21 @@
 #include "exec/executor.h"
 
+#include <cstddef>
+
 #include "exec/context.h"
 #include "exec/handlers.h"
 
 namespace p5 {
 namespace {
 
+// The body of each op that has one for every form. A shaped op has none (handlers.h): the
+// null declared here under its exec_ name hides that name's declaration in p5, so that its
+// entry, which handler_for never reads, is null.
+#define P5_SHAPED(name) constexpr std::nullptr_t exec_##name = nullptr;
+#include "exec/shaped_ops.def"
+#undef P5_SHAPED
 constexpr Handler kHandlers[] = {
-#define P5_OP(name, ...) &exec_##name,
+#define P5_OP(name, ...) exec_##name,
 #include "decode/op_table.def"
 #undef P5_OP
 };
@@ -17,14 +25,11 @@ constexpr Handler kHandlers[] = {
 Handler handler_for(const Insn& in) {
   switch (in.op) {
 #define P5_SHAPED(name) \
-  case Op::name:        \
-    if (Handler h = shaped_##name(in)) return h; \
-    break;
+  case Op::name: return shaped_##name(in);
 #include "exec/shaped_ops.def"
 #undef P5_SHAPED
-    default: break;
+    default: return kHandlers[static_cast<int>(in.op)];
   }
-  return kHandlers[static_cast<int>(in.op)];
 }
 
 std::string_view stop_reason_name(StopReason r) {

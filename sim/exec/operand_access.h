@@ -47,13 +47,7 @@ struct ImmOperand {
   }
 };
 
-// The kind looked up at run time, for forms with_operand_kinds does not list.
-struct AnyOperand {
-  static constexpr bool kCanFault = true;
-  static uint32_t read(Context& c, int i) { return c.read(i); }
-  static void write(Context& c, int i, uint32_t v) { c.write(i, v); }
-};
-
+// The kind looked up at run time.
 inline uint32_t Context::read(int i) {
   switch (in.operand(i).kind) {
     case OperandKind::Reg: [[likely]] return RegOperand<>::read(*this, i);

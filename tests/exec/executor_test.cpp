@@ -274,7 +274,7 @@ TEST(Executor, CommonFormsRunABodyOfTheirOwnShape) {
   for (int i = 0; i < 10; ++i) {
     const Insn& in = *l.executor->insn_at(at);
     const Handler h = handler_for(in);
-    EXPECT_NE(h, in.op == Op::Mov ? &exec_Mov : in.op == Op::Inc ? &exec_Inc : &exec_Add) << in.text;
+    EXPECT_NE(h, nullptr) << in.text;
     EXPECT_TRUE(shaped.insert(h).second) << in.text << " shares a body with another shape";
     at += in.length;
   }
@@ -287,10 +287,28 @@ TEST(Executor, EachJccConditionRunsABodyOfItsOwn) {
   Addr at = l.program->origin();
   for (int i = 0; i < 5; ++i) {
     const Insn& in = *l.executor->insn_at(at);
-    EXPECT_NE(handler_for(in), &exec_Jcc) << in.text;
+    EXPECT_NE(handler_for(in), nullptr) << in.text;
     EXPECT_TRUE(bodies.insert(handler_for(in)).second) << in.text;
     at += in.length;
   }
+}
+
+// A shaped op has no body that reads the form at run time: an instruction of a form (or
+// operand sizes, or condition) its bodies were not compiled for would be one p5sim cannot
+// run. The decoder makes none; these are built by hand.
+TEST(Executor, AShapedOpOfAFormWithoutABodyHasNoHandler) {
+  auto l = load_snippet("start: add eax, ebx\n jz start\n ret");
+  const Insn& add = *l.executor->insn_at(l.program->origin());
+  Insn other_form = add;
+  other_form.form = Form::Other;
+  EXPECT_EQ(handler_for(other_form), nullptr);
+  Insn mixed_sizes = add;
+  mixed_sizes.operands[1].size = 2;
+  EXPECT_EQ(handler_for(mixed_sizes), nullptr);
+  Insn no_condition = *l.executor->insn_at(add.addr + add.length);
+  ASSERT_EQ(no_condition.op, Op::Jcc);
+  no_condition.cond = Cond::None;
+  EXPECT_EQ(handler_for(no_condition), nullptr);
 }
 
 }  // namespace

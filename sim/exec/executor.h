@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "core/machine_config.h"
+#include "core/time_stamp_counter.h"
 #include "exec/context.h"
 #include "exec/cpu_state.h"
 #include "exec/effects.h"
@@ -44,9 +45,9 @@ class Executor {
 
   void set_step_limit(uint64_t limit) { step_limit_ = limit; }
   uint64_t steps() const { return steps_; }
-  // RDTSC reads this counter when set (the simulated clock); otherwise the step count.
-  void set_clock(const uint64_t* cycles) { clock_ = cycles; }
-  uint64_t clock() const { return clock_ ? *clock_ : steps_; }
+  // What RDTSC reads; by default the step count.
+  void set_time_stamp_counter(TimeStampCounter tsc) { tsc_ = tsc; }
+  uint64_t time_stamp() const { return tsc_.read(steps_); }
 
   // Pushes the sentinel return address and points EIP at entry.
   void enter(Addr entry);
@@ -68,11 +69,7 @@ class Executor {
   // The same into a step the caller keeps (the pipeline holds one back without a copy).
   // Inline: it is the simulator's innermost loop; what is rare is out of line.
   void step(Step& s) {
-    s.fx.access_count = 0;
-    s.fx.branch_taken = false;
-    s.fx.rep_continues = false;
-    s.fx.undefined_flags = FlagSet();
-    s.fx.wrote_code = false;
+    s.fx.begin_step();
     s.stop = StopReason::None;
     s.fault_addr = 0;
     const PredecodeCache::Entry* e = cache_.cached(cpu_.eip);
@@ -118,7 +115,7 @@ class Executor {
   PredecodeCache cache_;
   uint64_t steps_ = 0;
   uint64_t step_limit_ = kDefaultStepLimit;
-  const uint64_t* clock_ = nullptr;
+  TimeStampCounter tsc_;
   // A REP string instruction that wrote over its own bytes runs on from this entry, as the
   // P5 finishes it from microcode: its next iteration is the step that makes steps_ equal
   // rep_step_ (dropped entries stay alive).

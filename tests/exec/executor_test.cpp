@@ -6,7 +6,7 @@
 
 #include <set>
 
-#include "exec/context.h"
+#include "exec/handlers.h"
 
 #include "support/nasm_snippet.h"
 
@@ -255,14 +255,14 @@ TEST(Executor, RdtscReadsTheClockSource) {
   EXPECT_EQ(l.executor->cpu().reg(Gpr::Eax), 2u);  // without timing: the step count
   auto t = load_snippet("start: rdtsc\n ret");
   const uint64_t cycles = 0x100000005ull;
-  t.executor->set_clock(&cycles);
+  t.executor->set_time_stamp_counter(TimeStampCounter(&cycles));
   run_snippet(t);
   EXPECT_EQ(t.executor->cpu().reg(Gpr::Eax), 5u);
   EXPECT_EQ(t.executor->cpu().reg(Gpr::Edx), 1u);
 }
 
 // The common ALU and MOV instructions run a body compiled for their operand form and
-// size, chosen when they are decoded (context.h, shaped_ops.def); other ops run the body
+// size, chosen when they are decoded (shapes.h, shaped_ops.def); other ops run the body
 // that reads the form at run time. The random differential tests check what they compute.
 TEST(Executor, CommonFormsRunABodyOfTheirOwnShape) {
   auto l = load_snippet(
@@ -274,7 +274,7 @@ TEST(Executor, CommonFormsRunABodyOfTheirOwnShape) {
   for (int i = 0; i < 10; ++i) {
     const Insn& in = *l.executor->insn_at(at);
     const Handler h = handler_for(in);
-    EXPECT_NE(h, in.op == Op::Mov ? &exec_Mov : in.op == Op::Inc ? &exec_Inc : &exec_Add) << in.text;
+    EXPECT_NE(h, nullptr) << in.text;
     EXPECT_TRUE(shaped.insert(h).second) << in.text << " shares a body with another shape";
     at += in.length;
   }
@@ -287,10 +287,28 @@ TEST(Executor, EachJccConditionRunsABodyOfItsOwn) {
   Addr at = l.program->origin();
   for (int i = 0; i < 5; ++i) {
     const Insn& in = *l.executor->insn_at(at);
-    EXPECT_NE(handler_for(in), &exec_Jcc) << in.text;
+    EXPECT_NE(handler_for(in), nullptr) << in.text;
     EXPECT_TRUE(bodies.insert(handler_for(in)).second) << in.text;
     at += in.length;
   }
+}
+
+// A shaped op has no body that reads the form at run time: an instruction of a form (or
+// operand sizes, or condition) its bodies were not compiled for would be one p5sim cannot
+// run. The decoder makes none; these are built by hand.
+TEST(Executor, AShapedOpOfAFormWithoutABodyHasNoHandler) {
+  auto l = load_snippet("start: add eax, ebx\n jz start\n ret");
+  const Insn& add = *l.executor->insn_at(l.program->origin());
+  Insn other_form = add;
+  other_form.form = Form::Other;
+  EXPECT_EQ(handler_for(other_form), nullptr);
+  Insn mixed_sizes = add;
+  mixed_sizes.operands[1].size = 2;
+  EXPECT_EQ(handler_for(mixed_sizes), nullptr);
+  Insn no_condition = *l.executor->insn_at(add.addr + add.length);
+  ASSERT_EQ(no_condition.op, Op::Jcc);
+  no_condition.cond = Cond::None;
+  EXPECT_EQ(handler_for(no_condition), nullptr);
 }
 
 }  // namespace

@@ -1,0 +1,18 @@
+#pragma once
+#include "decode/insn.h"
+#include "exec/handler.h"
+
+namespace p5 {
+
+// One body per Op, exec_<name>, in the family files (alu.cpp, shift.cpp, ...). A shaped op
+// (shaped_ops.def) has none, so its exec_ declaration here is never defined: its bodies
+// are compiled per operand form and size, or per condition, and shaped_<name> chooses one
+// per decoded instruction (handler_for).
+#define P5_OP(name, ...) void exec_##name(Context& c);
+#include "decode/op_table.def"
+#undef P5_OP
+#define P5_SHAPED(name) Handler shaped_##name(const Insn& in);
+#include "exec/shaped_ops.def"
+#undef P5_SHAPED
+
+}  // namespace p5

@@ -51,7 +51,7 @@ Outcome run_loops(const Program& program, const GeneratedRun& run, bool memory_s
   pipeline.set_replay_slots(replay);
   Outcome o;
   pipeline.set_listener(&o.totals);
-  ex.set_clock(&pipeline.now());
+  ex.set_time_stamp_counter(TimeStampCounter(&pipeline.now()));
   uint32_t iteration = 0;
   for (const GeneratedSequence& seq : run.sequences) {
     std::vector<uint8_t> bytes(kDiffDataSize + kDiffStackWindowSize);

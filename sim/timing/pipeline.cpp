@@ -114,14 +114,13 @@ bool Pipeline::enter_trace_after(SlotMemo& memo, const TraceSlot& slot, const St
   return true;
 }
 
-uint32_t Pipeline::charge_trace_slot(SlotMemo& memo, const Step& u, const Step* v,
-                                     const SortedAccesses* sorted) {
+uint32_t Pipeline::charge_trace_slot(SlotMemo& memo, const Step& u, const Step* v) {
   SlotMember hu, hv;
   hu.take(u, trace_.iteration(), true, RepPart::None);  // a trace holds no REP
   if (v) hv.take(*v, trace_.iteration(), true, RepPart::None);
   // The trace's fetches are free.
   return memo.charge.charge(memory_, m_, teller_.listener(), hu, v ? &hv : nullptr,
-                            now_ + memo.start_offset, sorted);
+                            now_ + memo.start_offset, true);
 }
 
 void Pipeline::leave_trace() {

@@ -81,18 +81,16 @@ class Pipeline {
     r.v_iteration = v ? v->iteration : u.iteration;
     r.cycle = now_ + memo.start_offset;
     uint32_t memory_clocks = 0;
-    if (memory_free(u, v, memo)) [[likely]]
+    if (memo.fetches_free(memory_, u, v) && data_free(u, v)) [[likely]]
       emit(r);
     else
       memory_clocks = emit_with_memory(u, v, r);
     advance(v != nullptr, now_ + memo.advance + memory_clocks, &memo.after);
   }
-  // The common slot: its fetches and accesses free (the accesses then counted), and no
-  // bank conflict, so the memory model charges it nothing.
-  bool memory_free(const SlotMember& u, const SlotMember* v, SlotMemo& memo) {
-    SortedAccesses p;
-    return memo.fetches_free(memory_, u, v) && !rep_bank_conflict(u) &&
-           sort_accesses(memory_, u.step->fx, v ? &v->step->fx : nullptr, p) && count_if_free(memory_, p);
+  // The common slot's data: its accesses free (they are then counted) and no bank
+  // conflict, so that with free fetches the memory model charges it nothing.
+  bool data_free(const SlotMember& u, const SlotMember* v) {
+    return !rep_bank_conflict(u) && count_if_free(memory_, u.step->fx, v ? &v->step->fx : nullptr);
   }
   // Emits a memo's record with the memory stalls, then takes them out again, which costs
   // less than a copy of the record: they are not carried. The record holds no memory
@@ -108,12 +106,9 @@ class Pipeline {
         !memo.matches(state_, branches_, u, last))
       return false;
     Cycle end = now_ + memo.advance;  // the memo's clocks hold no memory stalls
-    SortedAccesses p;
-    const bool sorted = memo.fetches_free(memory_, u, v) &&
-                        sort_accesses(memory_, u.step->fx, v ? &v->step->fx : nullptr, p);
-    if (!sorted || rep_bank_conflict(u) || !count_if_free(memory_, p)) [[unlikely]]
-      end += memo.charge.charge(memory_, m_, teller_.listener(), u, v, now_ + memo.start_offset,
-                                sorted ? &p : nullptr);
+    const bool fetch_free = memo.fetches_free(memory_, u, v);
+    if (!fetch_free || !data_free(u, v)) [[unlikely]]
+      end += memo.charge.charge(memory_, m_, teller_.listener(), u, v, now_ + memo.start_offset, fetch_free);
     teller_.count(memo, u.iteration, last.iteration, end);
     advance(v != nullptr, end, &memo.after);
     slot_done();
@@ -192,10 +187,8 @@ class Pipeline {
       return TraceIssue::Refused;
     Cycle end = now_ + memo.advance;
     TraceIssue done = TraceIssue::Stays;
-    SortedAccesses p;
-    const bool sorted = sort_accesses(memory_, u.fx, v ? &v->fx : nullptr, p);
-    if (!sorted || !count_if_free(memory_, p)) [[unlikely]] {
-      end += charge_trace_slot(memo, u, v, sorted ? &p : nullptr);
+    if (!count_if_free(memory_, u.fx, v ? &v->fx : nullptr)) [[unlikely]] {
+      end += charge_trace_slot(memo, u, v);
       if (MemoryReplay::code_epoch(memory_) != trace_.epoch() || memory_.code_lines_dropped())
         done = TraceIssue::Leaves;
     }
@@ -204,7 +197,7 @@ class Pipeline {
     trace_.issued(memo);
     return done;
   }
-  uint32_t charge_trace_slot(SlotMemo& memo, const Step& u, const Step* v, const SortedAccesses* sorted);
+  uint32_t charge_trace_slot(SlotMemo& memo, const Step& u, const Step* v);
   // Back to issuing slot by slot: the carried state of the last slot issued, and the U
   // that arrived, held.
   void leave_trace();

@@ -18,9 +18,14 @@ class BulkTeller {
   // A bulk replay of memo, whose U and V belong to these iterations, ending at clock end.
   void count(SlotMemo& memo, uint32_t u_iteration, uint32_t v_iteration, Cycle end) {
     if (memo.untold++ == 0) untold_memos_.push_back(&memo);
-    if (progress_untold_ && u_iteration != progress_iteration_) tell_progress();
-    if (v_iteration != u_iteration) [[unlikely]] listener_->on_progress(u_iteration, end);
-    progress_iteration_ = v_iteration;
+    if (u_iteration != progress_iteration_) [[unlikely]] {
+      if (progress_untold_) tell_progress();
+      progress_iteration_ = u_iteration;
+    }
+    if (v_iteration != u_iteration) [[unlikely]] {
+      listener_->on_progress(u_iteration, end);
+      progress_iteration_ = v_iteration;
+    }
     progress_end_ = end;
     progress_untold_ = true;
   }

@@ -5,10 +5,9 @@
 namespace p5 {
 
 uint32_t ChargeMemo::charge(MemoryHierarchy& h, const MachineConfig& m, BulkSlotListener* listener,
-                            const SlotMember& u, const SlotMember* v, Cycle start,
-                            const SortedAccesses* sorted) {
-  const bool plain = sorted != nullptr;
-  SortedAccesses p = plain ? *sorted : SortedAccesses{};
+                            const SlotMember& u, const SlotMember* v, Cycle start, bool fetch_free) {
+  SortedAccesses p;
+  const bool plain = fetch_free && sort_accesses<true>(h, u.step->fx, v ? &v->step->fx : nullptr, p);
   if (plain && !v) p.bank_conflict = rep_bank_conflict(u);
   const MemoryReplay::WriteQueue queue = plain ? MemoryReplay::write_queue(h, start) : MemoryReplay::WriteQueue{};
   if (plain && valid && misses == p.misses && bank_conflict == p.bank_conflict && before == queue) {

@@ -20,7 +20,9 @@ struct SortedAccesses {
   bool bank_conflict = false;
   uint32_t free_reads() const { return free - free_writes; }
 };
-// Sorts one member's accesses, the first of them access `first` of the slot.
+// Sorts one member's accesses, the first of them access `first` of the slot. Without
+// kPlainMisses, any access that is not free fails it: the common slot's quick check.
+template <bool kPlainMisses>
 inline bool sort_member(const MemoryHierarchy& h, const Effects& fx, unsigned first, SortedAccesses& p) {
   for (uint8_t i = 0; i < fx.access_count; ++i) {
     const MemAccess& a = fx.accesses[i];
@@ -28,7 +30,7 @@ inline bool sort_member(const MemoryHierarchy& h, const Effects& fx, unsigned fi
     if (kind == MemoryReplay::AccessKind::Free) [[likely]] {
       ++p.free;
       p.free_writes += a.write;
-    } else if (kind == MemoryReplay::AccessKind::PlainWriteMiss) {
+    } else if (kPlainMisses && kind == MemoryReplay::AccessKind::PlainWriteMiss) {
       p.misses = static_cast<uint16_t>(p.misses | 1u << (first + i));
       ++p.miss_count;
     } else {
@@ -37,20 +39,22 @@ inline bool sort_member(const MemoryHierarchy& h, const Effects& fx, unsigned fi
   }
   return true;
 }
-// The one classifier of accesses for replay: false when one is neither free nor a plain
-// write miss (its cost then depends on more than a memo can hold). Inline: every replay
-// asks it.
+// The one classifier of accesses for replay: false when one is neither free nor (with
+// kPlainMisses) a plain write miss, whose cost then depends on more than a memo holds.
+// Inline: every replay asks it.
+template <bool kPlainMisses>
 inline bool sort_accesses(const MemoryHierarchy& h, const Effects& u, const Effects* v, SortedAccesses& p) {
-  if (!sort_member(h, u, 0, p)) return false;
+  if (!sort_member<kPlainMisses>(h, u, 0, p)) return false;
   if (!v) return true;
-  if (!sort_member(h, *v, u.access_count, p)) return false;
+  if (!sort_member<kPlainMisses>(h, *v, u.access_count, p)) return false;
   p.bank_conflict = bank_conflict(u, *v);
   return true;
 }
 // The common slot's data, which the memory model charges nothing: every access free and
 // no bank conflict between U and V. Counted then, as data_access would count it.
-inline bool count_if_free(MemoryHierarchy& h, const SortedAccesses& p) {
-  if (p.miss_count != 0 || p.bank_conflict) return false;
+inline bool count_if_free(MemoryHierarchy& h, const Effects& u, const Effects* v) {
+  SortedAccesses p;
+  if (!sort_accesses<false>(h, u, v, p) || p.bank_conflict) return false;
   MemoryReplay::count_free_accesses(h, p.free_reads(), p.free_writes);
   return true;
 }
@@ -70,10 +74,9 @@ struct ChargeMemo {
 
   // The memory clocks of a bulk slot of u (and v) whose EX would start at `start`: the
   // remembered charge again when it applies, else charged by the model (its stalls told
-  // to the listener in a record of their own) and remembered when plain. `sorted`: the
-  // slot's accesses, when its fetches are free and sort_accesses took them all.
+  // to the listener in a record of their own) and remembered when plain.
   uint32_t charge(MemoryHierarchy& h, const MachineConfig& m, BulkSlotListener* listener,
-                  const SlotMember& u, const SlotMember* v, Cycle start, const SortedAccesses* sorted);
+                  const SlotMember& u, const SlotMember* v, Cycle start, bool fetch_free);
   void tell(BulkSlotListener* listener) {
     if (untold == 0) return;
     listener->on_memory_stalls(stalls, untold);

@@ -1,5 +1,7 @@
 #include "driver/analyze_session.h"
 
+#include "driver/drive.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -69,26 +71,25 @@ std::optional<Diag> AnalyzeSession::run() {
   std::optional<Diag> error;
   std::string ended;
   while (iteration < options_.iterations) {
-    Step& s = pipeline_->next_step();
-    ex.step(s);
-    if (s.stop != StopReason::None) [[unlikely]] {
-      if (s.stop == StopReason::Returned && !loop) {
-        if (++iteration < options_.iterations) ex.enter(entry);
-        continue;
-      }
-      if (s.stop == StopReason::Halted) {
-        // HLT ends the run; like the executor, the analysis does not count it as executed.
-        if (!loop) ++iteration;
-        ended = "hlt";
-      } else if (s.stop == StopReason::Returned) {
-        ended = "returned";
-      } else {
-        error = session_->abort_diag(s);
-      }
-      break;
+    const Step& s = drive(ex, *pipeline_, iteration, [&](const Step& fed) {
+      if (fed.insn->addr == loop_addr && !fed.fx.rep_continues) ++iteration;
+      return iteration < options_.iterations;
+    });
+    if (s.stop == StopReason::None) break;  // the last iteration is done
+    if (s.stop == StopReason::Returned && !loop) {
+      if (++iteration < options_.iterations) ex.enter(entry);
+      continue;
     }
-    pipeline_->feed(s, iteration);
-    if (s.insn->addr == loop_addr && !s.fx.rep_continues) ++iteration;
+    if (s.stop == StopReason::Halted) {
+      // HLT ends the run; like the executor, the analysis does not count it as executed.
+      if (!loop) ++iteration;
+      ended = "hlt";
+    } else if (s.stop == StopReason::Returned) {
+      ended = "returned";
+    } else {
+      error = session_->abort_diag(s);
+    }
+    break;
   }
   pipeline_->finish();
   IterationFacts facts = analysis_->facts();

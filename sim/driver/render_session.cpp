@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "driver/drive.h"
 #include "workloads/span_contract.h"
 
 namespace p5 {
@@ -72,6 +73,7 @@ std::variant<std::unique_ptr<RenderSession>, Diag> RenderSession::create(RenderO
     break;
   }
   s->pipeline_ = std::make_unique<Pipeline>(s->options_.machine);
+  s->pipeline_->set_replay_slots(s->options_.replay_slots);
   s->code_ = static_code(program, Decoder());
   // Iterations are scanlines; the first ones are the warm-up, as in `p5sim analyze`: the
   // steady figures leave out the code's first executions and the BTB's first misses.
@@ -113,26 +115,13 @@ std::optional<Diag> RenderSession::call(Addr entry, const char* name, Cycle& spe
   const uint64_t steps_before = ex.steps();
   Cycle mark = before;    // the clock at the last write into the span
   int last_written = -1;  // the span's pixel written last
-  for (;;) {
-    Step& st = pipeline_->next_step();
-    ex.step(st);
-    if (st.stop == StopReason::Returned) break;
-    // Outside the file's image there is no code of the routine: it fell off its end or
-    // jumped away (into zero memory it would run `add [eax], al` until something faults).
-    if (st.insn && !program.contains(st.insn->addr))
-      return left_its_code(name, {program.source_path(), 0, "", {}, DiagKind::FetchFault, st.insn->addr},
-                           st.insn->addr);
-    if (st.stop != StopReason::None) {
-      Diag d = run_->abort_diag(st);
-      if (d.kind == DiagKind::FetchFault) return left_its_code(name, std::move(d), st.fault_addr);
-      if (d.kind == DiagKind::Halted)
-        d.message = fmt::format("{} executed hlt (a render routine returns with ret)", name);
-      return d;
-    }
-    pipeline_->feed(st, scanline_);
+  std::optional<Diag> runaway;
+  const Step& st = drive(ex, *pipeline_, scanline_, [&](const Step& fed) {
+    // Outside the file's image there is no code of the routine (checked below).
+    if (!program.contains(fed.insn->addr)) return false;
     if (pixels)
-      for (int i = 0; i < st.fx.access_count; ++i) {
-        const MemAccess& a = st.fx.accesses[static_cast<size_t>(i)];
+      for (int i = 0; i < fed.fx.access_count; ++i) {
+        const MemAccess& a = fed.fx.accesses[static_cast<size_t>(i)];
         const int64_t first = std::max<int64_t>(int64_t{a.addr} - pixels->dest, 0);
         const int64_t end =
             std::min<int64_t>(int64_t{a.addr} + a.size - pixels->dest, pixels->width);
@@ -143,15 +132,29 @@ std::optional<Diag> RenderSession::call(Addr entry, const char* name, Cycle& spe
         mark = now;
         last_written = static_cast<int>(end - 1);
       }
-    if (ex.steps() - steps_before >= options_.max_steps_per_span)
-      return Diag{
-          program.source_path(),
-          program.line_at(st.insn->addr),
-          fmt::format("{} did not return after {} steps", name, options_.max_steps_per_span),
-          {fmt::format("at 0x{:08x}: {}", st.insn->addr, st.insn->text),
-           "a runaway loop? raise the limit per call with --max-steps"},
-          DiagKind::StepLimit,
-          st.insn->addr};
+    if (ex.steps() - steps_before < options_.max_steps_per_span) return true;
+    runaway = Diag{
+        program.source_path(),
+        program.line_at(fed.insn->addr),
+        fmt::format("{} did not return after {} steps", name, options_.max_steps_per_span),
+        {fmt::format("at 0x{:08x}: {}", fed.insn->addr, fed.insn->text),
+         "a runaway loop? raise the limit per call with --max-steps"},
+        DiagKind::StepLimit,
+        fed.insn->addr};
+    return false;
+  });
+  if (st.stop != StopReason::Returned) {
+    // Outside the file's image there is no code of the routine: it fell off its end or
+    // jumped away (into zero memory it would run `add [eax], al` until something faults).
+    if (st.insn && !program.contains(st.insn->addr))
+      return left_its_code(name, {program.source_path(), 0, "", {}, DiagKind::FetchFault, st.insn->addr},
+                           st.insn->addr);
+    if (runaway) return runaway;
+    Diag d = run_->abort_diag(st);
+    if (d.kind == DiagKind::FetchFault) return left_its_code(name, std::move(d), st.fault_addr);
+    if (d.kind == DiagKind::Halted)
+      d.message = fmt::format("{} executed hlt (a render routine returns with ret)", name);
+    return d;
   }
   pipeline_->finish();
   spent = pipeline_->now() - before;

@@ -25,6 +25,9 @@ struct RenderOptions {
   uint64_t max_steps_per_span = kDefaultMaxStepsPerSpan;
   static constexpr uint64_t kDefaultMaxStepsPerSpan = 1'000'000;
   uint32_t max_memory_mib = RunOptions{}.max_memory_mib;
+  // False: every slot is computed from the rules, none replayed from a memo (as
+  // AnalyzeOptions::replay_slots).
+  bool replay_slots = true;
 };
 
 // `p5sim render`: the reference rasterizer walks the scene; for every scanline the reference

@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 
+#include "driver/drive.h"
 #include "timing/pair_verdict.h"
 
 namespace p5::test {
@@ -45,17 +46,11 @@ IssueTrace issue(const std::string& nasm, MachineConfig m, int runs) {
       ex.enter(entry);
     }
     t.run_begin.push_back(c.records.size());
-    for (;;) {
-      Step& s = t.pipeline->next_step();
-      ex.step(s);
-      if (s.stop != StopReason::None) {
-        if (is_abort(s.stop)) {
-          ADD_FAILURE() << "run " << k << " stopped: " << stop_reason_name(s.stop);
-          throw std::runtime_error("snippet aborted");
-        }
-        break;
-      }
-      t.pipeline->feed(s, static_cast<uint32_t>(k));
+    const uint32_t iteration = static_cast<uint32_t>(k);
+    const Step& s = drive(ex, *t.pipeline, iteration, [](const Step&) { return true; });
+    if (is_abort(s.stop)) {
+      ADD_FAILURE() << "run " << k << " stopped: " << stop_reason_name(s.stop);
+      throw std::runtime_error("snippet aborted");
     }
     t.pipeline->finish();
   }

@@ -14,7 +14,7 @@ target_link_libraries(p5_exec PUBLIC p5_decode)
 
 add_library(p5_driver STATIC driver/run_session.cpp driver/run_report.cpp
                              driver/static_code.cpp driver/analyze_session.cpp
-                             driver/render_session.cpp)
+                             driver/ablations.cpp driver/render_session.cpp)
 target_link_libraries(p5_driver PUBLIC p5_exec p5_timing p5_report p5_workloads
                                        nlohmann_json::nlohmann_json)
 
@@ -28,6 +28,7 @@ add_library(p5_timing STATIC timing/pairing.cpp timing/btb.cpp timing/cache_tags
 target_link_libraries(p5_timing PUBLIC p5_exec p5_records)
 
 add_library(p5_report STATIC report/analysis.cpp report/text_views.cpp report/json_report.cpp
-                             report/checks.cpp)
-target_link_libraries(p5_report PUBLIC p5_records nlohmann_json::nlohmann_json)
+                             report/view_registry.cpp report/analyze_report.cpp
+                             report/render_report.cpp report/checks.cpp)
+target_link_libraries(p5_report PUBLIC p5_records p5_workloads nlohmann_json::nlohmann_json)
 target_compile_definitions(p5_report PUBLIC P5SIM_VERSION="${PROJECT_VERSION}")

@@ -22,13 +22,4 @@ MachineConfig MachineFlags::config() const {
   return m;
 }
 
-void MachineFlags::add_parameters(nlohmann::json& p) const {
-  p["cpu"] = cpu;
-  p["perfect_dcache"] = perfect_dcache;
-  p["perfect_icache"] = perfect_icache;
-  p["perfect_btb"] = perfect_btb;
-  p["no_agi"] = no_agi;
-  p["no_pairing"] = no_pairing;
-}
-
 }  // namespace p5::cli

@@ -1,6 +1,5 @@
 #pragma once
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include <string>
 
@@ -18,8 +17,6 @@ struct MachineFlags {
   void add_to(CLI::App& command);
   // The preset with the flags applied.
   MachineConfig config() const;
-  // The flags as a report's `parameters` hold them.
-  void add_parameters(nlohmann::json& parameters) const;
 };
 
 }  // namespace p5::cli

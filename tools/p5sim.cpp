@@ -11,8 +11,9 @@
 #include "driver/analyze_session.h"
 #include "driver/run_report.h"
 #include "driver/run_session.h"
+#include "driver/ablations.h"
+#include "report/analyze_report.h"
 #include "report/json_report.h"
-#include "report/text_views.h"
 #include "tools/check_command.h"
 #include "tools/machine_flags.h"
 #include "tools/cli_numbers.h"
@@ -63,9 +64,7 @@ std::optional<p5::Diag> parse_run_inputs(p5::RunOptions& options,
 // document holding the `error` object.
 int input_error(const p5::Diag& d, bool json) {
   if (json)
-    std::cout << p5::json_text({{"schema", p5::kJsonSchemaVersion},
-                                {"p5sim_version", P5SIM_VERSION},
-                                {"error", p5::error_json(d)}});
+    std::cout << p5::json_text(p5::error_document(d));
   fmt::print(stderr, "{}", d.format());
   return p5::diag_exit_code(d.kind);
 }
@@ -125,145 +124,41 @@ int run_command(p5::RunOptions options, const std::vector<std::string>& regs,
 }
 
 struct AnalyzeFlags {
-  bool pairs = false, timeline = false, bottlenecks = false, ticks_only = false, json = false;
-  bool memory = false;
+  bool ticks_only = false, json = false;
+  p5::ViewChoice views;
   p5::cli::MachineFlags machine;
 };
-
-// One analysis run; a Diag when the input or the run failed (its kind gives the exit code).
-struct AnalyzeRun {
-  std::unique_ptr<p5::AnalyzeSession> session;
-  std::optional<p5::Diag> error;
-};
-AnalyzeRun analyze_once(const p5::AnalyzeOptions& o) {
-  AnalyzeRun r;
-  auto created = p5::AnalyzeSession::create(o);
-  if (auto* d = std::get_if<p5::Diag>(&created)) {
-    r.error = *d;
-    return r;
-  }
-  r.session = std::move(std::get<std::unique_ptr<p5::AnalyzeSession>>(created));
-  r.error = r.session->run();
-  return r;
-}
-
-// --bottlenecks: each effect made free in turn, and what it saves per steady iteration.
-struct Ablation {
-  const char* name;  // the JSON key
-  void (*apply)(p5::MachineConfig&);
-};
-constexpr Ablation kAblations[] = {
-    {"agi", [](p5::MachineConfig& m) { m.agi = false; }},
-    {"branch_prediction", [](p5::MachineConfig& m) { m.perfect_btb = true; }},
-    {"prefix_decode", [](p5::MachineConfig& m) { m.prefix_clocks = 0; }},
-    {"first_execution_pairing", [](p5::MachineConfig& m) { m.first_execution_rule = false; }},
-    {"pairing_rules", [](p5::MachineConfig& m) { m.free_pairing_rules = true; }},
-    {"multi_cycle", [](p5::MachineConfig& m) { m.single_clock_ex = true; }},
-    {"dcache", [](p5::MachineConfig& m) { m.free_data_fills = true; }},
-    {"write_buffers", [](p5::MachineConfig& m) { m.free_write_buffers = true; }},
-    {"bank_conflicts", [](p5::MachineConfig& m) { m.bank_conflict_clocks = 0; }},
-    {"misalignment", [](p5::MachineConfig& m) { m.misaligned_clocks = 0; }},
-    {"icache", [](p5::MachineConfig& m) { m.perfect_icache = true; }},
-};
-
-// Everything that decides the figures: with the machine profile, enough to rerun it.
-nlohmann::json parameters_json(const p5::AnalyzeSession& s, const AnalyzeFlags& f) {
-  const auto& o = s.options();
-  nlohmann::json regs = nlohmann::json::object();
-  for (const auto& [name, value] : o.run.regs) regs[name] = value;
-  nlohmann::json mem = nlohmann::json::array();
-  for (const auto& [addr, file] : o.run.mem_files) mem.push_back({{"address", addr}, {"file", file}});
-  nlohmann::json p = {{"file", o.run.file},
-          {"entry", o.run.entry.empty() ? "start" : o.run.entry},
-          {"mode", s.is_loop() ? "loop" : "block"},
-          {"loop_label", o.loop_label.empty() ? nlohmann::json() : nlohmann::json(o.loop_label)},
-          {"iterations", o.iterations},
-          {"warmup", s.warmup()},
-          {"registers", regs},
-          {"mem", mem},
-          {"max_steps", o.run.max_steps},
-          {"max_memory_mib", o.run.max_memory_mib},
-          {"strict_memory", o.run.strict_memory},
-          {"timeline_max_iterations", o.timeline_iterations},
-          {"timeline_max_cycles", o.timeline_cycles}};
-  f.machine.add_parameters(p);
-  return p;
-}
 
 int analyze_command(p5::AnalyzeOptions options, const std::vector<std::string>& regs,
                     const std::vector<std::string>& mems, const AnalyzeFlags& f) {
   if (auto d = parse_run_inputs(options.run, regs, mems)) return input_error(*d, f.json);
-  // Only --timeline shows the timeline, so only then are its records kept.
-  if (!f.timeline) options.timeline_iterations = 0;
-  AnalyzeRun base = analyze_once(options);
+  if (!f.views.needs(p5::ViewNeeds::TimelineRecords)) options.timeline_iterations = 0;
+  const p5::AnalyzeRun base = p5::analyze(options);
   if (base.session)
     if (auto w = base.session->session().stack_warning()) fmt::print(stderr, "{}", w->format("warning"));
   if (base.error) {
     // An aborted run has no figures to show: the error alone, as `run` gives it.
     if (f.json) {
-      nlohmann::json doc = {{"schema", p5::kJsonSchemaVersion},
-                            {"p5sim_version", P5SIM_VERSION},
-                            {"error", p5::error_json(*base.error)}};
-      if (base.session) doc["parameters"] = parameters_json(*base.session, f);
+      nlohmann::json doc = p5::error_document(*base.error);
+      if (base.session) doc["parameters"] = base.session->parameters();
       std::cout << p5::json_text(doc);
     }
     fmt::print(stderr, "{}", base.error->format());
     return p5::diag_exit_code(base.error->kind);
   }
-  const p5::Analysis& a = base.session->analysis();
-  nlohmann::json bottlenecks = nlohmann::json::object();
-  if (f.bottlenecks) {
-    for (const Ablation& ab : kAblations) {
-      p5::AnalyzeOptions o = options;
-      o.timeline_iterations = 0;
-      ab.apply(o.run.machine);
-      o.run.warn = nullptr;  // the base run has warned
-      AnalyzeRun r = analyze_once(o);
-      const bool steady = r.session && !r.error && a.has_steady_state() &&
-                          r.session->analysis().has_steady_state();
-      bottlenecks[ab.name] = steady ? nlohmann::json(a.ticks_per_iteration() -
-                                                     r.session->analysis().ticks_per_iteration())
-                                    : nlohmann::json();
-    }
-  }
-  if (f.ticks_only) {
-    if (a.has_steady_state()) fmt::print("{:.2f}\n", a.ticks_per_iteration());
-    else fmt::print("n/a\n");
-  } else if (f.json) {
-    nlohmann::json doc = p5::analysis_json(a, base.session->code().lines,
-                                           parameters_json(*base.session, f), options.run.machine,
-                                           f.timeline);
-    doc["memory"] = p5::memory_json(base.session->pipeline().memory().counters());
-    if (f.bottlenecks) doc["bottlenecks"] = bottlenecks;
-    std::cout << p5::json_text(doc);
-  } else {
-    fmt::print("{} ({} mode)\n\n{}\n{}", options.run.file, base.session->is_loop() ? "loop" : "block",
-               p5::summary_text(a), p5::instruction_info_text(a, base.session->code().lines));
-    if (f.memory) fmt::print("\n{}", p5::memory_text(a, base.session->pipeline().memory().counters()));
-    if (f.pairs) fmt::print("\n{}", p5::pairs_text(a));
-    if (f.timeline) fmt::print("\n{}", p5::timeline_text(a));
-    if (f.bottlenecks) {
-      fmt::print("\nBottlenecks: clocks per steady iteration saved if the effect were free\n");
-      for (const Ablation& ab : kAblations) {
-        const auto& saved = bottlenecks[ab.name];
-        fmt::print("  {:<26} {:>6}\n", ab.name,
-                   saved.is_null() ? std::string("n/a") : fmt::format("{:.2f}", saved.get<double>()));
-      }
-    }
-  }
-  if (base.session->mem_over_code())
-    fmt::print(stderr, "note: --mem loads over the file's code: the instruction views list the "
-                       "code that ran\n");
-  const p5::IterationFacts& facts = a.facts();
-  if (a.iterations_done() < options.iterations) {
-    fmt::print(stderr, "note: the code stopped ({}) after {} of {} iterations\n",
-               facts.ended.empty() ? "aborted" : facts.ended, a.iterations_done(), options.iterations);
-    if (a.warmup() < facts.warmup_requested)
-      fmt::print(stderr, "note: warm-up {} instead of {}: the default for a run of {} iterations\n",
-                 a.warmup(), facts.warmup_requested, a.iterations_done());
-  }
-  if (!a.has_steady_state())
-    fmt::print(stderr, "note: no steady state: no iteration followed the warm-up\n");
+  const p5::AnalyzeSession& session = *base.session;
+  const p5::Analysis& a = session.analysis();
+  std::vector<p5::Saving> bottlenecks;
+  if (f.views.needs(p5::ViewNeeds::AblationRuns)) bottlenecks = p5::run_bottlenecks(options, a);
+  const p5::ViewInputs in{a, session.code().lines, session.pipeline().memory().counters(),
+                          &bottlenecks};
+  if (f.ticks_only)
+    fmt::print("{}", p5::ticks_only_text(a));
+  else if (f.json)
+    std::cout << p5::json_text(p5::analyze_json(in, f.views, session.parameters(), options.run.machine));
+  else
+    fmt::print("{}", p5::analyze_text(in, f.views, options.run.file, session.is_loop()));
+  fmt::print(stderr, "{}", p5::analyze_notes(a, session.mem_over_code()));
   return kExitOk;
 }
 
@@ -338,10 +233,12 @@ int p5::cli::run_command_line(int argc, char** argv) {
   an->add_flag("--strict-memory", analyze.run.strict_memory, "fault on unmapped memory");
   p5::cli::add_memory_limit(*an, analyze.run.max_memory_mib);
   a_flags.machine.add_to(*an);
-  an->add_flag("--memory", a_flags.memory, "per instruction: accesses, L1 misses and the clocks memory cost");
-  an->add_flag("--pairs", a_flags.pairs, "one row per issue clock of a steady iteration");
-  an->add_flag("--timeline", a_flags.timeline, "cycle grid of the first iterations");
-  an->add_flag("--bottlenecks", a_flags.bottlenecks, "rerun with each effect free");
+  for (size_t i = 0; i < p5::analyze_views().size(); ++i) {
+    const p5::View& v = p5::analyze_views()[i];
+    if (!v.flag.empty())
+      an->add_flag_callback(std::string(v.flag), [&a_flags, i] { a_flags.views.asked[i] = true; },
+                            std::string(v.help));
+  }
   auto* ticks_only = an->add_flag("--ticks-only", a_flags.ticks_only,
                                   "print only the steady ticks per iteration");
   an->add_flag("--json", a_flags.json, "the report as JSON")->excludes(ticks_only);

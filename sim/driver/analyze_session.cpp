@@ -1,6 +1,7 @@
 #include "driver/analyze_session.h"
 
 #include "driver/drive.h"
+#include "report/json_report.h"
 
 #include <fmt/format.h>
 
@@ -53,6 +54,41 @@ std::variant<std::unique_ptr<AnalyzeSession>, Diag> AnalyzeSession::create(const
   facts.warmup_requested = a->warmup();
   a->analysis_->set_facts(facts);
   return a;
+}
+
+AnalyzeRun analyze(const AnalyzeOptions& o) {
+  AnalyzeRun r;
+  auto created = AnalyzeSession::create(o);
+  if (auto* d = std::get_if<Diag>(&created)) {
+    r.error = *d;
+    return r;
+  }
+  r.session = std::move(std::get<std::unique_ptr<AnalyzeSession>>(created));
+  r.error = r.session->run();
+  return r;
+}
+
+nlohmann::json AnalyzeSession::parameters() const {
+  const auto& o = options_;
+  nlohmann::json regs = nlohmann::json::object();
+  for (const auto& [name, value] : o.run.regs) regs[name] = value;
+  nlohmann::json mem = nlohmann::json::array();
+  for (const auto& [addr, file] : o.run.mem_files) mem.push_back({{"address", addr}, {"file", file}});
+  nlohmann::json p = {{"file", o.run.file},
+                      {"entry", o.run.entry.empty() ? "start" : o.run.entry},
+                      {"mode", is_loop() ? "loop" : "block"},
+                      {"loop_label", o.loop_label.empty() ? nlohmann::json() : nlohmann::json(o.loop_label)},
+                      {"iterations", o.iterations},
+                      {"warmup", warmup()},
+                      {"registers", regs},
+                      {"mem", mem},
+                      {"max_steps", o.run.max_steps},
+                      {"max_memory_mib", o.run.max_memory_mib},
+                      {"strict_memory", o.run.strict_memory},
+                      {"timeline_max_iterations", o.timeline_iterations},
+                      {"timeline_max_cycles", o.timeline_cycles}};
+  add_machine_parameters(p, o.run.machine);
+  return p;
 }
 
 bool AnalyzeSession::mem_over_code() const {

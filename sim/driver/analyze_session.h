@@ -1,5 +1,6 @@
 #pragma once
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <variant>
 
@@ -48,6 +49,9 @@ class AnalyzeSession {
   bool mem_over_code() const;
   // The warm-up asked for (or the default); the analysis holds the one applied.
   uint32_t warmup() const;
+  // Everything that decides the figures, as the report's `parameters`: with the machine
+  // profile, enough to rerun it.
+  nlohmann::json parameters() const;
 
  private:
   AnalyzeSession() = default;
@@ -60,5 +64,13 @@ class AnalyzeSession {
   std::unique_ptr<Pipeline> pipeline_;
   std::unique_ptr<Analysis> analysis_;
 };
+
+// A session created and run: the error when the input or the run failed (no session when
+// it could not be created; its kind gives the exit code).
+struct AnalyzeRun {
+  std::unique_ptr<AnalyzeSession> session;
+  std::optional<Diag> error;
+};
+AnalyzeRun analyze(const AnalyzeOptions& o);
 
 }  // namespace p5

@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 
 #include "driver/drive.h"
+#include "report/json_report.h"
+#include "report/render_report.h"
+#include "workloads/texel_error.h"
 #include "workloads/span_contract.h"
 
 namespace p5 {
@@ -285,6 +288,46 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
     r.pair_rate = static_cast<double>(analysis_->paired_instructions()) / static_cast<double>(analysis_->instructions());
   r.fit = fit_cost(r.width_histogram, sw, sc, sww, swc, r.no_fit);
   return r;
+}
+
+namespace {
+
+// The loop's steady ticks per pixel with all data in L1 (the loop ran fine once already).
+double ticks_per_pixel_all_in_l1(RenderOptions o) {
+  o.machine.perfect_dcache = true;
+  auto created = RenderSession::create(o);
+  if (!std::holds_alternative<std::unique_ptr<RenderSession>>(created)) return 0;
+  auto rendered = std::get<std::unique_ptr<RenderSession>>(created)->render();
+  auto* r = std::get_if<RenderResult>(&rendered);
+  return r ? r->ticks_per_pixel : 0;
+}
+
+}  // namespace
+
+LoopRender render_loop(const RenderOptions& o, const std::string& loop) {
+  LoopRender out{loop};
+  auto created = RenderSession::create(o);
+  if (auto* d = std::get_if<Diag>(&created)) {
+    out.error = *d;
+    return out;
+  }
+  auto& session = *std::get<std::unique_ptr<RenderSession>>(created);
+  auto rendered = session.render();
+  if (auto* d = std::get_if<Diag>(&rendered)) {
+    out.error = *d;
+    return out;
+  }
+  out.result = std::get<RenderResult>(rendered);
+  // The texel error measures the span kind's arithmetic: it stands for the loop only when
+  // the loop drew what its reference span draws.
+  if (!out.result.mismatched_pixels)
+    out.texel = workloads::texel_error(o.scene, o.raster, session.reference_kind());
+  out.frame = session.simulated().pixels;
+  out.memory = memory_json(session.pipeline().memory().counters());
+  out.analysis = span_analysis_json(session.analysis(), session.code().lines, o.loop_file, o.machine);
+  out.ticks_per_pixel_all_in_l1 =
+      o.machine.perfect_dcache ? out.result.ticks_per_pixel : ticks_per_pixel_all_in_l1(o);
+  return out;
 }
 
 }  // namespace p5

@@ -9,6 +9,7 @@
 #include "driver/run_session.h"
 #include "driver/static_code.h"
 #include "report/analysis.h"
+#include "report/render_result.h"
 #include "timing/pipeline.h"
 #include "workloads/reference_spans.h"
 #include "workloads/scene.h"
@@ -38,40 +39,7 @@ class RenderSession {
  public:
   static std::variant<std::unique_ptr<RenderSession>, Diag> create(RenderOptions o);
 
-  struct Result {
-    uint64_t triangles = 0;
-    Cycle triangle_cycles = 0;  // in the `triangle` routine, when the loop has one
-    uint64_t scanlines = 0;
-    uint64_t pixels = 0;
-    uint64_t mismatched_pixels = 0;
-    Cycle cycles = 0;                 // in the span routine, its setup included
-    double ticks_per_pixel = 0;       // cycles / pixels after the warm-up scanlines
-    double ticks_per_pixel_cold = 0;  // cycles / pixels over every scanline
-    // cycles = setup + per_pixel * width over the scanlines, least squares with both
-    // terms >= 0; none when the widths cannot tell them apart (`no_fit` says why).
-    struct CostFit {
-      double per_pixel = 0;
-      double per_scanline = 0;
-    };
-    std::optional<CostFit> fit;
-    std::string no_fit;
-    std::vector<uint64_t> width_histogram;  // scanlines by width (index = width)
-    // Per frame pixel: whether a span of the reference rasterizer covers it.
-    std::vector<uint8_t> drawn;
-    // Per frame pixel: the clocks from the loop's previous write into its scanline to its
-    // write of this pixel (a write of several pixels shares them), so the first pixel carries
-    // the scanline's setup and the last the routine's exit; a span that writes none of its
-    // pixels spreads its cycles over them.
-    std::vector<Cycle> cycles_per_pixel;
-    // Per frame pixel: its scanline's memory stall clocks (fills, write buffers, banks,
-    // misalignment, code fetch) / width, to show where the misses fall. Per scanline: bulk
-    // replays tell their stalls late, so the clock of a write does not place them.
-    std::vector<Cycle> memory_cycles_per_pixel;
-    double pair_rate = 0;                   // of the span routines' instructions
-    // Stall cycles per pixel by reason, in the span routines after the warm-up
-    // (StallReason order).
-    std::array<double, kStallReasonCount> stalls_per_pixel{};
-  };
+  using Result = RenderResult;
   // Renders the scene; a Diag when the loop aborts (fault, step limit, unsupported).
   std::variant<Result, Diag> render();
 
@@ -144,5 +112,10 @@ class RenderSession {
   workloads::Frame reference_;
   workloads::Frame simulated_;
 };
+
+// One loop rendered with `o` and everything reported about it, `loop` its name in the
+// report: when its pixels match, the texel error of its reference span, and its steady
+// ticks per pixel with all data in L1 (a second render unless the machine has them so).
+LoopRender render_loop(const RenderOptions& o, const std::string& loop);
 
 }  // namespace p5

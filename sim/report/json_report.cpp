@@ -1,6 +1,5 @@
 #include "report/json_report.h"
 
-#include "report/text_views.h"
 
 namespace p5 {
 
@@ -107,9 +106,7 @@ nlohmann::json memory_json(const MemoryCounters& c) {
           {"code_fills", c.code_fills},   {"code_writes", c.code_writes}};
 }
 
-nlohmann::json analysis_json(const Analysis& a, const std::vector<int>& lines,
-                             const nlohmann::json& parameters, const MachineConfig& m,
-                             bool with_timeline) {
+nlohmann::json summary_json(const Analysis& a) {
   const bool steady = a.has_steady_state();
   // A steady figure, or null when no iteration followed the warm-up.
   auto steady_figure = [&](double v) { return steady ? nlohmann::json(v) : nlohmann::json(); };
@@ -145,6 +142,10 @@ nlohmann::json analysis_json(const Analysis& a, const std::vector<int>& lines,
                                               {"by", f.ended.empty() ? nlohmann::json() : nlohmann::json(f.ended)}}
                              : nlohmann::json();
   }
+  return summary;
+}
+
+nlohmann::json instructions_json(const Analysis& a, const std::vector<int>& lines) {
   nlohmann::json insns = nlohmann::json::array();
   for (size_t i = 0; i < a.rows().size(); ++i) {
     const Analysis::Row& row = a.rows()[i];
@@ -171,18 +172,40 @@ nlohmann::json analysis_json(const Analysis& a, const std::vector<int>& lines,
                      {"l1_misses", p.l1_misses},
                      {"memory_stalls", memory_stalls(p)}});
   }
-  nlohmann::json doc = {{"schema", kJsonSchemaVersion},
-                        {"p5sim_version", P5SIM_VERSION},
-                        {"parameters", parameters},
-                        {"machine", machine_json(m)},
-                        {"summary", summary},
-                        {"instructions", insns}};
-  if (with_timeline) {
-    nlohmann::json t = nlohmann::json::array();
-    for (const auto& r : a.timeline()) t.push_back(record_json(a, r));
-    doc["timeline"] = t;
-  }
-  return doc;
+  return insns;
+}
+
+nlohmann::json timeline_json(const Analysis& a) {
+  nlohmann::json t = nlohmann::json::array();
+  for (const auto& r : a.timeline()) t.push_back(record_json(a, r));
+  return t;
+}
+
+nlohmann::json bottlenecks_json(const std::vector<Saving>& savings) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const Saving& s : savings)
+    out[std::string(s.effect)] = s.clocks ? nlohmann::json(*s.clocks) : nlohmann::json();
+  return out;
+}
+
+nlohmann::json report_document(const nlohmann::json& parameters, const MachineConfig& m) {
+  return {{"schema", kJsonSchemaVersion},
+          {"p5sim_version", P5SIM_VERSION},
+          {"parameters", parameters},
+          {"machine", machine_json(m)}};
+}
+
+nlohmann::json error_document(const Diag& d) {
+  return {{"schema", kJsonSchemaVersion}, {"p5sim_version", P5SIM_VERSION}, {"error", error_json(d)}};
+}
+
+void add_machine_parameters(nlohmann::json& p, const MachineConfig& m) {
+  p["cpu"] = m.name;
+  p["perfect_dcache"] = m.perfect_dcache;
+  p["perfect_icache"] = m.perfect_icache;
+  p["perfect_btb"] = m.perfect_btb;
+  p["no_agi"] = !m.agi;
+  p["no_pairing"] = !m.pairing;
 }
 
 }  // namespace p5

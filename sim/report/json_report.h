@@ -4,6 +4,7 @@
 #include "core/diag.h"
 #include "core/machine_config.h"
 #include "report/analysis.h"
+#include "report/view_registry.h"
 #include "timing/memory_counters.h"
 
 namespace p5 {
@@ -24,11 +25,21 @@ nlohmann::json machine_json(const MachineConfig& m);
 // The memory hierarchy's counters: the report's `memory` object.
 nlohmann::json memory_json(const MemoryCounters& c);
 
-// The `p5sim analyze --json` document: schema, parameters (as the driver gives them),
-// machine, p5sim version, summary, static instructions and, when asked, the timeline.
-// lines[i] is the source line of static instruction i.
-nlohmann::json analysis_json(const Analysis& a, const std::vector<int>& lines,
-                             const nlohmann::json& parameters, const MachineConfig& m,
-                             bool with_timeline);
+// The analyze views' JSON (the registry's functions, report/view_registry.h): the
+// summary; a row per instruction (lines[i] is the source line of static instruction i);
+// the timeline's records; what each effect made free saves.
+nlohmann::json summary_json(const Analysis& a);
+nlohmann::json instructions_json(const Analysis& a, const std::vector<int>& lines);
+nlohmann::json timeline_json(const Analysis& a);
+nlohmann::json bottlenecks_json(const std::vector<Saving>& savings);
+
+// What every report document starts with: schema, p5sim version, the parameters of the
+// run (as the driver gives them) and the machine.
+nlohmann::json report_document(const nlohmann::json& parameters, const MachineConfig& m);
+// The document of a run that failed before it had figures: schema, version and `error`.
+nlohmann::json error_document(const Diag& d);
+// The machine options of `analyze` and `render` (the preset and the effects made free) as
+// a report's `parameters` hold them.
+void add_machine_parameters(nlohmann::json& parameters, const MachineConfig& m);
 
 }  // namespace p5

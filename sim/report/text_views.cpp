@@ -29,18 +29,6 @@ PairRule main_refusal(const Analysis::PerInstruction& p) {
 
 }  // namespace
 
-std::string stall_list(const IssueRecord& r) {
-  std::string out;
-  for (int i = 0; i < r.stall_count; ++i) {
-    const StallEntry& s = r.stalls[static_cast<size_t>(i)];
-    if (!out.empty()) out += ", ";
-    out += fmt::format("{} {}", stall_info(s.reason).key, s.cycles);
-    if (s.gpr != kNoGpr) out += fmt::format(" ({})", gpr_name(s.gpr));
-    else if (s.culprit) out += fmt::format(" ({})", s.culprit->text);
-  }
-  return out;
-}
-
 std::string summary_text(const Analysis& a) {
   std::string out;
   const IterationFacts& f = a.facts();
@@ -247,6 +235,14 @@ std::string timeline_text(const Analysis& a) {
     }
     out += fmt::format("{:>4} {:>4}  {}  {}\n", r.iteration, a.index_of(*r.insn), row, r.insn->text);
   }
+  return out;
+}
+
+std::string bottlenecks_text(const std::vector<Saving>& savings) {
+  std::string out = "Bottlenecks: clocks per steady iteration saved if the effect were free\n";
+  for (const Saving& s : savings)
+    out += fmt::format("  {:<26} {:>6}\n", s.effect,
+                       s.clocks ? fmt::format("{:.2f}", *s.clocks) : std::string("n/a"));
   return out;
 }
 

@@ -3,11 +3,13 @@
 #include <vector>
 
 #include "report/analysis.h"
+#include "report/view_registry.h"
 #include "timing/memory_counters.h"
 
 namespace p5 {
 
-// The text views of `p5sim analyze` (fmt); each derives everything from the Analysis.
+// The text views of `p5sim analyze` (fmt), each derived from the Analysis (and the
+// registry's functions, report/view_registry.h).
 // Which loop was measured, then the figures, each labelled steady or whole run.
 std::string summary_text(const Analysis& a);
 // One row per instruction (and per other version of the code that ran at an address):
@@ -21,7 +23,7 @@ std::string timeline_text(const Analysis& a);
 // --memory: per instruction with data accesses, its L1 misses and the clocks memory cost
 // it; then the caches' and write buffers' totals.
 std::string memory_text(const Analysis& a, const MemoryCounters& c);
-// "agi 1 (ebx), prefix 1" for a record's stalls.
-std::string stall_list(const IssueRecord& r);
+// --bottlenecks: a row per effect made free, the clocks it saves per steady iteration.
+std::string bottlenecks_text(const std::vector<Saving>& savings);
 
 }  // namespace p5

@@ -1,0 +1,265 @@
+#include "report/render_report.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "report/json_report.h"
+#include "workloads/png_io.h"
+
+namespace p5 {
+namespace {
+
+namespace wl = workloads;
+
+// The robust ends of a heatmap's scale: the 1st and 99th percentile of the drawn pixels.
+struct Scale {
+  Cycle low = 0, high = 1;
+};
+Scale scale_of(const std::vector<Cycle>& per_pixel, const std::vector<uint8_t>& drawn) {
+  std::vector<Cycle> v;
+  for (size_t i = 0; i < per_pixel.size(); ++i)
+    if (drawn[i]) v.push_back(per_pixel[i]);
+  if (v.empty()) return {};
+  auto at = [&](double q) {
+    auto k = v.begin() +
+             static_cast<std::ptrdiff_t>(std::llround(q * static_cast<double>(v.size() - 1)));
+    std::nth_element(v.begin(), k, v.end());
+    return *k;
+  };
+  Scale s{at(0.01), at(0.99)};
+  if (s.high <= s.low) s.high = s.low + 1;
+  return s;
+}
+
+// Heatmap palette: 0 undrawn, 1 the legend's text, 2..255 blue through red to yellow.
+constexpr uint8_t kUndrawn = 0, kText = 1, kCold = 2, kHot = 255;
+wl::Palette heat_palette() {
+  wl::Palette p;
+  p[kUndrawn] = {48, 48, 48};
+  p[kText] = {255, 255, 255};
+  for (int k = kCold; k <= kHot; ++k) {
+    const int i = (k - kCold) * 255 / (kHot - kCold);
+    const int r = std::min(255, i * 2), g = std::max(0, i * 2 - 255), b = std::max(0, 160 - i * 2);
+    p[static_cast<size_t>(k)] = {uint8_t(r), uint8_t(g), uint8_t(b)};
+  }
+  return p;
+}
+
+uint8_t heat(Cycle c, const Scale& s) {
+  if (c <= s.low) return kCold;
+  if (c >= s.high) return kHot;
+  return static_cast<uint8_t>(kCold + (c - s.low) * (kHot - kCold) / (s.high - s.low));
+}
+
+// Digits 0-9 in 3x5 pixels, a row per 3 bits.
+constexpr uint8_t kDigits[10][5] = {
+    {7, 5, 5, 5, 7}, {2, 6, 2, 2, 7}, {7, 1, 7, 4, 7}, {7, 1, 7, 1, 7}, {5, 5, 7, 1, 1},
+    {7, 4, 7, 1, 7}, {7, 4, 7, 5, 7}, {7, 1, 1, 1, 1}, {7, 5, 7, 5, 7}, {7, 5, 7, 1, 7}};
+
+// The number at (x, y), its digits 6x10 pixels each with a 2-pixel gap.
+void draw_number(std::vector<uint8_t>& image, int x, int y, Cycle n) {
+  for (char ch : std::to_string(n)) {
+    for (int row = 0; row < 10; ++row)
+      for (int col = 0; col < 6; ++col)
+        if (kDigits[ch - '0'][row / 2] & (4 >> (col / 2)))
+          image[static_cast<size_t>((y + row) * 320 + x + col)] = kText;
+    x += 8;
+  }
+}
+int number_width(Cycle n) { return static_cast<int>(std::to_string(n).size()) * 8 - 2; }
+
+// The frame, then a legend: the colour bar from the scale's low end (left) to its high end
+// (right), with the low, middle and high values under it.
+constexpr int kLegendRows = 24;
+std::string draw_heatmap(const std::string& path, const std::vector<Cycle>& per_pixel,
+                         const std::vector<uint8_t>& drawn, const Scale& s) {
+  constexpr int kW = wl::Frame::kWidth, kH = wl::Frame::kHeight;
+  std::vector<uint8_t> image(static_cast<size_t>(kW * (kH + kLegendRows)), kUndrawn);
+  for (size_t i = 0; i < per_pixel.size(); ++i)
+    if (drawn[i]) image[i] = heat(per_pixel[i], s);
+  for (int y = kH + 2; y < kH + 10; ++y)
+    for (int x = 0; x < kW; ++x)
+      image[static_cast<size_t>(y * kW + x)] =
+          static_cast<uint8_t>(kCold + x * (kHot - kCold) / (kW - 1));
+  const Cycle middle = (s.low + s.high) / 2;
+  draw_number(image, 1, kH + 12, s.low);
+  draw_number(image, (kW - number_width(middle)) / 2, kH + 12, middle);
+  draw_number(image, kW - 1 - number_width(s.high), kH + 12, s.high);
+  return wl::write_indexed_png(path, kW, kH + kLegendRows, image, heat_palette());
+}
+
+std::string main_stall(const RenderResult& r) {
+  size_t best = 0;
+  for (size_t k = 1; k < r.stalls_per_pixel.size(); ++k)
+    if (r.stalls_per_pixel[k] > r.stalls_per_pixel[best]) best = k;
+  if (r.stalls_per_pixel[best] < 0.005) return "-";
+  return fmt::format("{} {:.2f}", stall_info(static_cast<StallReason>(best)).key, r.stalls_per_pixel[best]);
+}
+
+constexpr const char* kTexelNotMeasured =
+    "not measured: the loop's pixels differ from its reference span's";
+
+nlohmann::json workload_json(const LoopRender& out, const RenderInputs& in) {
+  if (out.error)
+    return {{"loop", out.loop},
+            {"scene", in.scene.name},
+            {"triangles", in.scene.triangles.size()},
+            {"error", error_json(*out.error)}};
+  const auto& r = out.result;
+  nlohmann::json widths = nlohmann::json::object(), stalls = nlohmann::json::object();
+  for (size_t w = 1; w < r.width_histogram.size(); ++w)
+    if (r.width_histogram[w]) widths[std::to_string(w)] = r.width_histogram[w];
+  for (int k = 0; k < kStallReasonCount; ++k)
+    stalls[std::string(stall_info(static_cast<StallReason>(k)).key)] = r.stalls_per_pixel[static_cast<size_t>(k)];
+  nlohmann::json w = {
+      {"loop", out.loop},
+      {"scene", in.scene.name},
+      {"triangles", in.scene.triangles.size()},
+      {"triangle_cycles", r.triangle_cycles},
+      {"scanlines", r.scanlines},
+      {"warmup_scanlines", out.analysis["summary"]["warmup"].get<uint32_t>()},
+      {"pixels", r.pixels},
+      {"mismatched_pixels", r.mismatched_pixels},
+      {"cycles", r.cycles},
+      {"ticks_per_pixel", r.ticks_per_pixel},
+      {"ticks_per_pixel_cold", r.ticks_per_pixel_cold},
+      {"ticks_per_pixel_all_in_l1", out.ticks_per_pixel_all_in_l1},
+      {"loop_ticks_per_pixel", r.fit ? nlohmann::json(r.fit->per_pixel) : nlohmann::json()},
+      {"setup_ticks_per_scanline", r.fit ? nlohmann::json(r.fit->per_scanline) : nlohmann::json()},
+      {"texel_error_mean", out.texel ? nlohmann::json(out.texel->mean) : nlohmann::json()},
+      {"texel_error_max", out.texel ? nlohmann::json(out.texel->max) : nlohmann::json()},
+      {"pair_rate", r.pair_rate},
+      {"stalls_per_pixel", stalls},
+      {"scanline_width_histogram", widths},
+      {"memory", out.memory}};
+  if (!r.fit) w["fit_note"] = r.no_fit;
+  if (!out.texel) w["texel_error_note"] = kTexelNotMeasured;
+  return w;
+}
+
+// The scanline widths present, one by one when they are few, else in ten-odd equal ranges.
+std::string widths_text(const std::vector<uint64_t>& h) {
+  size_t lo = 0, hi = 0;
+  for (size_t w = 1; w < h.size(); ++w)
+    if (h[w]) (lo ? lo : lo = w), hi = w;
+  if (!lo) return " none";
+  const size_t step = hi - lo < 16 ? 1 : (hi - lo + 12) / 12;
+  std::string out;
+  for (size_t from = lo; from <= hi; from += step) {
+    const size_t to = std::min(hi, from + step - 1);
+    uint64_t n = 0;
+    for (size_t w = from; w <= to; ++w) n += h[w];
+    out += step == 1 ? fmt::format(" {}:{}", from, n) : fmt::format(" {}-{}:{}", from, to, n);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string render_detail_text(const LoopRender& out, const RenderInputs& in,
+                               const std::string& heatmap, const std::string& memory_heatmap) {
+  const auto& r = out.result;
+  std::string text = fmt::format("loop {}, scene {} ({} triangles: {}), texture {}\n", out.loop, in.scene.name,
+             in.scene.triangles.size(), in.scene.description, in.texture);
+  text += fmt::format("scanlines {}, pixels {}, mismatching pixels {}\n", r.scanlines, r.pixels, r.mismatched_pixels);
+  if (r.triangle_cycles)
+    text += fmt::format("per-triangle setup: {} cycles over {} triangles (not in ticks per pixel)\n",
+               r.triangle_cycles, r.triangles);
+  const std::string fit = r.fit ? fmt::format("fitted: {:.2f} per pixel + {:.2f} per scanline",
+                                              r.fit->per_pixel, r.fit->per_scanline)
+                                : "no per-pixel and per-scanline fit: " + r.no_fit;
+  text += fmt::format("ticks per pixel {:.2f} steady, {:.2f} with the cold start ({})\n", r.ticks_per_pixel,
+             r.ticks_per_pixel_cold, fit);
+  if (!in.machine.perfect_dcache)
+    text += fmt::format("ticks per pixel with every data access an L1 hit: {:.2f}\n", out.ticks_per_pixel_all_in_l1);
+  text += fmt::format("scanline widths:{}\n", widths_text(r.width_histogram));
+  if (out.texel)
+    text += fmt::format("texel error against an ideal float mapper: mean {:.3f}, max {:.3f} texels\n",
+               out.texel->mean, out.texel->max);
+  else
+    text += fmt::format("texel error against an ideal float mapper: {}\n", kTexelNotMeasured);
+  std::string stalls;
+  for (int k = 0; k < kStallReasonCount; ++k)
+    if (r.stalls_per_pixel[static_cast<size_t>(k)] >= 0.005)
+      stalls += fmt::format(" {} {:.2f}", stall_info(static_cast<StallReason>(k)).key,
+                            r.stalls_per_pixel[static_cast<size_t>(k)]);
+  text += fmt::format("pair rate {:.1f}%, stall cycles per pixel:{}\n", 100 * r.pair_rate, stalls.empty() ? " none" : stalls);
+  if (!heatmap.empty()) {
+    const Scale s = scale_of(r.cycles_per_pixel, r.drawn);
+    text += fmt::format("heatmap {}: blue = {} up to yellow = {} cycles per pixel (1st to 99th percentile), "
+               "gray = not "
+               "drawn\n",
+               heatmap, s.low, s.high);
+  }
+  if (!memory_heatmap.empty()) {
+    const Scale s = scale_of(r.memory_cycles_per_pixel, r.drawn);
+    text += fmt::format(
+        "memory heatmap {}: blue = {} up to yellow = {} memory stall cycles per pixel (1st to 99th "
+        "percentile; a scanline's average), gray = not drawn\n",
+        memory_heatmap, s.low, s.high);
+  }
+  return text;
+}
+
+std::string render_table_text(const std::vector<LoopRender>& outs, const RenderInputs& in) {
+  std::string text = fmt::format("scene {} ({} triangles), {} pixels drawn per loop\n",
+                                 in.scene.name, in.scene.triangles.size(), in.pixels);
+  text += fmt::format("{:<22} {:>10} {:>11} {:>9} {:>9} {:>9} {:<24} {:>11}\n", "loop", "mismatched", "ticks/pixel",
+             "all in L1", "in loop", "pair rate", "main stall per pixel", "texel error");
+  for (const LoopRender& out : outs) {
+    const std::string name = std::filesystem::path(out.loop).stem().string();
+    if (out.error) {
+      text += fmt::format("{:<22} (failed: {})\n", name, out.error->message);
+      continue;
+    }
+    const auto& r = out.result;
+    text += fmt::format("{:<22} {:>10} {:>11.2f} {:>9.2f} {:>9} {:>8.1f}% {:<24} {:>11}\n", name,
+               r.mismatched_pixels, r.ticks_per_pixel, out.ticks_per_pixel_all_in_l1,
+               r.fit ? fmt::format("{:.2f}", r.fit->per_pixel) : "-", 100 * r.pair_rate,
+               main_stall(r), out.texel ? fmt::format("{:.3f}", out.texel->mean) : "-");
+  }
+  return text;
+}
+
+std::string write_heatmap(const std::string& path, const std::vector<Cycle>& per_pixel,
+                          const std::vector<uint8_t>& drawn) {
+  return draw_heatmap(path, per_pixel, drawn, scale_of(per_pixel, drawn));
+}
+
+nlohmann::json span_analysis_json(const Analysis& a, const std::vector<int>& lines,
+                                  const std::string& loop_file, const MachineConfig& m) {
+  nlohmann::json doc = report_document({{"file", loop_file}, {"entry", "span"}}, m);
+  doc["summary"] = summary_json(a);
+  doc["instructions"] = instructions_json(a, lines);
+  return doc;
+}
+
+nlohmann::json render_json(const std::vector<LoopRender>& outs, const RenderInputs& in,
+                           const nlohmann::json& parameters,
+                           const std::vector<std::string>& warnings) {
+  const bool table = outs.size() > 1;
+  nlohmann::json doc = {{"schema", kJsonSchemaVersion},
+                        {"p5sim_version", P5SIM_VERSION},
+                        {"machine", machine_json(in.machine)}};
+  if (!table && !outs[0].error) doc = outs[0].analysis;
+  doc["parameters"] = parameters;
+  if (!warnings.empty()) doc["warnings"] = warnings;
+  nlohmann::json loops = nlohmann::json::array();
+  for (const LoopRender& out : outs) {
+    nlohmann::json w = workload_json(out, in);
+    if (table && !out.error) w["summary"] = out.analysis["summary"];
+    loops.push_back(w);
+  }
+  if (table) {
+    doc["workloads"] = loops;
+  } else {
+    doc["workload"] = loops[0];
+    if (outs[0].error) doc["error"] = error_json(*outs[0].error);
+  }
+  return doc;
+}
+
+}  // namespace p5

@@ -12,8 +12,7 @@ add_library(p5_exec STATIC exec/memory.cpp exec/predecode_cache.cpp exec/executo
                            exec/system.cpp)
 target_link_libraries(p5_exec PUBLIC p5_decode)
 
-add_library(p5_driver STATIC driver/run_session.cpp driver/run_report.cpp
-                             driver/static_code.cpp driver/analyze_session.cpp
+add_library(p5_driver STATIC driver/run_session.cpp driver/static_code.cpp driver/analyze_session.cpp
                              driver/ablations.cpp driver/render_session.cpp)
 target_link_libraries(p5_driver PUBLIC p5_exec p5_timing p5_report p5_workloads
                                        nlohmann_json::nlohmann_json)
@@ -29,6 +28,7 @@ target_link_libraries(p5_timing PUBLIC p5_exec p5_records)
 
 add_library(p5_report STATIC report/analysis.cpp report/text_views.cpp report/json_report.cpp
                              report/view_registry.cpp report/analyze_report.cpp
-                             report/render_report.cpp report/checks.cpp)
+                             report/render_report.cpp report/run_report.cpp
+                             report/checks.cpp)
 target_link_libraries(p5_report PUBLIC p5_records p5_workloads nlohmann_json::nlohmann_json)
 target_compile_definitions(p5_report PUBLIC P5SIM_VERSION="${PROJECT_VERSION}")

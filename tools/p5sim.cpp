@@ -9,7 +9,6 @@
 #include <iostream>
 
 #include "driver/analyze_session.h"
-#include "driver/run_report.h"
 #include "driver/run_session.h"
 #include "driver/ablations.h"
 #include "report/analyze_report.h"
@@ -69,51 +68,18 @@ int input_error(const p5::Diag& d, bool json) {
   return p5::diag_exit_code(d.kind);
 }
 
-// --trace: a line per step, up to a bound of its own (the step limit allows far more).
-struct TraceFlags {
-  bool on = false;
-  uint64_t max_lines = 1'000'000;
-};
-
 int run_command(p5::RunOptions options, const std::vector<std::string>& regs,
-                const std::vector<std::string>& mems, TraceFlags trace, bool json) {
+                const std::vector<std::string>& mems, p5::TraceOptions trace, bool json) {
   if (auto d = parse_run_inputs(options, regs, mems)) return input_error(*d, json);
   auto created = p5::RunSession::create(options);
   if (auto* d = std::get_if<p5::Diag>(&created)) return input_error(*d, json);
+  trace.as_json = json;
   auto& session = *std::get<std::unique_ptr<p5::RunSession>>(created);
-  auto& ex = session.executor();
-  p5::RunOutcome o;
-  if (trace.on && json) o.trace = nlohmann::json::array();
-  bool rdtsc = false;
-  uint64_t traced = 0, untraced = 0;
-  o.last = session.run([&](const p5::Step& s) {
-    rdtsc |= s.insn->op == p5::Op::Rdtsc;
-    if (!trace.on) return;
-    if (traced == trace.max_lines) {
-      ++untraced;
-      return;
-    }
-    ++traced;
-    if (o.trace) o.trace->push_back(p5::trace_json(session.program(), ex.cpu(), s));
-    else fmt::print("{}\n", p5::format_trace_line(session.program(), ex.cpu(), s));
-  });
-  if (untraced)
-    o.warnings.push_back({options.file, 0,
-                          fmt::format("the trace shows the first {} instructions, not the {} "
-                                      "after them; raise the limit with --trace-max-lines",
-                                      traced, untraced),
-                          {}});
-  o.steps = ex.steps();
-  if (p5::is_abort(o.last.stop)) o.error = session.abort_diag(o.last);
-  if (auto w = session.stack_warning()) o.warnings.push_back(*w);
-  if (rdtsc)
-    o.notes.push_back("RDTSC returned the count of instructions executed before it: `run` "
-                      "has no timing model (`analyze` gives the simulated clock)");
-  if (json) {
-    std::cout << p5::json_text(p5::run_json(ex.cpu(), o));
-  } else {
-    fmt::print("{}", p5::format_run_text(ex.cpu(), o));
-  }
+  const p5::RunOutcome o = p5::run_to_stop(session, options.file, trace,
+                                           [](const std::string& line) { fmt::print("{}\n", line); });
+  const p5::CpuState& cpu = session.executor().cpu();
+  if (json) std::cout << p5::json_text(p5::run_json(cpu, o));
+  else fmt::print("{}", p5::run_text(cpu, o));
   for (const p5::Diag& w : o.warnings) fmt::print(stderr, "{}", w.format("warning"));
   for (const std::string& n : o.notes) fmt::print(stderr, "note: {}\n", n);
   if (o.error) {
@@ -187,7 +153,7 @@ int p5::cli::run_command_line(int argc, char** argv) {
 
   p5::RunOptions run;
   std::vector<std::string> regs, mems;
-  TraceFlags trace;
+  p5::TraceOptions trace;
   bool json = false;
   auto* run_cmd = app.add_subcommand("run", "execute a NASM file functionally");
   run_cmd->add_option("file", run.file, "NASM source (32-bit, no org: p5sim loads it at 0x400000)")

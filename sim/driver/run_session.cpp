@@ -297,4 +297,40 @@ Diag RunSession::abort_diag(const Step& last) const {
   return d;
 }
 
+RunOutcome run_to_stop(RunSession& session, const std::string& file, const TraceOptions& trace,
+                       const std::function<void(const std::string&)>& print_line) {
+  Executor& ex = session.executor();
+  RunOutcome o;
+  if (trace.on && trace.as_json) o.trace = nlohmann::json::array();
+  bool rdtsc = false;
+  uint64_t traced = 0, untraced = 0;
+  const Step last = session.run([&](const Step& s) {
+    rdtsc |= s.insn->op == Op::Rdtsc;
+    if (!trace.on) return;
+    if (traced == trace.max_lines) {
+      ++untraced;
+      return;
+    }
+    ++traced;
+    if (o.trace) o.trace->push_back(trace_json(session.program(), ex.cpu(), *s.insn, s.fx));
+    else print_line(trace_line(session.program(), ex.cpu(), *s.insn, s.fx));
+  });
+  o.stop = last.stop;
+  o.exit_reason = stop_reason_name(last.stop);
+  if (last.insn) o.exit_address = last.insn->addr;
+  if (untraced)
+    o.warnings.push_back({file, 0,
+                          fmt::format("the trace shows the first {} instructions, not the {} "
+                                      "after them; raise the limit with --trace-max-lines",
+                                      traced, untraced),
+                          {}});
+  o.steps = ex.steps();
+  if (is_abort(last.stop)) o.error = session.abort_diag(last);
+  if (auto w = session.stack_warning()) o.warnings.push_back(*w);
+  if (rdtsc)
+    o.notes.push_back("RDTSC returned the count of instructions executed before it: `run` "
+                      "has no timing model (`analyze` gives the simulated clock)");
+  return o;
+}
+
 }  // namespace p5

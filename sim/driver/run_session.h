@@ -9,6 +9,7 @@
 
 #include "decode/program.h"
 #include "exec/executor.h"
+#include "report/run_report.h"
 
 namespace p5 {
 
@@ -58,6 +59,19 @@ class RunSession {
   std::unique_ptr<Executor> executor_;
   Addr entry_ = 0;
 };
+
+// --trace: a line per step to the caller's sink, or with as_json an object per step in the
+// outcome's trace array; at most max_lines of them (the step limit allows far more).
+struct TraceOptions {
+  bool on = false;
+  bool as_json = false;
+  uint64_t max_lines = 1'000'000;
+};
+// `p5sim run`: the session run to its stop, traced as asked, and how it ended: the error
+// of an aborted run, the warnings (the trace cut, the stack left its region) and the
+// notes (what RDTSC returned); `file` as the user named it, for the warnings.
+RunOutcome run_to_stop(RunSession& session, const std::string& file, const TraceOptions& trace,
+                       const std::function<void(const std::string&)>& print_line);
 
 // The address of a label given to an option (--entry, --loop-label): its full name, or a
 // local label (".l") without its parent when only one parent has it.

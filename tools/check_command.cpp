@@ -160,7 +160,7 @@ std::string stall_note(const nlohmann::json& report, const RunBlock& b) {
   for (const auto& [name, v] : stalls->items())
     if (v.is_number() && v.get<double>() >= 0.005) top.emplace_back(v.get<double>(), name);
   std::sort(top.begin(), top.end(), std::greater<>());
-  if (top.empty()) return fmt::format("no stall cycles per {}", unit);
+  if (top.empty()) return fmt::format("no stall clocks per {}", unit);
   std::vector<std::string> parts;
   for (size_t i = 0; i < top.size() && i < 3; ++i) {
     std::string part = fmt::format("{} {:.2f}", top[i].second, top[i].first);

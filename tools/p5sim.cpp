@@ -206,7 +206,7 @@ int p5::cli::run_command_line(int argc, char** argv) {
                             std::string(v.help));
   }
   auto* ticks_only = an->add_flag("--ticks-only", a_flags.ticks_only,
-                                  "print only the steady ticks per iteration");
+                                  "print only the steady clocks per iteration");
   an->add_flag("--json", a_flags.json, "the report as JSON")->excludes(ticks_only);
 
   p5::cli::RenderFlags rf;

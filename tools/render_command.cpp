@@ -226,9 +226,9 @@ CLI::App* add_render_subcommand(CLI::App& app, RenderFlags& f) {
   rc->add_option("--texture", f.texture,
                  "checker, xor, noise, or a 256x256 8-bit PNG (default xor)");
   rc->add_option("--png", f.png, "write the simulated frame");
-  rc->add_option("--heatmap", f.heatmap, "write the cycles spent per pixel");
+  rc->add_option("--heatmap", f.heatmap, "write the clocks spent per pixel");
   rc->add_option("--memory-heatmap", f.memory_heatmap,
-                 "write the memory stall cycles per pixel (misses, write buffers)");
+                 "write the memory stall clocks per pixel (misses, write buffers)");
   rc->add_option("--out", f.out_dir,
                  "write LOOP.png, LOOP-heatmap.png and LOOP-memory.png here, for every loop");
   rc->add_option(

@@ -166,15 +166,15 @@ std::string render_detail_text(const LoopRender& out, const RenderInputs& in,
              in.scene.triangles.size(), in.scene.description, in.texture);
   text += fmt::format("scanlines {}, pixels {}, mismatching pixels {}\n", r.scanlines, r.pixels, r.mismatched_pixels);
   if (r.triangle_cycles)
-    text += fmt::format("per-triangle setup: {} cycles over {} triangles (not in ticks per pixel)\n",
+    text += fmt::format("per-triangle setup: {} clocks over {} triangles (not in clocks per pixel)\n",
                r.triangle_cycles, r.triangles);
   const std::string fit = r.fit ? fmt::format("fitted: {:.2f} per pixel + {:.2f} per scanline",
                                               r.fit->per_pixel, r.fit->per_scanline)
                                 : "no per-pixel and per-scanline fit: " + r.no_fit;
-  text += fmt::format("ticks per pixel {:.2f} steady, {:.2f} with the cold start ({})\n", r.ticks_per_pixel,
+  text += fmt::format("clocks per pixel {:.2f} steady, {:.2f} with the cold start ({})\n", r.ticks_per_pixel,
              r.ticks_per_pixel_cold, fit);
   if (!in.machine.perfect_dcache)
-    text += fmt::format("ticks per pixel with every data access an L1 hit: {:.2f}\n", out.ticks_per_pixel_all_in_l1);
+    text += fmt::format("clocks per pixel with every data access an L1 hit: {:.2f}\n", out.ticks_per_pixel_all_in_l1);
   text += fmt::format("scanline widths:{}\n", widths_text(r.width_histogram));
   if (out.texel)
     text += fmt::format("texel error against an ideal float mapper: mean {:.3f}, max {:.3f} texels\n",
@@ -186,10 +186,10 @@ std::string render_detail_text(const LoopRender& out, const RenderInputs& in,
     if (r.stalls_per_pixel[static_cast<size_t>(k)] >= 0.005)
       stalls += fmt::format(" {} {:.2f}", stall_info(static_cast<StallReason>(k)).key,
                             r.stalls_per_pixel[static_cast<size_t>(k)]);
-  text += fmt::format("pair rate {:.1f}%, stall cycles per pixel:{}\n", 100 * r.pair_rate, stalls.empty() ? " none" : stalls);
+  text += fmt::format("pair rate {:.1f}%, stall clocks per pixel:{}\n", 100 * r.pair_rate, stalls.empty() ? " none" : stalls);
   if (!heatmap.empty()) {
     const Scale s = scale_of(r.cycles_per_pixel, r.drawn);
-    text += fmt::format("heatmap {}: blue = {} up to yellow = {} cycles per pixel (1st to 99th percentile), "
+    text += fmt::format("heatmap {}: blue = {} up to yellow = {} clocks per pixel (1st to 99th percentile), "
                "gray = not "
                "drawn\n",
                heatmap, s.low, s.high);
@@ -197,7 +197,7 @@ std::string render_detail_text(const LoopRender& out, const RenderInputs& in,
   if (!memory_heatmap.empty()) {
     const Scale s = scale_of(r.memory_cycles_per_pixel, r.drawn);
     text += fmt::format(
-        "memory heatmap {}: blue = {} up to yellow = {} memory stall cycles per pixel (1st to 99th "
+        "memory heatmap {}: blue = {} up to yellow = {} memory stall clocks per pixel (1st to 99th "
         "percentile; a scanline's average), gray = not drawn\n",
         memory_heatmap, s.low, s.high);
   }
@@ -207,7 +207,7 @@ std::string render_detail_text(const LoopRender& out, const RenderInputs& in,
 std::string render_table_text(const std::vector<LoopRender>& outs, const RenderInputs& in) {
   std::string text = fmt::format("scene {} ({} triangles), {} pixels drawn per loop\n",
                                  in.scene.name, in.scene.triangles.size(), in.pixels);
-  text += fmt::format("{:<22} {:>10} {:>11} {:>9} {:>9} {:>9} {:<24} {:>11}\n", "loop", "mismatched", "ticks/pixel",
+  text += fmt::format("{:<22} {:>10} {:>12} {:>9} {:>9} {:>9} {:<24} {:>11}\n", "loop", "mismatched", "clocks/pixel",
              "all in L1", "in loop", "pair rate", "main stall per pixel", "texel error");
   for (const LoopRender& out : outs) {
     const std::string name = std::filesystem::path(out.loop).stem().string();
@@ -216,7 +216,7 @@ std::string render_table_text(const std::vector<LoopRender>& outs, const RenderI
       continue;
     }
     const auto& r = out.result;
-    text += fmt::format("{:<22} {:>10} {:>11.2f} {:>9.2f} {:>9} {:>8.1f}% {:<24} {:>11}\n", name,
+    text += fmt::format("{:<22} {:>10} {:>12.2f} {:>9.2f} {:>9} {:>8.1f}% {:<24} {:>11}\n", name,
                r.mismatched_pixels, r.ticks_per_pixel, out.ticks_per_pixel_all_in_l1,
                r.fit ? fmt::format("{:.2f}", r.fit->per_pixel) : "-", 100 * r.pair_rate,
                main_stall(r), out.texel ? fmt::format("{:.3f}", out.texel->mean) : "-");

@@ -48,7 +48,7 @@ std::string summary_text(const Analysis& a) {
     out += "\n";
   }
   const std::string na = "n/a (no steady iteration)";
-  out += fmt::format("Ticks per iteration:   {} steady, {:.2f} cold (whole run)\n",
+  out += fmt::format("Clocks per iteration:  {} steady, {:.2f} cold (whole run)\n",
                      steady ? fmt::format("{:.2f}", a.ticks_per_iteration()) : na,
                      a.ticks_per_iteration_cold());
   out += fmt::format("Instructions:          {} per steady iteration; {} in the whole run\n",
@@ -57,8 +57,8 @@ std::string summary_text(const Analysis& a) {
   const double whole_rate = a.instructions() ? static_cast<double>(a.paired_instructions()) / a.instructions() : 0.0;
   out += fmt::format("Pair rate:             {} steady, {} whole run (instructions issued in a pair)\n",
                      steady ? percent(a.steady_pair_rate()) : na, percent(whole_rate));
-  out += fmt::format("Total cycles:          {} (whole run)\n", a.cycles());
-  out += "Stall cycles per iteration (steady):\n";
+  out += fmt::format("Total clocks:          {} (whole run)\n", a.cycles());
+  out += "Stall clocks per iteration (steady):\n";
   for (int r = 0; r < kStallReasonCount; ++r) {
     const auto reason = static_cast<StallReason>(r);
     out += fmt::format("  {:<18} {:>6}   {}\n", stall_info(reason).key,
@@ -106,7 +106,11 @@ std::string memory_text(const Analysis& a, const MemoryCounters& c) {
     int width;
   } kColumns[] = {{StallReason::Dcache, 7}, {StallReason::WriteBuffer, 12}, {StallReason::Bank, 5},
                   {StallReason::Misaligned, 10}};
-  std::string out = fmt::format("{:>4}  {:>9} {:>9} {:>7}", "idx", "accesses", "L1 misses", "hit %");
+  // The table and the counters are of the whole run; the stalls, as in the summary, per
+  // steady iteration.
+  std::string out = "Per instruction, over the whole run (warm-up included): data accesses, L1 "
+                    "misses and the clocks lost to each reason\n";
+  out += fmt::format("{:>4}  {:>9} {:>9} {:>7}", "idx", "accesses", "L1 misses", "hit %");
   for (const auto& col : kColumns) out += fmt::format(" {:>{}}", stall_info(col.reason).key, col.width);
   out += "  asm\n";
   for (size_t i = 0; i < a.rows().size(); ++i) {
@@ -118,14 +122,15 @@ std::string memory_text(const Analysis& a, const MemoryCounters& c) {
     out += fmt::format("  {}\n", a.rows()[i].insn->text);
   }
   auto rate = [](uint64_t misses, uint64_t all) { return all ? 100.0 * static_cast<double>(misses) / static_cast<double>(all) : 0.0; };
-  out += fmt::format("\nL1 data:    {} reads, {} missed ({:.1f}%); {} writes, {} missed ({:.1f}%, no write-allocate)\n",
+  out += "\nCounters of the whole run (warm-up included):\n";
+  out += fmt::format("  L1 data:    {} reads, {} missed ({:.1f}%); {} writes, {} missed ({:.1f}%, no write-allocate)\n",
                      c.reads, c.read_misses, rate(c.read_misses, c.reads), c.writes, c.write_misses,
                      rate(c.write_misses, c.writes));
-  out += fmt::format("L2:         {} line fills found in L2, {} from RAM; {} dirty lines written back\n",
+  out += fmt::format("  L2:         {} line fills found in L2, {} from RAM; {} dirty lines written back\n",
                      c.l2_hits, c.l2_misses, c.writebacks);
-  out += fmt::format("code cache: {} line fills, {} lines written while cached (self-modifying code)\n",
+  out += fmt::format("  code cache: {} line fills, {} lines written while cached (self-modifying code)\n",
                      c.code_fills, c.code_writes);
-  out += fmt::format("stall clocks per iteration (steady):");
+  out += "Stall clocks per iteration (steady):";
   const auto add = [&](StallReason r) {
     out += a.has_steady_state() ? fmt::format(" {} {:.2f}", stall_info(r).key, a.stalls_per_iteration(r))
                                 : fmt::format(" {} n/a", stall_info(r).key);
@@ -142,7 +147,7 @@ std::string pairs_text(const Analysis& a) {
   const auto& recs = a.last_iteration();
   if (recs.empty()) return "no complete iteration\n";
   const Cycle base = recs.front().cycle - front_stall_cycles(recs.front());
-  std::string out = fmt::format("iteration {} (cycles from its first clock)\n",
+  std::string out = fmt::format("iteration {} (clocks counted from its first)\n",
                                 recs.front().iteration);
   // The columns are as wide as the widest instruction of the sample.
   size_t width = 12;
@@ -154,7 +159,7 @@ std::string pairs_text(const Analysis& a) {
     line.erase(line.find_last_not_of(' ') + 1);  // a paired row has no reason to pad
     out += line + "\n";
   };
-  out += fmt::format("{:>9}  {:<{}} {:<{}} {}\n", "cycle", "U pipe", width, "V pipe", width,
+  out += fmt::format("{:>9}  {:<{}} {:<{}} {}\n", "clock", "U pipe", width, "V pipe", width,
                      "why nothing paired / what the clock waits for");
   for (size_t i = 0; i < recs.size(); ++i) {
     const IssueRecord& u = recs[i];
@@ -199,7 +204,7 @@ std::string timeline_text(const Analysis& a) {
   Cycle last = 0;
   for (const auto& r : recs) last = std::max<Cycle>(last, r.cycle + r.cycles);
   const Cycle width = std::min<Cycle>(last, a.options().timeline_cycles);
-  out += fmt::format("\niter  idx  cycle 0..{}{}\n", width,
+  out += fmt::format("\niter  idx  clock 0..{}{}\n", width,
                      width < last || a.timeline_cut()
                          ? fmt::format(" (cut at --timeline-max-cycles {})", a.options().timeline_cycles)
                          : "");

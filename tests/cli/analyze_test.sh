@@ -8,7 +8,7 @@ l1=(--perfect-dcache --perfect-icache)
 # nested.asm: the outer branch is the last backward one; it runs 10 times, then `ret`.
 expect ExitTailIsNotAnIteration 0 'Iterations: +10 \(warm-up 2, steady 8\)' '' -- \
   analyze "$in/nested.asm" "${l1[@]}"
-expect SteadyStateOfNestedLoopIsTheRow 0 'Ticks per iteration: +207\.00 steady' '' -- \
+expect SteadyStateOfNestedLoopIsTheRow 0 'Clocks per iteration: +207\.00 steady' '' -- \
   analyze "$in/nested.asm" "${l1[@]}"
 expect ReportNamesTheDefiningBranch 0 'Loop: +an iteration is one execution of jne 0x40000a at 0x0040001c \(line 11\), the last backward branch' '' -- \
   analyze "$in/nested.asm" "${l1[@]}"
@@ -17,7 +17,7 @@ expect ReportSaysTheCodeStoppedEarly 0 'Stopped early: +the code returned after 
 expect CallInLoopTailExcluded 0 '^5\.00$' '' -- analyze "$in/callsub.asm" --iterations 200 --ticks-only
 expect JsonSaysWhichBranchAndThatItStopped 0 '"executions": 10' '' -- analyze "$in/nested.asm" --json
 expect JsonSaysStoppedEarly 0 '"by": "returned"' '' -- analyze "$in/nested.asm" --json
-expect LoopLabelPicksTheInnerLoop 0 'Ticks per iteration: +2\.00 steady' '' -- \
+expect LoopLabelPicksTheInnerLoop 0 'Clocks per iteration: +2\.00 steady' '' -- \
   analyze "$in/nested.asm" "${l1[@]}" --loop-label .px
 expect LoopLabelIsReported 0 'the last backward branch to \.px' '' -- \
   analyze "$in/nested.asm" "${l1[@]}" --loop-label .px
@@ -38,7 +38,7 @@ expect WarmupNotBelowIterationsIsAUsageError 2 '' '--warmup 6 leaves no steady i
   analyze "$in/callsub.asm" --iterations 5 --warmup 6
 # A loop that leaves before its branch ever runs has no iteration: no steady figure.
 printf 'start: jecxz .out\n.l: dec ecx\n jnz .l\n.out: ret\n' >"$scratch/never.asm"
-expect NoSteadyStateIsNotTheColdFigure 0 'Ticks per iteration: +n/a \(no steady iteration\)' 'no steady state' -- \
+expect NoSteadyStateIsNotTheColdFigure 0 'Clocks per iteration: +n/a \(no steady iteration\)' 'no steady state' -- \
   analyze "$scratch/never.asm" --reg ecx=0
 expect NoSteadyStateIsNullInJson 0 '"ticks_per_iteration": null' '' -- analyze "$scratch/never.asm" --reg ecx=0 --json
 expect NoSteadyStateTicksOnlyIsNa 0 '^n/a$' '' -- analyze "$scratch/never.asm" --reg ecx=0 --ticks-only
@@ -110,7 +110,7 @@ check PairsFoldLeavesOneRowPerReason bash -c \
 # The V column starts where its header does, however long the U instruction.
 check PairsColumnsHoldLongOperands bash -c \
   "'$p5sim' analyze '$asm/tmap_6tick.asm' --pairs --perfect-dcache | awk '
-     /^ +cycle  U pipe/ { col = index(\$0, \"V pipe\"); next }
+     /^ +clock  U pipe/ { col = index(\$0, \"V pipe\"); next }
      col && /dword ptr \\[0x62001c\\]/ { if (substr(\$0, col - 1, 1) != \" \" || substr(\$0, col, 1) == \" \") exit 1; seen = 1 }
      END { exit !seen }'"
 expect TimelineDrawsDcacheStalls 0 'D = waiting for a data line fill' '' -- \

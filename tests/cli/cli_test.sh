@@ -59,7 +59,7 @@ expect render_json 0 '"mismatched_pixels": 0' '' -- render --loop "$asm/tmap_6ti
 expect render_catches_a_broken_loop 1 'mismatching pixels [1-9]' 'pixels differ from the reference' -- \
   render --loop "$scratch/tmap_6tick_broken.asm" --scene quad0
 expect render_lookup_loop_matches 0 'mismatching pixels 0' '' -- render --loop "$asm/tmap_lookup.asm" --scene random
-expect render_lookup_counts_triangle_setup 0 'per-triangle setup: [0-9]+ cycles over 6 triangles' '' -- \
+expect render_lookup_counts_triangle_setup 0 'per-triangle setup: [0-9]+ clocks over 6 triangles' '' -- \
   render --loop "$asm/tmap_lookup.asm" --scene cube
 expect render_bad_reference 2 '' "unknown reference span 'exact'" -- render --loop "$dir/bad_reference.asm"
 expect render_needs_span_label 2 '' "no label 'span'" -- render --loop "$dir/add.asm"
@@ -186,7 +186,7 @@ expect analyze_memory_view 0 'L1 data: +[0-9]+ reads, [0-9]+ missed' '' -- analy
 expect analyze_json_memory 0 '"l1d_read_misses": [1-9]' '' -- analyze "$asm/tmap_6tick.asm" --json
 expect analyze_perfect_dcache_has_no_misses 0 '"l1d_read_misses": 0' '' -- analyze "$asm/tmap_6tick.asm" --json --perfect-dcache
 
-expect render_memory_heatmap 0 'memory heatmap .*: blue = [0-9]+ up to yellow = [1-9][0-9]* memory stall cycles' '' -- \
+expect render_memory_heatmap 0 'memory heatmap .*: blue = [0-9]+ up to yellow = [1-9][0-9]* memory stall clocks' '' -- \
   render --loop "$asm/tmap_6tick.asm" --scene quad90 --memory-heatmap "$scratch/memory.png"
 [ -s "$scratch/memory.png" ] && passed=$((passed + 1)) || { echo "FAIL render_memory_heatmap_written"; failed=$((failed + 1)); }
 

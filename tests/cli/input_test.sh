@@ -10,8 +10,8 @@ mkdir -p "$TMPDIR"
 # ---- NASM sections (laid out after the code; .bss zeroed and mapped) ----
 expect SectionDataIsLaidOutAfterTheCode 0 'eax=00000005' '' -- run "$in/sect.asm"
 expect BssIsMappedAndZeroedInStrictMode 0 'exit: returned' '' -- run "$in/bss.asm" --strict-memory
-expect AnalyzeRunsTheReviewsSectAsm 0 'Ticks per iteration' '' -- analyze "$in/sect.asm"
-expect AnalyzeRunsTheReviewsBssAsm 0 'Ticks per iteration' '' -- analyze "$in/bss.asm" --strict-memory
+expect AnalyzeRunsTheReviewsSectAsm 0 'Clocks per iteration' '' -- analyze "$in/sect.asm"
+expect AnalyzeRunsTheReviewsBssAsm 0 'Clocks per iteration' '' -- analyze "$in/bss.asm" --strict-memory
 expect SectionsInEveryOrderRun 0 '"eax": 42' '' -- run "$in/sections.asm" --strict-memory --json
 expect SectionsInEveryOrderRunEbx 0 '"ebx": 7' '' -- run "$in/sections.asm" --strict-memory --json
 expect CodeInASecondSectionMapsToItsLine 0 '^00400034 .*mov ebx, .*; line 22$' '' -- \
@@ -142,7 +142,7 @@ latin1="$scratch/latin1_$(printf '\xe9').asm"
 cp "$dir/add.asm" "$latin1"
 expect Latin1NameRun 0 'exit: returned' '' -- run "$latin1"
 expect Latin1NameRunJson 0 '"reason": "returned"' '' -- run "$latin1" --json
-expect Latin1NameAnalyze 0 'Ticks per iteration' '' -- analyze "$latin1"
+expect Latin1NameAnalyze 0 'Clocks per iteration' '' -- analyze "$latin1"
 expect Latin1NameAnalyzeJson 0 '"file": ".*latin1_' '' -- analyze "$latin1" --json
 cp "$out" "$scratch/analyze.json"
 check Latin1NameAnalyzeJsonReplacesTheByte grep -q "latin1_$(printf '\xef\xbf\xbd').asm" "$scratch/analyze.json"

@@ -115,7 +115,7 @@ keep
 check LibpngPrintsNothingItself fails grep -q 'libpng error' "$scratch/stderr"
 
 # Heatmaps: per-pixel values on a robust scale; the histogram covers the widths present.
-expect HeatmapScaleIsPercentiles 0 'heatmap .*: blue = [0-9]+ up to yellow = [0-9]+ cycles per pixel \(1st to 99th percentile\), gray = not drawn' '' -- \
+expect HeatmapScaleIsPercentiles 0 'heatmap .*: blue = [0-9]+ up to yellow = [0-9]+ clocks per pixel \(1st to 99th percentile\), gray = not drawn' '' -- \
   render --loop tmap_6tick --scene mesh --heatmap "$scratch/heat.png"
 check HeatmapIsWritten test -s "$scratch/heat.png"
 expect WidthHistogramCoversWideSpans 0 'scanline widths: 1-[0-9]+:[0-9]+ .* [0-9]+-320:[0-9]+$' '' -- \

@@ -142,50 +142,6 @@ std::optional<Diag> prepare(const RenderFlags& f, Inputs& in) {
   return std::nullopt;
 }
 
-// Why the scene draws no pixel, for a warning; empty when it draws some.
-std::string nothing_drawn(const Inputs& in, const std::string& scene) {
-  if (in.pixels) return {};
-  const wl::Culled& c = in.options.scene.culled;
-  const size_t drawable = in.options.scene.triangles.size();
-  const int faces = c.back_faces + c.behind_camera + c.off_screen + static_cast<int>(drawable);
-  if (faces == 0) return fmt::format("scene {} has no triangles", scene);
-  if (c.back_faces == faces)
-    return fmt::format(
-        "scene {} draws nothing: all {} faces face away from the camera (a face is drawn "
-        "when its corners run clockwise on the screen; reverse their order, or turn the "
-        "model with --rotate)",
-        scene, faces);
-  if (c.behind_camera == faces)
-    return fmt::format(
-        "scene {} draws nothing: all {} faces are behind the camera (nearer than z = {}; the "
-        "camera looks along +z: move the model with --distance)",
-        scene, faces, wl::kNearPlane);
-  return fmt::format(
-      "scene {} draws nothing: of its {} faces, {} face away from the camera, {} are behind "
-      "it and {} are off the screen",
-      scene, faces, c.back_faces, c.behind_camera, c.off_screen + static_cast<int>(drawable));
-}
-
-nlohmann::json parameters_json(const RenderFlags& f, const Inputs& in) {
-  const RenderOptions& o = in.options;
-  nlohmann::json p = {{"scene", o.scene.name},
-                      {"texture", f.texture},
-                      {"prestep", f.prestep},
-                      {"formula", f.pursey ? "pursey" : "longest_scanline"},
-                      {"max_steps", o.max_steps_per_span},
-                      {"max_memory_mib", o.max_memory_mib},
-                      {"max_faces", f.max_faces}};
-  add_machine_parameters(p, o.machine);
-  if (in.placement) {
-    p["rotate"] = {in.placement->rotate_x, in.placement->rotate_y, in.placement->rotate_z};
-    p["distance"] = in.placement->distance;
-  } else {
-    p["rotate"] = nullptr;
-    p["distance"] = nullptr;
-  }
-  return p;
-}
-
 // The pictures of one loop: the paths --png, --heatmap and --memory-heatmap or --out give.
 int write_pictures(const LoopRender& out, const RenderFlags& f, const Inputs& in) {
   const std::string stem = std::filesystem::path(out.loop).stem().string();
@@ -257,14 +213,24 @@ int render_command(const RenderFlags& f) {
     if (f.json) std::cout << json_text(error_document(*d));
     return diag_exit_code(d->kind);
   }
-  const std::string nothing = nothing_drawn(in, f.scene);
+  const RenderOptions& o = in.options;
+  const RenderInputs report{.scene = o.scene,
+                            .texture = f.texture,
+                            .pixels = in.pixels,
+                            .machine = o.machine,
+                            .raster = o.raster,
+                            .placement = in.placement,
+                            .max_steps_per_span = o.max_steps_per_span,
+                            .max_memory_mib = o.max_memory_mib,
+                            .max_faces = f.max_faces};
+  const std::string nothing = nothing_drawn(report, f.scene);
   if (!nothing.empty()) fmt::print(stderr, "warning: {}\n", nothing);
   std::vector<LoopRender> outs;
   int code = kExitOk;
   for (const std::string& loop : f.loops) {
-    RenderOptions o = in.options;
-    o.loop_file = loop_path(loop);
-    outs.push_back(render_loop(o, loop));
+    RenderOptions with_loop = o;
+    with_loop.loop_file = loop_path(loop);
+    outs.push_back(render_loop(with_loop, loop));
     const LoopRender& out = outs.back();
     if (out.error) fmt::print(stderr, "{}", out.error->format());
     if (out.result.mismatched_pixels)
@@ -285,16 +251,10 @@ int render_command(const RenderFlags& f) {
   }
   for (const LoopRender& out : outs)
     if (!out.error) code = std::max(code, write_pictures(out, f, in));
-  const RenderInputs report{in.options.scene, f.texture, in.pixels, in.options.machine};
   if (f.json) {
-    nlohmann::json parameters = parameters_json(f, in);
-    if (table)
-      parameters["loops"] = f.loops;
-    else
-      parameters["loop"] = loop_path(f.loops[0]);
     std::vector<std::string> warnings;
     if (!nothing.empty()) warnings.push_back(nothing);
-    std::cout << json_text(render_json(outs, report, parameters, warnings));
+    std::cout << json_text(render_json(outs, report, warnings));
   } else if (table) {
     fmt::print("{}", render_table_text(outs, report));
   } else if (!outs[0].error) {

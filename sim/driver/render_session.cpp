@@ -305,7 +305,7 @@ double ticks_per_pixel_all_in_l1(RenderOptions o) {
 }  // namespace
 
 LoopRender render_loop(const RenderOptions& o, const std::string& loop) {
-  LoopRender out{loop};
+  LoopRender out{loop, o.loop_file};
   auto created = RenderSession::create(o);
   if (auto* d = std::get_if<Diag>(&created)) {
     out.error = *d;

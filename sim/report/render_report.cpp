@@ -157,7 +157,56 @@ std::string widths_text(const std::vector<uint64_t>& h) {
   return out;
 }
 
+// Everything that decides the figures, with the loops: enough to rerun it.
+nlohmann::json parameters_json(const std::vector<LoopRender>& outs, const RenderInputs& in) {
+  nlohmann::json p = {{"scene", in.scene.name},
+                      {"texture", in.texture},
+                      {"prestep", in.raster.prestep},
+                      {"formula", in.raster.formula == wl::DeltaFormula::Pursey ? "pursey" : "longest_scanline"},
+                      {"max_steps", in.max_steps_per_span},
+                      {"max_memory_mib", in.max_memory_mib},
+                      {"max_faces", in.max_faces}};
+  add_machine_parameters(p, in.machine);
+  if (outs.size() > 1) {
+    p["loops"] = nlohmann::json::array();
+    for (const LoopRender& out : outs) p["loops"].push_back(out.loop);
+  } else {
+    p["loop"] = outs[0].file;
+  }
+  if (in.placement) {
+    p["rotate"] = {in.placement->rotate_x, in.placement->rotate_y, in.placement->rotate_z};
+    p["distance"] = in.placement->distance;
+  } else {
+    p["rotate"] = nullptr;
+    p["distance"] = nullptr;
+  }
+  return p;
+}
+
 }  // namespace
+
+std::string nothing_drawn(const RenderInputs& in, const std::string& scene) {
+  if (in.pixels) return {};
+  const wl::Culled& c = in.scene.culled;
+  const size_t drawable = in.scene.triangles.size();
+  const int faces = c.back_faces + c.behind_camera + c.off_screen + static_cast<int>(drawable);
+  if (faces == 0) return fmt::format("scene {} has no triangles", scene);
+  if (c.back_faces == faces)
+    return fmt::format(
+        "scene {} draws nothing: all {} faces face away from the camera (a face is drawn "
+        "when its corners run clockwise on the screen; reverse their order, or turn the "
+        "model with --rotate)",
+        scene, faces);
+  if (c.behind_camera == faces)
+    return fmt::format(
+        "scene {} draws nothing: all {} faces are behind the camera (nearer than z = {}; the "
+        "camera looks along +z: move the model with --distance)",
+        scene, faces, wl::kNearPlane);
+  return fmt::format(
+      "scene {} draws nothing: of its {} faces, {} face away from the camera, {} are behind "
+      "it and {} are off the screen",
+      scene, faces, c.back_faces, c.behind_camera, c.off_screen + static_cast<int>(drawable));
+}
 
 std::string render_detail_text(const LoopRender& out, const RenderInputs& in,
                                const std::string& heatmap, const std::string& memory_heatmap) {
@@ -238,14 +287,13 @@ nlohmann::json span_analysis_json(const Analysis& a, const std::vector<int>& lin
 }
 
 nlohmann::json render_json(const std::vector<LoopRender>& outs, const RenderInputs& in,
-                           const nlohmann::json& parameters,
                            const std::vector<std::string>& warnings) {
   const bool table = outs.size() > 1;
   nlohmann::json doc = {{"schema", kJsonSchemaVersion},
                         {"p5sim_version", P5SIM_VERSION},
                         {"machine", machine_json(in.machine)}};
   if (!table && !outs[0].error) doc = outs[0].analysis;
-  doc["parameters"] = parameters;
+  doc["parameters"] = parameters_json(outs, in);
   if (!warnings.empty()) doc["warnings"] = warnings;
   nlohmann::json loops = nlohmann::json::array();
   for (const LoopRender& out : outs) {

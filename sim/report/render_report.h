@@ -1,12 +1,14 @@
 #pragma once
 #include <nlohmann/json.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/machine_config.h"
 #include "report/analysis.h"
 #include "report/render_result.h"
+#include "workloads/rasterizer.h"
 #include "workloads/scene.h"
 
 namespace p5 {
@@ -14,13 +16,23 @@ namespace p5 {
 // `p5sim render`'s report: one loop in detail, or several as one table, as text or JSON;
 // and the heatmap pictures.
 
-// What the report says of the command's inputs, shared by every loop.
+// The command's inputs, shared by every loop: what the report says of them, and its
+// `parameters`.
 struct RenderInputs {
   const workloads::Scene& scene;
   const std::string& texture;  // as given: a built-in name or a PNG file
   uint64_t pixels;             // what the reference rasterizer draws
   const MachineConfig& machine;
+  const workloads::RasterOptions& raster;
+  std::optional<workloads::Placement> placement;  // where a mesh scene sits; none on the screen
+  uint64_t max_steps_per_span;
+  uint32_t max_memory_mib;
+  size_t max_faces;  // of an OBJ file
 };
+
+// Why the scene draws no pixel, for a warning (`name` as the user gave it); empty when it
+// draws some.
+std::string nothing_drawn(const RenderInputs& in, const std::string& name);
 
 // One loop: its figures, and where the heatmaps went (an empty path: none written).
 std::string render_detail_text(const LoopRender& out, const RenderInputs& in,
@@ -30,7 +42,6 @@ std::string render_table_text(const std::vector<LoopRender>& outs, const RenderI
 // One loop: its span routines' analyze report plus `workload`; several: one `workloads`
 // entry each, with its `summary`. A failed loop's entry has its `error`.
 nlohmann::json render_json(const std::vector<LoopRender>& outs, const RenderInputs& in,
-                           const nlohmann::json& parameters,
                            const std::vector<std::string>& warnings);
 // The span routines' analyze report (summary and instructions; iterations are scanlines).
 nlohmann::json span_analysis_json(const Analysis& a, const std::vector<int>& lines,

@@ -51,7 +51,8 @@ struct RenderResult {
 };
 // One loop's render and everything reported about it.
 struct LoopRender {
-  std::string loop;
+  std::string loop;  // as the user named it
+  std::string file;  // its asm file
   std::optional<Diag> error;  // the loop could not be assembled, or its run aborted
   RenderResult result;
   std::optional<workloads::TexelError> texel;  // only when the pixels match the reference

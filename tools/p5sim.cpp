@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <iostream>
 
+#include "driver/ablations.h"
 #include "driver/analyze_session.h"
 #include "driver/run_session.h"
-#include "driver/ablations.h"
 #include "report/analyze_report.h"
 #include "report/json_report.h"
 #include "tools/check_command.h"
@@ -114,10 +114,11 @@ int analyze_command(p5::AnalyzeOptions options, const std::vector<std::string>& 
   }
   const p5::AnalyzeSession& session = *base.session;
   const p5::Analysis& a = session.analysis();
-  std::vector<p5::Saving> bottlenecks;
-  if (f.views.needs(p5::ViewNeeds::AblationRuns)) bottlenecks = p5::run_bottlenecks(options, a);
+  const bool ablate = f.views.needs(p5::ViewNeeds::AblationRuns);
+  const std::vector<p5::Saving> bottlenecks = ablate ? p5::run_bottlenecks(options, a)
+                                                     : std::vector<p5::Saving>();
   const p5::ViewInputs in{a, session.code().lines, session.pipeline().memory().counters(),
-                          &bottlenecks};
+                          ablate ? &bottlenecks : nullptr};
   if (f.ticks_only)
     fmt::print("{}", p5::ticks_only_text(a));
   else if (f.json)

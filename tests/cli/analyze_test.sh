@@ -126,6 +126,18 @@ check BottleneckKeysAreSnakeCase bash -c \
 import json, re, sys
 b = json.load(sys.stdin)[\"bottlenecks\"]
 sys.exit(not b or any(not re.fullmatch(\"[a-z0-9_]+\", k) for k in b))'"
+# The views print in the registry's order (sim/report/view_registry.cpp), whatever the
+# order of their flags; the memory view's whole-run counters are labelled as such.
+check ViewsPrintInTheRegistryOrder bash -c \
+  "'$p5sim' analyze '$dir/agi.asm' --bottlenecks --timeline --pairs --memory | awk '
+     /^Stall clocks per iteration \\(steady\\):\$/ && !n { order = order \"s\"; n = 1 }
+     /^  idx  line/ { order = order \"i\" }
+     /^Per instruction, over the whole run/ { order = order \"m\" }
+     /^Counters of the whole run \\(warm-up included\\):\$/ { order = order \"c\" }
+     /^iteration [0-9]+ \\(clocks counted from its first\\)/ { order = order \"p\" }
+     /^Legend:/ { order = order \"t\" }
+     /^Bottlenecks:/ { order = order \"b\" }
+     END { exit order != \"simcptb\" }'"
 expect TicksOnlyWithJsonIsAUsageError 2 '' 'excludes' -- analyze "$dir/agi.asm" --ticks-only --json
 expect ParametersHoldMem 0 '"file": ".*nops11.bin"' '' -- \
   analyze "$in/readhi.asm" --mem 0x400000="$scratch/nops11.bin" --iterations 1 --json

@@ -1,5 +1,8 @@
 #include "driver/analyze_session.h"
 
+#include "driver/drive.h"
+#include "report/json_report.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -53,6 +56,41 @@ std::variant<std::unique_ptr<AnalyzeSession>, Diag> AnalyzeSession::create(const
   return a;
 }
 
+AnalyzeRun analyze(const AnalyzeOptions& o) {
+  AnalyzeRun r;
+  auto created = AnalyzeSession::create(o);
+  if (auto* d = std::get_if<Diag>(&created)) {
+    r.error = *d;
+    return r;
+  }
+  r.session = std::move(std::get<std::unique_ptr<AnalyzeSession>>(created));
+  r.error = r.session->run();
+  return r;
+}
+
+nlohmann::json AnalyzeSession::parameters() const {
+  const auto& o = options_;
+  nlohmann::json regs = nlohmann::json::object();
+  for (const auto& [name, value] : o.run.regs) regs[name] = value;
+  nlohmann::json mem = nlohmann::json::array();
+  for (const auto& [addr, file] : o.run.mem_files) mem.push_back({{"address", addr}, {"file", file}});
+  nlohmann::json p = {{"file", o.run.file},
+                      {"entry", o.run.entry.empty() ? "start" : o.run.entry},
+                      {"mode", is_loop() ? "loop" : "block"},
+                      {"loop_label", o.loop_label.empty() ? nlohmann::json() : nlohmann::json(o.loop_label)},
+                      {"iterations", o.iterations},
+                      {"warmup", warmup()},
+                      {"registers", regs},
+                      {"mem", mem},
+                      {"max_steps", o.run.max_steps},
+                      {"max_memory_mib", o.run.max_memory_mib},
+                      {"strict_memory", o.run.strict_memory},
+                      {"timeline_max_iterations", o.timeline_iterations},
+                      {"timeline_max_cycles", o.timeline_cycles}};
+  add_machine_parameters(p, o.run.machine);
+  return p;
+}
+
 bool AnalyzeSession::mem_over_code() const {
   const Program& p = session_->program();
   return std::any_of(mem_ranges_.begin(), mem_ranges_.end(),
@@ -69,26 +107,25 @@ std::optional<Diag> AnalyzeSession::run() {
   std::optional<Diag> error;
   std::string ended;
   while (iteration < options_.iterations) {
-    Step& s = pipeline_->next_step();
-    ex.step(s);
-    if (s.stop != StopReason::None) [[unlikely]] {
-      if (s.stop == StopReason::Returned && !loop) {
-        if (++iteration < options_.iterations) ex.enter(entry);
-        continue;
-      }
-      if (s.stop == StopReason::Halted) {
-        // HLT ends the run; like the executor, the analysis does not count it as executed.
-        if (!loop) ++iteration;
-        ended = "hlt";
-      } else if (s.stop == StopReason::Returned) {
-        ended = "returned";
-      } else {
-        error = session_->abort_diag(s);
-      }
-      break;
+    const Step& s = drive(ex, *pipeline_, iteration, [&](const Step& fed) {
+      if (fed.insn->addr == loop_addr && !fed.fx.rep_continues) ++iteration;
+      return iteration < options_.iterations;
+    });
+    if (s.stop == StopReason::None) break;  // the last iteration is done
+    if (s.stop == StopReason::Returned && !loop) {
+      if (++iteration < options_.iterations) ex.enter(entry);
+      continue;
     }
-    pipeline_->feed(s, iteration);
-    if (s.insn->addr == loop_addr && !s.fx.rep_continues) ++iteration;
+    if (s.stop == StopReason::Halted) {
+      // HLT ends the run; like the executor, the analysis does not count it as executed.
+      if (!loop) ++iteration;
+      ended = "hlt";
+    } else if (s.stop == StopReason::Returned) {
+      ended = "returned";
+    } else {
+      error = session_->abort_diag(s);
+    }
+    break;
   }
   pipeline_->finish();
   IterationFacts facts = analysis_->facts();

@@ -2,6 +2,10 @@
 
 #include <fmt/format.h>
 
+#include "driver/drive.h"
+#include "report/json_report.h"
+#include "report/render_report.h"
+#include "workloads/texel_error.h"
 #include "workloads/span_contract.h"
 
 namespace p5 {
@@ -72,6 +76,7 @@ std::variant<std::unique_ptr<RenderSession>, Diag> RenderSession::create(RenderO
     break;
   }
   s->pipeline_ = std::make_unique<Pipeline>(s->options_.machine);
+  s->pipeline_->set_replay_slots(s->options_.replay_slots);
   s->code_ = static_code(program, Decoder());
   // Iterations are scanlines; the first ones are the warm-up, as in `p5sim analyze`: the
   // steady figures leave out the code's first executions and the BTB's first misses.
@@ -113,26 +118,13 @@ std::optional<Diag> RenderSession::call(Addr entry, const char* name, Cycle& spe
   const uint64_t steps_before = ex.steps();
   Cycle mark = before;    // the clock at the last write into the span
   int last_written = -1;  // the span's pixel written last
-  for (;;) {
-    Step& st = pipeline_->next_step();
-    ex.step(st);
-    if (st.stop == StopReason::Returned) break;
-    // Outside the file's image there is no code of the routine: it fell off its end or
-    // jumped away (into zero memory it would run `add [eax], al` until something faults).
-    if (st.insn && !program.contains(st.insn->addr))
-      return left_its_code(name, {program.source_path(), 0, "", {}, DiagKind::FetchFault, st.insn->addr},
-                           st.insn->addr);
-    if (st.stop != StopReason::None) {
-      Diag d = run_->abort_diag(st);
-      if (d.kind == DiagKind::FetchFault) return left_its_code(name, std::move(d), st.fault_addr);
-      if (d.kind == DiagKind::Halted)
-        d.message = fmt::format("{} executed hlt (a render routine returns with ret)", name);
-      return d;
-    }
-    pipeline_->feed(st, scanline_);
+  std::optional<Diag> runaway;
+  const Step& st = drive(ex, *pipeline_, scanline_, [&](const Step& fed) {
+    // Outside the file's image there is no code of the routine (checked below).
+    if (!program.contains(fed.insn->addr)) return false;
     if (pixels)
-      for (int i = 0; i < st.fx.access_count; ++i) {
-        const MemAccess& a = st.fx.accesses[static_cast<size_t>(i)];
+      for (int i = 0; i < fed.fx.access_count; ++i) {
+        const MemAccess& a = fed.fx.accesses[static_cast<size_t>(i)];
         const int64_t first = std::max<int64_t>(int64_t{a.addr} - pixels->dest, 0);
         const int64_t end =
             std::min<int64_t>(int64_t{a.addr} + a.size - pixels->dest, pixels->width);
@@ -143,15 +135,29 @@ std::optional<Diag> RenderSession::call(Addr entry, const char* name, Cycle& spe
         mark = now;
         last_written = static_cast<int>(end - 1);
       }
-    if (ex.steps() - steps_before >= options_.max_steps_per_span)
-      return Diag{
-          program.source_path(),
-          program.line_at(st.insn->addr),
-          fmt::format("{} did not return after {} steps", name, options_.max_steps_per_span),
-          {fmt::format("at 0x{:08x}: {}", st.insn->addr, st.insn->text),
-           "a runaway loop? raise the limit per call with --max-steps"},
-          DiagKind::StepLimit,
-          st.insn->addr};
+    if (ex.steps() - steps_before < options_.max_steps_per_span) return true;
+    runaway = Diag{
+        program.source_path(),
+        program.line_at(fed.insn->addr),
+        fmt::format("{} did not return after {} steps", name, options_.max_steps_per_span),
+        {fmt::format("at 0x{:08x}: {}", fed.insn->addr, fed.insn->text),
+         "a runaway loop? raise the limit per call with --max-steps"},
+        DiagKind::StepLimit,
+        fed.insn->addr};
+    return false;
+  });
+  if (st.stop != StopReason::Returned) {
+    // Outside the file's image there is no code of the routine: it fell off its end or
+    // jumped away (into zero memory it would run `add [eax], al` until something faults).
+    if (st.insn && !program.contains(st.insn->addr))
+      return left_its_code(name, {program.source_path(), 0, "", {}, DiagKind::FetchFault, st.insn->addr},
+                           st.insn->addr);
+    if (runaway) return runaway;
+    Diag d = run_->abort_diag(st);
+    if (d.kind == DiagKind::FetchFault) return left_its_code(name, std::move(d), st.fault_addr);
+    if (d.kind == DiagKind::Halted)
+      d.message = fmt::format("{} executed hlt (a render routine returns with ret)", name);
+    return d;
   }
   pipeline_->finish();
   spent = pipeline_->now() - before;
@@ -282,6 +288,46 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
     r.pair_rate = static_cast<double>(analysis_->paired_instructions()) / static_cast<double>(analysis_->instructions());
   r.fit = fit_cost(r.width_histogram, sw, sc, sww, swc, r.no_fit);
   return r;
+}
+
+namespace {
+
+// The loop's steady ticks per pixel with all data in L1 (the loop ran fine once already).
+double ticks_per_pixel_all_in_l1(RenderOptions o) {
+  o.machine.perfect_dcache = true;
+  auto created = RenderSession::create(o);
+  if (!std::holds_alternative<std::unique_ptr<RenderSession>>(created)) return 0;
+  auto rendered = std::get<std::unique_ptr<RenderSession>>(created)->render();
+  auto* r = std::get_if<RenderResult>(&rendered);
+  return r ? r->ticks_per_pixel : 0;
+}
+
+}  // namespace
+
+LoopRender render_loop(const RenderOptions& o, const std::string& loop) {
+  LoopRender out{loop, o.loop_file};
+  auto created = RenderSession::create(o);
+  if (auto* d = std::get_if<Diag>(&created)) {
+    out.error = *d;
+    return out;
+  }
+  auto& session = *std::get<std::unique_ptr<RenderSession>>(created);
+  auto rendered = session.render();
+  if (auto* d = std::get_if<Diag>(&rendered)) {
+    out.error = *d;
+    return out;
+  }
+  out.result = std::get<RenderResult>(rendered);
+  // The texel error measures the span kind's arithmetic: it stands for the loop only when
+  // the loop drew what its reference span draws.
+  if (!out.result.mismatched_pixels)
+    out.texel = workloads::texel_error(o.scene, o.raster, session.reference_kind());
+  out.frame = session.simulated().pixels;
+  out.memory = memory_json(session.pipeline().memory().counters());
+  out.analysis = span_analysis_json(session.analysis(), session.code().lines, o.loop_file, o.machine);
+  out.ticks_per_pixel_all_in_l1 =
+      o.machine.perfect_dcache ? out.result.ticks_per_pixel : ticks_per_pixel_all_in_l1(o);
+  return out;
 }
 
 }  // namespace p5

@@ -9,10 +9,15 @@ enum class Gpr : uint8_t { Eax, Ecx, Edx, Ebx, Esp, Ebp, Esi, Edi };
 inline constexpr int kGprCount = 8;
 inline constexpr uint8_t kNoGpr = 0xFF;
 
-// A register as an instruction names it: which GPR and which bytes of it.
-// Lanes: L = bits 0-7, H = bits 8-15, U = bits 16-31 (AL, AH, and the upper half of EAX).
+// Which bytes of a GPR an instruction names: AL, AH, AX or EAX for EAX.
 enum class Lane : uint8_t { Low8, High8, Word, Dword };
 
+// The lane an operand of `bytes` bytes (1, 2 or 4) names: AL, AX, EAX.
+constexpr Lane lane_for_size(unsigned bytes) {
+  return bytes == 1 ? Lane::Low8 : bytes == 2 ? Lane::Word : Lane::Dword;
+}
+
+// A register as an instruction names it: which GPR and which bytes of it.
 struct RegRef {
   uint8_t gpr = kNoGpr;  // Gpr index, kNoGpr when absent
   Lane lane = Lane::Dword;

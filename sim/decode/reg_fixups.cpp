@@ -8,10 +8,9 @@ Prefixes scan_prefixes(std::span<const uint8_t> bytes) {
     switch (b) {
       case 0x66: p.operand_size = true; break;
       case 0x67: p.address_size = true; break;
-      case 0xF0: p.lock = true; break;
       case 0xF2: p.rep = Rep::Repne; break;
       case 0xF3: p.rep = Rep::Repe; break;
-      case 0x26: case 0x2E: case 0x36: case 0x3E: case 0x64: case 0x65: break;
+      case 0xF0: case 0x26: case 0x2E: case 0x36: case 0x3E: case 0x64: case 0x65: break;  // LOCK, segments
       default: return p;
     }
     ++p.count;
@@ -35,10 +34,7 @@ bool is_p6_nop(std::span<const uint8_t> op) {
 }
 
 RegSet implicit_regs(uint32_t tokens, uint8_t op_size) {
-  auto lane = [&](Gpr g) {
-    Lane l = op_size == 1 ? Lane::Low8 : op_size == 2 ? Lane::Word : Lane::Dword;
-    return RegSet::of({static_cast<uint8_t>(g), l});
-  };
+  auto lane = [&](Gpr g) { return RegSet::of({static_cast<uint8_t>(g), lane_for_size(op_size)}); };
   RegSet s;
   if (tokens & ImpAcc) s |= lane(Gpr::Eax);
   if (tokens & ImpAccHigh)

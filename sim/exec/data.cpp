@@ -6,7 +6,7 @@ namespace p5 {
 namespace {
 
 RegRef accumulator(unsigned size) {
-  return {0, size == 1 ? Lane::Low8 : size == 2 ? Lane::Word : Lane::Dword};
+  return {0, lane_for_size(size)};
 }
 
 // Writes f(source) to the destination unless the source's read faulted.

@@ -11,7 +11,7 @@ void exec_Pop(Context& c) { c.write(0, c.pop(c.in.op_size)); }
 
 void exec_Pushad(Context& c) {
   const unsigned size = c.in.op_size;
-  const Lane lane = size == 2 ? Lane::Word : Lane::Dword;
+  const Lane lane = lane_for_size(size);
   const uint32_t original_sp = c.cpu.get({static_cast<uint8_t>(Gpr::Esp), lane});
   for (uint8_t g = 0; g < kGprCount; ++g)
     c.push(g == static_cast<uint8_t>(Gpr::Esp) ? original_sp : c.cpu.get({g, lane}), size);
@@ -19,7 +19,7 @@ void exec_Pushad(Context& c) {
 
 void exec_Popad(Context& c) {
   const unsigned size = c.in.op_size;
-  const Lane lane = size == 2 ? Lane::Word : Lane::Dword;
+  const Lane lane = lane_for_size(size);
   for (int g = kGprCount - 1; g >= 0; --g) {
     const uint32_t v = c.pop(size);
     if (g != static_cast<int>(Gpr::Esp)) c.set_reg({static_cast<uint8_t>(g), lane}, v);
@@ -37,7 +37,7 @@ void exec_Popfd(Context& c) {
 void exec_Leave(Context& c) {
   c.set_gpr(Gpr::Esp, c.cpu.reg(Gpr::Ebp));
   const uint32_t v = c.pop(c.in.op_size);
-  c.set_reg({static_cast<uint8_t>(Gpr::Ebp), c.in.op_size == 2 ? Lane::Word : Lane::Dword}, v);
+  c.set_reg({static_cast<uint8_t>(Gpr::Ebp), lane_for_size(c.in.op_size)}, v);
 }
 
 }  // namespace p5

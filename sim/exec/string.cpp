@@ -8,7 +8,7 @@ namespace p5 {
 namespace {
 
 RegRef accumulator(unsigned size) {
-  return {0, size == 1 ? Lane::Low8 : size == 2 ? Lane::Word : Lane::Dword};
+  return {0, lane_for_size(size)};
 }
 
 int32_t stride(const Context& c) {

@@ -1,6 +1,8 @@
 #pragma once
 #include <array>
+#include <cstddef>
 #include <cstdint>
+#include <iterator>
 #include <string>
 
 #include "core/flags.h"
@@ -17,7 +19,42 @@ enum class Op : uint8_t {
   Invalid,      // the bytes do not decode
 };
 inline constexpr int kOpCount = static_cast<int>(Op::Invalid) + 1;
+inline constexpr int kTableOpCount = static_cast<int>(Op::Unsupported);  // rows of op_table.def
 std::string_view op_name(Op op);
+
+// What an instruction is: the traits column of op_table.def.
+struct OpTrait {
+  enum Value : uint16_t {
+    Branch = 1u << 0,          // any control transfer
+    CondBranch = 1u << 1,      // taken or not by a condition: Jcc, LOOP/LOOPcc, JECXZ (8)
+    Return = 1u << 2,          // target from the stack; its operand (RET n) is optional
+    String = 1u << 3,          // MOVS..CMPS: implicit operands, REP prefixes, A4-AF only
+    ImplicitAddress = 1u << 4, // addresses memory with its implicit registers (ESI/EDI, EBX+AL)
+    ImplicitStack = 1u << 5,   // PUSH/POP/CALL/RET family: ESP adjusted implicitly (6.5)
+    ReadsMemory = 1u << 6,     // reads memory without a memory operand
+    WritesMemory = 1u << 7,    // writes memory without a memory operand
+    ShiftCount = 1u << 8,      // its last operand is a count: CL there is the count encoding
+    SizeFromPrefix = 1u << 9,  // operand size from the 66h attribute, not from operand 0
+    CountsEcx = 1u << 10,      // counts in ECX (in CX with 67h)
+  };
+};
+
+namespace detail {
+// Derived from OpTrait so that the table's tokens are in scope.
+struct OpTraitTable : OpTrait {
+  static constexpr uint16_t kBits[] = {
+#define P5_OP(name, a1, a2, a3, ir, iw, fr, fw, fu, traits) traits,
+#include "decode/op_table.def"
+#undef P5_OP
+  };
+};
+}  // namespace detail
+
+// Unsupported and Invalid have no traits.
+constexpr bool has_trait(Op op, OpTrait::Value t) {
+  const auto i = static_cast<size_t>(op);
+  return i < std::size(detail::OpTraitTable::kBits) && (detail::OpTraitTable::kBits[i] & t) != 0;
+}
 
 enum class Access : uint8_t { N = 0, R = 1, W = 2, RW = 3, A = 4 };
 constexpr bool reads(Access a) { return a == Access::R || a == Access::RW; }
@@ -31,7 +68,7 @@ FlagSet flags_read_by(Cond c);
 // shift-count encodings (D0/D1 and D2/D3) that the Pentium times differently from an
 // immediate count.
 enum class Form : uint8_t {
-  None, R, M, I, Rel, RR, RM, MR, RI, MI, R1, M1, RCl, MCl, RRI, RMI, MRI, RRCl, MRCl, Other
+  None, R, M, I, Rel, RR, RM, MR, RI, MI, RBy1, MBy1, RCl, MCl, RRI, RMI, MRI, RRCl, MRCl, Other
 };
 std::string_view form_name(Form f);
 

@@ -120,7 +120,7 @@ TEST(Decoder, MulWritesTheAccumulatorPairBySize) {
 }
 
 TEST(Decoder, ShiftFormsDistinguishByOneByImmediateAndByCl) {
-  EXPECT_EQ(decode({0xD1, 0xE0}).form, Form::R1);         // shl eax, 1
+  EXPECT_EQ(decode({0xD1, 0xE0}).form, Form::RBy1);         // shl eax, 1
   EXPECT_EQ(decode({0xC1, 0xE0, 0x03}).form, Form::RI);   // shl eax, 3
   EXPECT_EQ(decode({0xD3, 0xE0}).form, Form::RCl);        // shl eax, cl
   EXPECT_EQ(decode({0xD3, 0xE0}).regs_read, r(Gpr::Eax) | lane(Gpr::Ecx, Lane::Low8));

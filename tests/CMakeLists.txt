@@ -17,6 +17,7 @@ add_executable(p5_unit_tests
   timing/agi_test.cpp
   timing/btb_test.cpp
   timing/pipeline_test.cpp
+  timing/instruction_clocks_test.cpp
   timing/memory_test.cpp
   timing/rep_string_test.cpp
   workloads/rasterizer_test.cpp

@@ -1,6 +1,6 @@
-// Clocks of pairs and of multi-cycle instructions, and the pipeline's accounting
-// (P5-TIMING.md sections 4.1, 4.2, 11, 16). Rows are "<cycle> <pipe> <rule>" (see
-// timing_harness.h); the tests look at the second run (index 1) of the code.
+// Clocks of pairs and the pipeline's accounting (P5-TIMING.md sections 4.1, 4.2, 16).
+// Rows are "<cycle> <pipe> <rule>" (see timing_harness.h); the tests look at the second
+// run (index 1) of the code.
 #include "timing/pipeline.h"
 
 #include <fmt/format.h>
@@ -72,55 +72,7 @@ TEST(PipelineTiming, TwoReadModifyWritePairsWaitTwoClocksForTheSequencing) {
   EXPECT_EQ(stall(balanced.run(kRepeat)[0], StallReason::ImperfectPair), 0u);
 }
 
-// --- Multi-cycle instructions that do not pair (11) ---
-
-struct NpClocks {
-  const char* insn;
-  unsigned clocks;
-  unsigned prefix_clocks;  // 0Fh escape / 66h decode clocks on P1 (7.1)
-};
-
-void PrintTo(const NpClocks& c, std::ostream* os) { *os << c.insn; }
-
-class PipelineNpClocks : public testing::TestWithParam<NpClocks> {};
-
-// P5-TIMING 11, 7.1: an NP instruction issues alone, after its prefix decode clocks, and
-// the next instruction starts when its clocks are over. Two 1-clock pairs come before it,
-// so no register it uses was written in the previous clock (6.1) and nothing shadows the
-// prefix (7.2).
-TEST_P(PipelineNpClocks, InstructionTakesItsClocks) {
-  const NpClocks& c = GetParam();
-  const auto t = issue(fmt::format(R"(
-    start: mov ecx, 3
-           mov ebx, 5
-           nop
-           nop
-           {}
-           nop)", c.insn), test::l1_machine(), kTwice);
-  const auto r = t.run(kRepeat);
-  const unsigned at = 2 + c.prefix_clocks;
-  EXPECT_EQ(t.slots(kRepeat),
-            (Slots{"0 U paired", "0 V", "1 U paired", "1 V", fmt::format("{} U u_not_pairable", at),
-                   fmt::format("{} U no_next", at + c.clocks)}));
-  EXPECT_EQ(stall(r[4], StallReason::Prefix), c.prefix_clocks);
-}
-
-INSTANTIATE_TEST_SUITE_P(
-    Section11, PipelineNpClocks,
-    testing::Values(NpClocks{"mul ecx", 9, 0}, NpClocks{"mul bl", 11, 0},
-                    NpClocks{"mul cx", 11, 1}, NpClocks{"imul ecx", 9, 0},
-                    NpClocks{"imul eax, ecx", 9, 1}, NpClocks{"div ecx", 41, 0},
-                    NpClocks{"div bl", 17, 0}, NpClocks{"div cx", 25, 1},
-                    NpClocks{"idiv ecx", 46, 0}, NpClocks{"cdq", 2, 0}, NpClocks{"cwde", 3, 0},
-                    NpClocks{"movzx eax, bl", 3, 1}, NpClocks{"movsx eax, bx", 3, 1},
-                    NpClocks{"xchg eax, ecx", 2, 0}, NpClocks{"xchg ebx, ecx", 3, 0},
-                    NpClocks{"neg eax", 1, 0}, NpClocks{"shl eax, cl", 4, 0},
-                    NpClocks{"rcl eax, 3", 8, 0}, NpClocks{"shld eax, ebx, 3", 4, 1},
-                    NpClocks{"push dword [esi]", 2, 0}, NpClocks{"pop dword [esi]", 3, 0},
-                    NpClocks{"cld", 2, 0}, NpClocks{"setne al", 1, 1},
-                    NpClocks{"bswap eax", 1, 1}, NpClocks{"bt eax, ebx", 4, 1},
-                    NpClocks{"xlatb", 4, 0}));
-
+// The clocks of each instruction alone: tests/timing/instruction_clocks_test.cpp.
 // REP string instructions: tests/timing/rep_string_test.cpp.
 
 // --- Accounting invariants (16; DESIGN.md: every lost cycle has a named reason) ---

@@ -23,6 +23,7 @@ std::variant<std::unique_ptr<AnalyzeSession>, Diag> AnalyzeSession::create(const
   a->options_ = o;
   a->session_ = std::move(std::get<std::unique_ptr<RunSession>>(run));
   a->code_ = static_code(a->session_->program(), Decoder());
+  a->session_->executor().share_decoded(a->code_.insns);
   auto loop = choose_loop(a->session_->program(), a->code_, o.loop_label);
   if (auto* d = std::get_if<Diag>(&loop)) return *d;
   a->loop_ = std::get<LoopChoice>(loop);

@@ -73,6 +73,7 @@ std::variant<std::unique_ptr<RenderSession>, Diag> RenderSession::create(RenderO
   }
   s->pipeline_ = std::make_unique<Pipeline>(s->options_.machine);
   s->code_ = static_code(program, Decoder());
+  s->run_->executor().share_decoded(s->code_.insns);
   // Iterations are scanlines; the first ones are the warm-up, as in `p5sim analyze`: the
   // steady figures leave out the code's first executions and the BTB's first misses.
   uint32_t scanlines = 0;

@@ -96,6 +96,9 @@ class Executor {
 
   // The instruction at addr, or null when the bytes there are not code.
   const Insn* insn_at(Addr addr) { return cache_.at(addr); }
+  // Instructions decoded already, executed instead of decoding their bytes again
+  // (PredecodeCache::share).
+  void share_decoded(std::span<const Insn> code) { cache_.share(code); }
   uint64_t decode_count() const { return cache_.decode_count(); }
   size_t insn_count() const { return cache_.insn_count(); }
   void set_insn_limit(size_t limit) { cache_.set_insn_limit(limit); }

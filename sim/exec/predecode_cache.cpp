@@ -12,14 +12,29 @@ const PredecodeCache::Entry*& PredecodeCache::slot_for(Addr addr) {
   return (*page)[addr & ((1u << kPageBits) - 1)];
 }
 
+namespace {
+
+bool holds(const Insn& in, std::span<const uint8_t> bytes) {
+  return std::equal(in.bytes.begin(), in.bytes.begin() + in.length, bytes.begin());
+}
+
+}  // namespace
+
 const PredecodeCache::Entry* PredecodeCache::dropped_version(
     Addr addr, std::span<const uint8_t> bytes) const {
   const auto it = dropped_.find(addr);
   if (it == dropped_.end()) return nullptr;
   for (const Entry* e : it->second)
-    if (std::equal(e->insn.bytes.begin(), e->insn.bytes.begin() + e->insn.length, bytes.begin()))
-      return e;
+    if (holds(e->insn, bytes)) return e;
   return nullptr;
+}
+
+const Insn* PredecodeCache::shared_version(Addr addr, std::span<const uint8_t> bytes) const {
+  const auto it = std::lower_bound(shared_.begin(), shared_.end(), addr,
+                                   [](const Insn& in, Addr a) { return in.addr < a; });
+  // An Invalid one may be a decode cut short at the end of the image, which memory can extend.
+  const bool usable = it != shared_.end() && it->addr == addr && it->op != Op::Invalid;
+  return usable && holds(*it, bytes) ? &*it : nullptr;
 }
 
 const PredecodeCache::Entry* PredecodeCache::decode(Addr addr) {
@@ -32,7 +47,8 @@ const PredecodeCache::Entry* PredecodeCache::decode(Addr addr) {
       full_ = true;
       return nullptr;
     }
-    Insn in = decoder_.decode(addr, bytes);
+    const Insn* shared = shared_version(addr, bytes);
+    Insn in = shared ? *shared : decoder_.decode(addr, bytes);
     if (!mem_.holds_code(addr, in.length)) return nullptr;
     const Handler handler = in.executable() ? handler_for(in) : nullptr;
     e = &decodes_.emplace_back(Entry{std::move(in), handler});

@@ -2,6 +2,7 @@
 #include <array>
 #include <deque>
 #include <memory>
+#include <span>
 #include <unordered_map>
 #include <vector>
 
@@ -18,6 +19,11 @@ namespace p5 {
 // keyed by Insn address. So that code rewritten back to bytes it held before costs no new
 // Insn, a decode reuses a dropped version with the same bytes; past kMaxInsns the cache
 // decodes no more (a runaway self-modifying loop would otherwise grow without bound).
+// Instructions decoded elsewhere (the static code of `p5sim analyze`) can be shared in:
+// a decode then copies the one at its address when memory still holds its bytes, so that
+// each static instruction is decoded once. A copy, not a pointer: the run loop reads the
+// instruction inside its entry, and one more indirection there costs about 9% of the
+// executor's speed (bench/p5_bench_exec).
 class PredecodeCache {
  public:
   static constexpr size_t kMaxInsns = size_t{1} << 20;  // about 300 MB of Insns
@@ -28,6 +34,9 @@ class PredecodeCache {
     Insn insn;
     Handler handler;  // null when the instruction is not executable
   };
+  // Instructions in address order, decoded from the bytes the program was loaded with.
+  // They must stay where they are while the cache decodes.
+  void share(std::span<const Insn> decoded) { shared_ = decoded; }
   // The decoded instruction at addr, or null when it has not been decoded (or was dropped).
   const Entry* cached(Addr addr) {
     // Loops run within one page: remember the last page's slots.
@@ -74,11 +83,13 @@ class PredecodeCache {
   }
   const Entry*& slot_for(Addr addr);
   const Entry* dropped_version(Addr addr, std::span<const uint8_t> bytes) const;
+  const Insn* shared_version(Addr addr, std::span<const uint8_t> bytes) const;
   static constexpr size_t kVersionsKept = 8;  // dropped versions compared, per address
 
   Memory& mem_;
   Decoder decoder_;
   std::deque<Entry> decodes_;
+  std::span<const Insn> shared_;
   std::unordered_map<Addr, std::vector<const Entry*>> dropped_;  // oldest first
   uint64_t decode_count_ = 0;
   size_t insn_limit_ = kMaxInsns;

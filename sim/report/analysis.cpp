@@ -28,11 +28,13 @@ Analysis::Analysis(const std::vector<Insn>& statics, Options options)
   for (size_t i = 0; i < statics.size(); ++i) index_[statics[i].addr - first_addr_] = static_cast<int>(i);
 }
 
+// The records hold the rows' own Insns (stable()), so a row is found by identity among
+// its address's.
 int Analysis::index_of(const Insn& in) const {
   const Addr off = in.addr - first_addr_;
   if (off >= index_.size() || index_[off] < 0) return -1;
   for (size_t k = static_cast<size_t>(index_[off]); k < rows_.size() && rows_[k].insn->addr == in.addr; ++k)
-    if (same_code(*rows_[k].insn, in)) return static_cast<int>(k);
+    if (rows_[k].insn == &in) return static_cast<int>(k);
   return -1;
 }
 

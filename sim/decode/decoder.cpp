@@ -108,7 +108,7 @@ Form classify(const Insn& in, uint8_t opcode) {
   std::string k;
   for (int i = 0; i < in.operand_count; ++i) k += kind_letter(in.operands[static_cast<size_t>(i)]);
   bool shift_by_one = opcode >= 0xD0 && opcode <= 0xD1;
-  bool count_in_cl = has_trait(in.op, OpTrait::ShiftCount);
+  const bool count_in_cl = has_trait(in.op, OpTrait::ShiftCount);
   // CL as an ordinary operand (mov cl, 1) is just a register.
   if (!count_in_cl) {
     for (char& c : k)
@@ -221,9 +221,9 @@ void derive_register_sets(Insn& in, const OpRow& row) {
     in.regs_written |= RegSet::of(reg32(Gpr::Ecx));
   }
   // The implicit registers that address memory: ESI/EDI of a string, EBX+AL of XLAT.
-  using namespace fixups;
+  constexpr uint32_t kAddressing = fixups::ImpEsi | fixups::ImpEdi | fixups::ImpEbx | fixups::ImpAl;
   if (has_trait(in.op, OpTrait::ImplicitAddress))
-    in.addr_regs |= implicit_regs(row.implicit_read & (ImpEsi | ImpEdi | ImpEbx | ImpAl), in.op_size);
+    in.addr_regs |= fixups::implicit_regs(row.implicit_read & kAddressing, in.op_size);
 }
 
 // Memory read and written: by the explicit operands' access, and implicitly (stack, strings).

@@ -193,5 +193,24 @@ TEST(Decoder, BytesThatDoNotDecodeAreInvalid) {
   EXPECT_FALSE(bad.problem.empty());
 }
 
+// The traits are constexpr, for the timing units: the conditional branches are the ones
+// whose misprediction costs U 3 / V 4 clocks (P5-TIMING 8), not JMP, CALL or RET.
+static_assert(has_trait(Op::Jcc, OpTrait::CondBranch) && has_trait(Op::Loopne, OpTrait::CondBranch) &&
+              has_trait(Op::Jecxz, OpTrait::CondBranch));
+static_assert(!has_trait(Op::Jmp, OpTrait::CondBranch) && !has_trait(Op::Ret, OpTrait::CondBranch));
+static_assert(!has_trait(Op::Unsupported, OpTrait::Branch) && !has_trait(Op::Invalid, OpTrait::Branch));
+
+TEST(Decoder, StringAndXlatAddressMemoryWithTheirImplicitRegisters) {
+  const Insn lods = decode({0xAC});  // lodsb
+  EXPECT_EQ(lods.addr_regs, RegSet::of(reg32(Gpr::Esi)));
+  EXPECT_TRUE(lods.reads_memory);
+  EXPECT_FALSE(lods.writes_memory);
+  const Insn stos = decode({0xAB});  // stosd
+  EXPECT_EQ(stos.addr_regs, RegSet::of(reg32(Gpr::Edi)));
+  EXPECT_TRUE(stos.writes_memory);
+  const Insn xlat = decode({0xD7});
+  EXPECT_EQ(xlat.addr_regs, RegSet::of(reg32(Gpr::Ebx)) | RegSet::of({0, Lane::Low8}));
+}
+
 }  // namespace
 }  // namespace p5

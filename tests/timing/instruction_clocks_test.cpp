@@ -147,8 +147,10 @@ const ClockCase kCases[] = {
      "P5-TIMING gives more than 15; the model takes 15"},
     {Op::Xadd, "xadd eax, ebx", 3, NP, "2.4", 1, "", "", "not in 11: the Pentium data book's 3"},
     {Op::Xadd, "xadd [esi], ebx", 4, NP, "2.4", 1, "", "", "not in 11: the Pentium data book's 4"},
-    {Op::Cmpxchg, "cmpxchg ebx, ecx", 6, NP, "2.4", 1, "", "", "not in 11: the Pentium data book's 6"},
-    {Op::Cmpxchg8b, "cmpxchg8b [esi]", 10, NP, "2.4", 1, "", "", "not in 11: the Pentium data book's 10"},
+    {Op::Cmpxchg, "cmpxchg ebx, ecx", 6, NP, "2.4", 1, "", "",
+     "not in 11: the Pentium data book's 6"},
+    {Op::Cmpxchg8b, "cmpxchg8b [esi]", 10, NP, "2.4", 1, "", "",
+     "not in 11: the Pentium data book's 10"},
     {Op::Bswap, "bswap eax", 1, NP, "11: 1+p", 1},
     {Op::Cbw, "cbw", 3, NP, "11: CBW/CWDE 3 (CBW is 66h 98h)", 1},
     {Op::Cwde, "cwde", 3, NP, "11: CBW/CWDE 3"},
@@ -174,7 +176,8 @@ const ClockCase kCases[] = {
     {Op::Pushfd, "pushfd", 3, NP, "11: PUSHF 3-5", 0, "", "", "the minimum of the range"},
     {Op::Popfd, "popfd", 4, NP, "11: POPF 4-6", 0, "pushfd", "", "the minimum of the range"},
     {Op::Call, "call after", 1, PV, "2.3, 11: CALL near 1 (predicted)", 0, "", "after: add esp, 4"},
-    {Op::Call, "call eax", 2, NP, "2.4, 11: CALL r/m 2/5", 0, "mov eax, after", "after: add esp, 4"},
+    {Op::Call, "call eax", 2, NP, "2.4, 11: CALL r/m 2/5", 0, "mov eax, after",
+     "after: add esp, 4"},
     {Op::Call, "call [0x3000]", 2, NP, "2.4, 11: CALL r/m 2/5", 0, "mov dword [0x3000], after",
      "after: add esp, 4", "if 2/5 is register/memory, P5-TIMING gives 5; the model takes 2"},
     {Op::Ret, "ret", 2, NP, "11: RET 2/5", 0, "push after", "after:"},
@@ -185,7 +188,8 @@ const ClockCase kCases[] = {
     {Op::Jmp, "jmp eax", 2, NP, "2.4, 11: JMP r/m 2/5", 0, "mov eax, after", "after:"},
     {Op::Jmp, "jmp [0x3000]", 2, NP, "2.4, 11: JMP r/m 2/5", 0, "mov dword [0x3000], after",
      "after:", "if 2/5 is register/memory, P5-TIMING gives 5; the model takes 2"},
-    {Op::Jcc, "jne after", 1, PV, "2.3, 11: Jcc 1 predicted (not taken)", 0, "xor eax, eax", "after:"},
+    {Op::Jcc, "jne after", 1, PV, "2.3, 11: Jcc 1 predicted (not taken)", 0, "xor eax, eax",
+     "after:"},
     {Op::Jcc, "je after", 1, PV, "2.3, 11: Jcc 1 predicted (taken, in the BTB)", 0, "xor eax, eax",
      "after:"},
     {Op::Jcc, "je near after", 1, PV, "7.1: the 0Fh of a near Jcc costs no decode clock", 0,
@@ -201,7 +205,7 @@ const ClockCase kCases[] = {
     {Op::Stos, "stosd", 3, NP, "11: STOS 3"},
     {Op::Movs, "movsd", 4, NP, "11: MOVS 4"},
     {Op::Scas, "scasd", 4, NP, "2.4", 0, "", "", "not in 11: the Pentium data book's 4"},
-    {Op::Cmps, "cmpsd", 5, NP, "2.4", 0, "mov edi, 0x2010", "", "not in 11: the Pentium data book's 5"},
+    {Op::Cmps, "cmpsd", 5, NP, "2.4", 0, "", "", "not in 11: the Pentium data book's 5"},
     {Op::Lods, "rep lodsd", 7 + 3 * 3, NP, "11: REP LODS 7+3n, +1 for REP decode", 1},
     {Op::Stos, "rep stosd", 10 + 3, NP, "11: REP STOS 10+n, +1 for REP decode", 1},
     {Op::Movs, "rep movsd", 12 + 3, NP, "11: REP MOVS 12+n, +1 for REP decode", 1},
@@ -232,8 +236,8 @@ INSTANTIATE_TEST_SUITE_P(EveryOp, InstructionClocks, testing::ValuesIn(kCases));
 TEST(InstructionClocksCoverage, EveryOpHasACase) {
   for (int i = 0; i < kTableOpCount; ++i) {
     const Op op = static_cast<Op>(i);
-    const bool covered =
-        std::any_of(std::begin(kCases), std::end(kCases), [&](const ClockCase& c) { return c.op == op; });
+    const bool covered = std::any_of(std::begin(kCases), std::end(kCases),
+                                     [&](const ClockCase& c) { return c.op == op; });
     EXPECT_TRUE(covered) << op_name(op) << " has no clock case";
   }
 }

@@ -15,8 +15,8 @@ namespace {
 using test::issue;
 using test::stall;
 
-// The third run: the code has executed before (3.13), and the second run laid it out in
-// pairs as the third does, so that its branches are in the BTB where they are looked up.
+// The third run: pairing differs on the first execution (3.13), so a branch has a BTB
+// entry where it is looked up only from its third execution on (8.5).
 constexpr int kRuns = 3;
 constexpr int kSteady = 2;
 

@@ -5,7 +5,7 @@
 namespace p5 {
 
 const PredecodeCache::Entry*& PredecodeCache::slot_for(Addr addr) {
-  auto& dir = dirs_[addr >> 22];
+  auto& dir = (*dirs_)[addr >> 22];
   if (!dir) dir = std::make_unique<std::array<std::unique_ptr<PageSlots>, 1024>>();
   auto& page = (*dir)[(addr >> kPageBits) & 1023];
   if (!page) page = std::make_unique<PageSlots>();

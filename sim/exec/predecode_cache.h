@@ -72,13 +72,13 @@ class PredecodeCache {
   using PageSlots = std::array<const Entry*, 1u << kPageBits>;
 
   const Entry* const* lookup(Addr addr) const {
-    const auto& dir = dirs_[addr >> 22];
+    const auto& dir = (*dirs_)[addr >> 22];
     if (!dir) return nullptr;
     const auto& page = (*dir)[(addr >> kPageBits) & 1023];
     return page ? &(*page)[addr & ((1u << kPageBits) - 1)] : nullptr;
   }
   const PageSlots* page_slots(Addr addr) const {
-    const auto& dir = dirs_[addr >> 22];
+    const auto& dir = (*dirs_)[addr >> 22];
     return dir ? (*dir)[(addr >> kPageBits) & 1023].get() : nullptr;
   }
   const Entry*& slot_for(Addr addr);
@@ -89,14 +89,18 @@ class PredecodeCache {
   Memory& mem_;
   Decoder decoder_;
   std::deque<Entry> decodes_;
-  std::span<const Insn> shared_;
   std::unordered_map<Addr, std::vector<const Entry*>> dropped_;  // oldest first
   uint64_t decode_count_ = 0;
   size_t insn_limit_ = kMaxInsns;
   bool full_ = false;
   uint32_t hot_page_ = 0;
   const PageSlots* hot_slots_ = nullptr;
-  std::array<std::unique_ptr<std::array<std::unique_ptr<PageSlots>, 1024>>, 1024> dirs_;
+  std::span<const Insn> shared_;
+  // On the heap, so that the members the run loop reads here stay close to the
+  // executor's: with the 8 KB table between them, the executor's speed moved by up to 25%
+  // with the size of the members around it.
+  using Directory = std::array<std::unique_ptr<std::array<std::unique_ptr<PageSlots>, 1024>>, 1024>;
+  std::unique_ptr<Directory> dirs_ = std::make_unique<Directory>();
 };
 
 }  // namespace p5

@@ -22,7 +22,7 @@ namespace p5 {
 // Instructions decoded elsewhere (the static code of `p5sim analyze`) can be shared in:
 // a decode then copies the one at its address when memory still holds its bytes, so that
 // each static instruction is decoded once. A copy, not a pointer: the run loop reads the
-// instruction inside its entry, and one more indirection there costs about 10% of the
+// instruction inside its entry, and one more indirection there costs about 15% of the
 // executor's speed (bench/p5_bench_exec).
 class PredecodeCache {
  public:

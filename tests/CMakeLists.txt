@@ -13,10 +13,12 @@ add_executable(p5_unit_tests
   exec/memory_test.cpp
   exec/executor_test.cpp
   exec/rep_string_test.cpp
+  exec/predecode_cache_test.cpp
   timing/pairing_test.cpp
   timing/agi_test.cpp
   timing/btb_test.cpp
   timing/pipeline_test.cpp
+  timing/instruction_clocks_test.cpp
   timing/memory_test.cpp
   timing/rep_string_test.cpp
   workloads/rasterizer_test.cpp

@@ -49,6 +49,7 @@ add_dependencies(p5_diff_tests p5sim_asm)
 # Every asm/ loop with a `span` routine on every built-in scene, through RenderSession.
 add_executable(p5_render_tests workloads/render_loops_test.cpp)
 target_link_libraries(p5_render_tests PRIVATE p5_driver GTest::gtest_main)
+target_include_directories(p5_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(p5_render_tests PRIVATE P5SIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 include(GoogleTest)

@@ -1,16 +1,6 @@
 #include "timing/branch_resolver.h"
 
 namespace p5 {
-namespace {
-
-bool conditional(const Insn& in) {
-  switch (in.op) {
-    case Op::Jcc: case Op::Loop: case Op::Loope: case Op::Loopne: case Op::Jecxz: return true;
-    default: return false;
-  }
-}
-
-}  // namespace
 
 uint16_t BranchResolver::resolve(CarriedState& s, const SlotMember& last, bool in_v,
                                  Btb::Prediction p, bool predicted_taken) {
@@ -31,7 +21,7 @@ uint16_t BranchResolver::resolve(CarriedState& s, const SlotMember& last, bool i
   if (!wrong) return 0;
   s.flush_reason = StallReason::Mispredict;
   s.flush_culprit = &in;
-  if (!conditional(in)) return m_.other_mispredict;
+  if (!has_trait(in.op, OpTrait::CondBranch)) return m_.other_mispredict;
   return in_v ? m_.jcc_mispredict_v : m_.jcc_mispredict_u;
 }
 

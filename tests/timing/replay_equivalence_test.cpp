@@ -9,6 +9,9 @@
 #include <filesystem>
 
 #include "driver/analyze_session.h"
+#include "driver/render_session.h"
+#include "support/render_loops.h"
+#include "workloads/textures.h"
 
 namespace p5 {
 namespace {
@@ -135,6 +138,70 @@ TEST(ReplayEquivalence, ASlotIsReplayedOnlyWithTheBtbPredictionItWasComputedWith
   const Figures replayed = analyze(file, true, 16);
   expect_same(replayed, analyze(file, true, 16, false), file);
   EXPECT_GT(replayed.stalls[static_cast<size_t>(StallReason::Misapplied)], 0.0);
+}
+
+struct RenderFigures {
+  RenderResult result;
+  MemoryCounters memory;
+};
+
+RenderFigures render(const std::string& loop, const std::string& scene, bool replay_slots) {
+  RenderOptions o;
+  o.loop_file = std::string(P5SIM_SOURCE_DIR) + "/asm/" + loop + ".asm";
+  o.scene = *workloads::builtin_scene(scene);
+  o.texture = *workloads::builtin_texture("xor");
+  o.replay_slots = replay_slots;
+  auto created = RenderSession::create(std::move(o));
+  if (auto* d = std::get_if<Diag>(&created)) {
+    ADD_FAILURE() << d->format();
+    return {};
+  }
+  auto& session = *std::get<std::unique_ptr<RenderSession>>(created);
+  auto rendered = session.render();
+  if (auto* d = std::get_if<Diag>(&rendered)) {
+    ADD_FAILURE() << d->format();
+    return {};
+  }
+  return {std::get<RenderResult>(rendered), session.pipeline().memory().counters()};
+}
+
+void expect_same(const RenderFigures& replayed, const RenderFigures& computed) {
+  const RenderResult& r = replayed.result;
+  const RenderResult& c = computed.result;
+  EXPECT_EQ(r.scanlines, c.scanlines);
+  EXPECT_EQ(r.pixels, c.pixels);
+  EXPECT_EQ(r.mismatched_pixels, c.mismatched_pixels);
+  EXPECT_EQ(r.cycles, c.cycles);
+  EXPECT_EQ(r.triangle_cycles, c.triangle_cycles);
+  EXPECT_EQ(r.ticks_per_pixel, c.ticks_per_pixel);
+  EXPECT_EQ(r.ticks_per_pixel_cold, c.ticks_per_pixel_cold);
+  EXPECT_EQ(r.pair_rate, c.pair_rate);
+  EXPECT_EQ(r.stalls_per_pixel, c.stalls_per_pixel);
+  EXPECT_EQ(r.cycles_per_pixel, c.cycles_per_pixel);
+  EXPECT_EQ(r.memory_cycles_per_pixel, c.memory_cycles_per_pixel);
+  EXPECT_EQ(r.fit.has_value(), c.fit.has_value());
+  if (r.fit && c.fit) {
+    EXPECT_EQ(r.fit->per_pixel, c.fit->per_pixel);
+    EXPECT_EQ(r.fit->per_scanline, c.fit->per_scanline);
+  }
+  EXPECT_TRUE(replayed.memory == computed.memory) << "memory counters differ:\n  "
+                                                  << counters_text(replayed.memory) << "\n  "
+                                                  << counters_text(computed.memory);
+}
+
+// Render mode, where memos churn most: short spans on the mesh, the carried state changing
+// at each scanline's end, the span routine entered once per scanline. Every loop of asm/
+// that tools/run renders, with the memory system: every figure of the render as it is
+// when every slot is computed from the rules.
+TEST(ReplayEquivalence, EveryRenderFigureMatchesComputingEverySlot) {
+  const auto loops = test::render_loops(std::string(P5SIM_SOURCE_DIR) + "/asm");
+  EXPECT_GT(loops.size(), 10u);
+  for (const std::string& loop : loops) {
+    for (const char* scene : {"mesh", "quad45"}) {
+      SCOPED_TRACE(loop + " on " + scene);
+      expect_same(render(loop, scene, true), render(loop, scene, false));
+    }
+  }
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include "driver/render_session.h"
+#include "support/render_loops.h"
 #include "workloads/textures.h"
 
 namespace p5 {
@@ -24,25 +25,8 @@ namespace fs = std::filesystem;
 
 const fs::path kAsmDir = fs::path(P5SIM_SOURCE_DIR) / "asm";
 
-std::string read_text(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-// The loops tools/run renders: the asm files with a line starting `span:`.
-std::vector<std::string> render_loops() {
-  std::vector<std::string> loops;
-  for (const auto& entry : fs::directory_iterator(kAsmDir)) {
-    if (entry.path().extension() != ".asm") continue;
-    const std::string text = read_text(entry.path());
-    if (text.rfind("span:", 0) == 0 || text.find("\nspan:") != std::string::npos)
-      loops.push_back(entry.path().stem().string());
-  }
-  std::sort(loops.begin(), loops.end());
-  return loops;
-}
+std::vector<std::string> render_loops() { return test::render_loops(kAsmDir); }
+using test::read_text;
 
 struct Rendered {
   std::string error;  // a Diag, formatted, when the render could not start or aborted

@@ -6,10 +6,10 @@
 
 #include <algorithm>
 #include <map>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
-#include <memory>
 
 #include "decode/program.h"
 #include "driver/analyze_session.h"
@@ -45,7 +45,10 @@ void BM_P5simExecutor(benchmark::State& state) {
   }
   state.SetItemsProcessed(static_cast<int64_t>(instructions));
 }
-BENCHMARK(BM_P5simExecutor)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_P5simExecutor)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 // The same run as `p5sim analyze` does it: executor, timing model and analysis, one
 // iteration per pass of the inner loop (320 pixels x 10,000 scanlines); with the p54c-120
@@ -68,8 +71,14 @@ void run_timing(benchmark::State& state, bool perfect_dcache) {
 }
 void BM_P5simTiming(benchmark::State& state) { run_timing(state, false); }
 void BM_P5simTimingAllInL1(benchmark::State& state) { run_timing(state, true); }
-BENCHMARK(BM_P5simTiming)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK(BM_P5simTimingAllInL1)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_P5simTiming)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_P5simTimingAllInL1)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 void BM_Unicorn(benchmark::State& state) {
   const p5::Program& p = program();
@@ -120,11 +129,12 @@ class RatioReporter : public benchmark::ConsoleReporter {
     auto p = rates_.find("BM_P5simExecutor"), t = rates_.find("BM_P5simTiming"),
          l = rates_.find("BM_P5simTimingAllInL1"), u = rates_.find("BM_Unicorn");
     if (p == rates_.end() || t == rates_.end() || l == rates_.end() || u == rates_.end()) return;
-    fmt::print("p5sim functional: {:.1f} M instructions/s, with the pipeline model (all data in L1): "
-               "{:.1f} M/s, with the memory system too: {:.1f} M/s, Unicorn: {:.1f} M/s; "
-               "functional/Unicorn = {:.2f}, pipeline/Unicorn = {:.2f}, memory/Unicorn = {:.2f}\n",
-               p->second / 1e6, l->second / 1e6, t->second / 1e6, u->second / 1e6,
-               p->second / u->second, l->second / u->second, t->second / u->second);
+    fmt::print(
+        "p5sim functional: {:.1f} M instructions/s, with the pipeline model (all data in L1): "
+        "{:.1f} M/s, with the memory system too: {:.1f} M/s, Unicorn: {:.1f} M/s; "
+        "functional/Unicorn = {:.2f}, pipeline/Unicorn = {:.2f}, memory/Unicorn = {:.2f}\n",
+        p->second / 1e6, l->second / 1e6, t->second / 1e6, u->second / 1e6, p->second / u->second,
+        l->second / u->second, t->second / u->second);
   }
 
  private:

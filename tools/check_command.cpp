@@ -132,8 +132,10 @@ std::vector<std::string> run_arguments(const RunBlock& b, const std::string& fil
     args.push_back(s);
   }
   if (!named) {
-    if (args[0] == "render") args.insert(args.begin() + 1, {"--loop", file});
-    else args.insert(args.begin() + 1, file);
+    if (args[0] == "render")
+      args.insert(args.begin() + 1, {"--loop", file});
+    else
+      args.insert(args.begin() + 1, file);
   }
   if (std::find(args.begin(), args.end(), "--json") == args.end()) args.push_back("--json");
   return args;
@@ -444,10 +446,10 @@ void check_file(const std::string& file, bool update, Tally& t) {
         notes.push_back("--update has no value to write that makes this check pass");
       }
       if (std::string n = stall_note(*report, b); !n.empty()) notes.push_back(n);
-      t.say(
-          "error",
-          {file, c.line,
-           fmt::format("{}: expected {}, got {}", c.path, describe_expectation(c), r.got), notes});
+      t.say("error",
+            {file, c.line,
+             fmt::format("{}: expected {}, got {}", c.path, describe_expectation(c), r.got),
+             notes});
       t.result(file, c, "failed", *actual);
       t.fail(kExitMismatch);
     }

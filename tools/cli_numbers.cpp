@@ -9,8 +9,7 @@
 
 namespace p5::cli {
 
-std::variant<uint64_t, std::string> parse_whole(std::string_view text, uint64_t min,
-                                                uint64_t max) {
+std::variant<uint64_t, std::string> parse_whole(std::string_view text, uint64_t min, uint64_t max) {
   const std::string shown(text);
   if (text.starts_with('-'))
     return fmt::format("'{}' is negative; the value must be at least {}", shown, min);
@@ -61,7 +60,8 @@ void add_memory_limit(CLI::App& command, uint32_t& mib) {
   command
       .add_option("--max-memory", mib,
                   fmt::format("MiB the sandbox allocates for the program's writes, at most "
-                              "(default {}); a write past it is a memory fault", mib))
+                              "(default {}); a write past it is a memory fault",
+                              mib))
       ->check(whole_number(1, 4096))
       ->type_name("MIB");
 }

@@ -11,8 +11,7 @@ namespace p5::cli {
 // Numbers on the command line: decimal (10) or hex (0x0A). A leading zero is an error
 // rather than C's octal (010 would be 8), and so are signs, junk after the digits and
 // values out of range. The error says why, to be shown as "OPTION: error".
-std::variant<uint64_t, std::string> parse_whole(std::string_view text, uint64_t min,
-                                                uint64_t max);
+std::variant<uint64_t, std::string> parse_whole(std::string_view text, uint64_t min, uint64_t max);
 
 // A 32-bit register value for --reg: a whole number up to 0xFFFFFFFF, or a negative one
 // down to -2147483648 as its two's complement (-1 is 0xFFFFFFFF, -320 is 0xFFFFFEC0).

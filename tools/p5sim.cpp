@@ -14,8 +14,8 @@
 #include "report/analyze_report.h"
 #include "report/json_report.h"
 #include "tools/check_command.h"
-#include "tools/machine_flags.h"
 #include "tools/cli_numbers.h"
+#include "tools/machine_flags.h"
 #include "tools/render_command.h"
 #include "workloads/scene.h"
 #include "workloads/textures.h"
@@ -45,7 +45,8 @@ std::optional<p5::Diag> parse_run_inputs(p5::RunOptions& options,
     auto a = split_assignment(r);
     if (!a) return usage(fmt::format("--reg expects NAME=VALUE, got '{}'", r));
     auto value = p5::cli::parse_reg_value(a->second);
-    if (auto* e = std::get_if<std::string>(&value)) return usage(fmt::format("--reg {}: {}", r, *e));
+    if (auto* e = std::get_if<std::string>(&value))
+      return usage(fmt::format("--reg {}: {}", r, *e));
     options.regs.emplace_back(a->first, std::get<uint32_t>(value));
   }
   for (const auto& m : mems) {
@@ -62,8 +63,7 @@ std::optional<p5::Diag> parse_run_inputs(p5::RunOptions& options,
 // An error before anything ran: the diagnostic on stderr and, with --json, stdout's one
 // document holding the `error` object.
 int input_error(const p5::Diag& d, bool json) {
-  if (json)
-    std::cout << p5::json_text(p5::error_document(d));
+  if (json) std::cout << p5::json_text(p5::error_document(d));
   fmt::print(stderr, "{}", d.format());
   return p5::diag_exit_code(d.kind);
 }
@@ -75,11 +75,13 @@ int run_command(p5::RunOptions options, const std::vector<std::string>& regs,
   if (auto* d = std::get_if<p5::Diag>(&created)) return input_error(*d, json);
   trace.as_json = json;
   auto& session = *std::get<std::unique_ptr<p5::RunSession>>(created);
-  const p5::RunOutcome o = p5::run_to_stop(session, options.file, trace,
-                                           [](const std::string& line) { fmt::print("{}\n", line); });
+  const p5::RunOutcome o = p5::run_to_stop(
+      session, options.file, trace, [](const std::string& line) { fmt::print("{}\n", line); });
   const p5::CpuState& cpu = session.executor().cpu();
-  if (json) std::cout << p5::json_text(p5::run_json(cpu, o));
-  else fmt::print("{}", p5::run_text(cpu, o));
+  if (json)
+    std::cout << p5::json_text(p5::run_json(cpu, o));
+  else
+    fmt::print("{}", p5::run_text(cpu, o));
   for (const p5::Diag& w : o.warnings) fmt::print(stderr, "{}", w.format("warning"));
   for (const std::string& n : o.notes) fmt::print(stderr, "note: {}\n", n);
   if (o.error) {
@@ -101,7 +103,8 @@ int analyze_command(p5::AnalyzeOptions options, const std::vector<std::string>& 
   if (!f.views.needs(p5::ViewNeeds::TimelineRecords)) options.timeline_iterations = 0;
   const p5::AnalyzeRun base = p5::analyze(options);
   if (base.session)
-    if (auto w = base.session->session().stack_warning()) fmt::print(stderr, "{}", w->format("warning"));
+    if (auto w = base.session->session().stack_warning())
+      fmt::print(stderr, "{}", w->format("warning"));
   if (base.error) {
     // An aborted run has no figures to show: the error alone, as `run` gives it.
     if (f.json) {
@@ -115,14 +118,15 @@ int analyze_command(p5::AnalyzeOptions options, const std::vector<std::string>& 
   const p5::AnalyzeSession& session = *base.session;
   const p5::Analysis& a = session.analysis();
   const bool ablate = f.views.needs(p5::ViewNeeds::AblationRuns);
-  const std::vector<p5::Saving> bottlenecks = ablate ? p5::run_bottlenecks(options, a)
-                                                     : std::vector<p5::Saving>();
+  const std::vector<p5::Saving> bottlenecks =
+      ablate ? p5::run_bottlenecks(options, a) : std::vector<p5::Saving>();
   const p5::ViewInputs in{a, session.code().lines, session.pipeline().memory().counters(),
                           ablate ? &bottlenecks : nullptr};
   if (f.ticks_only)
     fmt::print("{}", p5::ticks_only_text(a));
   else if (f.json)
-    std::cout << p5::json_text(p5::analyze_json(in, f.views, session.parameters(), options.run.machine));
+    std::cout << p5::json_text(
+        p5::analyze_json(in, f.views, session.parameters(), options.run.machine));
   else
     fmt::print("{}", p5::analyze_text(in, f.views, options.run.file, session.is_loop()));
   fmt::print(stderr, "{}", p5::analyze_notes(a, session.mem_over_code()));
@@ -140,7 +144,8 @@ int list_command() {
   fmt::print("scenes:\n");
   for (const auto& name : p5::workloads::scene_names())
     fmt::print("  {:<8} {}\n", name, p5::workloads::builtin_scene(name)->description);
-  fmt::print("textures:\n  {}\nmachine presets:\n  p54c-120  Pentium P54C at 120 MHz with 256 KiB L2, as in fatmap.txt sections 19-20 (the default)\n",
+  fmt::print("textures:\n  {}\nmachine presets:\n  p54c-120  Pentium P54C at 120 MHz with 256 KiB "
+             "L2, as in fatmap.txt sections 19-20 (the default)\n",
              fmt::join(p5::workloads::texture_names(), ", "));
   return kExitOk;
 }
@@ -159,7 +164,8 @@ int p5::cli::run_command_line(int argc, char** argv) {
   auto* run_cmd = app.add_subcommand("run", "execute a NASM file functionally");
   run_cmd->add_option("file", run.file, "NASM source (32-bit, no org: p5sim loads it at 0x400000)")
       ->required();
-  run_cmd->add_option("--entry", run.entry, "label to start at (default: start, else the first byte)");
+  run_cmd->add_option("--entry", run.entry,
+                      "label to start at (default: start, else the first byte)");
   run_cmd->add_option("--reg", regs, "initial register value, e.g. --reg eax=0x10 (repeatable)");
   run_cmd->add_option("--mem", mems, "load a file into memory, e.g. --mem 0x10000=tex.bin");
   run_cmd->add_option("--max-steps", run.max_steps, "stop with an error after this many steps")
@@ -168,9 +174,10 @@ int p5::cli::run_command_line(int argc, char** argv) {
   run_cmd->add_flag("--strict-memory", run.strict_memory,
                     "fault on unmapped memory instead of reading zeros");
   run_cmd->add_flag("--trace", trace.on, "print every executed instruction");
-  run_cmd->add_option("--trace-max-lines", trace.max_lines,
-                      fmt::format("instructions --trace prints, at most (default {})",
-                                  trace.max_lines))
+  run_cmd
+      ->add_option(
+          "--trace-max-lines", trace.max_lines,
+          fmt::format("instructions --trace prints, at most (default {})", trace.max_lines))
       ->check(whole_number(1, kMaxU64))
       ->type_name("N");
   run_cmd->add_flag("--json", json, "print the result as JSON");
@@ -185,7 +192,8 @@ int p5::cli::run_command_line(int argc, char** argv) {
   an->add_option("--mem", a_mems, "load a file into memory, e.g. --mem 0x500000=tex.raw");
   an->add_option("--iterations", analyze.iterations, "loop iterations or block repetitions")
       ->check(whole_number(1, kMaxU32));
-  an->add_option("--warmup", analyze.warmup, "iterations left out of the steady state (default min(10, N/4))")
+  an->add_option("--warmup", analyze.warmup,
+                 "iterations left out of the steady state (default min(10, N/4))")
       ->check(whole_number(0, kMaxU32));
   an->add_option("--timeline-max-iterations", analyze.timeline_iterations,
                  "iterations shown by --timeline (default 16, at most 1000)")
@@ -203,8 +211,9 @@ int p5::cli::run_command_line(int argc, char** argv) {
   for (size_t i = 0; i < p5::analyze_views().size(); ++i) {
     const p5::View& v = p5::analyze_views()[i];
     if (!v.flag.empty())
-      an->add_flag_callback(std::string(v.flag), [&a_flags, i] { a_flags.views.asked[i] = true; },
-                            std::string(v.help));
+      an->add_flag_callback(
+          std::string(v.flag), [&a_flags, i] { a_flags.views.asked[i] = true; },
+          std::string(v.help));
   }
   auto* ticks_only = an->add_flag("--ticks-only", a_flags.ticks_only,
                                   "print only the steady clocks per iteration");
@@ -214,9 +223,11 @@ int p5::cli::run_command_line(int argc, char** argv) {
   auto* rc = p5::cli::add_render_subcommand(app, rf);
 
   p5::cli::CheckFlags cf;
-  auto* ck = app.add_subcommand("check", "run the RUN lines of asm files and evaluate their CHECK lines");
+  auto* ck =
+      app.add_subcommand("check", "run the RUN lines of asm files and evaluate their CHECK lines");
   ck->add_option("paths", cf.paths, "asm files, or directories searched for *.asm")->required();
-  ck->add_flag("--update", cf.update, "rewrite the expected values of failing checks with the results");
+  ck->add_flag("--update", cf.update,
+               "rewrite the expected values of failing checks with the results");
   ck->add_flag("--json", cf.json, "the results as one JSON document (messages, checks, runs)");
   ck->add_flag("--strict", cf.strict,
                "a warning (a misspelt RUN or CHECK line) fails the run with exit code 2");

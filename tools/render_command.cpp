@@ -67,7 +67,7 @@ std::optional<Diag> validate(const RenderFlags& f) {
           fmt::format("--rotate: {} is not an angle within +-{} degrees", a, wl::kMaxDegrees));
   if (f.distance && (!std::isfinite(*f.distance) || std::fabs(*f.distance) > wl::kMaxCoordinate))
     return option_error(fmt::format("--distance: {} is not a finite distance within +-{}",
-                                   *f.distance, wl::kMaxCoordinate));
+                                    *f.distance, wl::kMaxCoordinate));
   for (const auto& [flag, value] : {std::pair{"--png", &f.png}, std::pair{"--heatmap", &f.heatmap},
                                     std::pair{"--memory-heatmap", &f.memory_heatmap}}) {
     if (value->empty()) continue;
@@ -154,8 +154,7 @@ int write_pictures(const LoopRender& out, const RenderFlags& f, const Inputs& in
   for (const std::string& e :
        {png.empty() ? std::string() : wl::write_indexed_png(png, 320, 200, out.frame, in.palette),
         heat.empty() ? std::string() : write_heatmap(heat, r.cycles_per_pixel, r.drawn),
-        memory.empty() ? std::string()
-                       : write_heatmap(memory, r.memory_cycles_per_pixel, r.drawn)})
+        memory.empty() ? std::string() : write_heatmap(memory, r.memory_cycles_per_pixel, r.drawn)})
     if (!e.empty()) {
       fmt::print(stderr, "error: {}\n", e);
       code = kExitInput;
@@ -194,9 +193,9 @@ CLI::App* add_render_subcommand(CLI::App& app, RenderFlags& f) {
       ->check(whole_number(1, ~uint64_t{0}))
       ->type_name("N");
   add_memory_limit(*rc, f.max_memory_mib);
-  rc->add_option("--max-faces", f.max_faces,
-                 fmt::format("triangles an OBJ file may hold, at most (default {})",
-                             wl::kDefaultMaxFaces))
+  rc->add_option(
+        "--max-faces", f.max_faces,
+        fmt::format("triangles an OBJ file may hold, at most (default {})", wl::kDefaultMaxFaces))
       ->check(whole_number(1, 100'000'000))
       ->type_name("N");
   rc->add_flag("--prestep", f.prestep, "pre-step u and v (fatmap section 15)");
@@ -236,7 +235,7 @@ int render_command(const RenderFlags& f) {
     if (out.result.mismatched_pixels)
       fmt::print(stderr, "error: {}: {} pixels differ from the reference rasterizer\n", loop,
                  out.result.mismatched_pixels);
-    code = std::max(code, out.error ? diag_exit_code(out.error->kind)
+    code = std::max(code, out.error                      ? diag_exit_code(out.error->kind)
                           : out.result.mismatched_pixels ? kExitMismatch
                                                          : kExitOk);
   }

@@ -38,7 +38,8 @@ std::string failure(const std::string& what, const PngMessages& m) {
 std::string texture_header_problem(png_structp png, png_infop info) {
   const png_uint_32 w = png_get_image_width(png, info), h = png_get_image_height(png, info);
   const int depth = png_get_bit_depth(png, info), type = png_get_color_type(png, info);
-  if (w != 256 || h != 256) return "must be 256x256, is " + std::to_string(w) + "x" + std::to_string(h);
+  if (w != 256 || h != 256)
+    return "must be 256x256, is " + std::to_string(w) + "x" + std::to_string(h);
   if (depth != 8 || (type != PNG_COLOR_TYPE_GRAY && type != PNG_COLOR_TYPE_PALETTE))
     return "must be 8-bit grayscale or 8-bit paletted";
   return {};
@@ -56,7 +57,8 @@ std::variant<PalettedTexture, std::string> read_texture_png(const std::string& p
   File f(std::fopen(path.c_str(), "rb"));
   if (!f) return path + ": cannot read the file";
   png_byte header[8];
-  if (std::fread(header, 1, 8, f.get()) != 8 || png_sig_cmp(header, 0, 8)) return path + ": not a PNG file";
+  if (std::fread(header, 1, 8, f.get()) != 8 || png_sig_cmp(header, 0, 8))
+    return path + ": not a PNG file";
   PngMessages messages;
   png_structp png =
       png_create_read_struct(PNG_LIBPNG_VER_STRING, &messages, on_png_error, on_png_warning);
@@ -67,7 +69,8 @@ std::variant<PalettedTexture, std::string> read_texture_png(const std::string& p
   // (and not changed after it), and libpng's are freed below.
   PalettedTexture out{Texture{}, gray_palette()};
   std::vector<png_bytep> rows(256);
-  for (int y = 0; y < 256; ++y) rows[static_cast<size_t>(y)] = &out.texture.texels[static_cast<size_t>(y * 256)];
+  for (int y = 0; y < 256; ++y)
+    rows[static_cast<size_t>(y)] = &out.texture.texels[static_cast<size_t>(y * 256)];
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_read_struct(&png, &info, nullptr);
     return path + ": " + failure("corrupt PNG data", messages);

@@ -64,16 +64,14 @@ struct Edge {
 int32_t pursey_delta(const Vertex& a, const Vertex& b, const Vertex& c, int Vertex::*t) {
   const int64_t num = static_cast<int64_t>(a.*t - c.*t) * (b.y - c.y) -
                       static_cast<int64_t>(b.*t - c.*t) * (a.y - c.y);
-  const int64_t den = static_cast<int64_t>(a.x - c.x) * (b.y - c.y) -
-                      static_cast<int64_t>(b.x - c.x) * (a.y - c.y);
+  const int64_t den =
+      static_cast<int64_t>(a.x - c.x) * (b.y - c.y) - static_cast<int64_t>(b.x - c.x) * (a.y - c.y);
   return den == 0 ? 0 : wrap(num * 1024 / den);
 }
 
 }  // namespace
 
-int32_t shl10idiv(int32_t x, int32_t y) {
-  return wrap(static_cast<int64_t>(x) * 1024 / y);
-}
+int32_t shl10idiv(int32_t x, int32_t y) { return wrap(static_cast<int64_t>(x) * 1024 / y); }
 
 int draw_texture_triangle(const std::array<Vertex, 3>& vertices, const RasterOptions& o,
                           const SpanSink& sink) {
@@ -123,9 +121,11 @@ int draw_texture_triangle(const std::array<Vertex, 3>& vertices, const RasterOpt
     dvdx = pursey_delta(*v1, *v2, *v3, &Vertex::v);
   } else {
     dudx = shl10idiv(wrap(static_cast<int64_t>(temp) * (v3->u - v1->u) +
-                          static_cast<int64_t>(v1->u - v2->u) * 65536), longest);
+                          static_cast<int64_t>(v1->u - v2->u) * 65536),
+                     longest);
     dvdx = shl10idiv(wrap(static_cast<int64_t>(temp) * (v3->v - v1->v) +
-                          static_cast<int64_t>(v1->v - v2->v) * 65536), longest);
+                          static_cast<int64_t>(v1->v - v2->v) * 65536),
+                     longest);
   }
 
   if (on_setup) {

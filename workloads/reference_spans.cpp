@@ -115,7 +115,8 @@ int palmer_steps_before(const Span& s, PalmerDirection d, int i) {
 
 void span_palmer(const Span& s, PalmerDirection d, const Texture& t, Frame& f) {
   PalmerRegisters r(s, d);
-  for (int k = 0; k < s.width; ++k, r.step()) f.at(s.x + palmer_steps_before(s, d, k), s.y) = r.texel(t);
+  for (int k = 0; k < s.width; ++k, r.step())
+    f.at(s.x + palmer_steps_before(s, d, k), s.y) = r.texel(t);
 }
 
 TexelPos texel_palmer(const Span& s, PalmerDirection d, int i) {
@@ -145,7 +146,8 @@ std::optional<SpanKind> parse_span_kind(const std::string& name) {
 
 std::string span_kind_names() {
   std::string names;
-  for (const auto& [text, kind] : kSpanKindNames) names += (names.empty() ? "" : ", ") + std::string(text);
+  for (const auto& [text, kind] : kSpanKindNames)
+    names += (names.empty() ? "" : ", ") + std::string(text);
   return names;
 }
 void span_16_16(const Span& s, const Texture& t, Frame& f) { draw(s, t, f, texel_16_16); }

@@ -20,7 +20,9 @@ struct Frame {
 // A 256x256 8-bit texture, row v at v * 256.
 struct Texture {
   std::vector<uint8_t> texels = std::vector<uint8_t>(256 * 256, 0);
-  uint8_t at(int u, int v) const { return texels[static_cast<size_t>((v & 255) * 256 + (u & 255))]; }
+  uint8_t at(int u, int v) const {
+    return texels[static_cast<size_t>((v & 255) * 256 + (u & 255))];
+  }
 };
 
 // Section 7's C inner loop: u and v in 24:8 (the 16:16 values shifted right by 8), the

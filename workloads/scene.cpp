@@ -55,23 +55,27 @@ Scene quad(const std::string& name, double degrees) {
     return vertex(x, y, 128 + c * dx - s * dy, 128 + s * dx + c * dy);
   };
   const Vertex a = corner(0, 0), b = corner(320, 0), d = corner(320, 200), e = corner(0, 200);
-  return {name, "full-screen quad, texture turned " + std::to_string(static_cast<int>(degrees)) +
-                    " degrees",
+  return {name,
+          "full-screen quad, texture turned " + std::to_string(static_cast<int>(degrees)) +
+              " degrees",
           {{a, b, d}, {a, d, e}}};
 }
 
 Mesh cube_mesh() {
   Mesh m;
   // Each face has its own four points so that it carries the whole texture.
-  static constexpr int kFaces[6][4][3] = {
-      {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}}, {{1, -1, 1}, {-1, -1, 1}, {-1, 1, 1}, {1, 1, 1}},
-      {{-1, -1, 1}, {-1, -1, -1}, {-1, 1, -1}, {-1, 1, 1}}, {{1, -1, -1}, {1, -1, 1}, {1, 1, 1}, {1, 1, -1}},
-      {{-1, -1, 1}, {1, -1, 1}, {1, -1, -1}, {-1, -1, -1}}, {{-1, 1, -1}, {1, 1, -1}, {1, 1, 1}, {-1, 1, 1}}};
+  static constexpr int kFaces[6][4][3] = {{{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}},
+                                          {{1, -1, 1}, {-1, -1, 1}, {-1, 1, 1}, {1, 1, 1}},
+                                          {{-1, -1, 1}, {-1, -1, -1}, {-1, 1, -1}, {-1, 1, 1}},
+                                          {{1, -1, -1}, {1, -1, 1}, {1, 1, 1}, {1, 1, -1}},
+                                          {{-1, -1, 1}, {1, -1, 1}, {1, -1, -1}, {-1, -1, -1}},
+                                          {{-1, 1, -1}, {1, 1, -1}, {1, 1, 1}, {-1, 1, 1}}};
   static constexpr double kUv[4][2] = {{0, 0}, {255, 0}, {255, 255}, {0, 255}};
   for (const auto& face : kFaces) {
     const int base = static_cast<int>(m.points.size());
     for (int k = 0; k < 4; ++k)
-      m.points.push_back({double(face[k][0]), double(face[k][1]), double(face[k][2]), kUv[k][0], kUv[k][1]});
+      m.points.push_back(
+          {double(face[k][0]), double(face[k][1]), double(face[k][2]), kUv[k][0], kUv[k][1]});
     // Counter-clockwise seen from outside, like the sphere and OBJ files.
     m.faces.push_back({base, base + 2, base + 1});
     m.faces.push_back({base, base + 3, base + 2});
@@ -87,9 +91,11 @@ Mesh sphere_mesh() {
   Mesh m;
   for (int r = 0; r <= kRings; ++r)
     for (int s = 0; s <= kSegments; ++s) {
-      const double theta = r * std::numbers::pi / kRings, phi = s * 2 * std::numbers::pi / kSegments;
-      m.points.push_back({std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi),
-                          s * 255.0 / kSegments, r * 255.0 / kRings});
+      const double theta = r * std::numbers::pi / kRings,
+                   phi = s * 2 * std::numbers::pi / kSegments;
+      m.points.push_back({std::sin(theta) * std::cos(phi), std::cos(theta),
+                          std::sin(theta) * std::sin(phi), s * 255.0 / kSegments,
+                          r * 255.0 / kRings});
     }
   for (int r = 0; r < kRings; ++r)
     for (int s = 0; s < kSegments; ++s) {
@@ -113,7 +119,8 @@ Scene random_scene() {
 }
 
 // True when every value is finite and within +-limit.
-template <size_t N> bool within(const std::array<double, N>& values, double limit) {
+template <size_t N>
+bool within(const std::array<double, N>& values, double limit) {
   for (double v : values)
     if (!std::isfinite(v) || std::fabs(v) > limit) return false;
   return true;
@@ -223,9 +230,13 @@ std::variant<Mesh, std::string> load_obj(const std::string& path, size_t max_fac
   std::vector<std::array<double, 3>> positions;
   std::vector<std::array<double, 2>> texcoords;
   int line_no = 0;
-  auto error = [&](const std::string& what) { return path + ":" + std::to_string(line_no) + ": " + what; };
+  auto error = [&](const std::string& what) {
+    return path + ":" + std::to_string(line_no) + ": " + what;
+  };
   // Resolves a 1-based (or negative, relative) OBJ index into a table of `count`.
-  auto resolve = [](long i, size_t count) -> long { return i < 0 ? static_cast<long>(count) + i : i - 1; };
+  auto resolve = [](long i, size_t count) -> long {
+    return i < 0 ? static_cast<long>(count) + i : i - 1;
+  };
   auto too_many = [&](const char* what, size_t limit) {
     return error("more than " + std::to_string(limit) + " " + what +
                  " (a limit: raise it with --max-faces)");
@@ -240,7 +251,8 @@ std::variant<Mesh, std::string> load_obj(const std::string& path, size_t max_fac
       if (!(s >> p[0] >> p[1] >> p[2])) return error("'v' needs three numbers");
       if (!within(p, kMaxCoordinate))
         return error("'v' coordinates must be finite and within +-" + bound(kMaxCoordinate));
-      if (positions.size() == 3 * max_faces) return too_many("vertices (3 per face)", 3 * max_faces);
+      if (positions.size() == 3 * max_faces)
+        return too_many("vertices (3 per face)", 3 * max_faces);
       positions.push_back(p);
     } else if (kind == "vt") {
       std::array<double, 2> t{};
@@ -261,7 +273,8 @@ std::variant<Mesh, std::string> load_obj(const std::string& path, size_t max_fac
         if (ts >> slash && slash == '/' && ts.peek() != '/') ts >> ti;
         const long v = resolve(vi, positions.size());
         if (v < 0 || v >= static_cast<long>(positions.size()))
-          return error("face refers to vertex " + std::to_string(vi) + " of " + std::to_string(positions.size()));
+          return error("face refers to vertex " + std::to_string(vi) + " of " +
+                       std::to_string(positions.size()));
         if (ti == 0) return error("face corner '" + token + "' has no texture coordinate (vt)");
         const long t = resolve(ti, texcoords.size());
         if (t < 0 || t >= static_cast<long>(texcoords.size()))
@@ -274,7 +287,8 @@ std::variant<Mesh, std::string> load_obj(const std::string& path, size_t max_fac
         corners.push_back(static_cast<int>(m.points.size()) - 1);
       }
       if (corners.size() < 3) return error("a face needs at least three corners");
-      for (size_t k = 1; k + 1 < corners.size(); ++k) m.faces.push_back({corners[0], corners[k], corners[k + 1]});
+      for (size_t k = 1; k + 1 < corners.size(); ++k)
+        m.faces.push_back({corners[0], corners[k], corners[k + 1]});
     }
   }
   if (m.faces.empty()) return path + ": no faces";

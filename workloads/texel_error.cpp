@@ -9,7 +9,8 @@ namespace {
 // Texture coordinate t (26:6 at the vertices) at screen point (x, y), exact.
 double affine(const Triangle& t, int Vertex::*c, double x, double y) {
   const Vertex &a = t[0], &b = t[1], &d = t[2];
-  const double den = static_cast<double>(b.x - a.x) * (d.y - a.y) - static_cast<double>(d.x - a.x) * (b.y - a.y);
+  const double den =
+      static_cast<double>(b.x - a.x) * (d.y - a.y) - static_cast<double>(d.x - a.x) * (b.y - a.y);
   const double wb = ((x - a.x) * (d.y - a.y) - (d.x - a.x) * (y - a.y)) / den;
   const double wd = ((b.x - a.x) * (y - a.y) - (x - a.x) * (b.y - a.y)) / den;
   return ((1 - wb - wd) * (a.*c) + wb * (b.*c) + wd * (d.*c)) / 64;
@@ -34,11 +35,12 @@ TexelError texel_error(const Scene& scene, const RasterOptions& options, SpanKin
   for (const Triangle& t : scene.triangles)
     draw_texture_triangle(t, options, setup, [&](const Span& s) {
       for (int i = 0; i < s.width; ++i) {
-        const TexelPos p = kind == SpanKind::Fixed24_8           ? texel_24_8(s, i)
-                           : kind == SpanKind::Fixed16_16 || kind == SpanKind::Tiled ? texel_16_16(s, i)
-                           : kind == SpanKind::PalmerRightToLeft ? texel_palmer(s, PalmerDirection::RightToLeft, i)
-                           : kind == SpanKind::PalmerLeftToRight ? texel_palmer(s, PalmerDirection::LeftToRight, i)
-                                                                 : texel_lookup(s, table, i);
+        const TexelPos p =
+            kind == SpanKind::Fixed24_8                               ? texel_24_8(s, i)
+            : kind == SpanKind::Fixed16_16 || kind == SpanKind::Tiled ? texel_16_16(s, i)
+            : kind == SpanKind::PalmerRightToLeft ? texel_palmer(s, PalmerDirection::RightToLeft, i)
+            : kind == SpanKind::PalmerLeftToRight ? texel_palmer(s, PalmerDirection::LeftToRight, i)
+                                                  : texel_lookup(s, table, i);
         const double du = wrapped(std::floor(affine(t, &Vertex::u, s.x + i, s.y)), p.u);
         const double dv = wrapped(std::floor(affine(t, &Vertex::v, s.x + i, s.y)), p.v);
         const double d = std::hypot(du, dv);

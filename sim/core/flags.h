@@ -28,7 +28,10 @@ class FlagSet {
   constexpr FlagSet operator|(FlagSet o) const { return FlagSet(bits_ | o.bits_); }
   constexpr FlagSet operator&(FlagSet o) const { return FlagSet(bits_ & o.bits_); }
   constexpr FlagSet without(FlagSet o) const { return FlagSet(bits_ & ~o.bits_); }
-  constexpr FlagSet& operator|=(FlagSet o) { bits_ |= o.bits_; return *this; }
+  constexpr FlagSet& operator|=(FlagSet o) {
+    bits_ |= o.bits_;
+    return *this;
+  }
   constexpr bool empty() const { return bits_ == 0; }
   constexpr bool intersects(FlagSet o) const { return (bits_ & o.bits_) != 0; }
   constexpr uint32_t bits() const { return bits_; }

@@ -39,9 +39,9 @@ struct MachineConfig {
   bool perfect_btb = false;  // --perfect-btb: every branch predicted right
   uint16_t btb_sets = 64;    // 256 entries, 4-way [8.1, AF20 3.2]; a power of two
   uint8_t btb_ways = 4;
-  uint8_t jcc_mispredict_u = 3;  // extra clocks, Jcc in U [8.11, IDM97 2.2]
-  uint8_t jcc_mispredict_v = 4;  // extra clocks, Jcc in V (verified in WB) [8.11, 1.5]
-  uint8_t other_mispredict = 3;  // JMP/CALL/RET/indirect/LOOP [8.11, 15.1, AFIT note e]
+  uint8_t jcc_mispredict_u = 3;    // extra clocks, Jcc in U [8.11, IDM97 2.2]
+  uint8_t jcc_mispredict_v = 4;    // extra clocks, Jcc in V (verified in WB) [8.11, 1.5]
+  uint8_t other_mispredict = 3;    // JMP/CALL/RET/indirect/LOOP [8.11, 15.1, AFIT note e]
   uint8_t misapplied_penalty = 3;  // a BTB entry predicting a non-branch pair [8.7]
 
   // --- Memory (sections 4.3-4.5, 9, 10), the Pentium 120 of seed sections 19-20 ---
@@ -50,7 +50,7 @@ struct MachineConfig {
   bool perfect_dcache = false;
   // Every code fetch hits the code cache (the pipeline rules' tests assume hot code).
   bool perfect_icache = false;
-  uint32_t line_bytes = 32;  // L1 and L2 lines [9.1, 10.1]
+  uint32_t line_bytes = 32;   // L1 and L2 lines [9.1, 10.1]
   uint32_t l1d_bytes = 8192;  // 2-way, 128 sets, LRU, write-back, no write-allocate [9.1, 9.3]
   uint32_t l1d_ways = 2;
   uint32_t l1i_bytes = 8192;  // 2-way, LRU [10.1]
@@ -76,8 +76,8 @@ struct MachineConfig {
   // 32-byte burst to the same L2; an assumption, the sources give no figure).
   uint16_t writeback_clocks = 18;
   static constexpr uint32_t write_buffers = 2;  // one per pipe [9.4]
-  uint8_t bank_conflict_clocks = 1;  // V waits a clock when bits 2-4 match [4.3, 4.4]
-  uint8_t misaligned_clocks = 3;     // "at least 3 extra clocks" [9.8]
+  uint8_t bank_conflict_clocks = 1;             // V waits a clock when bits 2-4 match [4.3, 4.4]
+  uint8_t misaligned_clocks = 3;                // "at least 3 extra clocks" [9.8]
   // Executing code right after writing it: "about 19 clocks on P1" [10.5].
   uint16_t smc_clocks = 19;
 

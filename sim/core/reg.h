@@ -23,9 +23,7 @@ struct RegRef {
   Lane lane = Lane::Dword;
 
   constexpr bool valid() const { return gpr != kNoGpr; }
-  constexpr unsigned size() const {
-    return lane == Lane::Dword ? 4 : lane == Lane::Word ? 2 : 1;
-  }
+  constexpr unsigned size() const { return lane == Lane::Dword ? 4 : lane == Lane::Word ? 2 : 1; }
   friend constexpr bool operator==(RegRef, RegRef) = default;
 };
 
@@ -55,7 +53,10 @@ class RegSet {
 
   constexpr RegSet operator|(RegSet o) const { return RegSet(bits_ | o.bits_); }
   constexpr RegSet operator&(RegSet o) const { return RegSet(bits_ & o.bits_); }
-  constexpr RegSet& operator|=(RegSet o) { bits_ |= o.bits_; return *this; }
+  constexpr RegSet& operator|=(RegSet o) {
+    bits_ |= o.bits_;
+    return *this;
+  }
   constexpr RegSet without(RegSet o) const { return RegSet(bits_ & ~o.bits_); }
   constexpr bool empty() const { return bits_ == 0; }
   constexpr bool intersects(RegSet o) const { return (bits_ & o.bits_) != 0; }

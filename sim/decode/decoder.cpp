@@ -36,8 +36,8 @@ const OpRow& row_of(Op op) {
   constexpr uint32_t USER = kUserWritable;
   constexpr uint32_t COND = kCondMarker;
   static const OpRow kRows[] = {
-#define P5_OP(name, a1, a2, a3, ir, iw, fr, fw, fu, traits) \
-  {{a1, a2, a3}, ir, iw, (fr) & ~COND, fw, fu, ((fr) & COND) != 0},
+#define P5_OP(name, a1, a2, a3, ir, iw, fr, fw, fu, traits)                                        \
+  {{a1, a2, a3}, ir, iw, (fr) & ~COND, fw, fu, ((fr)&COND) != 0},
 #include "decode/op_table.def"
 #undef P5_OP
   };
@@ -96,7 +96,8 @@ std::optional<RegRef> map_reg(unsigned r) {
 
 char kind_letter(const Operand& o) {
   switch (o.kind) {
-    case OperandKind::Reg: return o.size == 1 && o.reg.gpr == 1 && o.reg.lane == Lane::Low8 ? 'c' : 'r';
+    case OperandKind::Reg:
+      return o.size == 1 && o.reg.gpr == 1 && o.reg.lane == Lane::Low8 ? 'c' : 'r';
     case OperandKind::Mem: return 'm';
     case OperandKind::Imm: return 'i';
     case OperandKind::None: return '-';
@@ -135,7 +136,6 @@ Form classify(const Insn& in, uint8_t opcode) {
   return Form::Other;
 }
 
-
 // 67h changes only how memory is addressed (and which counter LOOP and JECXZ count), so
 // an instruction without a memory operand runs as if it were not there. Why one with it
 // is refused, or nothing.
@@ -151,7 +151,8 @@ std::optional<std::string> refuse_address_size(const Insn& in, const cs_x86& x) 
 
 // The explicit operands, with the access of the op's row; why one is not modelled, or
 // nothing. String instructions, XLAT and the like have only implicit ones.
-std::optional<std::string> decode_operands(Insn& in, const OpRow& row, const cs_x86& x, csh handle) {
+std::optional<std::string> decode_operands(Insn& in, const OpRow& row, const cs_x86& x,
+                                           csh handle) {
   int explicit_count = 0;
   for (Access a : row.access)
     if (a != Access::N) ++explicit_count;
@@ -180,10 +181,10 @@ std::optional<std::string> decode_operands(Insn& in, const OpRow& row, const cs_
         break;
       case X86_OP_MEM: {
         o.kind = OperandKind::Mem;
-        auto base = co.mem.base == X86_REG_INVALID ? std::optional<RegRef>(RegRef{})
-                                                    : map_reg(co.mem.base);
+        auto base =
+            co.mem.base == X86_REG_INVALID ? std::optional<RegRef>(RegRef{}) : map_reg(co.mem.base);
         auto index = co.mem.index == X86_REG_INVALID ? std::optional<RegRef>(RegRef{})
-                                                      : map_reg(co.mem.index);
+                                                     : map_reg(co.mem.index);
         if (!base || !index) return "address register is not a 32-bit GPR";
         o.mem.base = base->gpr;
         o.mem.index = index->gpr;
@@ -191,8 +192,7 @@ std::optional<std::string> decode_operands(Insn& in, const OpRow& row, const cs_
         o.mem.disp = static_cast<int32_t>(co.mem.disp);
         break;
       }
-      default:
-        return "operand type not modelled";
+      default: return "operand type not modelled";
     }
   }
   in.operand_count = static_cast<uint8_t>(explicit_count);
@@ -208,8 +208,8 @@ void derive_register_sets(Insn& in, const OpRow& row) {
       if (reads(o.access)) in.regs_read |= RegSet::of(o.reg);
       if (writes(o.access)) in.regs_written |= RegSet::of(o.reg);
     } else if (o.kind == OperandKind::Mem) {
-      const RegSet addr_regs = RegSet::of({o.mem.base, Lane::Dword}) |
-                               RegSet::of({o.mem.index, Lane::Dword});
+      const RegSet addr_regs =
+          RegSet::of({o.mem.base, Lane::Dword}) | RegSet::of({o.mem.index, Lane::Dword});
       in.addr_regs |= addr_regs;
       in.regs_read |= addr_regs;
     }
@@ -247,8 +247,10 @@ void derive_branch(Insn& in) {
     return;
   }
   const Operand& t = in.operands[0];
-  if (t.kind == OperandKind::Imm) in.branch_target = t.imm;
-  else in.is_indirect = true;
+  if (t.kind == OperandKind::Imm)
+    in.branch_target = t.imm;
+  else
+    in.is_indirect = true;
 }
 
 }  // namespace

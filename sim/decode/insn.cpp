@@ -16,14 +16,22 @@ std::string_view op_name(Op op) {
 FlagSet flags_read_by(Cond c) {
   using namespace eflags;
   switch (c) {
-    case Cond::O: case Cond::NO: return FlagSet(OF);
-    case Cond::B: case Cond::AE: return FlagSet(CF);
-    case Cond::E: case Cond::NE: return FlagSet(ZF);
-    case Cond::BE: case Cond::A: return FlagSet(CF | ZF);
-    case Cond::S: case Cond::NS: return FlagSet(SF);
-    case Cond::P: case Cond::NP: return FlagSet(PF);
-    case Cond::L: case Cond::GE: return FlagSet(SF | OF);
-    case Cond::LE: case Cond::G: return FlagSet(SF | OF | ZF);
+    case Cond::O:
+    case Cond::NO: return FlagSet(OF);
+    case Cond::B:
+    case Cond::AE: return FlagSet(CF);
+    case Cond::E:
+    case Cond::NE: return FlagSet(ZF);
+    case Cond::BE:
+    case Cond::A: return FlagSet(CF | ZF);
+    case Cond::S:
+    case Cond::NS: return FlagSet(SF);
+    case Cond::P:
+    case Cond::NP: return FlagSet(PF);
+    case Cond::L:
+    case Cond::GE: return FlagSet(SF | OF);
+    case Cond::LE:
+    case Cond::G: return FlagSet(SF | OF | ZF);
     case Cond::None: return {};
   }
   return {};
@@ -31,8 +39,8 @@ FlagSet flags_read_by(Cond c) {
 
 std::string_view form_name(Form f) {
   static constexpr std::string_view kNames[] = {
-      "none", "r", "m", "i", "rel", "r,r", "r,m", "m,r", "r,i", "m,i", "r,1", "m,1",
-      "r,cl", "m,cl", "r,r,i", "r,m,i", "m,r,i", "r,r,cl", "m,r,cl", "other"};
+      "none", "r",   "m",    "i",    "rel",   "r,r",   "r,m",   "m,r",    "r,i",    "m,i",
+      "r,1",  "m,1", "r,cl", "m,cl", "r,r,i", "r,m,i", "m,r,i", "r,r,cl", "m,r,cl", "other"};
   return kNames[static_cast<int>(f)];
 }
 

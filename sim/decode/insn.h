@@ -25,17 +25,17 @@ std::string_view op_name(Op op);
 // What an instruction is: the traits column of op_table.def.
 struct OpTrait {
   enum Value : uint16_t {
-    Branch = 1u << 0,          // any control transfer
-    CondBranch = 1u << 1,      // taken or not by a condition: Jcc, LOOP/LOOPcc, JECXZ (8)
-    Return = 1u << 2,          // target from the stack; its operand (RET n) is optional
-    String = 1u << 3,          // MOVS..CMPS: implicit operands, REP prefixes, A4-AF only
-    ImplicitAddress = 1u << 4, // addresses memory with its implicit registers (ESI/EDI, EBX+AL)
-    ImplicitStack = 1u << 5,   // PUSH/POP/CALL/RET family: ESP adjusted implicitly (6.5)
-    ReadsMemory = 1u << 6,     // reads memory without a memory operand
-    WritesMemory = 1u << 7,    // writes memory without a memory operand
-    ShiftCount = 1u << 8,      // its last operand is a count: CL there is the count encoding
-    SizeFromPrefix = 1u << 9,  // operand size from the 66h attribute, not from operand 0
-    CountsEcx = 1u << 10,      // counts in ECX (in CX with 67h)
+    Branch = 1u << 0,           // any control transfer
+    CondBranch = 1u << 1,       // taken or not by a condition: Jcc, LOOP/LOOPcc, JECXZ (8)
+    Return = 1u << 2,           // target from the stack; its operand (RET n) is optional
+    String = 1u << 3,           // MOVS..CMPS: implicit operands, REP prefixes, A4-AF only
+    ImplicitAddress = 1u << 4,  // addresses memory with its implicit registers (ESI/EDI, EBX+AL)
+    ImplicitStack = 1u << 5,    // PUSH/POP/CALL/RET family: ESP adjusted implicitly (6.5)
+    ReadsMemory = 1u << 6,      // reads memory without a memory operand
+    WritesMemory = 1u << 7,     // writes memory without a memory operand
+    ShiftCount = 1u << 8,       // its last operand is a count: CL there is the count encoding
+    SizeFromPrefix = 1u << 9,   // operand size from the 66h attribute, not from operand 0
+    CountsEcx = 1u << 10,       // counts in ECX (in CX with 67h)
   };
 };
 
@@ -68,7 +68,26 @@ FlagSet flags_read_by(Cond c);
 // shift-count encodings (D0/D1 and D2/D3) that the Pentium times differently from an
 // immediate count.
 enum class Form : uint8_t {
-  None, R, M, I, Rel, RR, RM, MR, RI, MI, RBy1, MBy1, RCl, MCl, RRI, RMI, MRI, RRCl, MRCl, Other
+  None,
+  R,
+  M,
+  I,
+  Rel,
+  RR,
+  RM,
+  MR,
+  RI,
+  MI,
+  RBy1,
+  MBy1,
+  RCl,
+  MCl,
+  RRI,
+  RMI,
+  MRI,
+  RRCl,
+  MRCl,
+  Other
 };
 std::string_view form_name(Form f);
 
@@ -118,9 +137,9 @@ struct Insn {
   uint8_t operand_count = 0;
   std::array<Operand, 3> operands{};
 
-  RegSet regs_read;     // explicit and implicit, address registers included
+  RegSet regs_read;  // explicit and implicit, address registers included
   RegSet regs_written;
-  RegSet addr_regs;     // used for address generation (base and index)
+  RegSet addr_regs;  // used for address generation (base and index)
   FlagSet flags_read;
   FlagSet flags_written;
   FlagSet flags_undefined;

@@ -1,15 +1,15 @@
 #include "decode/program.h"
 
+#include <fcntl.h>
 #include <fmt/format.h>
 #include <spawn.h>
 #include <sys/wait.h>
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
-#include <climits>
 #include <charconv>
+#include <climits>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -85,21 +85,23 @@ std::variant<MapFile, Diag> parse_map(const std::string& text, const std::string
       auto vstart = number(w[0], 16), start = number(w[1], 16), length = number(w[3], 16);
       if (!vstart || !start || !length) continue;  // the column headers
       if (*vstart != *start)
-        return Diag{source_path, 0,
+        return Diag{source_path,
+                    0,
                     fmt::format("section {}: a vstart= other than its start is not supported "
-                                "(p5sim runs each section where it is loaded)", w[5]),
+                                "(p5sim runs each section where it is loaded)",
+                                w[5]),
                     {}};
       if (*length == 0) continue;
-      out.sections.push_back({w[5], static_cast<Addr>(*start), static_cast<uint32_t>(*length),
-                              w[4] == "nobits"});
+      out.sections.push_back(
+          {w[5], static_cast<Addr>(*start), static_cast<uint32_t>(*length), w[4] == "nobits"});
     } else if (block == Block::Symbols && section_symbols && w.size() == 3) {
       if (auto real = number(w[0], 16); real && number(w[1], 16))
         out.symbols[w[2]] = static_cast<Addr>(*real);
     }
   }
   if (!has_summary)
-    return Diag{source_path, 0, "NASM's map file has no section table (assemble with [map all])",
-                {}};
+    return Diag{
+        source_path, 0, "NASM's map file has no section table (assemble with [map all])", {}};
   std::sort(out.sections.begin(), out.sections.end(),
             [](const auto& a, const auto& b) { return a.start < b.start; });
   return out;
@@ -226,9 +228,9 @@ bool is_raw_bits_other_than_32(const std::string& statement) {
 // with a '-' at 34 when the bytes go on in the next row), for lines from %include files and
 // macro expansions a "<level>" marker at column 36, and the statement from column 40.
 // Nested lines are attributed to the line of the main file that included or invoked them.
-std::variant<std::vector<Program::LineStart>, Diag> parse_listing(
-    const std::string& text, const std::string& source_path, Addr origin,
-    const std::vector<Program::Section>& sections, const std::vector<uint8_t>& image) {
+std::variant<std::vector<Program::LineStart>, Diag>
+parse_listing(const std::string& text, const std::string& source_path, Addr origin,
+              const std::vector<Program::Section>& sections, const std::vector<uint8_t>& image) {
   struct Placed {
     Addr addr;
     int line;
@@ -252,12 +254,15 @@ std::variant<std::vector<Program::LineStart>, Diag> parse_listing(
     const bool nested = row.size() > 36 && row[36] == '<';
     // Continuation rows of a long data line end before column 36.
     if (!nested && row.size() > 36)
-      top_line = static_cast<int>(
-          std::min<uint64_t>(number(words(line_row)[0], 10).value_or(0), INT_MAX));
+      top_line =
+          static_cast<int>(std::min<uint64_t>(number(words(line_row)[0], 10).value_or(0), INT_MAX));
     const std::string statement = row.size() > 40 ? row.substr(40) : "";
     if (is_raw_bits_other_than_32(statement))
-      return Diag{source_path, top_line, "p5sim runs 32-bit code only: remove the bits directive",
-                  {}, DiagKind::Assembly};
+      return Diag{source_path,
+                  top_line,
+                  "p5sim runs 32-bit code only: remove the bits directive",
+                  {},
+                  DiagKind::Assembly};
     tracker.see(statement);
     const auto offset = number(row.size() >= 15 ? row.substr(7, 8) : "", 16);
     if (!offset) continue;
@@ -336,12 +341,8 @@ Diag nasm_errors(const std::string& source_path, const std::string& nasm_source,
 Program::Program(std::string source_path, Addr origin, std::vector<uint8_t> image,
                  std::vector<Section> sections, std::map<std::string, Addr> symbols,
                  std::vector<LineStart> lines, std::vector<std::string> source_text)
-    : source_path_(std::move(source_path)),
-      origin_(origin),
-      image_(std::move(image)),
-      sections_(std::move(sections)),
-      symbols_(std::move(symbols)),
-      lines_(std::move(lines)),
+    : source_path_(std::move(source_path)), origin_(origin), image_(std::move(image)),
+      sections_(std::move(sections)), symbols_(std::move(symbols)), lines_(std::move(lines)),
       source_text_(std::move(source_text)) {}
 
 Addr Program::memory_end() const {
@@ -392,9 +393,8 @@ std::variant<Program, Diag> load_nasm_output(const std::string& source_path, Add
   std::vector<uint8_t> image(bin->begin(), bin->end());
   auto lines = parse_listing(*lst, source_path, origin, m.sections, image);
   if (auto* d = std::get_if<Diag>(&lines)) return *d;
-  return Program(source_path, origin, std::move(image), std::move(m.sections),
-                 std::move(m.symbols), std::get<std::vector<Program::LineStart>>(std::move(lines)),
-                 split_lines(*src));
+  return Program(source_path, origin, std::move(image), std::move(m.sections), std::move(m.symbols),
+                 std::get<std::vector<Program::LineStart>>(std::move(lines)), split_lines(*src));
 }
 
 std::variant<Program, Diag> assemble(const std::string& source_path, Addr origin) {
@@ -414,18 +414,17 @@ std::variant<Program, Diag> assemble(const std::string& source_path, Addr origin
   const std::string map_directive = fmt::format("[map all {}]", map);
   // %include looks next to the source file first, as a C compiler does.
   const std::string include_dir = (fs::path(source_path).parent_path() / "").string();
-  std::vector<std::string> args = {"nasm", "-f", "bin", "--before", "bits 32", "--before", org,
-                                   "--before", map_directive};
+  std::vector<std::string> args = {"nasm",     "-f", "bin",      "--before",   "bits 32",
+                                   "--before", org,  "--before", map_directive};
   // `bits` (and use16/use64) other than 32 is an error at its line, as `org` is.
-  for (const char* line : {"%unimacro bits 1+.nolist", "%imacro bits 1+.nolist",
-                           "%if (%1) != 32", "%error bits %1: p5sim runs 32-bit code only",
-                           "%endif", "%endmacro", "%idefine use16 bits 16",
-                           "%idefine use64 bits 64"})
+  for (const char* line : {"%unimacro bits 1+.nolist", "%imacro bits 1+.nolist", "%if (%1) != 32",
+                           "%error bits %1: p5sim runs 32-bit code only", "%endif", "%endmacro",
+                           "%idefine use16 bits 16", "%idefine use64 bits 64"})
     args.insert(args.end(), {"--before", line});
   // NASM would read a name starting with '-' as an option.
   const std::string nasm_source = source_path.starts_with('-') ? "./" + source_path : source_path;
-  args.insert(args.end(), {"-i", include_dir.empty() ? "./" : include_dir, "-l", lst, "-o", bin,
-                           nasm_source});
+  args.insert(args.end(),
+              {"-i", include_dir.empty() ? "./" : include_dir, "-l", lst, "-o", bin, nasm_source});
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

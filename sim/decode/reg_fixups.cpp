@@ -10,7 +10,13 @@ Prefixes scan_prefixes(std::span<const uint8_t> bytes) {
       case 0x67: p.address_size = true; break;
       case 0xF2: p.rep = Rep::Repne; break;
       case 0xF3: p.rep = Rep::Repe; break;
-      case 0xF0: case 0x26: case 0x2E: case 0x36: case 0x3E: case 0x64: case 0x65: break;  // LOCK, segments
+      case 0xF0:
+      case 0x26:
+      case 0x2E:
+      case 0x36:
+      case 0x3E:
+      case 0x64:
+      case 0x65: break;  // LOCK, segments
       default: return p;
     }
     ++p.count;
@@ -37,8 +43,7 @@ RegSet implicit_regs(uint32_t tokens, uint8_t op_size) {
   auto lane = [&](Gpr g) { return RegSet::of({static_cast<uint8_t>(g), lane_for_size(op_size)}); };
   RegSet s;
   if (tokens & ImpAcc) s |= lane(Gpr::Eax);
-  if (tokens & ImpAccHigh)
-    s |= op_size == 1 ? RegSet::of({0, Lane::High8}) : lane(Gpr::Edx);
+  if (tokens & ImpAccHigh) s |= op_size == 1 ? RegSet::of({0, Lane::High8}) : lane(Gpr::Edx);
   if (tokens & ImpAl) s |= RegSet::of({0, Lane::Low8});
   if (tokens & ImpAh) s |= RegSet::of({0, Lane::High8});
   if (tokens & ImpAx) s |= RegSet::of({0, Lane::Word});

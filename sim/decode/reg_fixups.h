@@ -7,7 +7,7 @@
 namespace p5::fixups {
 
 struct Prefixes {
-  uint8_t count = 0;  // every prefix byte, repeats included (Capstone keeps one per group)
+  uint8_t count = 0;          // every prefix byte, repeats included (Capstone keeps one per group)
   bool operand_size = false;  // 66
   bool address_size = false;  // 67
   Rep rep = Rep::None;        // the last of F2/F3, which is the one the CPU obeys

@@ -24,7 +24,7 @@ struct TimingRow {
 };
 
 constexpr TimingRow kTimingRows[] = {
-#define P5_TIMING(op, pair, reg, read, write, cycles, why, section) \
+#define P5_TIMING(op, pair, reg, read, write, cycles, why, section)                                \
   {Op::op, PairClass::pair, reg, read, write, MemoryCycles::cycles, why},
 #include "decode/timing_table.def"
 #undef P5_TIMING
@@ -36,7 +36,8 @@ constexpr bool rows_follow_op_table() {
     if (kTimingRows[i].op != static_cast<Op>(i)) return false;
   return true;
 }
-static_assert(rows_follow_op_table(), "timing_table.def needs one row per op of op_table.def, in its order");
+static_assert(rows_follow_op_table(),
+              "timing_table.def needs one row per op of op_table.def, in its order");
 
 bool operand_is(const Insn& in, int i, OperandKind k) {
   return i < in.operand_count && in.operand(i).kind == k;
@@ -72,7 +73,8 @@ Timing from_table(const Insn& in) {
 enum class Count { One, Immediate, Cl };
 Count count_of(const Insn& in) {
   if (in.form == Form::RBy1 || in.form == Form::MBy1) return Count::One;
-  if (operand_is(in, 1, OperandKind::Imm)) return (in.operand(1).imm & 31) == 1 ? Count::One : Count::Immediate;
+  if (operand_is(in, 1, OperandKind::Imm))
+    return (in.operand(1).imm & 31) == 1 ? Count::One : Count::Immediate;
   return Count::Cl;
 }
 
@@ -114,17 +116,22 @@ Timing timing_of(const Insn& in) {
       if (!is_accumulator(in.operand(0)))
         return {PairClass::NP, 1, CycleClass::Simple, "TEST r,imm pairs only with AL/AX/EAX"};
       return row;
-    case Op::Shl: case Op::Shr: case Op::Sar:  // [2.2, 2.4, 11]
+    case Op::Shl:
+    case Op::Shr:
+    case Op::Sar:  // [2.2, 2.4, 11]
       if (count_of(in) != Count::Cl) return row;
       return {PairClass::NP, static_cast<uint8_t>(mem ? 5 : 4), CycleClass::Simple,
               "shift by CL is not pairable"};
-    case Op::Rol: case Op::Ror:  // by imm != 1: Agner measured NP [15.3]
+    case Op::Rol:
+    case Op::Ror:  // by imm != 1: Agner measured NP [15.3]
       return rotate(in, row, {1, 3, "rotate by an immediate other than 1 is not pairable"},
                     {4, 5, "rotate by CL is not pairable"});
-    case Op::Rcl: case Op::Rcr:
+    case Op::Rcl:
+    case Op::Rcr:
       return rotate(in, row, {8, 10, "RCL/RCR by an immediate other than 1 are not pairable"},
                     {7, 9, "RCL/RCR by CL are not pairable"});
-    case Op::Mul: case Op::Imul1: return {row.pair, by_operand_size(in, 11, 11, 9), row.cycle, row.why};
+    case Op::Mul:
+    case Op::Imul1: return {row.pair, by_operand_size(in, 11, 11, 9), row.cycle, row.why};
     case Op::Div: return {row.pair, by_operand_size(in, 17, 25, 41), row.cycle, row.why};
     case Op::Idiv: return {row.pair, by_operand_size(in, 22, 30, 46), row.cycle, row.why};
     case Op::Xchg: {
@@ -136,13 +143,13 @@ Timing timing_of(const Insn& in) {
       return mem ? Timing{PairClass::NP, row.clocks, row.cycle, "PUSH m is not pairable"} : row;
     case Op::Pop:
       return mem ? Timing{PairClass::NP, row.clocks, row.cycle, "POP m is not pairable"} : row;
-    case Op::Jmp: case Op::Call:
+    case Op::Jmp:
+    case Op::Call:
       if (!in.is_indirect) return row;
       return {PairClass::NP, 2, CycleClass::Simple, "indirect JMP/CALL is not pairable"};
     case Op::Ret:  // RET n
       return in.operand_count ? Timing{row.pair, 3, row.cycle, row.why} : row;
-    default:
-      break;
+    default: break;
   }
   if (has_trait(in.op, OpTrait::String) && in.rep != Rep::None)
     for (const RepClocks& r : kRepClocks)

@@ -14,12 +14,15 @@ uint32_t AnalyzeSession::warmup() const {
   return options_.warmup.value_or(std::min<uint32_t>(10, options_.iterations / 4));
 }
 
-std::variant<std::unique_ptr<AnalyzeSession>, Diag> AnalyzeSession::create(const AnalyzeOptions& o) {
+std::variant<std::unique_ptr<AnalyzeSession>, Diag>
+AnalyzeSession::create(const AnalyzeOptions& o) {
   if (o.warmup && *o.warmup >= o.iterations)
-    return Diag{"", 0,
+    return Diag{"",
+                0,
                 fmt::format("--warmup {} leaves no steady iteration of --iterations {}", *o.warmup,
                             o.iterations),
-                {}, DiagKind::Usage};
+                {},
+                DiagKind::Usage};
   auto run = RunSession::create(o.run);
   if (auto* d = std::get_if<Diag>(&run)) return *d;
   std::unique_ptr<AnalyzeSession> a(new AnalyzeSession());
@@ -74,20 +77,22 @@ nlohmann::json AnalyzeSession::parameters() const {
   nlohmann::json regs = nlohmann::json::object();
   for (const auto& [name, value] : o.run.regs) regs[name] = value;
   nlohmann::json mem = nlohmann::json::array();
-  for (const auto& [addr, file] : o.run.mem_files) mem.push_back({{"address", addr}, {"file", file}});
-  nlohmann::json p = {{"file", o.run.file},
-                      {"entry", o.run.entry.empty() ? "start" : o.run.entry},
-                      {"mode", is_loop() ? "loop" : "block"},
-                      {"loop_label", o.loop_label.empty() ? nlohmann::json() : nlohmann::json(o.loop_label)},
-                      {"iterations", o.iterations},
-                      {"warmup", warmup()},
-                      {"registers", regs},
-                      {"mem", mem},
-                      {"max_steps", o.run.max_steps},
-                      {"max_memory_mib", o.run.max_memory_mib},
-                      {"strict_memory", o.run.strict_memory},
-                      {"timeline_max_iterations", o.timeline_iterations},
-                      {"timeline_max_cycles", o.timeline_cycles}};
+  for (const auto& [addr, file] : o.run.mem_files)
+    mem.push_back({{"address", addr}, {"file", file}});
+  nlohmann::json p = {
+      {"file", o.run.file},
+      {"entry", o.run.entry.empty() ? "start" : o.run.entry},
+      {"mode", is_loop() ? "loop" : "block"},
+      {"loop_label", o.loop_label.empty() ? nlohmann::json() : nlohmann::json(o.loop_label)},
+      {"iterations", o.iterations},
+      {"warmup", warmup()},
+      {"registers", regs},
+      {"mem", mem},
+      {"max_steps", o.run.max_steps},
+      {"max_memory_mib", o.run.max_memory_mib},
+      {"strict_memory", o.run.strict_memory},
+      {"timeline_max_iterations", o.timeline_iterations},
+      {"timeline_max_cycles", o.timeline_cycles}};
   add_machine_parameters(p, o.run.machine);
   return p;
 }

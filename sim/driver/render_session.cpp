@@ -5,8 +5,8 @@
 #include "driver/drive.h"
 #include "report/json_report.h"
 #include "report/render_report.h"
-#include "workloads/texel_error.h"
 #include "workloads/span_contract.h"
+#include "workloads/texel_error.h"
 
 namespace p5 {
 
@@ -70,7 +70,9 @@ std::variant<std::unique_ptr<RenderSession>, Diag> RenderSession::create(RenderO
     kind.erase(kind.find_last_not_of(' ') + 1);
     const auto parsed = workloads::parse_span_kind(kind);
     if (!parsed)
-      return Diag{program.source_path(), line, fmt::format("unknown reference span '{}'", kind),
+      return Diag{program.source_path(),
+                  line,
+                  fmt::format("unknown reference span '{}'", kind),
                   {"one of: " + workloads::span_kind_names()}};
     s->reference_kind_ = *parsed;
     break;
@@ -94,7 +96,8 @@ std::variant<std::unique_ptr<RenderSession>, Diag> RenderSession::create(RenderO
   // A tiled loop finds the texture in its tiles (section 20), every other loop row by row.
   const bool tiled = s->reference_kind_ == workloads::SpanKind::Tiled;
   if (tiled) s->tiled_texture_ = workloads::tiled_layout(s->options_.texture);
-  s->run_->memory().write_block(contract::kTexture, tiled ? s->tiled_texture_ : s->options_.texture.texels);
+  s->run_->memory().write_block(contract::kTexture,
+                                tiled ? s->tiled_texture_ : s->options_.texture.texels);
   return s;
 }
 
@@ -102,10 +105,12 @@ std::variant<std::unique_ptr<RenderSession>, Diag> RenderSession::create(RenderO
 // or jumped out of it.
 Diag RenderSession::left_its_code(const char* name, Diag d, Addr at) const {
   const Program& program = run_->program();
-  d.message = at == program.end() ? fmt::format("{} ran past the end of its code", name)
-                                  : fmt::format("{} jumped to 0x{:08x}, outside its code", name, at);
-  d.notes.insert(d.notes.begin(), fmt::format("the code is 0x{:08x}-0x{:08x}; a routine ends with ret",
-                                              program.origin(), program.end() - 1));
+  d.message = at == program.end()
+                  ? fmt::format("{} ran past the end of its code", name)
+                  : fmt::format("{} jumped to 0x{:08x}, outside its code", name, at);
+  d.notes.insert(d.notes.begin(),
+                 fmt::format("the code is 0x{:08x}-0x{:08x}; a routine ends with ret",
+                             program.origin(), program.end() - 1));
   return d;
 }
 
@@ -137,21 +142,22 @@ std::optional<Diag> RenderSession::call(Addr entry, const char* name, Cycle& spe
         last_written = static_cast<int>(end - 1);
       }
     if (ex.steps() - steps_before < options_.max_steps_per_span) return true;
-    runaway = Diag{
-        program.source_path(),
-        program.line_at(fed.insn->addr),
-        fmt::format("{} did not return after {} steps", name, options_.max_steps_per_span),
-        {fmt::format("at 0x{:08x}: {}", fed.insn->addr, fed.insn->text),
-         "a runaway loop? raise the limit per call with --max-steps"},
-        DiagKind::StepLimit,
-        fed.insn->addr};
+    runaway =
+        Diag{program.source_path(),
+             program.line_at(fed.insn->addr),
+             fmt::format("{} did not return after {} steps", name, options_.max_steps_per_span),
+             {fmt::format("at 0x{:08x}: {}", fed.insn->addr, fed.insn->text),
+              "a runaway loop? raise the limit per call with --max-steps"},
+             DiagKind::StepLimit,
+             fed.insn->addr};
     return false;
   });
   if (st.stop != StopReason::Returned) {
     // Outside the file's image there is no code of the routine: it fell off its end or
     // jumped away (into zero memory it would run `add [eax], al` until something faults).
     if (st.insn && !program.contains(st.insn->addr))
-      return left_its_code(name, {program.source_path(), 0, "", {}, DiagKind::FetchFault, st.insn->addr},
+      return left_its_code(name,
+                           {program.source_path(), 0, "", {}, DiagKind::FetchFault, st.insn->addr},
                            st.insn->addr);
     if (runaway) return runaway;
     Diag d = run_->abort_diag(st);
@@ -208,66 +214,81 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
     r.triangle_cycles += spent;
   };
   for (const workloads::Triangle& tri : options_.scene.triangles) {
-    workloads::draw_texture_triangle(tri, options_.raster, on_setup, [&](const workloads::Span& sp) {
-      if (error) return;
-      switch (reference_kind_) {
-        case workloads::SpanKind::Fixed24_8: workloads::span_24_8(sp, options_.texture, reference_); break;
-        case workloads::SpanKind::Fixed16_16: workloads::span_16_16(sp, options_.texture, reference_); break;
-        case workloads::SpanKind::Lookup: workloads::span_lookup(sp, table, options_.texture, reference_); break;
-        case workloads::SpanKind::PalmerRightToLeft:
-          workloads::span_palmer(sp, workloads::PalmerDirection::RightToLeft, options_.texture, reference_);
-          break;
-        case workloads::SpanKind::PalmerLeftToRight:
-          workloads::span_palmer(sp, workloads::PalmerDirection::LeftToRight, options_.texture, reference_);
-          break;
-        case workloads::SpanKind::Tiled: workloads::span_tiled(sp, tiled_texture_, reference_); break;
-      }
-      const Addr dest = contract::kFrame + static_cast<Addr>(sp.y * workloads::Frame::kWidth + sp.x);
-      const uint32_t vars[] = {dest,
-                               static_cast<uint32_t>(sp.width),
-                               static_cast<uint32_t>(sp.u),
-                               static_cast<uint32_t>(sp.v),
-                               static_cast<uint32_t>(sp.dudx),
-                               static_cast<uint32_t>(sp.dvdx),
-                               static_cast<uint32_t>(sp.dudx >> 8),
-                               static_cast<uint32_t>(sp.dvdx >> 8),
-                               contract::kTexture};
-      for (size_t i = 0; i < std::size(vars); ++i) mem.write(contract::kVars + 4 * static_cast<Addr>(i), 4, vars[i]);
-      mem.write(contract::kSpanY, 4, static_cast<uint32_t>(sp.y));
-      Cycle spent = 0;
-      const Cycle memory_before = span_records_.memory_cycles;
-      span_records_.in_span = true;
-      span_cycles.assign(static_cast<size_t>(sp.width), 0);
-      const SpanPixels pixels{dest, sp.width, span_cycles.data()};
-      auto failed = call(span_entry_, "span", spent, &pixels);
-      span_records_.in_span = false;
-      if (auto d = failed) {
-        d->notes.push_back(fmt::format("while drawing the scanline y={} x={} width={}", sp.y, sp.x, sp.width));
-        error = std::move(*d);
-        return;
-      }
-      r.cycles += spent;
-      if (r.scanlines >= warmup_) {
-        steady_cycles += spent;
-        steady_pixels += static_cast<uint64_t>(sp.width);
-      }
-      ++r.scanlines;
-      ++scanline_;
-      r.pixels += static_cast<uint64_t>(sp.width);
-      if (r.width_histogram.size() <= static_cast<size_t>(sp.width)) r.width_histogram.resize(static_cast<size_t>(sp.width) + 1, 0);
-      ++r.width_histogram[static_cast<size_t>(sp.width)];
-      const Cycle memory = span_records_.memory_cycles - memory_before;
-      for (int i = 0; i < sp.width; ++i) {
-        const size_t at = static_cast<size_t>(sp.y * workloads::Frame::kWidth + sp.x + i);
-        r.drawn[at] = 1;
-        r.cycles_per_pixel[at] = span_cycles[static_cast<size_t>(i)];
-        r.memory_cycles_per_pixel[at] = memory / static_cast<Cycle>(sp.width);
-      }
-      sw += sp.width;
-      sc += static_cast<double>(spent);
-      sww += static_cast<double>(sp.width) * sp.width;
-      swc += static_cast<double>(sp.width) * static_cast<double>(spent);
-    });
+    workloads::draw_texture_triangle(
+        tri, options_.raster, on_setup, [&](const workloads::Span& sp) {
+          if (error) return;
+          switch (reference_kind_) {
+            case workloads::SpanKind::Fixed24_8:
+              workloads::span_24_8(sp, options_.texture, reference_);
+              break;
+            case workloads::SpanKind::Fixed16_16:
+              workloads::span_16_16(sp, options_.texture, reference_);
+              break;
+            case workloads::SpanKind::Lookup:
+              workloads::span_lookup(sp, table, options_.texture, reference_);
+              break;
+            case workloads::SpanKind::PalmerRightToLeft:
+              workloads::span_palmer(sp, workloads::PalmerDirection::RightToLeft, options_.texture,
+                                     reference_);
+              break;
+            case workloads::SpanKind::PalmerLeftToRight:
+              workloads::span_palmer(sp, workloads::PalmerDirection::LeftToRight, options_.texture,
+                                     reference_);
+              break;
+            case workloads::SpanKind::Tiled:
+              workloads::span_tiled(sp, tiled_texture_, reference_);
+              break;
+          }
+          const Addr dest =
+              contract::kFrame + static_cast<Addr>(sp.y * workloads::Frame::kWidth + sp.x);
+          const uint32_t vars[] = {dest,
+                                   static_cast<uint32_t>(sp.width),
+                                   static_cast<uint32_t>(sp.u),
+                                   static_cast<uint32_t>(sp.v),
+                                   static_cast<uint32_t>(sp.dudx),
+                                   static_cast<uint32_t>(sp.dvdx),
+                                   static_cast<uint32_t>(sp.dudx >> 8),
+                                   static_cast<uint32_t>(sp.dvdx >> 8),
+                                   contract::kTexture};
+          for (size_t i = 0; i < std::size(vars); ++i)
+            mem.write(contract::kVars + 4 * static_cast<Addr>(i), 4, vars[i]);
+          mem.write(contract::kSpanY, 4, static_cast<uint32_t>(sp.y));
+          Cycle spent = 0;
+          const Cycle memory_before = span_records_.memory_cycles;
+          span_records_.in_span = true;
+          span_cycles.assign(static_cast<size_t>(sp.width), 0);
+          const SpanPixels pixels{dest, sp.width, span_cycles.data()};
+          auto failed = call(span_entry_, "span", spent, &pixels);
+          span_records_.in_span = false;
+          if (auto d = failed) {
+            d->notes.push_back(
+                fmt::format("while drawing the scanline y={} x={} width={}", sp.y, sp.x, sp.width));
+            error = std::move(*d);
+            return;
+          }
+          r.cycles += spent;
+          if (r.scanlines >= warmup_) {
+            steady_cycles += spent;
+            steady_pixels += static_cast<uint64_t>(sp.width);
+          }
+          ++r.scanlines;
+          ++scanline_;
+          r.pixels += static_cast<uint64_t>(sp.width);
+          if (r.width_histogram.size() <= static_cast<size_t>(sp.width))
+            r.width_histogram.resize(static_cast<size_t>(sp.width) + 1, 0);
+          ++r.width_histogram[static_cast<size_t>(sp.width)];
+          const Cycle memory = span_records_.memory_cycles - memory_before;
+          for (int i = 0; i < sp.width; ++i) {
+            const size_t at = static_cast<size_t>(sp.y * workloads::Frame::kWidth + sp.x + i);
+            r.drawn[at] = 1;
+            r.cycles_per_pixel[at] = span_cycles[static_cast<size_t>(i)];
+            r.memory_cycles_per_pixel[at] = memory / static_cast<Cycle>(sp.width);
+          }
+          sw += sp.width;
+          sc += static_cast<double>(spent);
+          sww += static_cast<double>(sp.width) * sp.width;
+          swc += static_cast<double>(sp.width) * static_cast<double>(spent);
+        });
     if (error) return *error;
   }
   mem.read_block(contract::kFrame, simulated_.pixels);
@@ -276,17 +297,20 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
   analysis_->end_of_run();
   if (r.pixels) {
     r.ticks_per_pixel_cold = static_cast<double>(r.cycles) / static_cast<double>(r.pixels);
-    r.ticks_per_pixel = steady_pixels ? static_cast<double>(steady_cycles) / static_cast<double>(steady_pixels)
-                                      : r.ticks_per_pixel_cold;
+    r.ticks_per_pixel =
+        steady_pixels ? static_cast<double>(steady_cycles) / static_cast<double>(steady_pixels)
+                      : r.ticks_per_pixel_cold;
     const double scanlines_per_pixel =
-        steady_pixels ? static_cast<double>(analysis_->steady_iterations()) / static_cast<double>(steady_pixels)
+        steady_pixels ? static_cast<double>(analysis_->steady_iterations()) /
+                            static_cast<double>(steady_pixels)
                       : static_cast<double>(r.scanlines) / static_cast<double>(r.pixels);
     for (int k = 0; k < kStallReasonCount; ++k)
       r.stalls_per_pixel[static_cast<size_t>(k)] =
           analysis_->stalls_per_iteration(static_cast<StallReason>(k)) * scanlines_per_pixel;
   }
   if (analysis_->instructions())
-    r.pair_rate = static_cast<double>(analysis_->paired_instructions()) / static_cast<double>(analysis_->instructions());
+    r.pair_rate = static_cast<double>(analysis_->paired_instructions()) /
+                  static_cast<double>(analysis_->instructions());
   r.fit = fit_cost(r.width_histogram, sw, sc, sww, swc, r.no_fit);
   return r;
 }
@@ -325,7 +349,8 @@ LoopRender render_loop(const RenderOptions& o, const std::string& loop) {
     out.texel = workloads::texel_error(o.scene, o.raster, session.reference_kind());
   out.frame = session.simulated().pixels;
   out.memory = memory_json(session.pipeline().memory().counters());
-  out.analysis = span_analysis_json(session.analysis(), session.code().lines, o.loop_file, o.machine);
+  out.analysis =
+      span_analysis_json(session.analysis(), session.code().lines, o.loop_file, o.machine);
   out.ticks_per_pixel_all_in_l1 =
       o.machine.perfect_dcache ? out.result.ticks_per_pixel : ticks_per_pixel_all_in_l1(o);
   return out;

@@ -9,7 +9,6 @@
 #include <filesystem>
 #include <fstream>
 
-
 namespace p5 {
 namespace {
 
@@ -24,20 +23,22 @@ std::variant<std::vector<uint8_t>, Diag> read_mem_file(Addr addr, const std::str
   const fs::file_status st = fs::status(path, ec);
   if (!fs::exists(st)) return Diag{path, 0, "--mem: no such file", {}};
   if (!fs::is_regular_file(st))
-    return Diag{path, 0,
+    return Diag{path,
+                0,
                 fs::is_directory(st) ? "--mem: is a directory, not a regular file"
                                      : "--mem: not a regular file",
                 {}};
   const uintmax_t size = fs::file_size(path, ec);
   if (ec) return Diag{path, 0, "--mem: cannot read the file", {}};
   if (size >= kAddressSpace)
-    return Diag{path, 0,
-                fmt::format("--mem: the file ({} bytes) is larger than the 4 GiB address space",
-                            size),
-                {}};
+    return Diag{
+        path,
+        0,
+        fmt::format("--mem: the file ({} bytes) is larger than the 4 GiB address space", size),
+        {}};
   if (addr + size > kAddressSpace)
-    return Diag{path, 0,
-                fmt::format("--mem: {} bytes from 0x{:08x} runs past 0xFFFFFFFF", size, addr), {}};
+    return Diag{
+        path, 0, fmt::format("--mem: {} bytes from 0x{:08x} runs past 0xFFFFFFFF", size, addr), {}};
   std::vector<uint8_t> bytes(size);
   std::ifstream f(path, std::ios::binary);
   f.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size));
@@ -49,8 +50,7 @@ std::variant<std::vector<uint8_t>, Diag> read_mem_file(Addr addr, const std::str
 // Bytes outside the data sections are code, however they were written (`db` included).
 bool holds_code(const Program& p) {
   for (const Program::Section& sec : p.sections())
-    if (!sec.nobits && sec.length > 0 && sec.name != ".data" && sec.name != ".rodata")
-      return true;
+    if (!sec.nobits && sec.length > 0 && sec.name != ".data" && sec.name != ".rodata") return true;
   return false;
 }
 
@@ -85,10 +85,12 @@ std::variant<Addr, Diag> label_address(const Program& p, const std::string& labe
       if (name.size() > label.size() && name.ends_with(label)) candidates.push_back(name);
   if (candidates.size() == 1) return *p.symbol(candidates.front());
   if (candidates.size() > 1)
-    return Diag{p.source_path(), 0,
-                fmt::format("{} {}: the local label is in several places, name one of: {}",
-                            option, label, fmt::join(candidates, ", ")),
-                {}, DiagKind::Usage};
+    return Diag{p.source_path(),
+                0,
+                fmt::format("{} {}: the local label is in several places, name one of: {}", option,
+                            label, fmt::join(candidates, ", ")),
+                {},
+                DiagKind::Usage};
   return Diag{p.source_path(), 0, fmt::format("{}: no label '{}' in this file", option, label), {}};
 }
 
@@ -111,9 +113,9 @@ std::variant<std::unique_ptr<RunSession>, Diag> RunSession::create(const RunOpti
     return Diag{o.file, 0, "no code in this file",
                 p.image().empty() ? std::vector<std::string>{}
                                   : std::vector<std::string>{"it holds only data sections"}};
-  std::unique_ptr<RunSession> s(new RunSession(std::move(std::get<Program>(assembled)),
-                                               o.strict_memory ? Memory::Mode::Strict
-                                                               : Memory::Mode::Sandbox));
+  std::unique_ptr<RunSession> s(
+      new RunSession(std::move(std::get<Program>(assembled)),
+                     o.strict_memory ? Memory::Mode::Strict : Memory::Mode::Sandbox));
   const Program& p = s->program_;
   s->memory_.set_page_limit(o.max_memory_mib * Memory::kPagesPerMiB);
   s->memory_.map(p.origin(), static_cast<uint32_t>(std::max<size_t>(p.image().size(), 1)));
@@ -214,11 +216,11 @@ Diag RunSession::stack_fault_diag(const Step& last) const {
   const Insn& in = *last.insn;
   const Addr esp = executor_->cpu().reg(Gpr::Esp);
   const StackRegion& st = executor_->stack();
-  Diag d{program_.source_path(), program_.line_at(in.addr), "", {}, DiagKind::StackFault,
-         in.addr};
+  Diag d{program_.source_path(), program_.line_at(in.addr), "", {}, DiagKind::StackFault, in.addr};
   if (last.fault_addr >= st.hi)
     d.message = fmt::format("stack underflow: access at 0x{:08x}, above the initial ESP "
-                            "0x{:08x} (more pops than pushes?)", last.fault_addr, st.hi);
+                            "0x{:08x} (more pops than pushes?)",
+                            last.fault_addr, st.hi);
   else if (memory_.is_loaded(last.fault_addr))
     d.message = fmt::format("stack overflow: the stack grew down into {} at 0x{:08x} "
                             "(ESP = 0x{:08x}; a runaway recursion?)",
@@ -239,10 +241,13 @@ std::optional<Diag> RunSession::stack_warning() const {
   const auto& w = executor_->stack_warning();
   if (!w) return std::nullopt;
   const StackRegion& st = executor_->stack();
-  Diag d{program_.source_path(), program_.line_at(w->insn_addr),
-         fmt::format("the stack left its 64 KiB region 0x{:08x}-0x{:08x}: ESP = 0x{:08x}",
-                     st.lo, st.hi, w->esp),
-         {}, DiagKind::StackFault, w->insn_addr};
+  Diag d{program_.source_path(),
+         program_.line_at(w->insn_addr),
+         fmt::format("the stack left its 64 KiB region 0x{:08x}-0x{:08x}: ESP = 0x{:08x}", st.lo,
+                     st.hi, w->esp),
+         {},
+         DiagKind::StackFault,
+         w->insn_addr};
   if (const Insn* in = executor_->insn_at(w->insn_addr)) d.notes.push_back(at_text(*in));
   d.notes.push_back("with --strict-memory this is a stack fault");
   return d;
@@ -257,21 +262,23 @@ Diag RunSession::abort_diag(const Step& last) const {
   switch (last.stop) {
     case StopReason::StepLimit:
       d.message = fmt::format("step limit of {} reached (a runaway loop?); raise it with "
-                              "--max-steps", executor_->steps());
+                              "--max-steps",
+                              executor_->steps());
       break;
     case StopReason::DecodeLimit:
       d.message = fmt::format("p5sim holds {} decoded instructions, its limit (code "
                               "rewritten without end, or a runaway through memory the "
-                              "program wrote?)", executor_->insn_count());
+                              "program wrote?)",
+                              executor_->insn_count());
       break;
     case StopReason::MemoryFault:
-      d.message = memory_.out_of_pages()
-                      ? fmt::format("memory fault: the write to 0x{:08x} needs more than the "
-                                    "sandbox's {} MiB (a runaway pointer?); raise it with "
-                                    "--max-memory", last.fault_addr,
-                                    memory_.page_limit() / Memory::kPagesPerMiB)
-                      : fmt::format("memory fault: access to unmapped address 0x{:08x}",
-                                    last.fault_addr);
+      d.message =
+          memory_.out_of_pages()
+              ? fmt::format("memory fault: the write to 0x{:08x} needs more than the "
+                            "sandbox's {} MiB (a runaway pointer?); raise it with "
+                            "--max-memory",
+                            last.fault_addr, memory_.page_limit() / Memory::kPagesPerMiB)
+              : fmt::format("memory fault: access to unmapped address 0x{:08x}", last.fault_addr);
       break;
     case StopReason::DivideError:
       d.message = "divide error (#DE): divisor is zero or the quotient does not fit";
@@ -279,11 +286,8 @@ Diag RunSession::abort_diag(const Step& last) const {
     case StopReason::Unsupported:
       d.message = fmt::format("unsupported instruction '{}': {}", in->text, in->problem);
       break;
-    case StopReason::InvalidOpcode:
-      d.message = "invalid opcode: " + in->problem;
-      break;
-    default:
-      d.message = std::string(stop_reason_name(last.stop));
+    case StopReason::InvalidOpcode: d.message = "invalid opcode: " + in->problem; break;
+    default: d.message = std::string(stop_reason_name(last.stop));
   }
   // A step limit stops before its next instruction: name that one.
   const Insn* shown = in ? in : executor_->insn_at(at);
@@ -312,14 +316,17 @@ RunOutcome run_to_stop(RunSession& session, const std::string& file, const Trace
       return;
     }
     ++traced;
-    if (o.trace) o.trace->push_back(trace_json(session.program(), ex.cpu(), *s.insn, s.fx));
-    else print_line(trace_line(session.program(), ex.cpu(), *s.insn, s.fx));
+    if (o.trace)
+      o.trace->push_back(trace_json(session.program(), ex.cpu(), *s.insn, s.fx));
+    else
+      print_line(trace_line(session.program(), ex.cpu(), *s.insn, s.fx));
   });
   o.stop = last.stop;
   o.exit_reason = stop_reason_name(last.stop);
   if (last.insn) o.exit_address = last.insn->addr;
   if (untraced)
-    o.warnings.push_back({file, 0,
+    o.warnings.push_back({file,
+                          0,
                           fmt::format("the trace shows the first {} instructions, not the {} "
                                       "after them; raise the limit with --trace-max-lines",
                                       traced, untraced),

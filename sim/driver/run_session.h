@@ -19,7 +19,7 @@ void warn_on_stderr(const std::string& text);
 struct RunOptions {
   std::string file;
   std::string entry;  // label; empty means `start` if defined, else the first byte
-  std::vector<std::pair<std::string, uint32_t>> regs;  // "eax" = value
+  std::vector<std::pair<std::string, uint32_t>> regs;   // "eax" = value
   std::vector<std::pair<Addr, std::string>> mem_files;  // load file contents at address
   uint64_t max_steps = Executor::kDefaultStepLimit;
   uint32_t max_memory_mib = Memory::kDefaultPageLimit / Memory::kPagesPerMiB;  // sandbox writes

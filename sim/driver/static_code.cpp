@@ -32,8 +32,8 @@ bool is_data_directive(std::string stmt) {
     s >> count;
     s >> word;
   }
-  static const char* kData[] = {"db", "dw", "dd", "dq", "dt", "ddq", "do", "resb", "resw",
-                                "resd", "resq", "rest", "incbin"};
+  static const char* kData[] = {"db",   "dw",   "dd",   "dq",   "dt",   "ddq",   "do",
+                                "resb", "resw", "resd", "resq", "rest", "incbin"};
   for (const char* d : kData)
     if (word == d) return true;
   return false;
@@ -93,9 +93,11 @@ std::variant<LoopChoice, Diag> choose_loop(const Program& p, const StaticCode& c
     for (const Insn& in : code.insns)
       if (is_backward_branch(in) && in.branch_target == std::get<Addr>(target)) last = in.addr;
     if (!last)
-      return Diag{p.source_path(), p.line_at(std::get<Addr>(target)),
+      return Diag{p.source_path(),
+                  p.line_at(std::get<Addr>(target)),
                   fmt::format("--loop-label: no backward jmp, jcc or loop to '{}'", loop_label),
-                  {}, DiagKind::Usage};
+                  {},
+                  DiagKind::Usage};
     return LoopChoice{last, fmt::format("the last backward branch to {}", loop_label)};
   }
   // The region markers: at most one region, closed.
@@ -105,32 +107,43 @@ std::variant<LoopChoice, Diag> choose_loop(const Program& p, const StaticCode& c
     const std::string text = p.source_line(line);
     if (auto n = marker(text, "P5SIM-BEGIN")) {
       if (begin)
-        return Diag{p.source_path(), line,
+        return Diag{p.source_path(),
+                    line,
                     fmt::format("a second P5SIM-BEGIN: p5sim measures one region, and one is "
-                                "begun at line {}", begin), {}, DiagKind::Input};
+                                "begun at line {}",
+                                begin),
+                    {},
+                    DiagKind::Input};
       begin = line;
       name = *n;
     } else if (marker(text, "P5SIM-END")) {
       if (!begin || end)
-        return Diag{p.source_path(), line, "P5SIM-END without a P5SIM-BEGIN before it", {},
+        return Diag{p.source_path(),
+                    line,
+                    "P5SIM-END without a P5SIM-BEGIN before it",
+                    {},
                     DiagKind::Input};
       end = line;
     }
   }
   if (!begin) return LoopChoice{last_backward_branch(code), "the last backward branch"};
   if (!end)
-    return Diag{p.source_path(), begin, "P5SIM-BEGIN without a P5SIM-END after it", {},
-                DiagKind::Input};
+    return Diag{
+        p.source_path(), begin, "P5SIM-BEGIN without a P5SIM-END after it", {}, DiagKind::Input};
   std::optional<Addr> last;
   for (size_t i = 0; i < code.insns.size(); ++i)
     if (code.lines[i] > begin && code.lines[i] < end && is_backward_branch(code.insns[i]))
       last = code.insns[i].addr;
-  const std::string region = name.empty() ? fmt::format("the region of lines {}-{}", begin, end)
-                                          : fmt::format("region {} (lines {}-{})", name, begin, end);
+  const std::string region = name.empty()
+                                 ? fmt::format("the region of lines {}-{}", begin, end)
+                                 : fmt::format("region {} (lines {}-{})", name, begin, end);
   if (!last)
-    return Diag{p.source_path(), begin,
-                fmt::format("{} holds no backward jmp, jcc or loop to count its iterations", region),
-                {}, DiagKind::Input};
+    return Diag{
+        p.source_path(),
+        begin,
+        fmt::format("{} holds no backward jmp, jcc or loop to count its iterations", region),
+        {},
+        DiagKind::Input};
   return LoopChoice{last, "the last backward branch of " + region};
 }
 

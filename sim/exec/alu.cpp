@@ -44,7 +44,9 @@ uint32_t carry_in(const Context& c) { return c.cpu.flag(eflags::CF) ? 1 : 0; }
 // The adder with a carry (or borrow) of In: none, or CF.
 enum class CarryIn : uint8_t { None, Cf };
 template <CarryIn In>
-uint32_t carry_of(const Context& c) { return In == CarryIn::Cf ? carry_in(c) : 0; }
+uint32_t carry_of(const Context& c) {
+  return In == CarryIn::Cf ? carry_in(c) : 0;
+}
 
 // Flattened, so that each instantiation's path is inlined into it: one indirect call per
 // step does the work.
@@ -72,13 +74,15 @@ struct LogicOp {
 struct IncOp {
   template <typename S>
   [[gnu::flatten]] static void run(Context& c) {
-    unary<S>(c, kArith & ~eflags::CF, [](uint32_t a, unsigned size) { return add_with_flags(a, 1, 0, size); });
+    unary<S>(c, kArith & ~eflags::CF,
+             [](uint32_t a, unsigned size) { return add_with_flags(a, 1, 0, size); });
   }
 };
 struct DecOp {
   template <typename S>
   [[gnu::flatten]] static void run(Context& c) {
-    unary<S>(c, kArith & ~eflags::CF, [](uint32_t a, unsigned size) { return sub_with_flags(a, 1, 0, size); });
+    unary<S>(c, kArith & ~eflags::CF,
+             [](uint32_t a, unsigned size) { return sub_with_flags(a, 1, 0, size); });
   }
 };
 struct NegOp {

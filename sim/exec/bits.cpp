@@ -39,8 +39,10 @@ void bit_op(Context& c, BitAction action) {
     case BitAction::Reset: out &= ~bit; break;
     case BitAction::Complement: out ^= bit; break;
   }
-  if (dst.kind == OperandKind::Mem) c.store(addr, c.in.op_size, out);
-  else c.write(0, out);
+  if (dst.kind == OperandKind::Mem)
+    c.store(addr, c.in.op_size, out);
+  else
+    c.write(0, out);
 }
 
 // The destination is undefined for a zero source; the Pentium leaves it unchanged.

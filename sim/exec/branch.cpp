@@ -11,9 +11,7 @@
 namespace p5 {
 namespace {
 
-Addr target_of(Context& c) {
-  return c.in.is_indirect ? c.read(0) : c.in.branch_target;
-}
+Addr target_of(Context& c) { return c.in.is_indirect ? c.read(0) : c.in.branch_target; }
 
 Addr fall_through(const Context& c) { return c.in.addr + c.in.length; }
 

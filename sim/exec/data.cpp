@@ -9,9 +9,7 @@
 namespace p5 {
 namespace {
 
-RegRef accumulator(unsigned size) {
-  return {0, lane_for_size(size)};
-}
+RegRef accumulator(unsigned size) { return {0, lane_for_size(size)}; }
 
 // Writes the source to the destination unless the source's read faulted. Flattened as the
 // ALU bodies are (alu.cpp).
@@ -83,7 +81,8 @@ void exec_Cmpxchg(Context& c) {
 void exec_Cmpxchg8b(Context& c) {
   const Addr a = c.effective_address(c.in.operand(0).mem);
   const uint64_t old = c.load(a, 8);
-  const uint64_t expected = (static_cast<uint64_t>(c.cpu.reg(Gpr::Edx)) << 32) | c.cpu.reg(Gpr::Eax);
+  const uint64_t expected =
+      (static_cast<uint64_t>(c.cpu.reg(Gpr::Edx)) << 32) | c.cpu.reg(Gpr::Eax);
   if (old == expected) {
     c.store(a, 8, (static_cast<uint64_t>(c.cpu.reg(Gpr::Ecx)) << 32) | c.cpu.reg(Gpr::Ebx));
     c.set_flags(eflags::ZF, eflags::ZF);

@@ -24,8 +24,9 @@ constexpr Handler kHandlers[] = {
 
 Handler handler_for(const Insn& in) {
   switch (in.op) {
-#define P5_SHAPED(name) \
-  case Op::name: return shaped_##name(in);
+#define P5_SHAPED(name)                                                                            \
+  case Op::name:                                                                                   \
+    return shaped_##name(in);
 #include "exec/shaped_ops.def"
 #undef P5_SHAPED
     default: return kHandlers[static_cast<int>(in.op)];

@@ -83,10 +83,12 @@ class Executor {
     s.fx.next_eip = in.addr + in.length;
     Context c{cpu_, mem_, in, s.fx, *this};
     e->handler(c);
-    if (!c.ok()) [[unlikely]] return stopped(s, c);
+    if (!c.ok()) [[unlikely]]
+      return stopped(s, c);
     cpu_.eip = s.fx.next_eip;
     ++steps_;
-    if (mem_.has_events()) [[unlikely]] memory_events(s, *e);
+    if (mem_.has_events()) [[unlikely]]
+      memory_events(s, *e);
   }
   // Steps until a stop; returns the last step.
   Step run();

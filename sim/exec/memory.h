@@ -61,7 +61,8 @@ class Memory {
     uint32_t off = addr & (kPageSize - 1);
     if (p && off + size <= kPageSize) [[likely]] {
       store_le(p->bytes.data() + off, size, value);
-      if (p->watched) [[unlikely]] note_write(addr, size);
+      if (p->watched) [[unlikely]]
+        note_write(addr, size);
       return true;
     }
     return write_slow(addr, size, value);
@@ -106,8 +107,8 @@ class Memory {
     bool watched = false;     // writes call note_write (one of the three below holds)
     bool holds_code = false;  // decoded instructions: writes are code writes
     bool guard = false;
-    bool loaded = false;          // holds bytes of load()
-    Code code = Code::None;       // which bytes may be executed
+    bool loaded = false;                                // holds bytes of load()
+    Code code = Code::None;                             // which bytes may be executed
     std::unique_ptr<std::bitset<kPageSize>> code_bits;  // for Code::Some
     void rewatch() { watched = holds_code || guard || code != Code::All; }
   };
@@ -118,16 +119,36 @@ class Memory {
   static uint64_t load_le(const uint8_t* p, unsigned size) {
     switch (size) {
       case 1: return *p;
-      case 2: { uint16_t v; std::memcpy(&v, p, 2); return v; }
-      case 4: { uint32_t v; std::memcpy(&v, p, 4); return v; }
-      default: { uint64_t v; std::memcpy(&v, p, 8); return v; }
+      case 2: {
+        uint16_t v;
+        std::memcpy(&v, p, 2);
+        return v;
+      }
+      case 4: {
+        uint32_t v;
+        std::memcpy(&v, p, 4);
+        return v;
+      }
+      default: {
+        uint64_t v;
+        std::memcpy(&v, p, 8);
+        return v;
+      }
     }
   }
   static void store_le(uint8_t* p, unsigned size, uint64_t v) {
     switch (size) {
       case 1: *p = static_cast<uint8_t>(v); break;
-      case 2: { uint16_t w = static_cast<uint16_t>(v); std::memcpy(p, &w, 2); break; }
-      case 4: { uint32_t w = static_cast<uint32_t>(v); std::memcpy(p, &w, 4); break; }
+      case 2: {
+        uint16_t w = static_cast<uint16_t>(v);
+        std::memcpy(p, &w, 2);
+        break;
+      }
+      case 4: {
+        uint32_t w = static_cast<uint32_t>(v);
+        std::memcpy(p, &w, 4);
+        break;
+      }
       default: std::memcpy(p, &v, 8); break;
     }
   }
@@ -143,7 +164,8 @@ class Memory {
   Page* page(Addr addr) const {
     const uint32_t number = addr >> kPageBits;
     TlbEntry& e = tlb_[number & (kTlbEntries - 1)];
-    if (e.page_number == number) [[likely]] return e.page;
+    if (e.page_number == number) [[likely]]
+      return e.page;
     return refill_tlb(addr);
   }
   // Kept out of line so that the fast paths stay small in the instruction handlers.

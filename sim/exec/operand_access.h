@@ -17,13 +17,17 @@ struct RegOperand {
   static constexpr bool kCanFault = false;
   static uint32_t read(const Context& c, int i) {
     const RegRef r = c.in.operand(i).reg;
-    if constexpr (Size == 4) return c.cpu.gpr[r.gpr];
-    else return c.cpu.get(r);
+    if constexpr (Size == 4)
+      return c.cpu.gpr[r.gpr];
+    else
+      return c.cpu.get(r);
   }
   static void write(Context& c, int i, uint32_t v) {
     const RegRef r = c.in.operand(i).reg;
-    if constexpr (Size == 4) c.cpu.gpr[r.gpr] = v;
-    else c.cpu.set(r, v);
+    if constexpr (Size == 4)
+      c.cpu.gpr[r.gpr] = v;
+    else
+      c.cpu.set(r, v);
   }
 };
 // A memory operand of Size bytes (0: not known), so that the access is of a fixed size.

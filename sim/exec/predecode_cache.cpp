@@ -20,8 +20,8 @@ bool holds(const Insn& in, std::span<const uint8_t> bytes) {
 
 }  // namespace
 
-const PredecodeCache::Entry* PredecodeCache::dropped_version(
-    Addr addr, std::span<const uint8_t> bytes) const {
+const PredecodeCache::Entry* PredecodeCache::dropped_version(Addr addr,
+                                                             std::span<const uint8_t> bytes) const {
   const auto it = dropped_.find(addr);
   if (it == dropped_.end()) return nullptr;
   for (const Entry* e : it->second)

@@ -24,14 +24,22 @@ void with_operand_kinds(Body&& body) {
   using Reg = RegOperand<S::size>;
   using Mem = MemOperand<S::size>;
   constexpr Form F = S::form;
-  if constexpr (F == Form::RR) return body(Reg{}, Reg{});
-  else if constexpr (F == Form::RM) return body(Reg{}, Mem{});
-  else if constexpr (F == Form::RI) return body(Reg{}, ImmOperand{});
-  else if constexpr (F == Form::MR) return body(Mem{}, Reg{});
-  else if constexpr (F == Form::MI) return body(Mem{}, ImmOperand{});
-  else if constexpr (F == Form::R) return body(Reg{});
-  else if constexpr (F == Form::M) return body(Mem{});
-  else static_assert(kListedForm<F>, "a form with_operand_kinds lists");
+  if constexpr (F == Form::RR)
+    return body(Reg{}, Reg{});
+  else if constexpr (F == Form::RM)
+    return body(Reg{}, Mem{});
+  else if constexpr (F == Form::RI)
+    return body(Reg{}, ImmOperand{});
+  else if constexpr (F == Form::MR)
+    return body(Mem{}, Reg{});
+  else if constexpr (F == Form::MI)
+    return body(Mem{}, ImmOperand{});
+  else if constexpr (F == Form::R)
+    return body(Reg{});
+  else if constexpr (F == Form::M)
+    return body(Mem{});
+  else
+    static_assert(kListedForm<F>, "a form with_operand_kinds lists");
 }
 
 // The forms a shaped body has an instantiation for, each in the three sizes.

@@ -109,8 +109,8 @@ void double_shift(Context& c) {
   const unsigned size = c.in.op_size, n = 8 * size;
   const uint32_t a = c.read(0), b = c.read(1), count = c.read(2) & 31;
   if (count == 0 || !c.ok()) return;
-  const uint64_t joined = kLeft ? (static_cast<uint64_t>(a) << n) | b
-                                : (static_cast<uint64_t>(b) << n) | a;
+  const uint64_t joined =
+      kLeft ? (static_cast<uint64_t>(a) << n) | b : (static_cast<uint64_t>(b) << n) | a;
   Shifted s{};
   if (kLeft) {
     s.value = static_cast<uint32_t>((joined << count) >> n) & size_mask(size);

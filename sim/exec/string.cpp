@@ -9,9 +9,7 @@
 namespace p5 {
 namespace {
 
-RegRef accumulator(unsigned size) {
-  return {0, lane_for_size(size)};
-}
+RegRef accumulator(unsigned size) { return {0, lane_for_size(size)}; }
 
 int32_t stride(const Context& c) {
   return c.cpu.flag(eflags::DF) ? -static_cast<int32_t>(c.in.op_size) : c.in.op_size;

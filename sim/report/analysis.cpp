@@ -21,11 +21,13 @@ void Analysis::Counts::add(const Counts& o) {
 
 Analysis::Analysis(const std::vector<Insn>& statics, Options options)
     : statics_(statics), options_(options), per_insn_(statics.size()) {
-  for (size_t i = 0; i < statics.size(); ++i) rows_.push_back({&statics[i], static_cast<int>(i), 0});
+  for (size_t i = 0; i < statics.size(); ++i)
+    rows_.push_back({&statics[i], static_cast<int>(i), 0});
   if (statics.empty()) return;
   first_addr_ = statics.front().addr;
   index_.assign(statics.back().addr + statics.back().length - first_addr_, -1);
-  for (size_t i = 0; i < statics.size(); ++i) index_[statics[i].addr - first_addr_] = static_cast<int>(i);
+  for (size_t i = 0; i < statics.size(); ++i)
+    index_[statics[i].addr - first_addr_] = static_cast<int>(i);
 }
 
 // The records hold the rows' own Insns (stable()), so a row is found by identity among
@@ -33,7 +35,8 @@ Analysis::Analysis(const std::vector<Insn>& statics, Options options)
 int Analysis::index_of(const Insn& in) const {
   const Addr off = in.addr - first_addr_;
   if (off >= index_.size() || index_[off] < 0) return -1;
-  for (size_t k = static_cast<size_t>(index_[off]); k < rows_.size() && rows_[k].insn->addr == in.addr; ++k)
+  for (size_t k = static_cast<size_t>(index_[off]);
+       k < rows_.size() && rows_[k].insn->addr == in.addr; ++k)
     if (rows_[k].insn == &in) return static_cast<int>(k);
   return -1;
 }
@@ -42,7 +45,8 @@ int Analysis::row_for(const Insn& in) {
   const Addr off = in.addr - first_addr_;
   if (off >= index_.size()) return -1;
   int& idx = index_[off];
-  if (idx >= 0 && same_code(*rows_[static_cast<size_t>(idx)].insn, in)) [[likely]] return idx;
+  if (idx >= 0 && same_code(*rows_[static_cast<size_t>(idx)].insn, in)) [[likely]]
+    return idx;
   // Other code than the row's ran at this address: a version of its own.
   std::vector<int>& at = rows_at_[in.addr];
   if (at.empty() && idx >= 0) at.push_back(idx);
@@ -81,20 +85,23 @@ void Analysis::on_slot(const SlotRecord& s) {
   count(s, 1, counts_of(s.u_iteration));
   const Cycle end = s.cycle + s.cycles;
   end_iteration_at(s.u_iteration, end);
-  if (s.v && s.v_iteration != s.u_iteration) [[unlikely]] end_iteration_at(s.v_iteration, end);
-  if (keeping(s.u_iteration)) [[unlikely]] keep(s);
+  if (s.v && s.v_iteration != s.u_iteration) [[unlikely]]
+    end_iteration_at(s.v_iteration, end);
+  if (keeping(s.u_iteration)) [[unlikely]]
+    keep(s);
 }
 
 // The slots of iteration warmup + 1 complete the pairs sample (keep), so they must come
 // one by one; so must the kept iterations'. Every bulk slot is then a steady one.
 uint32_t Analysis::bulk_from_iteration() const {
   const uint64_t after_sample = static_cast<uint64_t>(options_.warmup) + 2;
-  return static_cast<uint32_t>(
-      std::min<uint64_t>(UINT32_MAX, std::max<uint64_t>(options_.timeline_iterations, after_sample)));
+  return static_cast<uint32_t>(std::min<uint64_t>(
+      UINT32_MAX, std::max<uint64_t>(options_.timeline_iterations, after_sample)));
 }
 
 Analysis::Counts& Analysis::counts_of(uint32_t iteration) {
-  if (iteration == latest_) [[likely]] return latest_counts_;
+  if (iteration == latest_) [[likely]]
+    return latest_counts_;
   auto fixed = [&](uint32_t i) -> Counts& {
     if (i < kEarlyIterations) return early_[i];
     return i < options_.warmup ? warm_rest_ : later_;
@@ -106,7 +113,9 @@ Analysis::Counts& Analysis::counts_of(uint32_t iteration) {
   return latest_counts_;
 }
 
-void Analysis::on_repeats(const SlotRecord& s, uint64_t times) { count(s, times, bulk_counts(s.u_iteration)); }
+void Analysis::on_repeats(const SlotRecord& s, uint64_t times) {
+  count(s, times, bulk_counts(s.u_iteration));
+}
 
 Analysis::PerInstruction* Analysis::per_instruction_of(const Insn* in) {
   const int idx = in ? row_for(*in) : -1;
@@ -118,7 +127,8 @@ void Analysis::on_memory_stalls(const SlotRecord& s, uint64_t times) {
   const Insn* members[2] = {s.u, s.v};
   for (size_t k = 0; k < 2; ++k)
     if (s.l1_misses[k])
-      if (PerInstruction* p = per_instruction_of(members[k])) p->l1_misses += s.l1_misses[k] * times;
+      if (PerInstruction* p = per_instruction_of(members[k]))
+        p->l1_misses += s.l1_misses[k] * times;
 }
 
 void Analysis::count_stalls(const SlotRecord& s, uint64_t times, Counts& into) {
@@ -126,7 +136,8 @@ void Analysis::count_stalls(const SlotRecord& s, uint64_t times, Counts& into) {
     const StallEntry& e = s.stalls[static_cast<size_t>(i)];
     const uint64_t cycles = e.cycles * times;
     into.stalls[static_cast<size_t>(e.reason)] += cycles;
-    if (PerInstruction* p = per_instruction_of(e.culprit)) p->caused[static_cast<size_t>(e.reason)] += cycles;
+    if (PerInstruction* p = per_instruction_of(e.culprit))
+      p->caused[static_cast<size_t>(e.reason)] += cycles;
   }
 }
 
@@ -173,8 +184,10 @@ Cycle Analysis::end_of(uint32_t iteration) const {
 
 void Analysis::keep(const SlotRecord& s) {
   // A long first iteration fills the sample's budget: its records are only counted.
-  if (s.u_iteration == current_iteration_number_ && current_iteration_.size() >= options_.sample_records &&
-      (s.u_iteration >= options_.timeline_iterations || timeline_cut_) && s.v_iteration == s.u_iteration) {
+  if (s.u_iteration == current_iteration_number_ &&
+      current_iteration_.size() >= options_.sample_records &&
+      (s.u_iteration >= options_.timeline_iterations || timeline_cut_) &&
+      s.v_iteration == s.u_iteration) {
     current_dropped_ += s.v ? 2 : 1;
     return;
   }
@@ -190,8 +203,10 @@ void Analysis::keep(IssueRecord r) {
     e.culprit = stable(e.culprit);
   }
   if (r.iteration < options_.timeline_iterations && !timeline_cut_) {
-    if (r.cycle < options_.timeline_cycles) timeline_.push_back(r);
-    else timeline_cut_ = true;
+    if (r.cycle < options_.timeline_cycles)
+      timeline_.push_back(r);
+    else
+      timeline_cut_ = true;
   }
   // Keep iterations until the first steady one is complete, then stop copying records.
   if (sample_done_) return;
@@ -208,8 +223,10 @@ void Analysis::keep(IssueRecord r) {
       return;
     }
   }
-  if (current_iteration_.size() < options_.sample_records) current_iteration_.push_back(r);
-  else ++current_dropped_;
+  if (current_iteration_.size() < options_.sample_records)
+    current_iteration_.push_back(r);
+  else
+    ++current_dropped_;
 }
 
 void Analysis::end_of_run() {
@@ -259,7 +276,8 @@ void Analysis::sort_rows() {
   rows_.swap(rows);
   per_insn_.swap(per);
   std::fill(index_.begin(), index_.end(), -1);
-  for (size_t i = rows_.size(); i-- > 0;) index_[rows_[i].insn->addr - first_addr_] = static_cast<int>(i);
+  for (size_t i = rows_.size(); i-- > 0;)
+    index_[rows_[i].insn->addr - first_addr_] = static_cast<int>(i);
   rows_at_.clear();
 }
 
@@ -290,7 +308,9 @@ double Analysis::steady_instructions_per_iteration() const {
 }
 
 double Analysis::steady_pair_rate() const {
-  return steady_.instructions ? static_cast<double>(steady_.paired) / static_cast<double>(steady_.instructions) : 0;
+  return steady_.instructions
+             ? static_cast<double>(steady_.paired) / static_cast<double>(steady_.instructions)
+             : 0;
 }
 
 }  // namespace p5

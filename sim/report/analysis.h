@@ -15,8 +15,8 @@ namespace p5 {
 // What defines an iteration and how the run ended, as the driver saw it: the views say
 // which loop they measured.
 struct IterationFacts {
-  std::string rule;               // "the last backward branch", "region NAME", ...; empty: none
-  std::optional<Addr> branch;     // the defining branch (loop mode)
+  std::string rule;            // "the last backward branch", "region NAME", ...; empty: none
+  std::optional<Addr> branch;  // the defining branch (loop mode)
   int branch_line = 0;
   std::string branch_text;
   uint32_t requested = 0;         // iterations asked for
@@ -36,7 +36,7 @@ class Analysis : public BulkSlotListener {
   struct Options {
     uint32_t iterations = 100;
     uint32_t warmup = 10;
-    uint32_t timeline_iterations = 16;  // records kept for --timeline
+    uint32_t timeline_iterations = 16;                  // records kept for --timeline
     uint32_t timeline_cycles = kDefaultTimelineCycles;  // ... that start EX before this clock
     uint32_t sample_records = kDefaultSampleRecords;    // the --pairs sample's budget
   };
@@ -59,10 +59,10 @@ class Analysis : public BulkSlotListener {
     uint64_t executed = 0;
     uint64_t in_u = 0;
     uint64_t in_v = 0;
-    uint64_t alone = 0;  // in U without a partner
+    uint64_t alone = 0;                   // in U without a partner
     std::array<uint64_t, 16> refusals{};  // by PairRule, when alone
-    uint64_t accesses = 0;   // data accesses
-    uint64_t l1_misses = 0;  // of them, those that missed L1
+    uint64_t accesses = 0;                // data accesses
+    uint64_t l1_misses = 0;               // of them, those that missed L1
     // Stall clocks this instruction caused (it is the stall's culprit), by reason.
     std::array<uint64_t, kStallReasonCount> caused{};
   };
@@ -79,7 +79,9 @@ class Analysis : public BulkSlotListener {
   const std::vector<Row>& rows() const { return rows_; }
   // The row of the code that ran as `in`; -1 when not in the file's code.
   int index_of(const Insn& in) const;
-  const PerInstruction& per_instruction(int index) const { return per_insn_[static_cast<size_t>(index)]; }
+  const PerInstruction& per_instruction(int index) const {
+    return per_insn_[static_cast<size_t>(index)];
+  }
   const Options& options() const { return options_; }
   void set_facts(IterationFacts f) { facts_ = std::move(f); }
   const IterationFacts& facts() const { return facts_; }
@@ -141,7 +143,8 @@ class Analysis : public BulkSlotListener {
   // iteration's end is the end of its last slot: stored when the next iteration starts
   // (or the run ends), kept in total_end_ until then.
   void end_iteration_at(uint32_t iteration, Cycle end) {
-    if (iteration != end_iteration_) [[unlikely]] start_iteration(iteration);
+    if (iteration != end_iteration_) [[unlikely]]
+      start_iteration(iteration);
     total_end_ = end;
   }
   // Copies the slot's records into the timeline and the pairs sample while they still
@@ -172,7 +175,8 @@ class Analysis : public BulkSlotListener {
   Cycle warmup_end_ = 0, prev_end_ = 0;
   uint32_t end_iteration_ = UINT32_MAX;  // the iteration of the last slot, none yet
   Cycle total_end_ = 0;
-  Cycle steady_start_ = 0, done_end_ = 0;  // the steady state's first clock, the last iteration's end
+  Cycle steady_start_ = 0,
+        done_end_ = 0;  // the steady state's first clock, the last iteration's end
   uint32_t done_ = 0, warmup_ = 0;
   uint64_t instructions_ = 0;
   uint64_t paired_ = 0;

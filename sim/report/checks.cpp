@@ -235,9 +235,10 @@ ParsedChecks parse_checks(const std::string& file, const std::string& text, size
   size_t check_count = 0;
   for (int number = 1; std::getline(in, line); ++number) {
     if (p.blocks.size() + check_count + p.errors.size() + p.warnings.size() > max_lines) {
-      p.errors.push_back(diag(number - 1,
-                              fmt::format("more than {} RUN and CHECK lines in one file (a "
-                                          "limit: raise it with --max-checks)", max_lines)));
+      p.errors.push_back(
+          diag(number - 1, fmt::format("more than {} RUN and CHECK lines in one file (a "
+                                       "limit: raise it with --max-checks)",
+                                       max_lines)));
       return p;
     }
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -378,7 +379,8 @@ std::string describe_expectation(const Check& c) {
 }
 
 std::string format_number(double v, int decimals, double tol) {
-  if (v == std::floor(v) && std::fabs(v) < 1e15) return fmt::format("{}", static_cast<long long>(v));
+  if (v == std::floor(v) && std::fabs(v) < 1e15)
+    return fmt::format("{}", static_cast<long long>(v));
   for (int d = std::max(decimals, 2); d <= 17; ++d) {
     const std::string s = fmt::format("{:.{}f}", v, d);
     if (std::fabs(std::stod(s) - v) <= tol) return s;

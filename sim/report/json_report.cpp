@@ -1,6 +1,5 @@
 #include "report/json_report.h"
 
-
 namespace p5 {
 
 nlohmann::json error_json(const Diag& d) {
@@ -77,9 +76,10 @@ nlohmann::json record_json(const Analysis& a, const IssueRecord& r) {
   nlohmann::json stalls = nlohmann::json::array();
   for (int i = 0; i < r.stall_count; ++i) {
     const StallEntry& s = r.stalls[static_cast<size_t>(i)];
-    stalls.push_back({{"reason", stall_info(s.reason).key},
-                      {"cycles", s.cycles},
-                      {"register", s.gpr == kNoGpr ? nlohmann::json() : nlohmann::json(gpr_name(s.gpr))}});
+    stalls.push_back(
+        {{"reason", stall_info(s.reason).key},
+         {"cycles", s.cycles},
+         {"register", s.gpr == kNoGpr ? nlohmann::json() : nlohmann::json(gpr_name(s.gpr))}});
   }
   const bool alone = r.pipe == Pipe::U && r.partner < 0;
   return {{"seq", r.seq},
@@ -90,8 +90,10 @@ nlohmann::json record_json(const Analysis& a, const IssueRecord& r) {
           {"cycles", r.cycles},
           {"pipe", r.pipe == Pipe::U ? "U" : "V"},
           {"paired_with", r.partner >= 0 ? nlohmann::json(r.partner) : nlohmann::json()},
-          {"why_not_paired", alone ? nlohmann::json(describe(r.verdict, *r.insn, r.next)) : nlohmann::json()},
-          {"why_not_paired_rule", alone ? nlohmann::json(pair_rule_key(r.verdict.rule)) : nlohmann::json()},
+          {"why_not_paired",
+           alone ? nlohmann::json(describe(r.verdict, *r.insn, r.next)) : nlohmann::json()},
+          {"why_not_paired_rule",
+           alone ? nlohmann::json(pair_rule_key(r.verdict.rule)) : nlohmann::json()},
           {"mispredicted", r.mispredicted},
           {"stalls", stalls}};
 }
@@ -99,11 +101,11 @@ nlohmann::json record_json(const Analysis& a, const IssueRecord& r) {
 }  // namespace
 
 nlohmann::json memory_json(const MemoryCounters& c) {
-  return {{"l1d_reads", c.reads},         {"l1d_read_misses", c.read_misses},
-          {"l1d_writes", c.writes},       {"l1d_write_misses", c.write_misses},
-          {"l2_hits", c.l2_hits},         {"l2_misses", c.l2_misses},
-          {"writebacks", c.writebacks},   {"misaligned", c.misaligned},
-          {"code_fills", c.code_fills},   {"code_writes", c.code_writes}};
+  return {{"l1d_reads", c.reads},       {"l1d_read_misses", c.read_misses},
+          {"l1d_writes", c.writes},     {"l1d_write_misses", c.write_misses},
+          {"l2_hits", c.l2_hits},       {"l2_misses", c.l2_misses},
+          {"writebacks", c.writebacks}, {"misaligned", c.misaligned},
+          {"code_fills", c.code_fills}, {"code_writes", c.code_writes}};
 }
 
 nlohmann::json summary_json(const Analysis& a) {
@@ -124,7 +126,8 @@ nlohmann::json summary_json(const Analysis& a) {
       {"ticks_per_iteration_cold", a.ticks_per_iteration_cold()},
       {"instructions", a.instructions()},
       {"instructions_per_iteration", steady_figure(a.steady_instructions_per_iteration())},
-      {"pair_rate", a.instructions() ? static_cast<double>(a.paired_instructions()) / a.instructions() : 0.0},
+      {"pair_rate",
+       a.instructions() ? static_cast<double>(a.paired_instructions()) / a.instructions() : 0.0},
       {"pair_rate_steady", steady_figure(a.steady_pair_rate())},
       {"stalls", stalls}};
   const IterationFacts& f = a.facts();
@@ -137,10 +140,11 @@ nlohmann::json summary_json(const Analysis& a) {
                                                 {"executions", a.iterations_done()}}
                                : nlohmann::json();
     // How the code stopped before the requested iterations, if it did.
-    summary["stopped"] = a.iterations_done() < f.requested
-                             ? nlohmann::json{{"after", a.iterations_done()},
-                                              {"by", f.ended.empty() ? nlohmann::json() : nlohmann::json(f.ended)}}
-                             : nlohmann::json();
+    summary["stopped"] =
+        a.iterations_done() < f.requested
+            ? nlohmann::json{{"after", a.iterations_done()},
+                             {"by", f.ended.empty() ? nlohmann::json() : nlohmann::json(f.ended)}}
+            : nlohmann::json();
   }
   return summary;
 }
@@ -153,24 +157,28 @@ nlohmann::json instructions_json(const Analysis& a, const std::vector<int>& line
     const auto& p = a.per_instruction(static_cast<int>(i));
     nlohmann::json refusals = nlohmann::json::object();
     for (size_t k = 0; k < p.refusals.size(); ++k)
-      if (p.refusals[k]) refusals[std::string(pair_rule_key(static_cast<PairRule>(k)))] = p.refusals[k];
-    const bool has_line = row.static_index >= 0 && static_cast<size_t>(row.static_index) < lines.size();
-    insns.push_back({{"index", i},
-                     {"address", in.addr},
-                     {"version", row.version},
-                     {"bytes", in.hex_bytes()},
-                     {"asm", in.text},
-                     {"line", has_line ? nlohmann::json(lines[static_cast<size_t>(row.static_index)]) : nlohmann::json()},
-                     {"pair_class", pair_class_name(in.pair)},
-                     {"clocks", in.clocks},
-                     {"executed", p.executed},
-                     {"in_u", p.in_u},
-                     {"in_v", p.in_v},
-                     {"alone", p.alone},
-                     {"not_paired", refusals},
-                     {"accesses", p.accesses},
-                     {"l1_misses", p.l1_misses},
-                     {"memory_stalls", memory_stalls(p)}});
+      if (p.refusals[k])
+        refusals[std::string(pair_rule_key(static_cast<PairRule>(k)))] = p.refusals[k];
+    const bool has_line =
+        row.static_index >= 0 && static_cast<size_t>(row.static_index) < lines.size();
+    insns.push_back(
+        {{"index", i},
+         {"address", in.addr},
+         {"version", row.version},
+         {"bytes", in.hex_bytes()},
+         {"asm", in.text},
+         {"line", has_line ? nlohmann::json(lines[static_cast<size_t>(row.static_index)])
+                           : nlohmann::json()},
+         {"pair_class", pair_class_name(in.pair)},
+         {"clocks", in.clocks},
+         {"executed", p.executed},
+         {"in_u", p.in_u},
+         {"in_v", p.in_v},
+         {"alone", p.alone},
+         {"not_paired", refusals},
+         {"accesses", p.accesses},
+         {"l1_misses", p.l1_misses},
+         {"memory_stalls", memory_stalls(p)}});
   }
   return insns;
 }
@@ -196,7 +204,8 @@ nlohmann::json report_document(const nlohmann::json& parameters, const MachineCo
 }
 
 nlohmann::json error_document(const Diag& d) {
-  return {{"schema", kJsonSchemaVersion}, {"p5sim_version", P5SIM_VERSION}, {"error", error_json(d)}};
+  return {
+      {"schema", kJsonSchemaVersion}, {"p5sim_version", P5SIM_VERSION}, {"error", error_json(d)}};
 }
 
 void add_machine_parameters(nlohmann::json& p, const MachineConfig& m) {

@@ -96,7 +96,8 @@ std::string main_stall(const RenderResult& r) {
   for (size_t k = 1; k < r.stalls_per_pixel.size(); ++k)
     if (r.stalls_per_pixel[k] > r.stalls_per_pixel[best]) best = k;
   if (r.stalls_per_pixel[best] < 0.005) return "-";
-  return fmt::format("{} {:.2f}", stall_info(static_cast<StallReason>(best)).key, r.stalls_per_pixel[best]);
+  return fmt::format("{} {:.2f}", stall_info(static_cast<StallReason>(best)).key,
+                     r.stalls_per_pixel[best]);
 }
 
 constexpr const char* kTexelNotMeasured =
@@ -113,7 +114,8 @@ nlohmann::json workload_json(const LoopRender& out, const RenderInputs& in) {
   for (size_t w = 1; w < r.width_histogram.size(); ++w)
     if (r.width_histogram[w]) widths[std::to_string(w)] = r.width_histogram[w];
   for (int k = 0; k < kStallReasonCount; ++k)
-    stalls[std::string(stall_info(static_cast<StallReason>(k)).key)] = r.stalls_per_pixel[static_cast<size_t>(k)];
+    stalls[std::string(stall_info(static_cast<StallReason>(k)).key)] =
+        r.stalls_per_pixel[static_cast<size_t>(k)];
   nlohmann::json w = {
       {"loop", out.loop},
       {"scene", in.scene.name},
@@ -159,13 +161,14 @@ std::string widths_text(const std::vector<uint64_t>& h) {
 
 // Everything that decides the figures, with the loops: enough to rerun it.
 nlohmann::json parameters_json(const std::vector<LoopRender>& outs, const RenderInputs& in) {
-  nlohmann::json p = {{"scene", in.scene.name},
-                      {"texture", in.texture},
-                      {"prestep", in.raster.prestep},
-                      {"formula", in.raster.formula == wl::DeltaFormula::Pursey ? "pursey" : "longest_scanline"},
-                      {"max_steps", in.max_steps_per_span},
-                      {"max_memory_mib", in.max_memory_mib},
-                      {"max_faces", in.max_faces}};
+  nlohmann::json p = {
+      {"scene", in.scene.name},
+      {"texture", in.texture},
+      {"prestep", in.raster.prestep},
+      {"formula", in.raster.formula == wl::DeltaFormula::Pursey ? "pursey" : "longest_scanline"},
+      {"max_steps", in.max_steps_per_span},
+      {"max_memory_mib", in.max_memory_mib},
+      {"max_faces", in.max_faces}};
   add_machine_parameters(p, in.machine);
   if (outs.size() > 1) {
     p["loops"] = nlohmann::json::array();
@@ -211,23 +214,28 @@ std::string nothing_drawn(const RenderInputs& in, const std::string& scene) {
 std::string render_detail_text(const LoopRender& out, const RenderInputs& in,
                                const std::string& heatmap, const std::string& memory_heatmap) {
   const auto& r = out.result;
-  std::string text = fmt::format("loop {}, scene {} ({} triangles: {}), texture {}\n", out.loop, in.scene.name,
-             in.scene.triangles.size(), in.scene.description, in.texture);
-  text += fmt::format("scanlines {}, pixels {}, mismatching pixels {}\n", r.scanlines, r.pixels, r.mismatched_pixels);
+  std::string text =
+      fmt::format("loop {}, scene {} ({} triangles: {}), texture {}\n", out.loop, in.scene.name,
+                  in.scene.triangles.size(), in.scene.description, in.texture);
+  text += fmt::format("scanlines {}, pixels {}, mismatching pixels {}\n", r.scanlines, r.pixels,
+                      r.mismatched_pixels);
   if (r.triangle_cycles)
-    text += fmt::format("per-triangle setup: {} clocks over {} triangles (not in clocks per pixel)\n",
-               r.triangle_cycles, r.triangles);
+    text +=
+        fmt::format("per-triangle setup: {} clocks over {} triangles (not in clocks per pixel)\n",
+                    r.triangle_cycles, r.triangles);
   const std::string fit = r.fit ? fmt::format("fitted: {:.2f} per pixel + {:.2f} per scanline",
                                               r.fit->per_pixel, r.fit->per_scanline)
                                 : "no per-pixel and per-scanline fit: " + r.no_fit;
-  text += fmt::format("clocks per pixel {:.2f} steady, {:.2f} with the cold start ({})\n", r.ticks_per_pixel,
-             r.ticks_per_pixel_cold, fit);
+  text += fmt::format("clocks per pixel {:.2f} steady, {:.2f} with the cold start ({})\n",
+                      r.ticks_per_pixel, r.ticks_per_pixel_cold, fit);
   if (!in.machine.perfect_dcache)
-    text += fmt::format("clocks per pixel with every data access an L1 hit: {:.2f}\n", out.ticks_per_pixel_all_in_l1);
+    text += fmt::format("clocks per pixel with every data access an L1 hit: {:.2f}\n",
+                        out.ticks_per_pixel_all_in_l1);
   text += fmt::format("scanline widths:{}\n", widths_text(r.width_histogram));
   if (out.texel)
-    text += fmt::format("texel error against an ideal float mapper: mean {:.3f}, max {:.3f} texels\n",
-               out.texel->mean, out.texel->max);
+    text +=
+        fmt::format("texel error against an ideal float mapper: mean {:.3f}, max {:.3f} texels\n",
+                    out.texel->mean, out.texel->max);
   else
     text += fmt::format("texel error against an ideal float mapper: {}\n", kTexelNotMeasured);
   std::string stalls;
@@ -235,13 +243,15 @@ std::string render_detail_text(const LoopRender& out, const RenderInputs& in,
     if (r.stalls_per_pixel[static_cast<size_t>(k)] >= 0.005)
       stalls += fmt::format(" {} {:.2f}", stall_info(static_cast<StallReason>(k)).key,
                             r.stalls_per_pixel[static_cast<size_t>(k)]);
-  text += fmt::format("pair rate {:.1f}%, stall clocks per pixel:{}\n", 100 * r.pair_rate, stalls.empty() ? " none" : stalls);
+  text += fmt::format("pair rate {:.1f}%, stall clocks per pixel:{}\n", 100 * r.pair_rate,
+                      stalls.empty() ? " none" : stalls);
   if (!heatmap.empty()) {
     const Scale s = scale_of(r.cycles_per_pixel, r.drawn);
-    text += fmt::format("heatmap {}: blue = {} up to yellow = {} clocks per pixel (1st to 99th percentile), "
-               "gray = not "
-               "drawn\n",
-               heatmap, s.low, s.high);
+    text += fmt::format(
+        "heatmap {}: blue = {} up to yellow = {} clocks per pixel (1st to 99th percentile), "
+        "gray = not "
+        "drawn\n",
+        heatmap, s.low, s.high);
   }
   if (!memory_heatmap.empty()) {
     const Scale s = scale_of(r.memory_cycles_per_pixel, r.drawn);
@@ -256,8 +266,9 @@ std::string render_detail_text(const LoopRender& out, const RenderInputs& in,
 std::string render_table_text(const std::vector<LoopRender>& outs, const RenderInputs& in) {
   std::string text = fmt::format("scene {} ({} triangles), {} pixels drawn per loop\n",
                                  in.scene.name, in.scene.triangles.size(), in.pixels);
-  text += fmt::format("{:<22} {:>10} {:>12} {:>9} {:>9} {:>9} {:<24} {:>11}\n", "loop", "mismatched", "clocks/pixel",
-             "all in L1", "in loop", "pair rate", "main stall per pixel", "texel error");
+  text += fmt::format("{:<22} {:>10} {:>12} {:>9} {:>9} {:>9} {:<24} {:>11}\n", "loop",
+                      "mismatched", "clocks/pixel", "all in L1", "in loop", "pair rate",
+                      "main stall per pixel", "texel error");
   for (const LoopRender& out : outs) {
     const std::string name = std::filesystem::path(out.loop).stem().string();
     if (out.error) {
@@ -266,9 +277,9 @@ std::string render_table_text(const std::vector<LoopRender>& outs, const RenderI
     }
     const auto& r = out.result;
     text += fmt::format("{:<22} {:>10} {:>12.2f} {:>9.2f} {:>9} {:>8.1f}% {:<24} {:>11}\n", name,
-               r.mismatched_pixels, r.ticks_per_pixel, out.ticks_per_pixel_all_in_l1,
-               r.fit ? fmt::format("{:.2f}", r.fit->per_pixel) : "-", 100 * r.pair_rate,
-               main_stall(r), out.texel ? fmt::format("{:.3f}", out.texel->mean) : "-");
+                        r.mismatched_pixels, r.ticks_per_pixel, out.ticks_per_pixel_all_in_l1,
+                        r.fit ? fmt::format("{:.2f}", r.fit->per_pixel) : "-", 100 * r.pair_rate,
+                        main_stall(r), out.texel ? fmt::format("{:.3f}", out.texel->mean) : "-");
   }
   return text;
 }

@@ -44,15 +44,15 @@ struct RenderResult {
   // misalignment, code fetch) / width, to show where the misses fall. Per scanline: bulk
   // replays tell their stalls late, so the clock of a write does not place them.
   std::vector<Cycle> memory_cycles_per_pixel;
-  double pair_rate = 0;                   // of the span routines' instructions
+  double pair_rate = 0;  // of the span routines' instructions
   // Stall cycles per pixel by reason, in the span routines after the warm-up
   // (StallReason order).
   std::array<double, kStallReasonCount> stalls_per_pixel{};
 };
 // One loop's render and everything reported about it.
 struct LoopRender {
-  std::string loop;  // as the user named it
-  std::string file;  // its asm file
+  std::string loop;           // as the user named it
+  std::string file;           // its asm file
   std::optional<Diag> error;  // the loop could not be assembled, or its run aborted
   RenderResult result;
   std::optional<workloads::TexelError> texel;  // only when the pixels match the reference

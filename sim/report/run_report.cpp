@@ -10,9 +10,8 @@ namespace {
 constexpr struct {
   uint32_t bit;
   const char* name;
-} kFlagNames[] = {{eflags::CF, "cf"}, {eflags::PF, "pf"}, {eflags::AF, "af"},
-                  {eflags::ZF, "zf"}, {eflags::SF, "sf"}, {eflags::DF, "df"},
-                  {eflags::OF, "of"}};
+} kFlagNames[] = {{eflags::CF, "cf"}, {eflags::PF, "pf"}, {eflags::AF, "af"}, {eflags::ZF, "zf"},
+                  {eflags::SF, "sf"}, {eflags::DF, "df"}, {eflags::OF, "of"}};
 
 std::string flag_letters(uint32_t f) {
   std::string out;
@@ -48,11 +47,14 @@ nlohmann::json trace_json(const Program& program, const CpuState& after, const I
   nlohmann::json accesses = nlohmann::json::array();
   for (int i = 0; i < fx.access_count; ++i) {
     const MemAccess& a = fx.accesses[static_cast<size_t>(i)];
-    accesses.push_back({{"kind", a.write ? "write" : "read"}, {"address", a.addr},
-                        {"size", a.size}});
+    accesses.push_back(
+        {{"kind", a.write ? "write" : "read"}, {"address", a.addr}, {"size", a.size}});
   }
-  nlohmann::json t = {{"address", in.addr}, {"bytes", in.hex_bytes()}, {"text", in.text},
-                      {"writes", writes},   {"accesses", accesses}};
+  nlohmann::json t = {{"address", in.addr},
+                      {"bytes", in.hex_bytes()},
+                      {"text", in.text},
+                      {"writes", writes},
+                      {"accesses", accesses}};
   if (fx.branch_taken) t["branch_target"] = fx.next_eip;
   if (const int line = program.line_at(in.addr)) t["line"] = line;
   return t;
@@ -60,14 +62,16 @@ nlohmann::json trace_json(const Program& program, const CpuState& after, const I
 
 std::string run_text(const CpuState& cpu, const RunOutcome& o) {
   std::string out;
-  if (o.stop == StopReason::StepLimit) out = "machine state at the step limit:\n";
-  else if (is_abort(o.stop)) out = "machine state at the fault:\n";
+  if (o.stop == StopReason::StepLimit)
+    out = "machine state at the step limit:\n";
+  else if (is_abort(o.stop))
+    out = "machine state at the fault:\n";
   for (uint8_t g = 0; g < kGprCount; g += 4)
     out += fmt::format("{}={:08x}  {}={:08x}  {}={:08x}  {}={:08x}\n", gpr_name(g), cpu.gpr[g],
                        gpr_name(g + 1), cpu.gpr[g + 1u], gpr_name(g + 2), cpu.gpr[g + 2u],
                        gpr_name(g + 3), cpu.gpr[g + 3u]);
-  out += fmt::format("eip={:08x}  eflags={:08x}  {}\n", cpu.eip, cpu.eflags,
-                     flag_letters(cpu.eflags));
+  out +=
+      fmt::format("eip={:08x}  eflags={:08x}  {}\n", cpu.eip, cpu.eflags, flag_letters(cpu.eflags));
   out += fmt::format("instructions: {}\nexit: {}\n", o.steps, o.exit_reason);
   return out;
 }
@@ -80,8 +84,11 @@ nlohmann::json run_json(const CpuState& cpu, const RunOutcome& o) {
   for (auto [bit, name] : kFlagNames) flags[name] = (cpu.eflags & bit) ? 1 : 0;
   nlohmann::json exit = {{"reason", o.exit_reason}};
   if (o.exit_address) exit["address"] = *o.exit_address;
-  nlohmann::json doc = {{"registers", regs}, {"eflags", cpu.eflags}, {"flags", flags},
-                        {"instructions", o.steps}, {"exit", exit}};
+  nlohmann::json doc = {{"registers", regs},
+                        {"eflags", cpu.eflags},
+                        {"flags", flags},
+                        {"instructions", o.steps},
+                        {"exit", exit}};
   if (o.error) doc["error"] = error_json(*o.error);
   if (!o.warnings.empty()) {
     doc["warnings"] = nlohmann::json::array();

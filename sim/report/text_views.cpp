@@ -13,7 +13,8 @@ bool before_ex(StallReason r) { return stall_info(r).stage == StallStage::Front;
 uint32_t front_stall_cycles(const IssueRecord& r) {
   uint32_t n = 0;
   for (int i = 0; i < r.stall_count; ++i)
-    if (before_ex(r.stalls[static_cast<size_t>(i)].reason)) n += r.stalls[static_cast<size_t>(i)].cycles;
+    if (before_ex(r.stalls[static_cast<size_t>(i)].reason))
+      n += r.stalls[static_cast<size_t>(i)].cycles;
   return n;
 }
 
@@ -36,15 +37,20 @@ std::string summary_text(const Analysis& a) {
   const bool steady = a.has_steady_state();
   if (f.branch)
     out += fmt::format("Loop:                  an iteration is one execution of {} at 0x{:08x} "
-                       "(line {}), {}\n", f.branch_text, *f.branch, f.branch_line, f.rule);
+                       "(line {}), {}\n",
+                       f.branch_text, *f.branch, f.branch_line, f.rule);
   else if (!f.rule.empty())
     out += fmt::format("Block:                 an iteration is {}\n", f.rule);
   out += fmt::format("Iterations:            {} (warm-up {}, steady {})\n", n, a.warmup(),
                      a.steady_iterations());
   if (n < f.requested) {
     out += fmt::format("Stopped early:         the code {} after {} of {} iterations",
-                       f.ended == "hlt" ? "halted" : f.ended.empty() ? "stopped" : f.ended, n, f.requested);
-    if (a.warmup() < f.warmup_requested) out += fmt::format("; warm-up {} instead of {}", a.warmup(), f.warmup_requested);
+                       f.ended == "hlt"  ? "halted"
+                       : f.ended.empty() ? "stopped"
+                                         : f.ended,
+                       n, f.requested);
+    if (a.warmup() < f.warmup_requested)
+      out += fmt::format("; warm-up {} instead of {}", a.warmup(), f.warmup_requested);
     out += "\n";
   }
   const std::string na = "n/a (no steady iteration)";
@@ -54,9 +60,11 @@ std::string summary_text(const Analysis& a) {
   out += fmt::format("Instructions:          {} per steady iteration; {} in the whole run\n",
                      steady ? fmt::format("{:.2f}", a.steady_instructions_per_iteration()) : na,
                      a.instructions());
-  const double whole_rate = a.instructions() ? static_cast<double>(a.paired_instructions()) / a.instructions() : 0.0;
-  out += fmt::format("Pair rate:             {} steady, {} whole run (instructions issued in a pair)\n",
-                     steady ? percent(a.steady_pair_rate()) : na, percent(whole_rate));
+  const double whole_rate =
+      a.instructions() ? static_cast<double>(a.paired_instructions()) / a.instructions() : 0.0;
+  out += fmt::format(
+      "Pair rate:             {} steady, {} whole run (instructions issued in a pair)\n",
+      steady ? percent(a.steady_pair_rate()) : na, percent(whole_rate));
   out += fmt::format("Total clocks:          {} (whole run)\n", a.cycles());
   out += "Stall clocks per iteration (steady):\n";
   for (int r = 0; r < kStallReasonCount; ++r) {
@@ -69,9 +77,10 @@ std::string summary_text(const Analysis& a) {
 }
 
 std::string instruction_info_text(const Analysis& a, const std::vector<int>& lines) {
-  std::string out = fmt::format("{:>5} {:>5}  {:<8}  {:<5} {:>6} {:>9} {:>6} {:>6} {:>9}  {:<24}  {}\n",
-                                "idx", "line", "address", "class", "clocks", "executed", "U%", "V%",
-                                "alone", "alone because (times)", "asm");
+  std::string out =
+      fmt::format("{:>5} {:>5}  {:<8}  {:<5} {:>6} {:>9} {:>6} {:>6} {:>9}  {:<24}  {}\n", "idx",
+                  "line", "address", "class", "clocks", "executed", "U%", "V%", "alone",
+                  "alone because (times)", "asm");
   bool versions = false;
   for (size_t i = 0; i < a.rows().size(); ++i) {
     const Analysis::Row& row = a.rows()[i];
@@ -85,18 +94,21 @@ std::string instruction_info_text(const Analysis& a, const std::vector<int>& lin
       why = fmt::format("{} {}", pair_rule_key(rule), p.refusals[static_cast<size_t>(rule)]);
     }
     const int line = row.static_index >= 0 && static_cast<size_t>(row.static_index) < lines.size()
-                         ? lines[static_cast<size_t>(row.static_index)] : 0;
+                         ? lines[static_cast<size_t>(row.static_index)]
+                         : 0;
     versions = versions || row.version > 0;
-    out += fmt::format("{:>5} {:>5}  {:08x}  {:<5} {:>6} {:>9} {:>6.1f} {:>6.1f} {:>9}  {:<24}  {}\n",
-                       fmt::format("{}{}", i, row.version ? "*" : ""), line ? std::to_string(line) : "-",
-                       in.addr, pair_class_name(in.pair), in.clocks, p.executed, u, v, p.alone, why, in.text);
+    out += fmt::format(
+        "{:>5} {:>5}  {:08x}  {:<5} {:>6} {:>9} {:>6.1f} {:>6.1f} {:>9}  {:<24}  {}\n",
+        fmt::format("{}{}", i, row.version ? "*" : ""), line ? std::to_string(line) : "-", in.addr,
+        pair_class_name(in.pair), in.clocks, p.executed, u, v, p.alone, why, in.text);
   }
   if (versions)
     out += "    * code that ran at that address but is not the file's (written by the program, or "
            "loaded with --mem)\n";
   if (a.versions_capped())
-    out += fmt::format("    (more than {} versions ran: the last row of an address counts the later ones)\n",
-                       Analysis::kMaxVersions);
+    out += fmt::format(
+        "    (more than {} versions ran: the last row of an address counts the later ones)\n",
+        Analysis::kMaxVersions);
   return out;
 }
 
@@ -104,36 +116,47 @@ std::string memory_text(const Analysis& a, const MemoryCounters& c) {
   constexpr struct {
     StallReason reason;
     int width;
-  } kColumns[] = {{StallReason::Dcache, 7}, {StallReason::WriteBuffer, 12}, {StallReason::Bank, 5},
+  } kColumns[] = {{StallReason::Dcache, 7},
+                  {StallReason::WriteBuffer, 12},
+                  {StallReason::Bank, 5},
                   {StallReason::Misaligned, 10}};
   // The table and the counters are of the whole run; the stalls, as in the summary, per
   // steady iteration.
   std::string out = "Per instruction, over the whole run (warm-up included): data accesses, L1 "
                     "misses and the clocks lost to each reason\n";
   out += fmt::format("{:>4}  {:>9} {:>9} {:>7}", "idx", "accesses", "L1 misses", "hit %");
-  for (const auto& col : kColumns) out += fmt::format(" {:>{}}", stall_info(col.reason).key, col.width);
+  for (const auto& col : kColumns)
+    out += fmt::format(" {:>{}}", stall_info(col.reason).key, col.width);
   out += "  asm\n";
   for (size_t i = 0; i < a.rows().size(); ++i) {
     const auto& p = a.per_instruction(static_cast<int>(i));
     if (p.accesses == 0) continue;
-    const double hits = 100.0 * static_cast<double>(p.accesses - p.l1_misses) / static_cast<double>(p.accesses);
+    const double hits =
+        100.0 * static_cast<double>(p.accesses - p.l1_misses) / static_cast<double>(p.accesses);
     out += fmt::format("{:>4}  {:>9} {:>9} {:>7.1f}", i, p.accesses, p.l1_misses, hits);
-    for (const auto& col : kColumns) out += fmt::format(" {:>{}}", p.caused[static_cast<size_t>(col.reason)], col.width);
+    for (const auto& col : kColumns)
+      out += fmt::format(" {:>{}}", p.caused[static_cast<size_t>(col.reason)], col.width);
     out += fmt::format("  {}\n", a.rows()[i].insn->text);
   }
-  auto rate = [](uint64_t misses, uint64_t all) { return all ? 100.0 * static_cast<double>(misses) / static_cast<double>(all) : 0.0; };
+  auto rate = [](uint64_t misses, uint64_t all) {
+    return all ? 100.0 * static_cast<double>(misses) / static_cast<double>(all) : 0.0;
+  };
   out += "\nCounters of the whole run (warm-up included):\n";
-  out += fmt::format("  L1 data:    {} reads, {} missed ({:.1f}%); {} writes, {} missed ({:.1f}%, no write-allocate)\n",
+  out += fmt::format("  L1 data:    {} reads, {} missed ({:.1f}%); {} writes, {} missed ({:.1f}%, "
+                     "no write-allocate)\n",
                      c.reads, c.read_misses, rate(c.read_misses, c.reads), c.writes, c.write_misses,
                      rate(c.write_misses, c.writes));
-  out += fmt::format("  L2:         {} line fills found in L2, {} from RAM; {} dirty lines written back\n",
-                     c.l2_hits, c.l2_misses, c.writebacks);
-  out += fmt::format("  code cache: {} line fills, {} lines written while cached (self-modifying code)\n",
-                     c.code_fills, c.code_writes);
+  out += fmt::format(
+      "  L2:         {} line fills found in L2, {} from RAM; {} dirty lines written back\n",
+      c.l2_hits, c.l2_misses, c.writebacks);
+  out += fmt::format(
+      "  code cache: {} line fills, {} lines written while cached (self-modifying code)\n",
+      c.code_fills, c.code_writes);
   out += "Stall clocks per iteration (steady):";
   const auto add = [&](StallReason r) {
-    out += a.has_steady_state() ? fmt::format(" {} {:.2f}", stall_info(r).key, a.stalls_per_iteration(r))
-                                : fmt::format(" {} n/a", stall_info(r).key);
+    out += a.has_steady_state()
+               ? fmt::format(" {} {:.2f}", stall_info(r).key, a.stalls_per_iteration(r))
+               : fmt::format(" {} n/a", stall_info(r).key);
   };
   for (StallReason r : kDataAccessStalls) add(r);
   for (StallReason r : kFetchStalls) add(r);
@@ -147,12 +170,13 @@ std::string pairs_text(const Analysis& a) {
   const auto& recs = a.last_iteration();
   if (recs.empty()) return "no complete iteration\n";
   const Cycle base = recs.front().cycle - front_stall_cycles(recs.front());
-  std::string out = fmt::format("iteration {} (clocks counted from its first)\n",
-                                recs.front().iteration);
+  std::string out =
+      fmt::format("iteration {} (clocks counted from its first)\n", recs.front().iteration);
   // The columns are as wide as the widest instruction of the sample.
   size_t width = 12;
   for (const IssueRecord& r : recs) width = std::max(width, r.insn->text.size());
-  auto row = [&](Cycle c, uint32_t clocks, const std::string& u, const std::string& v, const std::string& why) {
+  auto row = [&](Cycle c, uint32_t clocks, const std::string& u, const std::string& v,
+                 const std::string& why) {
     const std::string at = clocks > 1 ? fmt::format("{}-{}", c - base, c - base + clocks - 1)
                                       : std::to_string(c - base);
     std::string line = fmt::format("{:>9}  {:<{}} {:<{}} {}", at, u, width, v, width, why);
@@ -164,23 +188,28 @@ std::string pairs_text(const Analysis& a) {
   for (size_t i = 0; i < recs.size(); ++i) {
     const IssueRecord& u = recs[i];
     if (u.pipe != Pipe::U) continue;
-    const IssueRecord* v = (i + 1 < recs.size() && recs[i + 1].partner == static_cast<int64_t>(u.seq))
-                               ? &recs[i + 1] : nullptr;
+    const IssueRecord* v =
+        (i + 1 < recs.size() && recs[i + 1].partner == static_cast<int64_t>(u.seq)) ? &recs[i + 1]
+                                                                                    : nullptr;
     Cycle c = u.cycle - front_stall_cycles(u);
     for (int k = 0; k < u.stall_count; ++k) {
       const StallEntry& st = u.stalls[static_cast<size_t>(k)];
       if (!before_ex(st.reason)) continue;
       std::string why(stall_info(st.reason).key);
-      if (st.gpr != kNoGpr) why += fmt::format(": {} written in the previous clock", gpr_name(st.gpr));
-      else if (st.culprit) why += fmt::format(": {}", st.culprit->text);
+      if (st.gpr != kNoGpr)
+        why += fmt::format(": {} written in the previous clock", gpr_name(st.gpr));
+      else if (st.culprit)
+        why += fmt::format(": {}", st.culprit->text);
       row(c, st.cycles, "-", "-", why);
       c += st.cycles;
     }
-    row(c++, 1, u.insn->text, v ? v->insn->text : "-", v ? "" : describe(u.verdict, *u.insn, u.next));
+    row(c++, 1, u.insn->text, v ? v->insn->text : "-",
+        v ? "" : describe(u.verdict, *u.insn, u.next));
     for (int k = 0; k < u.stall_count; ++k) {
       const StallEntry& st = u.stalls[static_cast<size_t>(k)];
       if (before_ex(st.reason)) continue;
-      const std::string why = fmt::format("{}: the slot takes {} clocks", stall_info(st.reason).key, u.cycles);
+      const std::string why =
+          fmt::format("{}: the slot takes {} clocks", stall_info(st.reason).key, u.cycles);
       row(c, st.cycles, "...", v ? "..." : "-", why);
       c += st.cycles;
     }
@@ -193,8 +222,9 @@ std::string pairs_text(const Analysis& a) {
 
 std::string timeline_text(const Analysis& a) {
   const auto& recs = a.timeline();
-  std::string out = "Legend: U/V = starts EX in that pipe, = further EX clocks of the instruction,\n"
-                    "        ~ waits for its pair partner, and the clocks lost to each reason:\n";
+  std::string out =
+      "Legend: U/V = starts EX in that pipe, = further EX clocks of the instruction,\n"
+      "        ~ waits for its pair partner, and the clocks lost to each reason:\n";
   for (int r = 0; r < kStallReasonCount; ++r) {
     const auto reason = static_cast<StallReason>(r);
     if (reason == StallReason::MultiCycle || reason == StallReason::ImperfectPair) continue;
@@ -204,10 +234,11 @@ std::string timeline_text(const Analysis& a) {
   Cycle last = 0;
   for (const auto& r : recs) last = std::max<Cycle>(last, r.cycle + r.cycles);
   const Cycle width = std::min<Cycle>(last, a.options().timeline_cycles);
-  out += fmt::format("\niter  idx  clock 0..{}{}\n", width,
-                     width < last || a.timeline_cut()
-                         ? fmt::format(" (cut at --timeline-max-cycles {})", a.options().timeline_cycles)
-                         : "");
+  out += fmt::format(
+      "\niter  idx  clock 0..{}{}\n", width,
+      width < last || a.timeline_cut()
+          ? fmt::format(" (cut at --timeline-max-cycles {})", a.options().timeline_cycles)
+          : "");
   const IssueRecord* slot_u = nullptr;  // a slot's stalls are all on its U member
   for (const auto& r : recs) {
     if (r.pipe == Pipe::U) slot_u = &r;
@@ -226,7 +257,8 @@ std::string timeline_text(const Analysis& a) {
     // EX: the instruction's own clocks, its wait for the partner, then the memory system's.
     uint32_t memory = 0;
     for (int i = 0; i < stalls.stall_count; ++i)
-      if (is_memory_stall(stalls.stalls[static_cast<size_t>(i)].reason) && !before_ex(stalls.stalls[static_cast<size_t>(i)].reason))
+      if (is_memory_stall(stalls.stalls[static_cast<size_t>(i)].reason) &&
+          !before_ex(stalls.stalls[static_cast<size_t>(i)].reason))
         memory += stalls.stalls[static_cast<size_t>(i)].cycles;
     const uint32_t length = r.cycles > memory ? r.cycles - memory : 1;
     const uint32_t own = std::max<uint16_t>(1, ex_clocks(*r.insn, r.rep));
@@ -238,7 +270,8 @@ std::string timeline_text(const Analysis& a) {
       if (!is_memory_stall(s.reason) || before_ex(s.reason)) continue;
       for (uint16_t k = 0; k < s.cycles; ++k) put(at++, stall_info(s.reason).glyph);
     }
-    out += fmt::format("{:>4} {:>4}  {}  {}\n", r.iteration, a.index_of(*r.insn), row, r.insn->text);
+    out +=
+        fmt::format("{:>4} {:>4}  {}  {}\n", r.iteration, a.index_of(*r.insn), row, r.insn->text);
   }
   return out;
 }

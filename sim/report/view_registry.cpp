@@ -13,8 +13,8 @@ const View kViews[] = {
     {"instructions", "", "", true, true, ViewNeeds::Nothing,
      [](const ViewInputs& in) { return instruction_info_text(in.analysis, in.lines); },
      [](const ViewInputs& in) { return instructions_json(in.analysis, in.lines); }},
-    {"memory", "--memory", "per instruction: accesses, L1 misses and the clocks memory cost",
-     false, true, ViewNeeds::Nothing,
+    {"memory", "--memory", "per instruction: accesses, L1 misses and the clocks memory cost", false,
+     true, ViewNeeds::Nothing,
      [](const ViewInputs& in) { return memory_text(in.analysis, in.memory); },
      [](const ViewInputs& in) { return memory_json(in.memory); }},
     {"pairs", "--pairs", "one row per issue clock of a steady iteration", false, false,
@@ -23,7 +23,8 @@ const View kViews[] = {
      ViewNeeds::TimelineRecords, [](const ViewInputs& in) { return timeline_text(in.analysis); },
      [](const ViewInputs& in) { return timeline_json(in.analysis); }},
     {"bottlenecks", "--bottlenecks", "rerun with each effect free", false, false,
-     ViewNeeds::AblationRuns, [](const ViewInputs& in) { return bottlenecks_text(*in.bottlenecks); },
+     ViewNeeds::AblationRuns,
+     [](const ViewInputs& in) { return bottlenecks_text(*in.bottlenecks); },
      [](const ViewInputs& in) { return bottlenecks_json(*in.bottlenecks); }},
 };
 

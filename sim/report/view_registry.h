@@ -22,8 +22,8 @@ struct Saving {
 // What the views of one analyze run read.
 struct ViewInputs {
   const Analysis& analysis;
-  const std::vector<int>& lines;  // the source line of each static instruction
-  const MemoryCounters& memory;   // whole-run counters of the memory hierarchy
+  const std::vector<int>& lines;                     // the source line of each static instruction
+  const MemoryCounters& memory;                      // whole-run counters of the memory hierarchy
   const std::vector<Saving>* bottlenecks = nullptr;  // when the ablation runs were made
 };
 
@@ -53,8 +53,12 @@ std::span<const View> analyze_views();
 struct ViewChoice {
   std::vector<bool> asked = std::vector<bool>(analyze_views().size(), false);
 
-  bool in_text(size_t view) const { return asked[view] || analyze_views()[view].in_text_by_default; }
-  bool in_json(size_t view) const { return asked[view] || analyze_views()[view].in_json_by_default; }
+  bool in_text(size_t view) const {
+    return asked[view] || analyze_views()[view].in_text_by_default;
+  }
+  bool in_json(size_t view) const {
+    return asked[view] || analyze_views()[view].in_json_by_default;
+  }
   // Whether a view that is asked for or on by default needs this.
   bool needs(ViewNeeds what) const;
 };

@@ -15,6 +15,8 @@ namespace p5 {
 
 // The register behind an AGI between a slot using `uses` for addresses and the slot
 // before it writing `prev_writes`, or kNoGpr.
-inline uint8_t agi_culprit(RegSet uses, RegSet prev_writes) { return (uses & prev_writes).first_gpr(); }
+inline uint8_t agi_culprit(RegSet uses, RegSet prev_writes) {
+  return (uses & prev_writes).first_gpr();
+}
 
 }  // namespace p5

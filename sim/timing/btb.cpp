@@ -5,11 +5,8 @@
 namespace p5 {
 
 Btb::Btb(const MachineConfig& m)
-    : set_bits_(static_cast<uint32_t>(__builtin_ctz(m.btb_sets))),
-      set_mask_(m.btb_sets - 1u),
-      ways_(m.btb_ways),
-      entries_(static_cast<size_t>(m.btb_sets) * m.btb_ways),
-      live_(m.btb_sets),
+    : set_bits_(static_cast<uint32_t>(__builtin_ctz(m.btb_sets))), set_mask_(m.btb_sets - 1u),
+      ways_(m.btb_ways), entries_(static_cast<size_t>(m.btb_sets) * m.btb_ways), live_(m.btb_sets),
       set_versions_(m.btb_sets) {}
 
 Btb::Entry* Btb::find(Addr key) { return const_cast<Entry*>(std::as_const(*this).find(key)); }

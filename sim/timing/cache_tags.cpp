@@ -3,12 +3,9 @@
 namespace p5 {
 
 CacheTags::CacheTags(uint32_t size_bytes, uint32_t ways, uint32_t line_bytes)
-    : line_bytes_(line_bytes),
-      line_shift_(static_cast<uint32_t>(__builtin_ctz(line_bytes))),
-      sets_(size_bytes / line_bytes / ways),
-      ways_per_set_(ways),
-      ways_(static_cast<size_t>(sets_) * ways),
-      mru_(sets_, 0) {}
+    : line_bytes_(line_bytes), line_shift_(static_cast<uint32_t>(__builtin_ctz(line_bytes))),
+      sets_(size_bytes / line_bytes / ways), ways_per_set_(ways),
+      ways_(static_cast<size_t>(sets_) * ways), mru_(sets_, 0) {}
 
 void CacheTags::make_mru(size_t way) {
   ways_[way].used = ++clock_;

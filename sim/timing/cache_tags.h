@@ -67,7 +67,7 @@ class CacheTags {
   uint32_t line_bytes_, line_shift_, sets_, ways_per_set_;
   std::vector<Way> ways_;
   std::vector<uint32_t> mru_;  // per set: the way used last
-  uint64_t clock_ = 0;  // counts uses: the LRU order
+  uint64_t clock_ = 0;         // counts uses: the LRU order
 };
 
 }  // namespace p5

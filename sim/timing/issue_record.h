@@ -33,8 +33,8 @@ inline uint16_t ex_clocks(const Insn& in, RepPart part) {
 struct StallEntry {
   StallReason reason;
   uint16_t cycles;
-  uint8_t gpr;           // the register behind an AGI, else kNoGpr
-  const Insn* culprit;   // the instruction that caused it (branch, producer), may be null
+  uint8_t gpr;          // the register behind an AGI, else kNoGpr
+  const Insn* culprit;  // the instruction that caused it (branch, producer), may be null
 };
 
 // One dynamic instruction as the pipeline issued it: the form the views and tests read.
@@ -53,7 +53,7 @@ struct IssueRecord {
   int64_t partner = -1;  // seq of the other member of the pair
   // On a U record: why the next instruction did not pair (rule Paired if it did).
   PairVerdict verdict;
-  const Insn* next = nullptr;  // the V candidate that was refused
+  const Insn* next = nullptr;                 // the V candidate that was refused
   std::array<StallEntry, kMaxStalls> stalls;  // the first stall_count are set
   uint8_t stall_count = 0;
   RepPart rep = RepPart::None;
@@ -82,7 +82,7 @@ struct SlotRecord {
   std::array<StallEntry, IssueRecord::kMaxStalls> stalls{};  // the first stall_count are set
   uint8_t stall_count = 0;
   RepPart rep = RepPart::None;  // of U
-  bool mispredicted = false;  // of the slot's last instruction
+  bool mispredicted = false;    // of the slot's last instruction
   // Data accesses of U and V, and how many of them missed L1.
   uint8_t accesses[2] = {0, 0};
   uint8_t l1_misses[2] = {0, 0};
@@ -92,7 +92,8 @@ struct SlotRecord {
     if (n == 0) return;
     for (int i = 0; i < stall_count; ++i) {
       if (stalls[static_cast<size_t>(i)].reason == r) {
-        stalls[static_cast<size_t>(i)].cycles = static_cast<uint16_t>(stalls[static_cast<size_t>(i)].cycles + n);
+        stalls[static_cast<size_t>(i)].cycles =
+            static_cast<uint16_t>(stalls[static_cast<size_t>(i)].cycles + n);
         return;
       }
     }

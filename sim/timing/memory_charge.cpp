@@ -7,8 +7,9 @@ namespace p5 {
 uint32_t charge_slot_memory(MemoryHierarchy& memory, const MachineConfig& m, const SlotMember& u,
                             const SlotMember* v, Cycle start, SlotRecord& r) {
   // A REP's further iterations fetch nothing: they run from microcode.
-  const auto fetch_u = u.rep == RepPart::Further ? MemoryHierarchy::FetchCost{}
-                                                 : memory.fetch(u.insn->addr, u.insn->length, start);
+  const auto fetch_u = u.rep == RepPart::Further
+                           ? MemoryHierarchy::FetchCost{}
+                           : memory.fetch(u.insn->addr, u.insn->length, start);
   uint32_t icache = fetch_u.icache, smc = fetch_u.smc;
   if (v) {
     const auto fetch_v = memory.fetch(v->insn->addr, v->insn->length, start + icache + smc);

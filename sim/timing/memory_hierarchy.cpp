@@ -19,10 +19,8 @@ bool misaligned(const MemAccess& a) {
 }  // namespace
 
 MemoryHierarchy::MemoryHierarchy(const MachineConfig& m)
-    : m_(m),
-      l1d_(m.l1d_bytes, m.l1d_ways, m.line_bytes),
-      l1i_(m.l1i_bytes, m.l1i_ways, m.line_bytes),
-      l2_(m.l2_bytes, m.l2_ways, m.line_bytes) {}
+    : m_(m), l1d_(m.l1d_bytes, m.l1d_ways, m.line_bytes),
+      l1i_(m.l1i_bytes, m.l1i_ways, m.line_bytes), l2_(m.l2_bytes, m.l2_ways, m.line_bytes) {}
 
 Cycle MemoryHierarchy::buffers_empty_at() const {
   return *std::max_element(buffer_free_at_.begin(), buffer_free_at_.end());
@@ -122,7 +120,8 @@ MemoryHierarchy::FetchCost MemoryHierarchy::fetch_lines(Addr addr, uint32_t leng
   Cycle t = now;
   for (Addr line = l1i_.line_of(addr);; line += m_.line_bytes) {
     if (!l1i_.access(line, false)) {
-      if (auto w = std::find(written_code_.begin(), written_code_.end(), line); w != written_code_.end()) {
+      if (auto w = std::find(written_code_.begin(), written_code_.end(), line);
+          w != written_code_.end()) {
         written_code_.erase(w);
         c.smc = static_cast<uint16_t>(c.smc + m_.smc_clocks);
       }
@@ -142,7 +141,10 @@ MemoryHierarchy::FetchCost MemoryHierarchy::fetch_lines(Addr addr, uint32_t leng
     ++code_epoch_;
     const Addr other = hot_code_line_[0];
     hot_code_line_[0] = newest;
-    hot_code_line_[1] = other != kNoLine && l1i_.set_of(other) != l1i_.set_of(newest) && l1i_.contains(other) ? other : kNoLine;
+    hot_code_line_[1] =
+        other != kNoLine && l1i_.set_of(other) != l1i_.set_of(newest) && l1i_.contains(other)
+            ? other
+            : kNoLine;
   }
   return c;
 }

@@ -80,10 +80,12 @@ class MemoryHierarchy {
   // fetched last (present and the most recently used of its set).
   bool free_fetch(Addr addr, uint32_t length) const {
     const Addr line = l1i_.line_of(addr);
-    return m_.perfect_icache ||
-           ((line == hot_code_line_[0] || line == hot_code_line_[1]) && line == l1i_.line_of(addr + length - 1));
+    return m_.perfect_icache || ((line == hot_code_line_[0] || line == hot_code_line_[1]) &&
+                                 line == l1i_.line_of(addr + length - 1));
   }
-  static uint32_t clocks_after(Cycle from, Cycle to) { return static_cast<uint32_t>(to > from ? to - from : 0); }
+  static uint32_t clocks_after(Cycle from, Cycle to) {
+    return static_cast<uint32_t>(to > from ? to - from : 0);
+  }
   DataCost data_access_slow(const MemAccess& a, Cycle now, bool may_touch_code);
   FetchCost fetch_lines(Addr addr, uint32_t length, Cycle now);
   // Clocks from t until the line holding a is in L1, the bus permitting; fills L1 and L2.

@@ -28,8 +28,9 @@ inline SlotLength slot_length(const Insn& u, RepPart u_rep, const Insn* v, const
   const uint16_t v_clocks = v ? ex_clocks(*v, RepPart::None) : 0;
   SlotLength l;
   l.slowest = std::max(u_clocks, v_clocks);
-  l.length = v ? std::max<uint16_t>(l.slowest, kPairClocks[static_cast<int>(u.cycle_class)]
-                                                          [static_cast<int>(v->cycle_class)])
+  l.length = v ? std::max<uint16_t>(
+                     l.slowest,
+                     kPairClocks[static_cast<int>(u.cycle_class)][static_cast<int>(v->cycle_class)])
                : l.slowest;
   return l;
 }

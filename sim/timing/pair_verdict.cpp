@@ -26,9 +26,12 @@ std::string_view pair_rule_key(PairRule r) {
 std::string_view lane_name(RegSet lanes, uint8_t gpr) {
   const uint32_t bits = (lanes.bits() >> (3 * gpr)) & 7;
   Lane lane = Lane::Dword;
-  if (bits == 1) lane = Lane::Low8;
-  else if (bits == 2) lane = Lane::High8;
-  else if (bits == 3) lane = Lane::Word;
+  if (bits == 1)
+    lane = Lane::Low8;
+  else if (bits == 2)
+    lane = Lane::High8;
+  else if (bits == 3)
+    lane = Lane::Word;
   return reg_name({gpr, lane});
 }
 
@@ -37,8 +40,7 @@ std::string describe(const PairVerdict& v, const Insn& u, const Insn* next) {
   switch (v.rule) {
     case PairRule::UNotPairable:
       return fmt::format("{}: {}", key, u.not_pairable_why ? u.not_pairable_why : "not pairable");
-    case PairRule::BranchInU:
-      return key + ": a branch is the last instruction of its pair";
+    case PairRule::BranchInU: return key + ": a branch is the last instruction of its pair";
     case PairRule::VNotPairable:
     case PairRule::Prefix:
       return fmt::format("{}: {}", key,

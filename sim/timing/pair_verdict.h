@@ -9,19 +9,19 @@ namespace p5 {
 
 // Why an instruction issued alone in U did not take the next one into V.
 enum class PairRule : uint8_t {
-  Paired,         // it did pair
-  NoNext,         // nothing followed (end of the run)
-  Disabled,       // --no-pairing
-  UNotPairable,   // the U instruction is NP (2.4)
-  BranchInU,      // a branch is always the last of its pair (1.9, 2.3)
-  VNotPairable,   // the next instruction cannot go to V (2.2, 2.4)
-  Prefix,         // the next instruction has a prefix: U only (3.11)
-  Length,         // one of them is longer than 7 bytes (3.14)
-  FirstExecution, // code not yet executed from the code cache (3.13)
-  Raw,            // the next reads a register the U instruction writes (3.1)
-  Waw,            // both write the same register (3.2)
-  Partial,        // the conflict is between different parts of one register (3.4)
-  FlagsRaw,       // the next reads flags the U instruction writes (3.6, 3.7)
+  Paired,          // it did pair
+  NoNext,          // nothing followed (end of the run)
+  Disabled,        // --no-pairing
+  UNotPairable,    // the U instruction is NP (2.4)
+  BranchInU,       // a branch is always the last of its pair (1.9, 2.3)
+  VNotPairable,    // the next instruction cannot go to V (2.2, 2.4)
+  Prefix,          // the next instruction has a prefix: U only (3.11)
+  Length,          // one of them is longer than 7 bytes (3.14)
+  FirstExecution,  // code not yet executed from the code cache (3.13)
+  Raw,             // the next reads a register the U instruction writes (3.1)
+  Waw,             // both write the same register (3.2)
+  Partial,         // the conflict is between different parts of one register (3.4)
+  FlagsRaw,        // the next reads flags the U instruction writes (3.6, 3.7)
 };
 
 struct PairVerdict {

@@ -24,11 +24,13 @@ inline PairVerdict can_pair(const Insn& u, const Insn& v, bool v_start_known,
   if (!m.pairing) return {PairRule::Disabled};
   if (u.pair == PairClass::NP) return {PairRule::UNotPairable};
   if (u.pair == PairClass::PV) return {PairRule::BranchInU};
-  if (m.free_pairing_rules) return {v.pair == PairClass::NP ? PairRule::VNotPairable : PairRule::Paired};
+  if (m.free_pairing_rules)
+    return {v.pair == PairClass::NP ? PairRule::VNotPairable : PairRule::Paired};
   if (v.pair == PairClass::NP || v.pair == PairClass::PU)
     return {v.decode_prefixes > 0 && v.pair == PairClass::PU ? PairRule::Prefix
-                                                              : PairRule::VNotPairable};
-  if (u.length - u.prefix_count > m.max_pair_length || v.length - v.prefix_count > m.max_pair_length)
+                                                             : PairRule::VNotPairable};
+  if (u.length - u.prefix_count > m.max_pair_length ||
+      v.length - v.prefix_count > m.max_pair_length)
     return {PairRule::Length};
   if (m.first_execution_rule && !v_start_known && u.length != 1) return {PairRule::FirstExecution};
 

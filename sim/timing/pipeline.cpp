@@ -40,7 +40,8 @@ void Pipeline::feed_slot(const Step& s, uint32_t iteration) {
   const bool further = held_.rep_continues && held_.insn == s.insn;
   if (!memo || !replay_in_bulk(held_, nullptr, *memo)) {
     issue(held_, nullptr, e.verdict, s.insn, memo);
-  } else if (!further && enter_trace_after(*memo, {memo, held_.insn, nullptr, s.insn}, s, iteration)) {
+  } else if (!further &&
+             enter_trace_after(*memo, {memo, held_.insn, nullptr, s.insn}, s, iteration)) {
     held_.active = false;
     return;
   }
@@ -79,7 +80,8 @@ void Pipeline::compute_slot(const SlotMember& u, const SlotMember* v, PairVerdic
   advance(v != nullptr, t.start + t.length + memory_clocks, nullptr);
   if (memo)
     memo->remember(before, state_, branches_, branches_.version() == btb_before, u, v ? *v : u,
-                   static_cast<uint32_t>(t.start - begin), static_cast<uint32_t>(t.start + t.length - begin));
+                   static_cast<uint32_t>(t.start - begin),
+                   static_cast<uint32_t>(t.start + t.length - begin));
 }
 
 uint32_t Pipeline::emit_with_memory(const SlotMember& u, const SlotMember* v, SlotRecord& r) {
@@ -104,7 +106,8 @@ void Pipeline::forget_dropped_code() {
   pair_memo_.forget_all();
 }
 
-bool Pipeline::enter_trace_after(SlotMemo& memo, const TraceSlot& slot, const Step& s, uint32_t iteration) {
+bool Pipeline::enter_trace_after(SlotMemo& memo, const TraceSlot& slot, const Step& s,
+                                 uint32_t iteration) {
   const uint64_t epoch = MemoryReplay::code_epoch(memory_);
   if (!trace_.holds(memo, epoch) && !trace_.record(slot, epoch)) return false;
   const size_t pos = trace_.position_after(memo);

@@ -71,8 +71,8 @@ class Pipeline {
     slot_done();
   }
   // Issues a slot from the rules, and remembers it in memo when given.
-  void compute_slot(const SlotMember& u, const SlotMember* v, PairVerdict verdict,
-                    const Insn* next, SlotMemo* memo);
+  void compute_slot(const SlotMember& u, const SlotMember* v, PairVerdict verdict, const Insn* next,
+                    SlotMemo* memo);
   // Issues a slot as its memo says, emitting the memo's record, plus the memory charge.
   void replay(const SlotMember& u, const SlotMember* v, SlotMemo& memo) {
     SlotRecord& r = memo.record;
@@ -108,7 +108,8 @@ class Pipeline {
     Cycle end = now_ + memo.advance;  // the memo's clocks hold no memory stalls
     const bool fetch_free = memo.fetches_free(memory_, u, v);
     if (!fetch_free || !data_free(u, v)) [[unlikely]]
-      end += memo.charge.charge(memory_, m_, teller_.listener(), u, v, now_ + memo.start_offset, fetch_free);
+      end += memo.charge.charge(memory_, m_, teller_.listener(), u, v, now_ + memo.start_offset,
+                                fetch_free);
     teller_.count(memo, u.iteration, last.iteration, end);
     advance(v != nullptr, end, &memo.after);
     slot_done();
@@ -183,7 +184,8 @@ class Pipeline {
   TraceIssue issue_trace_slot(const TraceSlot& t, const Step& u, const Step* v) {
     SlotMemo& memo = *t.memo;
     const Step& last = v ? *v : u;
-    if (last.fx.branch_taken != memo.last_taken || last.fx.next_eip != memo.last_next_eip) [[unlikely]]
+    if (last.fx.branch_taken != memo.last_taken || last.fx.next_eip != memo.last_next_eip)
+        [[unlikely]]
       return TraceIssue::Refused;
     Cycle end = now_ + memo.advance;
     TraceIssue done = TraceIssue::Stays;

@@ -27,7 +27,9 @@ SlotTiming time_slot(const SlotMember& u, const SlotMember* v, Cycle now, Carrie
     }
   }
   const uint16_t prefix =
-      further ? 0 : exposed_prefix_clocks(static_cast<uint16_t>(ui.decode_prefixes * m.prefix_clocks), s);
+      further
+          ? 0
+          : exposed_prefix_clocks(static_cast<uint16_t>(ui.decode_prefixes * m.prefix_clocks), s);
   const uint16_t front = std::max(agi, prefix);
   r.add_stall(StallReason::Prefix, static_cast<uint16_t>(front - agi));
   start += front;

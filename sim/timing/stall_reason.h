@@ -28,7 +28,7 @@ const StallReasonInfo& stall_info(StallReason r);
 // The reasons the memory hierarchy adds: those charged to a data access, in the order the
 // memory views list them, and those of the code fetch.
 inline constexpr StallReason kDataAccessStalls[] = {StallReason::Dcache, StallReason::WriteBuffer,
-                                                   StallReason::Bank, StallReason::Misaligned};
+                                                    StallReason::Bank, StallReason::Misaligned};
 inline constexpr StallReason kFetchStalls[] = {StallReason::Icache, StallReason::Smc};
 constexpr bool is_memory_stall(StallReason r) {
   for (StallReason m : kDataAccessStalls)

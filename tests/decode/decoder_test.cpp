@@ -120,9 +120,9 @@ TEST(Decoder, MulWritesTheAccumulatorPairBySize) {
 }
 
 TEST(Decoder, ShiftFormsDistinguishByOneByImmediateAndByCl) {
-  EXPECT_EQ(decode({0xD1, 0xE0}).form, Form::RBy1);         // shl eax, 1
-  EXPECT_EQ(decode({0xC1, 0xE0, 0x03}).form, Form::RI);   // shl eax, 3
-  EXPECT_EQ(decode({0xD3, 0xE0}).form, Form::RCl);        // shl eax, cl
+  EXPECT_EQ(decode({0xD1, 0xE0}).form, Form::RBy1);      // shl eax, 1
+  EXPECT_EQ(decode({0xC1, 0xE0, 0x03}).form, Form::RI);  // shl eax, 3
+  EXPECT_EQ(decode({0xD3, 0xE0}).form, Form::RCl);       // shl eax, cl
   EXPECT_EQ(decode({0xD3, 0xE0}).regs_read, r(Gpr::Eax) | lane(Gpr::Ecx, Lane::Low8));
 }
 
@@ -163,8 +163,8 @@ TEST(Decoder, InstructionsThePentiumLacksAreUnsupportedWithTheirText) {
 // Review finding U8: the 16-bit addressing message only where 67h changes an address.
 TEST(Decoder, AddressSizePrefixWithoutAMemoryOperandChangesNothing) {
   for (const auto& bytes : {std::vector<uint8_t>{0x67, 0x0D, 1, 0, 0, 0},  // or eax, 1
-                            std::vector<uint8_t>{0x67, 0x96},                // xchg eax, esi
-                            std::vector<uint8_t>{0x67, 0x50}}) {             // push eax
+                            std::vector<uint8_t>{0x67, 0x96},              // xchg eax, esi
+                            std::vector<uint8_t>{0x67, 0x50}}) {           // push eax
     Insn in = decode(bytes);
     EXPECT_TRUE(in.executable()) << in.text << ": " << in.problem;
     EXPECT_EQ(in.prefix_count, 1) << in.text;
@@ -179,8 +179,8 @@ TEST(Decoder, AddressSizePrefixWithAMemoryOperandIsUnsupportedSixteenBitAddressi
 }
 
 TEST(Decoder, AddressSizePrefixOnLoopOrJecxzCountsInCxAndIsUnsupported) {
-  for (const auto& bytes : {std::vector<uint8_t>{0x67, 0xE2, 0xFD},
-                            std::vector<uint8_t>{0x67, 0xE3, 0xFD}}) {
+  for (const auto& bytes :
+       {std::vector<uint8_t>{0x67, 0xE2, 0xFD}, std::vector<uint8_t>{0x67, 0xE3, 0xFD}}) {
     Insn in = decode(bytes);
     EXPECT_EQ(in.op, Op::Unsupported) << in.text;
     EXPECT_EQ(in.problem, "with the 67h prefix it counts in CX, which is not modelled");
@@ -195,10 +195,12 @@ TEST(Decoder, BytesThatDoNotDecodeAreInvalid) {
 
 // The traits are constexpr, for the timing units: the conditional branches are the ones
 // whose misprediction costs U 3 / V 4 clocks (P5-TIMING 8), not JMP, CALL or RET.
-static_assert(has_trait(Op::Jcc, OpTrait::CondBranch) && has_trait(Op::Loopne, OpTrait::CondBranch) &&
+static_assert(has_trait(Op::Jcc, OpTrait::CondBranch) &&
+              has_trait(Op::Loopne, OpTrait::CondBranch) &&
               has_trait(Op::Jecxz, OpTrait::CondBranch));
 static_assert(!has_trait(Op::Jmp, OpTrait::CondBranch) && !has_trait(Op::Ret, OpTrait::CondBranch));
-static_assert(!has_trait(Op::Unsupported, OpTrait::Branch) && !has_trait(Op::Invalid, OpTrait::Branch));
+static_assert(!has_trait(Op::Unsupported, OpTrait::Branch) &&
+              !has_trait(Op::Invalid, OpTrait::Branch));
 
 TEST(Decoder, StringAndXlatAddressMemoryWithTheirImplicitRegisters) {
   const Insn lods = decode({0xAC});  // lodsb

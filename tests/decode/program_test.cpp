@@ -62,8 +62,7 @@ TEST(Program, LongInstructionsAreOneStatementOverSeveralListingRows) {
 }
 
 TEST(Program, MacroExpansionsMapToTheInvokingLine) {
-  Program p = test::assemble_snippet(
-      "%macro two 0\n  nop\n  nop\n%endmacro\nstart:\n  two\n  ret");
+  Program p = test::assemble_snippet("%macro two 0\n  nop\n  nop\n%endmacro\nstart:\n  two\n  ret");
   EXPECT_EQ(p.line_at(kLoadAddress), 6);
   EXPECT_EQ(p.line_at(kLoadAddress + 1), 6);
   EXPECT_EQ(p.line_at(kLoadAddress + 2), 7);
@@ -121,9 +120,9 @@ TEST(Program, BssIsANobitsSectionPastTheImage) {
 }
 
 TEST(Program, RodataAndNamedSectionsFollowTheCodeInSourceOrder) {
-  Program p = test::assemble_snippet(
-      "section .rodata\nmsg: db 'hi', 0\nsection tables\ntab: dd 1, 2\n"
-      "section .text\nstart: mov eax, [tab+4]\n ret");
+  Program p =
+      test::assemble_snippet("section .rodata\nmsg: db 'hi', 0\nsection tables\ntab: dd 1, 2\n"
+                             "section .text\nstart: mov eax, [tab+4]\n ret");
   ASSERT_EQ(p.sections().size(), 3u);
   EXPECT_EQ(p.sections()[0].name, ".text");
   EXPECT_EQ(p.sections()[1].name, ".rodata");
@@ -136,11 +135,10 @@ TEST(Program, RodataAndNamedSectionsFollowTheCodeInSourceOrder) {
 // Code in three sections, one switched to by a macro (`section %1` in the listing) and one
 // through a %define'd name: each row's bytes find its section.
 TEST(Program, CodeInEverySectionMapsToItsLine) {
-  Program p = test::assemble_snippet(
-      "%macro in 1\nsection %1\n%endmacro\n%define MORE more\n"
-      "start: call helper\n  call tail\n  ret\n"   // lines 5-7
-      "in code2\nhelper: mov eax, 1\n  ret\n"      // lines 8-10
-      "section MORE\ntail: mov ebx, 2\n  ret");     // lines 11-13
+  Program p = test::assemble_snippet("%macro in 1\nsection %1\n%endmacro\n%define MORE more\n"
+                                     "start: call helper\n  call tail\n  ret\n"  // lines 5-7
+                                     "in code2\nhelper: mov eax, 1\n  ret\n"     // lines 8-10
+                                     "section MORE\ntail: mov ebx, 2\n  ret");   // lines 11-13
   const Addr helper = *p.symbol("helper"), tail = *p.symbol("tail");
   EXPECT_EQ(section(p, "code2")->start, helper);
   EXPECT_EQ(section(p, "more")->start, tail);
@@ -217,8 +215,10 @@ TEST(Program, TheNasmFolderIsRemovedAfterAnError) {
   setenv("TMPDIR", dir.c_str(), 1);
   auto failed = assemble_text("start: frobnicate\n");
   auto assembled = assemble_text("start: ret\nsection .data\nx: dd 1\n");
-  if (old) setenv("TMPDIR", saved.c_str(), 1);
-  else unsetenv("TMPDIR");
+  if (old)
+    setenv("TMPDIR", saved.c_str(), 1);
+  else
+    unsetenv("TMPDIR");
   EXPECT_TRUE(std::holds_alternative<Diag>(failed));
   EXPECT_TRUE(std::holds_alternative<Program>(assembled));
   EXPECT_TRUE(fs::is_empty(dir));

@@ -79,9 +79,16 @@ class Coverage {
   void merge(const Coverage& o) {
     for (size_t i = 0; i < counts_.size(); ++i) counts_[i] += o.counts_[i];
   }
-  uint64_t of_op(Op op) const { return sum([&](Op o, Form, unsigned) { return o == op; }); }
-  uint64_t of_form(Form form) const { return sum([&](Op, Form f, unsigned) { return f == form; }); }
-  size_t shapes() const { return static_cast<size_t>(std::count_if(counts_.begin(), counts_.end(), [](uint64_t c) { return c > 0; })); }
+  uint64_t of_op(Op op) const {
+    return sum([&](Op o, Form, unsigned) { return o == op; });
+  }
+  uint64_t of_form(Form form) const {
+    return sum([&](Op, Form f, unsigned) { return f == form; });
+  }
+  size_t shapes() const {
+    return static_cast<size_t>(
+        std::count_if(counts_.begin(), counts_.end(), [](uint64_t c) { return c > 0; }));
+  }
 
  private:
   static constexpr int kForms = static_cast<int>(Form::Other) + 1;
@@ -359,7 +366,8 @@ std::string coverage_gaps(const Coverage& c) {
   }
   // Form::Other is the decoder's catch-all for operand lists outside the named forms.
   for (int f = 0; f < static_cast<int>(Form::Other); ++f)
-    if (c.of_form(static_cast<Form>(f)) == 0) add(fmt::format("form '{}'", form_name(static_cast<Form>(f))));
+    if (c.of_form(static_cast<Form>(f)) == 0)
+      add(fmt::format("form '{}'", form_name(static_cast<Form>(f))));
   return missing;
 }
 

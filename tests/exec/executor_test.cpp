@@ -73,8 +73,7 @@ TEST(Executor, AnInstructionRunningPastTheImageEndIsAFetchFault) {
 TEST(Executor, CodeTheProgramWritesIntoABufferRunsInEitherMemoryMode) {
   for (Memory::Mode mode : {Memory::Mode::Sandbox, Memory::Mode::Strict}) {
     auto l = load_snippet(
-        "start: sub esp, 16\n mov dword [esp], 0xC3404040\n call esp\n add esp, 16\n ret",
-        mode);
+        "start: sub esp, 16\n mov dword [esp], 0xC3404040\n call esp\n add esp, 16\n ret", mode);
     EXPECT_EQ(run_snippet(l).stop, StopReason::Returned);
     EXPECT_EQ(l.executor->cpu().reg(Gpr::Eax), 3u);  // inc eax x3, ret
   }
@@ -125,9 +124,8 @@ TEST(Executor, DataBelowTheStackIsNoStackWarning) {
 }
 
 TEST(Executor, ADeepButFiniteStackWarnsOnceAndRuns) {
-  auto l = load_snippet(
-      "start: mov ecx, 0x8000\nl1: push ecx\n dec ecx\n jnz l1\n"
-      " add esp, 0x20000\n ret");
+  auto l = load_snippet("start: mov ecx, 0x8000\nl1: push ecx\n dec ecx\n jnz l1\n"
+                        " add esp, 0x20000\n ret");
   watch_stack(l);
   EXPECT_EQ(run_snippet(l).stop, StopReason::Returned);
   ASSERT_TRUE(l.executor->stack_warning());
@@ -175,14 +173,13 @@ TEST(Executor, UnsupportedInstructionStopsWithoutExecuting) {
 
 TEST(Executor, SelfModifyingCodeExecutesTheNewBytes) {
   // Patches the immediate of the mov at `target` before running it (seed section 11).
-  auto l = load_snippet(
-      "start: mov ecx, 2\n"
-      "again: nop\n"
-      "target: mov eax, 1\n"
-      " mov dword [target+1], 99\n"
-      " dec ecx\n"
-      " jnz again\n"
-      " ret");
+  auto l = load_snippet("start: mov ecx, 2\n"
+                        "again: nop\n"
+                        "target: mov eax, 1\n"
+                        " mov dword [target+1], 99\n"
+                        " dec ecx\n"
+                        " jnz again\n"
+                        " ret");
   Step s = run_snippet(l);
   EXPECT_EQ(s.stop, StopReason::Returned);
   EXPECT_EQ(l.executor->cpu().reg(Gpr::Eax), 99u);
@@ -245,7 +242,7 @@ TEST(Executor, EffectsRecordMemoryAccessesAndTakenBranches) {
 TEST(Executor, CpuidReportsAP54C) {
   auto l = load_snippet("start: mov eax, 1\n cpuid\n ret");
   run_snippet(l);
-  EXPECT_EQ(l.executor->cpu().reg(Gpr::Eax) >> 8 & 0xF, 5u);  // family 5: Pentium
+  EXPECT_EQ(l.executor->cpu().reg(Gpr::Eax) >> 8 & 0xF, 5u);    // family 5: Pentium
   EXPECT_EQ(l.executor->cpu().reg(Gpr::Edx) & (1u << 15), 0u);  // no CMOV
 }
 

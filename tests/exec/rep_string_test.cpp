@@ -15,14 +15,13 @@ using test::run_snippet;
 // finishes the REP from microcode once it has started; re-decoding the overwritten bytes
 // would run a NOP and then a plain STOSB instead (W16 of the December review).
 TEST(RepString, RepRunsToCompletionAfterOverwritingItself) {
-  auto l = load_snippet(
-      "start: cld\n"
-      " mov edi, fill\n"
-      " mov ecx, 8\n"
-      " mov al, 0x90\n"
-      "fill: rep stosb\n"
-      " times 6 nop\n"
-      " ret");
+  auto l = load_snippet("start: cld\n"
+                        " mov edi, fill\n"
+                        " mov ecx, 8\n"
+                        " mov al, 0x90\n"
+                        "fill: rep stosb\n"
+                        " times 6 nop\n"
+                        " ret");
   EXPECT_EQ(run_snippet(l).stop, StopReason::Returned);
   const Addr fill = *l.program->symbol("fill");
   EXPECT_EQ(l.executor->cpu().reg(Gpr::Ecx), 0u);
@@ -43,13 +42,12 @@ TEST(RepString, RepRunsToCompletionAfterOverwritingItself) {
 // Every step of the REP that overwrote itself is the REP: the pipeline sees one
 // instruction iterating, not a new one.
 TEST(RepString, EveryIterationIsTheInstructionDecodedFirst) {
-  auto l = load_snippet(
-      "start: mov edi, fill\n"
-      " mov ecx, 4\n"
-      " mov al, 0x90\n"
-      "fill: rep stosb\n"
-      " times 2 nop\n"
-      " ret");
+  auto l = load_snippet("start: mov edi, fill\n"
+                        " mov ecx, 4\n"
+                        " mov al, 0x90\n"
+                        "fill: rep stosb\n"
+                        " times 2 nop\n"
+                        " ret");
   for (int i = 0; i < 3; ++i) l.executor->step();
   const Step first = l.executor->step();
   ASSERT_EQ(first.insn->op, Op::Stos);
@@ -79,8 +77,9 @@ TEST(RepString, ZeroCountRepIsOneStepWithoutAccesses) {
 // The direction a string step went, which the pipeline's REP MOVS bank rule needs
 // (P5-TIMING 4.5), comes with its effects.
 TEST(RepString, StringStepsTellTheirDirection) {
-  auto l = load_snippet("start: std\n mov esi, 0x10010\n mov edi, 0x20010\n mov ecx, 2\n rep movsd\n"
-                        " cld\n movsd\n ret");
+  auto l =
+      load_snippet("start: std\n mov esi, 0x10010\n mov edi, 0x20010\n mov ecx, 2\n rep movsd\n"
+                   " cld\n movsd\n ret");
   for (int i = 0; i < 4; ++i) l.executor->step();
   const Step down = l.executor->step();
   EXPECT_TRUE(down.fx.string_down);

@@ -9,9 +9,9 @@
 #include <cstdlib>
 #include <span>
 
+#include "../support/slot_totals.h"
 #include "exec/executor.h"
 #include "timing/pipeline.h"
-#include "../support/slot_totals.h"
 
 namespace p5 {
 namespace {

@@ -38,19 +38,19 @@ void restore_inputs() {
 extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv) {
   p5::fuzz::act_as_p5sim_when_asked(*argc, *argv);
   const fs::path root = P5SIM_SOURCE_DIR;
-  for (const auto& [name, from] : std::map<std::string, fs::path>{
-           {"l.asm", root / "tests/cli/inputs/nested.asm"},
-           {"q.obj", root / "tests/cli/inputs/quad.obj"},
-           {"g.png", root / "tests/cli/inputs/gray256.png"},
-           {"s.asm", root / "tests/cli/inputs/span_nop.asm"}})
+  for (const auto& [name, from] :
+       std::map<std::string, fs::path>{{"l.asm", root / "tests/cli/inputs/nested.asm"},
+                                       {"q.obj", root / "tests/cli/inputs/quad.obj"},
+                                       {"g.png", root / "tests/cli/inputs/gray256.png"},
+                                       {"s.asm", root / "tests/cli/inputs/span_nop.asm"}})
     inputs()[name] = p5::fuzz::slurp(from.string());
-  inputs()["c.asm"] =
-      "; RUN: analyze --perfect-dcache\n"
-      "; CHECK: summary.ticks_per_iteration == 2 +- 0\n"
-      "; RUN: run --json\n"
-      "; CHECK: registers.ecx == 0\n"
-      "start: mov ecx, 10\n.l: dec ecx\n jnz .l\n ret\n";
-  const fs::path folder = fs::temp_directory_path() / ("p5sim-fuzz-cli-" + std::to_string(getpid()));
+  inputs()["c.asm"] = "; RUN: analyze --perfect-dcache\n"
+                      "; CHECK: summary.ticks_per_iteration == 2 +- 0\n"
+                      "; RUN: run --json\n"
+                      "; CHECK: registers.ecx == 0\n"
+                      "start: mov ecx, 10\n.l: dec ecx\n jnz .l\n ret\n";
+  const fs::path folder =
+      fs::temp_directory_path() / ("p5sim-fuzz-cli-" + std::to_string(getpid()));
   fs::create_directories(folder);
   fs::current_path(folder);
   return 0;
@@ -65,7 +65,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     rest = nul == std::string_view::npos ? std::string_view() : rest.substr(nul + 1);
   }
   for (const std::string& a : args)
-    if (a.find("..") != std::string::npos || a.starts_with('/') || a.find("=/") != std::string::npos)
+    if (a.find("..") != std::string::npos || a.starts_with('/') ||
+        a.find("=/") != std::string::npos)
       return 0;
   restore_inputs();
   const p5::fuzz::CommandResult r = p5::fuzz::run_p5sim(args);

@@ -56,8 +56,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string map = file(parts[0], ".map"), listing = file(parts[1], ".lst"),
                     source = file(parts[2], ".asm"), image = file(rest, ".bin");
   const auto loaded = p5::load_nasm_output(source, p5::kLoadAddress, image, map, listing);
-  if (const auto* program = std::get_if<p5::Program>(&loaded)) check(*program);
-  else std::get<p5::Diag>(loaded).format();
+  if (const auto* program = std::get_if<p5::Program>(&loaded))
+    check(*program);
+  else
+    std::get<p5::Diag>(loaded).format();
   for (const std::string& path : {map, listing, source, image}) std::remove(path.c_str());
   return 0;
 }

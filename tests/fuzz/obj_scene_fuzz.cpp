@@ -34,8 +34,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
           table = wl::lookup_table(setup, std::min(setup.longest_width, wl::Frame::kWidth + 1));
         },
         [&](const wl::Span& s) {
-          if (s.y < 0 || s.y >= 200 || s.x < 0 || s.width <= 0 || s.x + s.width > 320)
-            std::abort();
+          if (s.y < 0 || s.y >= 200 || s.x < 0 || s.width <= 0 || s.x + s.width > 320) std::abort();
           wl::span_24_8(s, texture, frame);
           wl::span_16_16(s, texture, frame);
           wl::span_lookup(s, table, texture, frame);

@@ -45,8 +45,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const uint8_t pick = data[0];
   const bool analyze = pick & 1, json = pick & 2;
   const std::string source = source_of(data + 1, size - 1);
-  const std::string path = p5::fuzz::input_file(
-      reinterpret_cast<const uint8_t*>(source.data()), source.size(), ".asm");
+  const std::string path =
+      p5::fuzz::input_file(reinterpret_cast<const uint8_t*>(source.data()), source.size(), ".asm");
   std::vector<std::string> args = {analyze ? "analyze" : "run", path, "--max-steps", "20000"};
   if (json) args.push_back("--json");
   if (pick & 4) args.push_back("--strict-memory");

@@ -11,7 +11,8 @@ namespace p5 {
 namespace {
 
 std::string write_source(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / ("p5sim_analysis_test_" + name + ".asm");
+  const auto path =
+      std::filesystem::temp_directory_path() / ("p5sim_analysis_test_" + name + ".asm");
   std::ofstream(path) << text;
   return path.string();
 }

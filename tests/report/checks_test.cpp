@@ -51,14 +51,13 @@ Check check(CheckOp op, double expected, double tol = 0) {
 }
 
 TEST(CheckLines, ChecksBelongToTheRunLineAboveThem) {
-  const auto blocks = parsed(
-      "; header\n"
-      "; RUN: analyze --iterations 20\n"
-      "; CHECK: summary.ticks_per_iteration == 4 +- 0.5\n"
-      "mov eax, 1\n"
-      "  ; RUN: render --scene \"my scene.obj\"\n"
-      "; CHECK: workload.mismatched_pixels <= 0\n"
-      "; CHECK: parameters.mode == loop\n");
+  const auto blocks = parsed("; header\n"
+                             "; RUN: analyze --iterations 20\n"
+                             "; CHECK: summary.ticks_per_iteration == 4 +- 0.5\n"
+                             "mov eax, 1\n"
+                             "  ; RUN: render --scene \"my scene.obj\"\n"
+                             "; CHECK: workload.mismatched_pixels <= 0\n"
+                             "; CHECK: parameters.mode == loop\n");
   ASSERT_EQ(blocks.size(), 2u);
   EXPECT_EQ(blocks[0].line, 2);
   EXPECT_EQ(blocks[0].args, (std::vector<std::string>{"analyze", "--iterations", "20"}));
@@ -96,7 +95,8 @@ TEST(CheckLines, MalformedLinesAreErrorsWithTheirLine) {
   EXPECT_EQ(error_of(run + "; CHECK: a == \"4\" +- 1\n"),
             "2: a tolerance needs a number to compare");
   EXPECT_EQ(error_of(run + "; CHECK: a == 1 +- -1\n"), "2: tolerance '-1' is not a number >= 0");
-  EXPECT_EQ(error_of(run + "; CHECK: a == loop +- 1\n"), "2: a tolerance needs a number to compare");
+  EXPECT_EQ(error_of(run + "; CHECK: a == loop +- 1\n"),
+            "2: a tolerance needs a number to compare");
   EXPECT_EQ(error_of("; RUN: run\n"), "1: a RUN line starts with 'analyze' or 'render'");
   EXPECT_EQ(error_of("; RUN: analyze \"open\n"), "1: unterminated quote in the RUN line");
   EXPECT_EQ(error_of(run + "; CHECK: a == 1\n"), "no error");
@@ -253,7 +253,8 @@ TEST(CheckOperators, WordsCompareWithStringsAndBooleans) {
 }
 
 TEST(CheckReport, PathsWalkObjectsAndArrays) {
-  const nlohmann::json doc = {{"summary", {{"stalls", {{"agi", 1.5}}}}}, {"workloads", {{{"pixels", 7}}}}};
+  const nlohmann::json doc = {{"summary", {{"stalls", {{"agi", 1.5}}}}},
+                              {"workloads", {{{"pixels", 7}}}}};
   ASSERT_NE(json_at(doc, "summary.stalls.agi"), nullptr);
   EXPECT_EQ(*json_at(doc, "summary.stalls.agi"), 1.5);
   EXPECT_EQ(*json_at(doc, "workloads.0.pixels"), 7);
@@ -275,8 +276,8 @@ std::string update_of(const std::string& check_line, const nlohmann::json& actua
 // Each value --update writes for these lines passes when checked again.
 void expect_every_rewrite_passes(const std::vector<std::string>& lines) {
   for (const std::string& line : lines)
-    for (double v : {0.29, 0.8333, 3.0, 3.14159, 25.0 / 6, 12.001, 1e-7, 1e-20, -2.5, 0.0,
-                     123456.789}) {
+    for (double v :
+         {0.29, 0.8333, 3.0, 3.14159, 25.0 / 6, 12.001, 1e-7, 1e-20, -2.5, 0.0, 123456.789}) {
       Check c = check_of(line);
       c.expected_text = update_of(line, v);
       c.expected_number = std::stod(c.expected_text);

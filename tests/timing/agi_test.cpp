@@ -9,8 +9,8 @@ namespace p5 {
 namespace {
 
 using test::issue;
-using test::stall;
 using test::Slots;
+using test::stall;
 
 constexpr int kTwice = 2;
 constexpr int kRepeat = 1;
@@ -24,7 +24,8 @@ TEST(Agi, AddressRegisterWrittenInThePreviousClockStalls) {
     start: mov ebx, 0x100
            mov ecx, 1
            mov eax, [ebx]
-           mov edx, 2)", test::l1_machine(), kTwice);
+           mov edx, 2)",
+                       test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U paired", "0 V", "2 U paired", "2 V"}));
   EXPECT_EQ(stall(r[2], StallReason::Agi), 1u);
@@ -40,7 +41,8 @@ TEST(Agi, RegisterWrittenTwoClocksEarlierDoesNotStall) {
            mov esi, 2
            mov edi, 3
            mov eax, [ebx]
-           mov edx, 2)", test::l1_machine(), kTwice);
+           mov edx, 2)",
+                       test::l1_machine(), kTwice);
   EXPECT_EQ(t.slots(kRepeat),
             (Slots{"0 U paired", "0 V", "1 U paired", "1 V", "2 U paired", "2 V"}));
 }
@@ -52,7 +54,8 @@ TEST(Agi, ConsumerInTheVSlotStallsTheWholePair) {
     start: mov ebx, 0x100
            mov ecx, 1
            mov esi, 2
-           mov eax, [ebx])", test::l1_machine(), kTwice);
+           mov eax, [ebx])",
+                       test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U paired", "0 V", "2 U paired", "2 V"}));
   EXPECT_EQ(stall(r[2], StallReason::Agi), 1u);
@@ -78,14 +81,16 @@ TEST(Agi, LeaIsSubjectToAgi) {
     start: inc esi
            mov ecx, 1
            lea eax, [ebx+4*esi]
-           mov edx, 2)", test::l1_machine(), kTwice);
+           mov edx, 2)",
+                             test::l1_machine(), kTwice);
   EXPECT_EQ(stalled.slots(kRepeat), (Slots{"0 U paired", "0 V", "2 U paired", "2 V"}));
 
   const auto other_index = issue(R"(
     start: inc esi
            mov ecx, 1
            lea eax, [ebx+4*edi]
-           mov edx, 2)", test::l1_machine(), kTwice);
+           mov edx, 2)",
+                                 test::l1_machine(), kTwice);
   EXPECT_EQ(other_index.slots(kRepeat), (Slots{"0 U paired", "0 V", "1 U paired", "1 V"}));
 }
 
@@ -96,7 +101,8 @@ TEST(Agi, ExplicitEspWriteStallsAFollowingStackOperation) {
     start: sub esp, 4
            mov ecx, 1
            push eax
-           mov edx, 2)", test::l1_machine(), kTwice);
+           mov edx, 2)",
+                          test::l1_machine(), kTwice);
   const auto r = push.run(kRepeat);
   EXPECT_EQ(push.slots(kRepeat), (Slots{"0 U paired", "0 V", "2 U paired", "2 V"}));
   EXPECT_EQ(r[2].stalls[0].gpr, kEsp);
@@ -106,7 +112,8 @@ TEST(Agi, ExplicitEspWriteStallsAFollowingStackOperation) {
            mov ecx, 1
            add esp, 4
            mov edx, 2
-           pop esi)", test::l1_machine(), kTwice);
+           pop esi)",
+                         test::l1_machine(), kTwice);
   EXPECT_EQ(pop.slots(kRepeat), (Slots{"0 U paired", "0 V", "1 U paired", "1 V", "3 U no_next"}));
 }
 
@@ -122,9 +129,10 @@ TEST(Agi, PushAndPopEspChangesDoNotStall) {
            mov esi, 3
            pop edi
            mov ecx, 4
-           mov eax, [esp+8])", test::l1_machine(), kTwice);
-  EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U paired", "0 V", "1 U paired", "1 V", "2 U paired",
-                                     "2 V", "3 U paired", "3 V", "4 U no_next"}));
+           mov eax, [esp+8])",
+                       test::l1_machine(), kTwice);
+  EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U paired", "0 V", "1 U paired", "1 V", "2 U paired", "2 V",
+                                     "3 U paired", "3 V", "4 U no_next"}));
 }
 
 // P5-TIMING 6.5: CALL and a plain RET change ESP without an AGI (`call F1 / F1: mov
@@ -140,10 +148,11 @@ TEST(Agi, RetWithImmediateStallsAFollowingPopButPlainRetDoesNot) {
            hlt
     f:     mov eax, [esp+4]
            mov ecx, 2
-           ret)", test::l1_machine(), 3);
+           ret)",
+                           test::l1_machine(), 3);
   // push/push, call (alone: a branch is last in its pair), f's pair, ret (2 clocks), pop.
-  EXPECT_EQ(plain.slots(2), (Slots{"0 U paired", "0 V", "1 U branch_in_u", "2 U paired",
-                                         "2 V", "3 U u_not_pairable", "5 U no_next"}));
+  EXPECT_EQ(plain.slots(2), (Slots{"0 U paired", "0 V", "1 U branch_in_u", "2 U paired", "2 V",
+                                   "3 U u_not_pairable", "5 U no_next"}));
 
   const auto ret_n = issue(R"(
     start: push eax
@@ -153,11 +162,12 @@ TEST(Agi, RetWithImmediateStallsAFollowingPopButPlainRetDoesNot) {
            hlt
     f:     mov eax, [esp+4]
            mov ecx, 2
-           ret 8)", test::l1_machine(), 3);
+           ret 8)",
+                           test::l1_machine(), 3);
   const auto r = ret_n.run(2);
   // RET n takes 3 clocks (11); the POP waits one more.
-  EXPECT_EQ(ret_n.slots(2), (Slots{"0 U paired", "0 V", "1 U branch_in_u", "2 U paired",
-                                         "2 V", "3 U u_not_pairable", "7 U no_next"}));
+  EXPECT_EQ(ret_n.slots(2), (Slots{"0 U paired", "0 V", "1 U branch_in_u", "2 U paired", "2 V",
+                                   "3 U u_not_pairable", "7 U no_next"}));
   EXPECT_EQ(r[6].stalls[0].reason, StallReason::Agi);
   EXPECT_EQ(r[6].stalls[0].gpr, kEsp);
 }
@@ -168,7 +178,8 @@ TEST(Agi, ConsumerOfItsUPartnersWriteIssuesAloneAndStalls) {
   const auto t = issue(R"(
     start: mov esi, [0x1000]
            mov ebx, [esi]
-           mov ecx, 1)", test::l1_machine(), kTwice);
+           mov ecx, 1)",
+                       test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U raw", "2 U paired", "2 V"}));
   EXPECT_EQ(stall(r[1], StallReason::Agi), 1u);
@@ -182,13 +193,15 @@ TEST(Agi, NoAgiOptionRemovesTheStall) {
     start: mov ebx, 0x100
            mov ecx, 1
            mov eax, [ebx]
-           mov edx, 2)", m, kTwice);
+           mov edx, 2)",
+                                    m, kTwice);
   EXPECT_EQ(previous_clock.slots(kRepeat), (Slots{"0 U paired", "0 V", "1 U paired", "1 V"}));
 
   const auto in_pair = issue(R"(
     start: mov esi, [0x1000]
            mov ebx, [esi]
-           mov ecx, 1)", m, kTwice);
+           mov ecx, 1)",
+                             m, kTwice);
   EXPECT_EQ(in_pair.slots(kRepeat), (Slots{"0 U raw", "1 U paired", "1 V"}));
 }
 

@@ -10,8 +10,8 @@ namespace p5 {
 namespace {
 
 using test::issue;
-using test::stall;
 using test::Slots;
+using test::stall;
 
 constexpr Addr kKey = 0x00400010;
 constexpr Addr kTarget = 0x00400100;
@@ -51,8 +51,8 @@ TEST(Btb, EntryIsAllocatedStronglyTakenAndDroppedAtStateZero) {
 TEST(Btb, CounterSaturatesAndClimbsBackOnePerTakenBranch) {
   Btb btb(test::l1_machine());
   for (int i = 0; i < 5; ++i) btb.update(kKey, true, kTarget);  // stays at 3
-  btb.update(kKey, false, kTarget);                            // 2
-  btb.update(kKey, false, kTarget);                            // 1
+  btb.update(kKey, false, kTarget);                             // 2
+  btb.update(kKey, false, kTarget);                             // 1
   EXPECT_FALSE(btb.lookup(kKey).taken);
   btb.update(kKey, true, kTarget);  // 2
   EXPECT_TRUE(btb.lookup(kKey).taken);
@@ -178,7 +178,8 @@ TEST(BtbPrediction, JccMispredictedInUCostsThree) {
     top:   mov eax, 1
            dec ecx
     back:  jnz top
-           nop)", test::l1_machine(), 1);
+           nop)",
+                       test::l1_machine(), 1);
   const auto jnz = t.at("back");
   ASSERT_EQ(jnz.size(), 4u);
   // 1st: no entry yet, in V. 2nd, 3rd: predicted. 4th: the exit, in U.
@@ -199,14 +200,14 @@ TEST(BtbPrediction, JmpMispredictedCostsThreeInEitherPipe) {
            nop
            jmp over
            mov ebx, 2
-    over:  mov ecx, 3)", test::l1_machine(), 2);
+    over:  mov ecx, 3)",
+                       test::l1_machine(), 2);
   // First run: [mov] [nop/jmp]: the jump in V, no entry.
   EXPECT_EQ(t.slots(0), (Slots{"0 U first_execution", "1 U paired", "1 V", "5 U no_next"}));
   EXPECT_EQ(stall(t.run(0)[3], StallReason::Mispredict), 3u);
   // Second run: [mov/nop] [jmp]: the jump alone in U, keyed by the same slot, predicted.
   EXPECT_EQ(t.slots(1), (Slots{"0 U paired", "0 V", "1 U branch_in_u", "2 U no_next"}));
 }
-
 
 // P5-TIMING 8.9: a branch that always falls through never gets an entry (so it is never
 // predicted taken) and costs nothing; the loop branch next to it is unaffected.
@@ -219,7 +220,8 @@ TEST(BtbPrediction, NeverTakenBranchCostsNothing) {
            mov ebx, 2
            dec ecx
     loop:  jnz top
-    out:   nop)", test::l1_machine(), 1);
+    out:   nop)",
+                       test::l1_machine(), 1);
   const auto je = t.at("never");
   ASSERT_EQ(je.size(), 6u);
   for (const IssueRecord& r : je) {
@@ -240,7 +242,8 @@ TEST(BtbPrediction, JumpToTheNextAddressIsAlwaysMispredicted) {
            mov ebx, 2
     jump:  jmp over
     over:  mov ecx, 3
-           mov edx, 4)", test::l1_machine(), 4);
+           mov edx, 4)",
+                          test::l1_machine(), 4);
   const auto jumps = next.at("jump");
   ASSERT_EQ(jumps.size(), 4u);
   for (const IssueRecord& r : jumps) EXPECT_EQ(flush_before(next, r), 3u) << r.iteration;
@@ -251,7 +254,8 @@ TEST(BtbPrediction, JumpToTheNextAddressIsAlwaysMispredicted) {
     jump:  jmp over
            nop
     over:  mov ecx, 3
-           mov edx, 4)", test::l1_machine(), 4);
+           mov edx, 4)",
+                              test::l1_machine(), 4);
   const auto j = over_one.at("jump");
   ASSERT_EQ(j.size(), 4u);
   EXPECT_EQ(flush_before(over_one, j[2]), 0u);
@@ -264,7 +268,8 @@ TEST(BtbPrediction, JumpToTheNextAddressIsAlwaysMispredicted) {
 std::string pattern_loop(const std::string& pattern_bytes, int iterations) {
   return R"(
     start: mov esi, pattern
-           mov ecx, )" + std::to_string(iterations) + R"(
+           mov ecx, )" +
+         std::to_string(iterations) + R"(
     top:   mov al, [esi]
            inc esi
            test al, al
@@ -276,7 +281,8 @@ std::string pattern_loop(const std::string& pattern_bytes, int iterations) {
            dec ecx
            jnz top
            hlt
-    pattern: db )" + pattern_bytes;
+    pattern: db )" +
+         pattern_bytes;
 }
 
 // P5-TIMING 8.2, 8.3: a 2-bit counter, not the last outcome (15.9): after one not-taken
@@ -296,8 +302,7 @@ TEST(BtbPrediction, TwoNotTakenInARowMispredictTheNextTaken) {
   const auto t = issue(pattern_loop("1,1,0,0,1,1,1", 7), test::l1_machine(), 1);
   const auto inner = t.at("inner");
   ASSERT_EQ(inner.size(), 7u);
-  EXPECT_EQ(mispredictions(inner),
-            (std::vector<bool>{true, true, true, true, true, false, false}));
+  EXPECT_EQ(mispredictions(inner), (std::vector<bool>{true, true, true, true, true, false, false}));
 }
 
 // P5-TIMING 8.10: RET is predicted to go where it went last time: from a single call site
@@ -315,7 +320,8 @@ TEST(BtbPrediction, RetIsPredictedToItsLastTarget) {
            hlt
     f:     mov eax, 1
            mov ebx, 2
-    fret:  ret)", test::l1_machine(), 1);
+    fret:  ret)",
+                              test::l1_machine(), 1);
   const auto rets = one_site.at("fret");
   ASSERT_EQ(rets.size(), 6u);
   for (size_t i = 2; i < rets.size(); ++i) EXPECT_FALSE(rets[i].mispredicted) << i;
@@ -333,7 +339,8 @@ TEST(BtbPrediction, RetIsPredictedToItsLastTarget) {
            hlt
     f:     mov eax, 1
            mov ebx, 2
-    fret:  ret)", test::l1_machine(), 1);
+    fret:  ret)",
+                               test::l1_machine(), 1);
   const auto alternating = two_sites.at("fret");
   ASSERT_EQ(alternating.size(), 12u);
   for (size_t i = 2; i < alternating.size(); ++i) {
@@ -350,7 +357,8 @@ TEST(BtbPrediction, LoopThatJumpsToItselfMispredictsEveryIteration) {
     start: mov ecx, 5
     top:   dec ecx
     back:  jnz top
-           nop)", test::l1_machine(), 1);
+           nop)",
+                       test::l1_machine(), 1);
   const auto jnz = t.at("back");
   ASSERT_EQ(jnz.size(), 5u);
   EXPECT_EQ(mispredictions(jnz), (std::vector<bool>{true, true, true, true, false}));

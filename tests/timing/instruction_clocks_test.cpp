@@ -51,7 +51,8 @@ std::string snippet(const ClockCase& c) {
     insn:  {}
            nop
            nop
-    {})", c.setup, c.insn, c.tail);
+    {})",
+                     c.setup, c.insn, c.tail);
 }
 
 class InstructionClocks : public testing::TestWithParam<ClockCase> {};

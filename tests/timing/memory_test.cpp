@@ -166,7 +166,8 @@ TEST(WriteBuffers, ThirdWriteMissStallsInThePipeline) {
   const auto three = issue(R"(
     start: mov [0x100000], eax
            mov [0x100040], eax
-           mov [0x100080], eax)", data_machine());
+           mov [0x100080], eax)",
+                           data_machine());
   const auto r = three.run(0);
   ASSERT_EQ(r.size(), 3u);
   EXPECT_EQ(stall(r[0], StallReason::WriteBuffer), 0u);
@@ -181,7 +182,8 @@ TEST(WriteBuffers, ThirdWriteMissStallsInThePipeline) {
   const auto two = issue(R"(
     start: mov [0x100000], eax
            mov [0x100040], eax
-           mov ebx, 1)", data_machine());
+           mov ebx, 1)",
+                         data_machine());
   EXPECT_EQ(two.stall_cycles(), 0u);
   EXPECT_EQ(two.pipeline->now(), 3u);
 }
@@ -296,7 +298,8 @@ TEST(BankConflict, SameDwordConflicts) {
              mov ebx, 2
              mov ecx, 3
              mov al, [esi]
-             mov bl, [esi+%d])", d);
+             mov bl, [esi+%d])",
+                  d);
     const auto r = issue(text, test::l1_machine(), kTwice).run(kRepeat);
     ASSERT_EQ(r[5].pipe, Pipe::V);
     EXPECT_EQ(stall(r[4], StallReason::Bank), d == 1 ? 1u : 0u) << "+" << d;
@@ -314,7 +317,7 @@ TEST(Misalignment, ThreeClocksOutsideTheNaturalAlignment) {
     uint8_t size;
     bool misaligned;
   };
-  const Case cases[] = {{3, 4, true}, {4, 4, false}, {3, 2, true}, {2, 2, false},
+  const Case cases[] = {{3, 4, true},  {4, 4, false}, {3, 2, true},  {2, 2, false},
                         {1, 2, false}, {4, 8, true},  {8, 8, false}, {3, 1, false}};
   for (bool perfect : {false, true}) {
     MachineConfig cfg = data_machine();
@@ -337,7 +340,8 @@ TEST(Misalignment, StallsTheInstructionInThePipeline) {
     std::snprintf(text, sizeof text, R"(
       start: mov esi, 0x100000
              nop
-             mov eax, [esi+%d])", d);
+             mov eax, [esi+%d])",
+                  d);
     const auto r = issue(text, test::l1_machine(), kTwice).run(kRepeat);
     ASSERT_EQ(r.size(), 3u);
     EXPECT_EQ(stall(r[2], StallReason::Misaligned), d == 3 ? 3u : 0u);
@@ -394,7 +398,8 @@ std::string three_lines(bool with_c) {
   s += with_c ? R"(
            jmp c
            times 0x3020-($-$$) int3
-    c:     mov edx, 4)" : "";
+    c:     mov edx, 4)"
+              : "";
   return s;
 }
 
@@ -422,7 +427,8 @@ std::string patch(const char* target) {
     p:     mov eax, 1
            jmp w
            times 0x80-($-$$) int3
-    w:     mov byte [)") + target + R"(], 2
+    w:     mov byte [)") +
+         target + R"(], 2
            jmp done
            times 0xc0-($-$$) int3
     cold:  mov eax, 5
@@ -463,7 +469,8 @@ TEST(SelfModifyingCode, PatchingLoopKeepsTheClockConsistent) {
     top:   mov byte [edi], 0x90
            add edi, 4
            dec ecx
-           jnz top)", code_machine(), kTwice);
+           jnz top)",
+                       code_machine(), kTwice);
   Cycle end = 0;
   for (const IssueRecord& r : t.records) {
     ASSERT_NE(r.insn, nullptr);

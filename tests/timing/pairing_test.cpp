@@ -11,9 +11,9 @@ namespace p5 {
 namespace {
 
 using test::issue;
+using test::Slots;
 using test::stall;
 using test::why;
-using test::Slots;
 
 constexpr int kTwice = 2;   // run the code twice ...
 constexpr int kRepeat = 1;  // ... and look at the repeated run
@@ -26,7 +26,8 @@ TEST(PairingClasses, UvInstructionsPairInEitherOrder) {
     start: add eax, ebx
            mov ecx, 1
            mov edx, 2
-           add esi, edi)", test::l1_machine(), kTwice);
+           add esi, edi)",
+                       test::l1_machine(), kTwice);
   EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U paired", "0 V", "1 U paired", "1 V"}));
 }
 
@@ -37,7 +38,8 @@ TEST(PairingClasses, ShiftByImmediatePairsOnlyInU) {
            mov ebx, 1
            mov ecx, 1
            shl edx, 2
-           mov esi, 1)", test::l1_machine(), kTwice);
+           mov esi, 1)",
+                       test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   EXPECT_EQ(t.slots(kRepeat),
             (Slots{"0 U paired", "0 V", "1 U v_not_pairable", "2 U paired", "2 V"}));
@@ -50,7 +52,8 @@ TEST(PairingClasses, AdcPairsOnlyInU) {
     start: adc eax, ebx
            mov ecx, 1
            mov edx, 1
-           sbb esi, edi)", test::l1_machine(), kTwice);
+           sbb esi, edi)",
+                       test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U paired", "0 V", "1 U v_not_pairable", "2 U no_next"}));
   EXPECT_EQ(why(r[2]), "v_not_pairable: ADC/SBB are U-only");
@@ -62,7 +65,8 @@ TEST(PairingClasses, RotateByOnePairsOnlyInU) {
     start: rol eax, 1
            mov ecx, 1
            mov edx, 1
-           rcr esi, 1)", test::l1_machine(), kTwice);
+           rcr esi, 1)",
+                       test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   ASSERT_EQ(r[0].insn->bytes[0], 0xD1);
   EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U paired", "0 V", "1 U v_not_pairable", "2 U no_next"}));
@@ -75,7 +79,8 @@ TEST(PairingClasses, ShiftByClDoesNotPair) {
     start: shl eax, cl
            mov ebx, 1
            shl esi, cl
-           mov edx, 1)", test::l1_machine(), kTwice);
+           mov edx, 1)",
+                       test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U u_not_pairable", "4 U v_not_pairable",
                                      "5 U u_not_pairable", "9 U no_next"}));
@@ -89,7 +94,8 @@ TEST(PairingClasses, RotateByImmediateOtherThanOneDoesNotPair) {
     start: rol eax, 3
            mov ebx, 1
            rol ecx, 1
-           mov edx, 1)", test::l1_machine(), kTwice);
+           mov edx, 1)",
+                       test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   EXPECT_EQ(t.slots(kRepeat),
             (Slots{"0 U u_not_pairable", "1 U v_not_pairable", "2 U paired", "2 V"}));
@@ -101,7 +107,8 @@ TEST(PairingClasses, MovzxDoesNotPair) {
   const auto t = issue(R"(
     start: mov ecx, 1
            movzx eax, bl
-           mov edx, 1)", test::l1_machine(), kTwice);
+           mov edx, 1)",
+                       test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   ASSERT_EQ(r.size(), 3u);
   EXPECT_EQ(r[0].verdict.rule, PairRule::VNotPairable);
@@ -120,10 +127,11 @@ TEST(PairingClasses, TestRegisterImmediatePairsOnlyWithTheAccumulator) {
            test al, 1
            test edx, 1
            mov esi, 1
-           test edx, 1)", test::l1_machine(), kTwice);
+           test edx, 1)",
+                       test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
-  EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U paired", "0 V", "1 U paired", "1 V",
-                                     "2 U u_not_pairable", "3 U v_not_pairable", "4 U no_next"}));
+  EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U paired", "0 V", "1 U paired", "1 V", "2 U u_not_pairable",
+                                     "3 U v_not_pairable", "4 U no_next"}));
   EXPECT_EQ(why(r[4]), "u_not_pairable: TEST r,imm pairs only with AL/AX/EAX");
 }
 
@@ -133,7 +141,8 @@ TEST(PairingClasses, TestMemoryImmediateNeverPairsButTestMemoryRegisterDoes) {
     start: test dword [esi], 1
            mov ebx, 1
            test [esi], eax
-           mov ecx, 1)", test::l1_machine(), kTwice);
+           mov ecx, 1)",
+                       test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U u_not_pairable", "2 U paired", "2 V", "4 U no_next"}));
   EXPECT_EQ(why(r[0]), "u_not_pairable: TEST m,imm never pairs");
@@ -146,7 +155,8 @@ TEST(PairingClasses, PushMemoryDoesNotPairButPushRegisterDoes) {
            mov ecx, 1
            mov eax, 1
            push dword [esi]
-           mov edx, 1)", test::l1_machine(), kTwice);
+           mov edx, 1)",
+                       test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U paired", "0 V", "1 U v_not_pairable",
                                      "2 U u_not_pairable", "4 U no_next"}));
@@ -163,7 +173,8 @@ TEST(PairingClasses, BranchPairsOnlyInV) {
            jmp over
            mov ecx, 99
     over:  mov edx, 4
-           mov esi, 5)", test::l1_machine(), 3);
+           mov esi, 5)",
+                          test::l1_machine(), 3);
   EXPECT_EQ(in_u.slots(2), (Slots{"0 U paired", "0 V", "1 U branch_in_u", "2 U paired", "2 V"}));
   EXPECT_EQ(why(in_u.run(2)[2]), "branch_in_u: a branch is the last instruction of its pair");
 
@@ -174,7 +185,8 @@ TEST(PairingClasses, BranchPairsOnlyInV) {
            jmp over
            mov ecx, 99
     over:  mov edx, 4
-           mov esi, 5)", test::l1_machine(), 3);
+           mov esi, 5)",
+                          test::l1_machine(), 3);
   EXPECT_EQ(in_v.slots(2), (Slots{"0 U paired", "0 V", "1 U paired", "1 V", "2 U paired", "2 V"}));
 }
 
@@ -217,7 +229,8 @@ TEST(PairingConditions, WriteAfterReadPairs) {
     start: mov ebx, eax
            mov eax, 2
            mov ecx, eax
-           inc eax)", test::l1_machine(), kTwice);
+           inc eax)",
+                         test::l1_machine(), kTwice);
   EXPECT_EQ(war.slots(kRepeat), (Slots{"0 U paired", "0 V", "1 U paired", "1 V"}));
 
   const auto raw = issue("start: mov eax, 2\n mov ebx, eax", test::l1_machine(), kTwice);
@@ -259,7 +272,8 @@ TEST(PairingConditions, FlagWriterPairsWithAFollowingJcc) {
            dec ecx
            jnz out
            nop
-    out:)", test::l1_machine(), kTwice);
+    out:)",
+                       test::l1_machine(), kTwice);
   EXPECT_EQ(t.slots(kRepeat),
             (Slots{"0 U paired", "0 V", "1 U raw", "2 U paired", "2 V", "3 U no_next"}));
 }
@@ -285,9 +299,10 @@ TEST(PairingConditions, StackOperationsPairDespiteSharingEsp) {
            pop ebx
            pop eax
            hlt
-    f:     ret)", test::l1_machine(), kTwice);
-  EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U paired", "0 V", "1 U paired", "1 V",
-                                     "2 U u_not_pairable", "4 U paired", "4 V", "5 U no_next"}));
+    f:     ret)",
+                       test::l1_machine(), kTwice);
+  EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U paired", "0 V", "1 U paired", "1 V", "2 U u_not_pairable",
+                                     "4 U paired", "4 V", "5 U no_next"}));
 }
 
 // P5-TIMING 3.8, 6.5: an ordinary ESP write is not covered by the exception: RAW on ESP,
@@ -328,14 +343,16 @@ TEST(PairingConditions, DisplacementAndImmediateNeverPair) {
     start: cmp byte [ebx], 1
            mov eax, 1
            cmp byte [ebx+8], al
-           mov ecx, 1)", test::l1_machine(), kTwice);
+           mov ecx, 1)",
+                          test::l1_machine(), kTwice);
   EXPECT_EQ(cmps.slots(kRepeat), (Slots{"0 U paired", "0 V", "2 U paired", "2 V"}));
 }
 
 // P5-TIMING 3.15: MOV [abs],EAX in its A3 encoding counts as writing EAX; the general
 // 89 05 encoding of the same store does not.
 TEST(PairingConditions, ShortFormAccumulatorStoreCountsAsWritingTheAccumulator) {
-  const auto short_form = issue("start: mov [0x1000], eax\n mov ebx, eax", test::l1_machine(), kTwice);
+  const auto short_form =
+      issue("start: mov [0x1000], eax\n mov ebx, eax", test::l1_machine(), kTwice);
   const auto r = short_form.run(kRepeat);
   ASSERT_EQ(r[0].insn->bytes[0], 0xA3);
   EXPECT_EQ(short_form.slots(kRepeat), (Slots{"0 U raw", "1 U no_next"}));
@@ -344,7 +361,8 @@ TEST(PairingConditions, ShortFormAccumulatorStoreCountsAsWritingTheAccumulator) 
   const auto general = issue(R"(
     start: db 0x89, 0x05
            dd 0x1000
-           mov ebx, eax)", test::l1_machine(), kTwice);
+           mov ebx, eax)",
+                             test::l1_machine(), kTwice);
   ASSERT_EQ(general.run(kRepeat)[0].insn->op, Op::Mov);
   EXPECT_EQ(general.slots(kRepeat), (Slots{"0 U paired", "0 V"}));
 }
@@ -378,7 +396,8 @@ TEST(PairingConditions, InstructionsLongerThanTheLengthLimitDoNotPair) {
 TEST(PairingConditions, PrefixBytesDoNotCountTowardsTheLengthLimit) {
   const auto t = issue(R"(
     start: mov word [ebx+esi*4+0x12345678], ax
-           mov ecx, 1)", test::l1_machine(), kTwice);
+           mov ecx, 1)",
+                       test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   ASSERT_EQ(r[0].insn->length, 8);
   EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U paired", "0 V"}));
@@ -392,7 +411,8 @@ TEST(PairingPrefixes, OperandSizePrefixCostsADecodeClockAndGoesToUOnly) {
   const auto prefixed = issue(R"(
     start: mov ebx, 1
            mov ax, 1
-           mov ecx, 2)", test::l1_machine(), kTwice);
+           mov ecx, 2)",
+                              test::l1_machine(), kTwice);
   const auto r = prefixed.run(kRepeat);
   EXPECT_EQ(prefixed.slots(kRepeat), (Slots{"0 U prefix", "2 U paired", "2 V"}));
   EXPECT_EQ(why(r[0]), "prefix: prefixed instructions are U-only");
@@ -401,7 +421,8 @@ TEST(PairingPrefixes, OperandSizePrefixCostsADecodeClockAndGoesToUOnly) {
   const auto plain = issue(R"(
     start: mov ebx, 1
            mov eax, 1
-           mov ecx, 2)", test::l1_machine(), kTwice);
+           mov ecx, 2)",
+                           test::l1_machine(), kTwice);
   EXPECT_EQ(plain.slots(kRepeat), (Slots{"0 U paired", "0 V", "1 U no_next"}));
 }
 
@@ -412,7 +433,8 @@ TEST(PairingPrefixes, NearJccEscapeIsFreeAndPairsInV) {
     start: cmp eax, 0
            jne near out
            mov ebx, 1
-    out:)", test::l1_machine(), kTwice);
+    out:)",
+                       test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   ASSERT_EQ(r.size(), 3u);
   ASSERT_EQ(r[1].insn->bytes[0], 0x0F);
@@ -432,7 +454,8 @@ TEST(PairingPrefixes, MultiClockInstructionHidesTheNextPrefix) {
   const auto shadowed = issue(R"(
     start: add eax, [esi]
            mov cx, 1
-           mov edx, 2)", test::l1_machine(), kTwice);
+           mov edx, 2)",
+                              test::l1_machine(), kTwice);
   const auto s = shadowed.run(kRepeat);
   EXPECT_EQ(shadowed.slots(kRepeat), (Slots{"0 U prefix", "2 U paired", "2 V"}));
   EXPECT_EQ(s[0].cycles, 2);
@@ -441,7 +464,8 @@ TEST(PairingPrefixes, MultiClockInstructionHidesTheNextPrefix) {
   const auto exposed = issue(R"(
     start: add eax, esi
            mov cx, 1
-           mov edx, 2)", test::l1_machine(), kTwice);
+           mov edx, 2)",
+                             test::l1_machine(), kTwice);
   const auto e = exposed.run(kRepeat);
   EXPECT_EQ(exposed.slots(kRepeat), (Slots{"0 U prefix", "2 U paired", "2 V"}));
   EXPECT_EQ(e[0].cycles, 1);
@@ -456,7 +480,8 @@ TEST(PairingPrefixes, CldHidesTheRepPrefixOfAFollowingStos) {
     start: mov ecx, 1
            mov edi, 0x1000
            cld
-           rep stosd)", test::l1_machine(), kTwice);
+           rep stosd)",
+                              test::l1_machine(), kTwice);
   const auto s = shadowed.run(kRepeat);
   ASSERT_EQ(s.size(), 4u);
   EXPECT_EQ(s[2].cycle, 1u);
@@ -467,7 +492,8 @@ TEST(PairingPrefixes, CldHidesTheRepPrefixOfAFollowingStos) {
     start: mov ecx, 1
            mov edi, 0x1000
            nop
-           rep stosd)", test::l1_machine(), kTwice);
+           rep stosd)",
+                             test::l1_machine(), kTwice);
   const auto e = exposed.run(kRepeat);
   ASSERT_EQ(e.size(), 4u);
   EXPECT_EQ(e[3].cycle, 3u);  // nop at 1, prefix clock at 2
@@ -483,9 +509,10 @@ TEST(PairingFirstExecution, FirstRunPairsNothingAfterAMultiByteInstruction) {
     start: mov eax, 1
            mov ebx, 2
            mov ecx, 3
-           mov edx, 4)", test::l1_machine(), kTwice);
-  EXPECT_EQ(t.slots(0), (Slots{"0 U first_execution", "1 U first_execution",
-                               "2 U first_execution", "3 U no_next"}));
+           mov edx, 4)",
+                       test::l1_machine(), kTwice);
+  EXPECT_EQ(t.slots(0), (Slots{"0 U first_execution", "1 U first_execution", "2 U first_execution",
+                               "3 U no_next"}));
   EXPECT_EQ(why(t.run(0)[0]),
             "first_execution: code not yet executed pairs only after a 1-byte instruction");
   EXPECT_EQ(t.slots(1), (Slots{"0 U paired", "0 V", "1 U paired", "1 V"}));
@@ -500,9 +527,10 @@ TEST(PairingFirstExecution, OneByteInstructionPairsOnTheFirstRun) {
            push ecx
            mov edx, 4
            mov esi, 5
-           nop)", test::l1_machine(), 1);
-  EXPECT_EQ(t.slots(0), (Slots{"0 U paired", "0 V", "1 U paired", "1 V",
-                               "2 U first_execution", "3 U no_next"}));
+           nop)",
+                       test::l1_machine(), 1);
+  EXPECT_EQ(t.slots(0), (Slots{"0 U paired", "0 V", "1 U paired", "1 V", "2 U first_execution",
+                               "3 U no_next"}));
 }
 
 // P5-TIMING 3.13: MachineConfig::first_execution_rule = false pairs the first run too.

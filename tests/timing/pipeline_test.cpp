@@ -12,8 +12,8 @@ namespace p5 {
 namespace {
 
 using test::issue;
-using test::stall;
 using test::Slots;
+using test::stall;
 
 constexpr int kTwice = 2;
 constexpr int kRepeat = 1;
@@ -68,7 +68,8 @@ TEST(PipelineTiming, TwoReadModifyWritePairsWaitTwoClocksForTheSequencing) {
   EXPECT_EQ(stall(r[0], StallReason::MultiCycle), 2u);
   EXPECT_EQ(stall(r[0], StallReason::ImperfectPair), 2u);
 
-  const auto balanced = issue("start: add eax, [0x1000]\n add ebp, [0x2004]", test::l1_machine(), kTwice);
+  const auto balanced =
+      issue("start: add eax, [0x1000]\n add ebp, [0x2004]", test::l1_machine(), kTwice);
   EXPECT_EQ(stall(balanced.run(kRepeat)[0], StallReason::ImperfectPair), 0u);
 }
 

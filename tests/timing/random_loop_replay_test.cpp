@@ -23,8 +23,8 @@ namespace {
 constexpr uint64_t kSeed = 0x5eed'1009;
 constexpr int kSequences = 1200;
 constexpr int kMaxLength = 40;
-constexpr uint32_t kPasses = 8;       // each sequence's loop iterations
-constexpr uint32_t kBulkFrom = 2;     // the first pass whose slots may come in bulk
+constexpr uint32_t kPasses = 8;    // each sequence's loop iterations
+constexpr uint32_t kBulkFrom = 2;  // the first pass whose slots may come in bulk
 constexpr int kPassStepLimit = 10'000;
 
 struct Outcome {
@@ -38,7 +38,8 @@ struct Outcome {
 // the memos carry over from one to the next), each looped kPasses times from its start
 // label to its end label with the registers reset to its start state at each pass (ESP
 // then stays in its stack) and memory carried over. A pass is an iteration.
-Outcome run_loops(const Program& program, const GeneratedRun& run, bool memory_system, bool replay) {
+Outcome run_loops(const Program& program, const GeneratedRun& run, bool memory_system,
+                  bool replay) {
   Memory mem(Memory::Mode::Strict);
   mem.map(program.origin(), static_cast<uint32_t>(program.image().size()));
   mem.load(program.origin(), program.image());

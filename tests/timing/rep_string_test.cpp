@@ -50,7 +50,8 @@ std::string rep_snippet(const std::string& insn, unsigned count, Addr esi = 0x10
            nop
     string: {}
            nop
-           nop)", down ? "std" : "cld", count, esi, edi, insn);
+           nop)",
+                     down ? "std" : "cld", count, esi, edi, insn);
 }
 
 struct RepRule {
@@ -74,7 +75,8 @@ TEST_P(RepClocks, IterationsAddUpToTheRepRule) {
   EXPECT_EQ(r.iterations.front().rep, RepPart::First);
   EXPECT_EQ(r.iterations.front().cycles, rule.base + rule.per_iteration);
   // "+1 for REP decode unless shadowed" (and one for a 66h, 7.1)
-  EXPECT_EQ(stall(r.iterations.front(), StallReason::Prefix), r.iterations.front().insn->decode_prefixes);
+  EXPECT_EQ(stall(r.iterations.front(), StallReason::Prefix),
+            r.iterations.front().insn->decode_prefixes);
   for (size_t i = 1; i < r.iterations.size(); ++i) {
     SCOPED_TRACE(i);
     EXPECT_EQ(r.iterations[i].rep, RepPart::Further);
@@ -95,8 +97,8 @@ INSTANTIATE_TEST_SUITE_P(
 // P5-TIMING 11 with n = 0: a REP with ECX = 0 takes its base clocks, in one slot without
 // accesses.
 TEST(RepClocks, ZeroCountRepTakesTheBaseClocks) {
-  for (const RepRule rule : {RepRule{"rep stosd", 10, 1}, RepRule{"rep movsd", 12, 1},
-                             RepRule{"repe cmpsd", 8, 4}}) {
+  for (const RepRule rule :
+       {RepRule{"rep stosd", 10, 1}, RepRule{"rep movsd", 12, 1}, RepRule{"repe cmpsd", 8, 4}}) {
     SCOPED_TRACE(rule.insn);
     const auto t = issue(rep_snippet(rule.insn, 0), test::l1_machine(), kTwice);
     const RepRecords r = rep_records(t, kRepeat);
@@ -154,7 +156,8 @@ TEST(RepMemory, RepMovsdReadsMissL1OncePerLine) {
   EXPECT_EQ(c.read_misses, n * 4 / 32);
   EXPECT_EQ(c.writes, n);
   EXPECT_EQ(c.write_misses, n);
-  for (size_t i = 0; i < n; ++i) EXPECT_EQ(stall(r.iterations[i], StallReason::Dcache) > 0, i % 8 == 0) << i;
+  for (size_t i = 0; i < n; ++i)
+    EXPECT_EQ(stall(r.iterations[i], StallReason::Dcache) > 0, i % 8 == 0) << i;
 }
 
 // P5-TIMING 4.5: REP MOVS reads the next element while it writes the current one; when
@@ -170,10 +173,12 @@ TEST(RepBanks, RepMovsPaysABankClockWhenTheNextReadMeetsTheWrite) {
                        Case{0x2004, 0x2000, false, false}, Case{0x1000, 0x2000, false, false},
                        Case{0x2004, 0x2000, true, true}, Case{0x1ffc, 0x2000, true, false}}) {
     SCOPED_TRACE(fmt::format("esi {:#x} edi {:#x} {}", k.esi, k.edi, k.down ? "down" : "up"));
-    const auto t = issue(rep_snippet("rep movsd", n, k.esi, k.edi, k.down), test::l1_machine(), kTwice);
+    const auto t =
+        issue(rep_snippet("rep movsd", n, k.esi, k.edi, k.down), test::l1_machine(), kTwice);
     const RepRecords r = rep_records(t, kRepeat);
     ASSERT_EQ(r.iterations.size(), n);
-    for (const IssueRecord& it : r.iterations) EXPECT_EQ(stall(it, StallReason::Bank), k.conflict ? 1u : 0u);
+    for (const IssueRecord& it : r.iterations)
+      EXPECT_EQ(stall(it, StallReason::Bank), k.conflict ? 1u : 0u);
     EXPECT_EQ(r.after.cycle - r.iterations.front().cycle, 12 + n + (k.conflict ? n : 0));
   }
 }
@@ -182,7 +187,8 @@ TEST(RepBanks, RepMovsPaysABankClockWhenTheNextReadMeetsTheWrite) {
 // when ESI and EDI have equal bits 2-4.
 TEST(RepBanks, RepCmpsPaysABankClockWhenEsiAndEdiShareABank) {
   constexpr unsigned n = 8;
-  for (const auto& [esi, conflict] : {std::pair{Addr{0x1000}, true}, std::pair{Addr{0x1004}, false}}) {
+  for (const auto& [esi, conflict] :
+       {std::pair{Addr{0x1000}, true}, std::pair{Addr{0x1004}, false}}) {
     SCOPED_TRACE(esi);
     const auto t = issue(rep_snippet("repe cmpsd", n, esi, 0x2000), test::l1_machine(), kTwice);
     const RepRecords r = rep_records(t, kRepeat);
@@ -199,7 +205,8 @@ TEST(RepMemory, MisalignedRepMovsdPaysForEveryAccess) {
   const auto t = issue(rep_snippet("rep movsd", n, 0x1001, 0x2001), m, kTwice);
   const RepRecords r = rep_records(t, kRepeat);
   ASSERT_EQ(r.iterations.size(), n);
-  for (const IssueRecord& it : r.iterations) EXPECT_EQ(stall(it, StallReason::Misaligned), 2u * m.misaligned_clocks);
+  for (const IssueRecord& it : r.iterations)
+    EXPECT_EQ(stall(it, StallReason::Misaligned), 2u * m.misaligned_clocks);
   EXPECT_EQ(r.after.cycle - r.iterations.front().cycle, 12 + n + 2 * m.misaligned_clocks * n);
 
   const auto aligned = issue(rep_snippet("rep movsd", n, 0x1000, 0x2008), m, kTwice);
@@ -217,7 +224,8 @@ TEST(RepClocks, TheInstructionAfterARepSeesItsWritesAsTheLastSlots) {
            nop
            nop
     string: rep stosd
-           mov eax, [edi])", test::l1_machine(), kTwice);
+           mov eax, [edi])",
+                       test::l1_machine(), kTwice);
   const RepRecords r = rep_records(t, kRepeat);
   ASSERT_EQ(r.iterations.size(), 4u);
   for (size_t i = 1; i < r.iterations.size(); ++i) EXPECT_EQ(r.iterations[i].stall_count, 0) << i;

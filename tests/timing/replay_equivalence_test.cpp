@@ -50,8 +50,10 @@ Figures analyze(const std::string& file, bool perfect_dcache, uint32_t timeline_
   f.instructions = a.instructions();
   f.paired = a.paired_instructions();
   f.slots = (*session)->pipeline().slots();
-  for (int r = 0; r < kStallReasonCount; ++r) f.stalls.push_back(a.stalls_per_iteration(static_cast<StallReason>(r)));
-  for (size_t i = 0; i < a.statics().size(); ++i) f.per_insn.push_back(a.per_instruction(static_cast<int>(i)));
+  for (int r = 0; r < kStallReasonCount; ++r)
+    f.stalls.push_back(a.stalls_per_iteration(static_cast<StallReason>(r)));
+  for (size_t i = 0; i < a.statics().size(); ++i)
+    f.per_insn.push_back(a.per_instruction(static_cast<int>(i)));
   f.memory = (*session)->pipeline().memory().counters();
   return f;
 }
@@ -91,9 +93,9 @@ void expect_same(const Figures& bulk, const Figures& each, const std::string& wh
     EXPECT_EQ(b.l1_misses, e.l1_misses);
     EXPECT_EQ(b.caused, e.caused);
   }
-  EXPECT_TRUE(bulk.memory == each.memory) << "memory counters differ:\n  "
-                                          << counters_text(bulk.memory) << "\n  "
-                                          << counters_text(each.memory);
+  EXPECT_TRUE(bulk.memory == each.memory)
+      << "memory counters differ:\n  " << counters_text(bulk.memory) << "\n  "
+      << counters_text(each.memory);
 }
 
 // Each file of the directories below P5SIM_SOURCE_DIR, with all data in L1 and with the
@@ -102,7 +104,8 @@ void expect_same(const Figures& bulk, const Figures& each, const std::string& wh
 int expect_same_figures_for_files_in(std::initializer_list<const char*> dirs) {
   int files = 0;
   for (const char* dir : dirs) {
-    for (const auto& entry : std::filesystem::directory_iterator(std::string(P5SIM_SOURCE_DIR) + dir)) {
+    for (const auto& entry :
+         std::filesystem::directory_iterator(std::string(P5SIM_SOURCE_DIR) + dir)) {
       if (entry.path().extension() != ".asm") continue;
       ++files;
       for (bool perfect : {true, false}) {
@@ -111,7 +114,8 @@ int expect_same_figures_for_files_in(std::initializer_list<const char*> dirs) {
         const Figures each = analyze(file, perfect, UINT32_MAX);
         expect_same(bulk, each, file + (perfect ? " all in L1" : " with memory"));
         const Figures computed = analyze(file, perfect, 16, false);
-        expect_same(bulk, computed, file + (perfect ? " all in L1, computed" : " with memory, computed"));
+        expect_same(bulk, computed,
+                    file + (perfect ? " all in L1, computed" : " with memory, computed"));
       }
     }
   }
@@ -184,9 +188,9 @@ void expect_same(const RenderFigures& replayed, const RenderFigures& computed) {
     EXPECT_EQ(r.fit->per_pixel, c.fit->per_pixel);
     EXPECT_EQ(r.fit->per_scanline, c.fit->per_scanline);
   }
-  EXPECT_TRUE(replayed.memory == computed.memory) << "memory counters differ:\n  "
-                                                  << counters_text(replayed.memory) << "\n  "
-                                                  << counters_text(computed.memory);
+  EXPECT_TRUE(replayed.memory == computed.memory)
+      << "memory counters differ:\n  " << counters_text(replayed.memory) << "\n  "
+      << counters_text(computed.memory);
 }
 
 // Render mode, where memos churn most: short spans on the mesh, the carried state changing

@@ -13,7 +13,8 @@ constexpr int32_t kTexel = 1 << 16;  // one texel in 16:16
 Texture u_ramp() {
   Texture t;
   for (int v = 0; v < 256; ++v)
-    for (int u = 0; u < 256; ++u) t.texels[static_cast<size_t>(v * 256 + u)] = static_cast<uint8_t>(u);
+    for (int u = 0; u < 256; ++u)
+      t.texels[static_cast<size_t>(v * 256 + u)] = static_cast<uint8_t>(u);
   return t;
 }
 

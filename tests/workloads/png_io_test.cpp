@@ -35,7 +35,8 @@ TEST(Png, APalettedTextureRoundTrips) {
 
 TEST(Png, WrongSizesAndNonPngFilesAreErrors) {
   const std::string small = temp_path(".png");
-  ASSERT_EQ(write_indexed_png(small, 320, 200, std::vector<uint8_t>(320 * 200), gray_palette()), "");
+  ASSERT_EQ(write_indexed_png(small, 320, 200, std::vector<uint8_t>(320 * 200), gray_palette()),
+            "");
   auto r = read_texture_png(small);
   std::remove(small.c_str());
   ASSERT_TRUE(std::holds_alternative<std::string>(r));
@@ -47,7 +48,8 @@ TEST(Png, WrongSizesAndNonPngFilesAreErrors) {
   std::remove(text.c_str());
   ASSERT_TRUE(std::holds_alternative<std::string>(t));
   EXPECT_EQ(std::get<std::string>(t), text + ": not a PNG file");
-  EXPECT_EQ(std::get<std::string>(read_texture_png("/nonexistent.png")), "/nonexistent.png: cannot read the file");
+  EXPECT_EQ(std::get<std::string>(read_texture_png("/nonexistent.png")),
+            "/nonexistent.png: cannot read the file");
 }
 
 TEST(Png, ACorruptFileIsOneErrorAndLibpngPrintsNothing) {
@@ -76,10 +78,12 @@ TEST(Png, ACorruptFileIsOneErrorAndLibpngPrintsNothing) {
 // A fuzz finding: the image data fails its checksum while the rows are being read, after
 // the texture was made (the loader then leaked it, the longjmp skipping its destructor).
 TEST(Png, ACorruptImageBodyIsOneError) {
-  const std::string path = std::string(P5SIM_SOURCE_DIR) + "/tests/workloads/inputs/corrupt_image_data.png";
+  const std::string path =
+      std::string(P5SIM_SOURCE_DIR) + "/tests/workloads/inputs/corrupt_image_data.png";
   auto r = read_texture_png(path);
   ASSERT_TRUE(std::holds_alternative<std::string>(r));
-  EXPECT_EQ(std::get<std::string>(r), path + ": corrupt PNG data (libpng: IDAT: incorrect data check)");
+  EXPECT_EQ(std::get<std::string>(r),
+            path + ": corrupt PNG data (libpng: IDAT: incorrect data check)");
 }
 
 }  // namespace

@@ -94,22 +94,25 @@ TEST(Rasterizer, APixelIsDrawnOnlyInsideItsTriangle) {
 TEST(Rasterizer, DegenerateTrianglesDrawNothing) {
   int spans = 0;
   auto count = [&](const Span&) { ++spans; };
-  draw_texture_triangle({{{10, 50}, {90, 50}, {200, 50}}}, {}, count);     // zero height
-  draw_texture_triangle({{{10, 10}, {50, 50}, {90, 90}}}, {}, count);      // collinear
-  draw_texture_triangle({{{10, 10}, {10, 10}, {10, 10}}}, {}, count);      // a point
+  draw_texture_triangle({{{10, 50}, {90, 50}, {200, 50}}}, {}, count);  // zero height
+  draw_texture_triangle({{{10, 10}, {50, 50}, {90, 90}}}, {}, count);   // collinear
+  draw_texture_triangle({{{10, 10}, {10, 10}, {10, 10}}}, {}, count);   // a point
   EXPECT_EQ(spans, 0);
-  draw_texture_triangle({{{10, 10}, {60, 50}, {90, 90}}}, {}, count);      // a real one
+  draw_texture_triangle({{{10, 10}, {60, 50}, {90, 90}}}, {}, count);  // a real one
   EXPECT_GT(spans, 0);
 }
 
 TEST(Rasterizer, ConstantDeltasFollowTheTextureGradient) {
   // u = x and v = y in texels (26:6), so du/dx = 1 and dv/dx = 0 in 16:16.
-  const Tri t{{{20, 10, 20 * 64, 10 * 64}, {300, 60, 300 * 64, 60 * 64}, {80, 190, 80 * 64, 190 * 64}}};
+  const Tri t{
+      {{20, 10, 20 * 64, 10 * 64}, {300, 60, 300 * 64, 60 * 64}, {80, 190, 80 * 64, 190 * 64}}};
   for (DeltaFormula f : {DeltaFormula::LongestScanline, DeltaFormula::Pursey}) {
     RasterOptions o;
     o.formula = f;
     Span first{};
-    draw_texture_triangle(t, o, [&](const Span& s) { if (first.width == 0) first = s; });
+    draw_texture_triangle(t, o, [&](const Span& s) {
+      if (first.width == 0) first = s;
+    });
     EXPECT_NEAR(first.dudx, 65536, 64) << static_cast<int>(f);
     EXPECT_NEAR(first.dvdx, 0, 64) << static_cast<int>(f);
   }
@@ -166,11 +169,12 @@ TEST(Rasterizer, PresteppingStartsEachScanlineAtItsFirstPixelsTexel) {
     RasterOptions o;
     o.prestep = prestep;
     int32_t worst = 0;
-    draw_texture_triangle(t, o, [&](const Span& s) {
-      worst = std::max(worst, std::abs(s.u - s.x * 65536));
-    });
-    if (prestep) EXPECT_LT(worst, 1024);
-    else EXPECT_GT(worst, 16384);  // without it the start is up to a whole texel off
+    draw_texture_triangle(
+        t, o, [&](const Span& s) { worst = std::max(worst, std::abs(s.u - s.x * 65536)); });
+    if (prestep)
+      EXPECT_LT(worst, 1024);
+    else
+      EXPECT_GT(worst, 16384);  // without it the start is up to a whole texel off
   }
 }
 
@@ -222,15 +226,16 @@ TEST(Rasterizer, SteppingOverRowsAboveTheScreenGivesTheSpansOfWalkingThem) {
 TEST(ReferenceSpan, The24_8LoopReadsTheTexelAtTheWholeParts) {
   Texture tex;
   for (int v = 0; v < 256; ++v)
-    for (int u = 0; u < 256; ++u) tex.texels[static_cast<size_t>(v * 256 + u)] = static_cast<uint8_t>(u ^ v);
+    for (int u = 0; u < 256; ++u)
+      tex.texels[static_cast<size_t>(v * 256 + u)] = static_cast<uint8_t>(u ^ v);
   Frame f;
   // u from 16.5 in steps of 0.75, v = 32.25 in steps of 0.25 (16:16).
   span_24_8({3, 10, 4, 0x108000, 0x204000, 0xC000, 0x4000}, tex, f);
   EXPECT_EQ(f.at(10, 3), tex.at(16, 32));
-  EXPECT_EQ(f.at(11, 3), tex.at(17, 32));   // u 17.25, v 32.5
-  EXPECT_EQ(f.at(12, 3), tex.at(18, 32));   // u 18.0, v 32.75
-  EXPECT_EQ(f.at(13, 3), tex.at(18, 33));   // u 18.75, v 33.0
-  EXPECT_EQ(f.at(14, 3), 0);                // beyond the span
+  EXPECT_EQ(f.at(11, 3), tex.at(17, 32));  // u 17.25, v 32.5
+  EXPECT_EQ(f.at(12, 3), tex.at(18, 32));  // u 18.0, v 32.75
+  EXPECT_EQ(f.at(13, 3), tex.at(18, 33));  // u 18.75, v 33.0
+  EXPECT_EQ(f.at(14, 3), 0);               // beyond the span
 }
 
 // Section 20: a tile of 8x4 texels is one 32-byte cache line, four rows of eight.
@@ -246,19 +251,21 @@ TEST(TiledTexture, ATileOf8By4TexelsIsOne32ByteLine) {
 
 // The reordered layout: the tiles of one 8-texel column follow each other down the texture.
 TEST(TiledTexture, TilesAreStoredColumnByColumn) {
-  EXPECT_EQ(tiled_offset(0, 4), 32);         // the tile below the first
-  EXPECT_EQ(tiled_offset(0, 252), 63 * 32);  // the column's last tile
-  EXPECT_EQ(tiled_offset(8, 0), 64 * 32);    // the next column's first
+  EXPECT_EQ(tiled_offset(0, 4), 32);                           // the tile below the first
+  EXPECT_EQ(tiled_offset(0, 252), 63 * 32);                    // the column's last tile
+  EXPECT_EQ(tiled_offset(8, 0), 64 * 32);                      // the next column's first
   EXPECT_EQ(tiled_offset(256 + 3, -1), tiled_offset(3, 255));  // coordinates wrap at 256
 }
 
 TEST(TiledTexture, TheLayoutHoldsEveryTexelOnce) {
   Texture tex;
-  for (size_t i = 0; i < tex.texels.size(); ++i) tex.texels[i] = static_cast<uint8_t>(i * 7 + (i >> 8));
+  for (size_t i = 0; i < tex.texels.size(); ++i)
+    tex.texels[i] = static_cast<uint8_t>(i * 7 + (i >> 8));
   const std::vector<uint8_t> tiled = tiled_layout(tex);
   ASSERT_EQ(tiled.size(), tex.texels.size());
   for (int v = 0; v < 256; ++v)
-    for (int u = 0; u < 256; ++u) ASSERT_EQ(tiled[static_cast<size_t>(tiled_offset(u, v))], tex.at(u, v));
+    for (int u = 0; u < 256; ++u)
+      ASSERT_EQ(tiled[static_cast<size_t>(tiled_offset(u, v))], tex.at(u, v));
 }
 
 // The frame of a tiled loop is the 16:16 loop's: the same texels, found in their tiles.
@@ -269,8 +276,13 @@ TEST(TiledTexture, TheTiledSpanDrawsThe16_16SpansTexels) {
   const std::vector<uint8_t> tiled = tiled_layout(tex);
   Frame linear, tiles;
   for (int y = 0; y < 200; ++y) {
-    const Span s{y, 5, 300, static_cast<int32_t>(rng() % 0x1000000), static_cast<int32_t>(rng() % 0x1000000),
-                 static_cast<int32_t>(rng() % 0x40000) - 0x20000, static_cast<int32_t>(rng() % 0x40000) - 0x20000};
+    const Span s{y,
+                 5,
+                 300,
+                 static_cast<int32_t>(rng() % 0x1000000),
+                 static_cast<int32_t>(rng() % 0x1000000),
+                 static_cast<int32_t>(rng() % 0x40000) - 0x20000,
+                 static_cast<int32_t>(rng() % 0x40000) - 0x20000};
     span_16_16(s, tex, linear);
     span_tiled(s, tiled, tiles);
   }
@@ -284,7 +296,8 @@ TEST(TiledTexture, TiledIsAReferenceKind) { EXPECT_EQ(parse_span_kind("tiled"), 
 // file found by the obj_scene fuzz target): the seed's 32-bit arithmetic wraps, and so must
 // the reference's, without the signed overflow that the sanitized test run would stop at.
 TEST(Rasterizer, HugeTextureStepsWrapAsThe32BitCodeDoes) {
-  auto loaded = load_obj(std::string(P5SIM_SOURCE_DIR) + "/tests/workloads/inputs/huge_texture_steps.obj");
+  auto loaded =
+      load_obj(std::string(P5SIM_SOURCE_DIR) + "/tests/workloads/inputs/huge_texture_steps.obj");
   ASSERT_TRUE(std::holds_alternative<Mesh>(loaded)) << std::get<std::string>(loaded);
   int spans = 0, wrapped = 0;
   for (const Triangle& t : project(std::get<Mesh>(loaded), Placement{})) {
@@ -295,8 +308,10 @@ TEST(Rasterizer, HugeTextureStepsWrapAsThe32BitCodeDoes) {
       if (previous_v && std::abs(int64_t{s.v} - *previous_v) > (int64_t{1} << 31)) ++wrapped;
       previous_v = s.v;
       for (int i = 0; i < s.width; ++i) {
-        const uint32_t u = static_cast<uint32_t>(s.u) + static_cast<uint32_t>(i) * static_cast<uint32_t>(s.dudx);
-        const uint32_t v = static_cast<uint32_t>(s.v) + static_cast<uint32_t>(i) * static_cast<uint32_t>(s.dvdx);
+        const uint32_t u =
+            static_cast<uint32_t>(s.u) + static_cast<uint32_t>(i) * static_cast<uint32_t>(s.dudx);
+        const uint32_t v =
+            static_cast<uint32_t>(s.v) + static_cast<uint32_t>(i) * static_cast<uint32_t>(s.dvdx);
         const TexelPos p = texel_16_16(s, i);
         ASSERT_EQ(p.u, static_cast<int>((u >> 16) & 0xFF));
         ASSERT_EQ(p.v, static_cast<int>((v >> 16) & 0xFF));

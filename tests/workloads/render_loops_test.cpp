@@ -81,7 +81,8 @@ TEST(RenderLoops, ALoopThatDropsACarryMismatches) {
   fs::create_directories(dir);
   for (const auto& entry : fs::directory_iterator(kAsmDir))
     if (entry.path().extension() == ".inc")
-      fs::copy_file(entry.path(), dir / entry.path().filename(), fs::copy_options::overwrite_existing);
+      fs::copy_file(entry.path(), dir / entry.path().filename(),
+                    fs::copy_options::overwrite_existing);
   std::string text = read_text(kAsmDir / "tmap_palmer_ltr.asm");
   const std::string carry = "adc     edx, ebp";
   const size_t at = text.find(carry);
@@ -143,7 +144,8 @@ TEST(MemoryClaims, DwordWritesCutTheWriteMissesPerPixelToAQuarter) {
   ASSERT_EQ(bytes.error, "");
   ASSERT_EQ(dwords.error, "");
   const double byte_misses = static_cast<double>(bytes.memory.write_misses) / bytes.result.pixels;
-  const double dword_misses = static_cast<double>(dwords.memory.write_misses) / dwords.result.pixels;
+  const double dword_misses =
+      static_cast<double>(dwords.memory.write_misses) / dwords.result.pixels;
   EXPECT_NEAR(dword_misses, byte_misses / 4, 0.02);
   const size_t wb = static_cast<size_t>(StallReason::WriteBuffer);
   EXPECT_GT(bytes.result.stalls_per_pixel[wb], 0.5);
@@ -154,8 +156,8 @@ TEST(MemoryClaims, DwordWritesCutTheWriteMissesPerPixelToAQuarter) {
 std::variant<RenderSession::Result, Diag>
 render_text(const std::string& source, const workloads::Scene& scene, uint64_t max_steps = 10'000) {
   // ctest runs each test in a process of its own, in parallel: one file per process.
-  const fs::path path =
-      fs::temp_directory_path() / ("p5sim-render-session-test-" + std::to_string(getpid()) + ".asm");
+  const fs::path path = fs::temp_directory_path() /
+                        ("p5sim-render-session-test-" + std::to_string(getpid()) + ".asm");
   std::ofstream(path) << source;
   RenderOptions o;
   o.loop_file = path.string();

@@ -15,7 +15,8 @@ namespace {
 
 std::map<int, int> width_histogram(const Scene& s) {
   std::map<int, int> h;
-  for (const Triangle& t : s.triangles) draw_texture_triangle(t, {}, [&](const Span& sp) { ++h[sp.width]; });
+  for (const Triangle& t : s.triangles)
+    draw_texture_triangle(t, {}, [&](const Span& sp) { ++h[sp.width]; });
   return h;
 }
 
@@ -84,9 +85,9 @@ std::string write_temp(const std::string& text) {
 }
 
 TEST(ObjLoader, TriangulatesPolygonsAndProjectsThem) {
-  const std::string path = write_temp(
-      "# a square\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
-      "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 4/4 3/3 2/2 1/1\n");  // facing the camera
+  const std::string path =
+      write_temp("# a square\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
+                 "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 4/4 3/3 2/2 1/1\n");  // facing the camera
   auto r = load_obj(path);
   std::remove(path.c_str());
   ASSERT_TRUE(std::holds_alternative<Mesh>(r)) << std::get<std::string>(r);
@@ -118,7 +119,8 @@ TEST(ObjLoader, ErrorsNameTheFileAndLine) {
     const char* message;
   } cases[] = {
       {"v 0 0 0\nv 1 0 0\nvt 0 0\nf 1/1 2/1 3/1\n", ":4: face refers to vertex 3 of 2"},
-      {"v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n", ":4: face corner '1' has no texture coordinate (vt)"},
+      {"v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n",
+       ":4: face corner '1' has no texture coordinate (vt)"},
       {"v 0 0\n", ":1: 'v' needs three numbers"},
       {"v 0 0 0\nv 1 0 0\nv 1 1 0\nvt 0 0\nf 1/1 2/1\n", ":5: a face needs at least three corners"},
       {"v 0 0 0\n", ": no faces"},

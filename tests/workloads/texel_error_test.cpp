@@ -33,8 +33,10 @@ TEST(TexelError, PresteppingRemovesTheTruncationError) {
 
 TEST(TexelError, AnExactlyAffineMappingWithSixteenBitsIsAtMostATexelOff) {
   // u = x, v = y: the ideal texel of pixel (x, y) is (x, y).
-  const Scene s{"identity", "", {{{{10, 10, 10 * 64, 10 * 64}, {250, 30, 250 * 64, 30 * 64},
-                                   {60, 190, 60 * 64, 190 * 64}}}}};
+  const Scene s{
+      "identity",
+      "",
+      {{{{10, 10, 10 * 64, 10 * 64}, {250, 30, 250 * 64, 30 * 64}, {60, 190, 60 * 64, 190 * 64}}}}};
   const TexelError e = texel_error(s, {}, SpanKind::Fixed16_16);
   EXPECT_GT(e.pixels, 1000u);
   EXPECT_LE(e.max, 1.5);
@@ -47,12 +49,14 @@ TEST(TexelError, TheLookupLoopIgnoresTheScanlinesStartingFractions) {
   const Scene s = *builtin_scene("quad45");
   RasterOptions pre;
   pre.prestep = true;
-  EXPECT_GT(texel_error(s, pre, SpanKind::Lookup).mean, texel_error(s, pre, SpanKind::Fixed24_8).mean);
+  EXPECT_GT(texel_error(s, pre, SpanKind::Lookup).mean,
+            texel_error(s, pre, SpanKind::Fixed24_8).mean);
 }
 
 TEST(ReferenceSpan, SixteenSixteenReadsTheWholeParts) {
   Texture tex;
-  for (int i = 0; i < 256 * 256; ++i) tex.texels[static_cast<size_t>(i)] = static_cast<uint8_t>(i * 13);
+  for (int i = 0; i < 256 * 256; ++i)
+    tex.texels[static_cast<size_t>(i)] = static_cast<uint8_t>(i * 13);
   Frame f;
   span_16_16({0, 0, 3, 0x10FFFF, 0x200000, 0x8000, 0x18000}, tex, f);
   EXPECT_EQ(f.at(0, 0), tex.at(16, 32));

@@ -49,7 +49,7 @@ class BulkTeller {
 
   BulkSlotListener* listener_ = nullptr;
   std::vector<SlotMemo*> untold_memos_;  // those with bulk replays untold
-  bool progress_untold_ = false;          // a bulk slot ended at progress_end_, not yet told
+  bool progress_untold_ = false;         // a bulk slot ended at progress_end_, not yet told
   uint32_t progress_iteration_ = 0;
   Cycle progress_end_ = 0;
 };

@@ -5,11 +5,14 @@
 namespace p5 {
 
 uint32_t ChargeMemo::charge(MemoryHierarchy& h, const MachineConfig& m, BulkSlotListener* listener,
-                            const SlotMember& u, const SlotMember* v, Cycle start, bool fetch_free) {
+                            const SlotMember& u, const SlotMember* v, Cycle start,
+                            bool fetch_free) {
   SortedAccesses p;
-  const bool plain = fetch_free && sort_accesses<true>(h, u.step->fx, v ? &v->step->fx : nullptr, p);
+  const bool plain =
+      fetch_free && sort_accesses<true>(h, u.step->fx, v ? &v->step->fx : nullptr, p);
   if (plain && !v) p.bank_conflict = rep_bank_conflict(u);
-  const MemoryReplay::WriteQueue queue = plain ? MemoryReplay::write_queue(h, start) : MemoryReplay::WriteQueue{};
+  const MemoryReplay::WriteQueue queue =
+      plain ? MemoryReplay::write_queue(h, start) : MemoryReplay::WriteQueue{};
   if (plain && valid && misses == p.misses && bank_conflict == p.bank_conflict && before == queue) {
     MemoryReplay::count_free_accesses(h, p.free_reads(), p.free_writes);
     MemoryReplay::count_plain_write_misses(h, p.miss_count);

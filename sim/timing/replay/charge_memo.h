@@ -23,7 +23,8 @@ struct SortedAccesses {
 // Sorts one member's accesses, the first of them access `first` of the slot. Without
 // kPlainMisses, any access that is not free fails it: the common slot's quick check.
 template <bool kPlainMisses>
-inline bool sort_member(const MemoryHierarchy& h, const Effects& fx, unsigned first, SortedAccesses& p) {
+inline bool sort_member(const MemoryHierarchy& h, const Effects& fx, unsigned first,
+                        SortedAccesses& p) {
   for (uint8_t i = 0; i < fx.access_count; ++i) {
     const MemAccess& a = fx.accesses[i];
     const MemoryReplay::AccessKind kind = MemoryReplay::access_kind(h, a, fx.wrote_code);
@@ -43,7 +44,8 @@ inline bool sort_member(const MemoryHierarchy& h, const Effects& fx, unsigned fi
 // kPlainMisses) a plain write miss, whose cost then depends on more than a memo holds.
 // Inline: every replay asks it.
 template <bool kPlainMisses>
-inline bool sort_accesses(const MemoryHierarchy& h, const Effects& u, const Effects* v, SortedAccesses& p) {
+inline bool sort_accesses(const MemoryHierarchy& h, const Effects& u, const Effects* v,
+                          SortedAccesses& p) {
   if (!sort_member<kPlainMisses>(h, u, 0, p)) return false;
   if (!v) return true;
   if (!sort_member<kPlainMisses>(h, *v, u.access_count, p)) return false;

@@ -47,8 +47,9 @@ struct MemoryReplay {
   static WriteQueue write_queue(const MemoryHierarchy& h, Cycle from) {
     static_assert(MachineConfig::write_buffers == 2, "the queue's order is one comparison");
     using H = MemoryHierarchy;
-    WriteQueue q{{H::clocks_after(from, h.buffer_free_at_[0]), H::clocks_after(from, h.buffer_free_at_[1])},
-                 H::clocks_after(from, h.bus_free_at_)};
+    WriteQueue q{
+        {H::clocks_after(from, h.buffer_free_at_[0]), H::clocks_after(from, h.buffer_free_at_[1])},
+        H::clocks_after(from, h.bus_free_at_)};
     if (q.buffers[0] > q.buffers[1]) std::swap(q.buffers[0], q.buffers[1]);
     return q;
   }

@@ -31,7 +31,9 @@ class SteadyTrace {
   // Forgets the cycle, before one of its memos changes.
   void clear();
   // memo has a place in the trace, made at this code epoch.
-  bool holds(const SlotMemo& memo, uint64_t epoch) const { return memo.trace_index >= 0 && epoch == epoch_; }
+  bool holds(const SlotMemo& memo, uint64_t epoch) const {
+    return memo.trace_index >= 0 && epoch == epoch_;
+  }
   uint64_t epoch() const { return epoch_; }
   size_t position_after(const SlotMemo& memo) const {
     return (static_cast<size_t>(memo.trace_index) + 1) % trace_.size();
@@ -71,7 +73,7 @@ class SteadyTrace {
   std::vector<TraceSlot> recording_;  // the bulk slots issued in a row, up to kMaxSlots
   uint64_t epoch_ = 0;                // the code epoch its fetches were all free at
   bool walking_ = false;
-  size_t pos_ = 0;                    // the slot the next steps are for
+  size_t pos_ = 0;  // the slot the next steps are for
   const Step* u_ = nullptr;
   uint32_t iteration_ = 0;
   const SlotMemo* last_issued_ = nullptr;

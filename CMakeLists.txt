@@ -8,6 +8,11 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
+# Warnings as errors, as tools/bootstrap builds: a switch that misses a new op stops the build.
+option(P5SIM_WERROR "Treat compiler warnings as errors" OFF)
+if(P5SIM_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 # The sanitized build (tools/test's second run, in build-sanitize/) and the fuzzing build
 # (tools/fuzz, clang only): everything with AddressSanitizer and UBSan, any finding fatal;

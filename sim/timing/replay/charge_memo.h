@@ -25,12 +25,13 @@ struct SortedAccesses {
 template <bool kPlainMisses>
 inline bool sort_member(const MemoryHierarchy& h, const Effects& fx, unsigned first,
                         SortedAccesses& p) {
+  const uint8_t misses_before = p.miss_count;
+  uint32_t free_writes = 0;
   for (uint8_t i = 0; i < fx.access_count; ++i) {
     const MemAccess& a = fx.accesses[i];
     const MemoryReplay::AccessKind kind = MemoryReplay::access_kind(h, a, fx.wrote_code);
     if (kind == MemoryReplay::AccessKind::Free) [[likely]] {
-      ++p.free;
-      p.free_writes += a.write;
+      free_writes += a.write;
     } else if (kPlainMisses && kind == MemoryReplay::AccessKind::PlainWriteMiss) {
       p.misses = static_cast<uint16_t>(p.misses | 1u << (first + i));
       ++p.miss_count;
@@ -38,6 +39,8 @@ inline bool sort_member(const MemoryHierarchy& h, const Effects& fx, unsigned fi
       return false;
     }
   }
+  p.free += fx.access_count - static_cast<uint8_t>(p.miss_count - misses_before);
+  p.free_writes += free_writes;
   return true;
 }
 // The one classifier of accesses for replay: false when one is neither free nor (with

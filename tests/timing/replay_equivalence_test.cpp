@@ -1,6 +1,6 @@
-// The analysis takes a loop's steady slots in bulk (SlotListener::on_repeats and
+// The analysis takes a loop's steady slots in bulk (BulkSlotListener::on_repeats and
 // on_memory_stalls) instead of one by one, and the pipeline replays remembered slots
-// instead of computing them (Pipeline::SlotMemo, the trace, the memory charge memo).
+// instead of computing them (sim/timing/replay/: the slot memo, the trace, the charge memo).
 // Those are shortcuts, not models: every figure must come out as it does when each slot
 // is passed on its own, which keeping every iteration for the timeline forces, and as it
 // does when every slot is computed from the rules.

@@ -59,10 +59,10 @@ class Analysis : public BulkSlotListener {
     uint64_t executed = 0;
     uint64_t in_u = 0;
     uint64_t in_v = 0;
-    uint64_t alone = 0;                   // in U without a partner
-    std::array<uint64_t, 16> refusals{};  // by PairRule, when alone
-    uint64_t accesses = 0;                // data accesses
-    uint64_t l1_misses = 0;               // of them, those that missed L1
+    uint64_t alone = 0;                               // in U without a partner
+    std::array<uint64_t, kPairRuleCount> refusals{};  // by PairRule, when alone
+    uint64_t accesses = 0;                            // data accesses
+    uint64_t l1_misses = 0;                           // of them, those that missed L1
     // Stall clocks this instruction caused (it is the stall's culprit), by reason.
     std::array<uint64_t, kStallReasonCount> caused{};
   };

@@ -23,6 +23,7 @@ enum class PairRule : uint8_t {
   Partial,         // the conflict is between different parts of one register (3.4)
   FlagsRaw,        // the next reads flags the U instruction writes (3.6, 3.7)
 };
+inline constexpr int kPairRuleCount = static_cast<int>(PairRule::FlagsRaw) + 1;
 
 struct PairVerdict {
   PairRule rule = PairRule::NoNext;

@@ -288,6 +288,21 @@ TEST(BankConflict, EqualBits2To4CostOneClock) {
   EXPECT_EQ(bank_pair(32004, test::l1_machine()).run(kRepeat)[4].cycles, 1);
 }
 
+// P5-TIMING 4.4: bits 2-4 alone decide. 32 bytes apart is the same bank of another line
+// (only bit 5 differs) and conflicts; one dword more or less does not.
+TEST(BankConflict, OnlyBits2To4Decide) {
+  for (int apart : {32, 64, 96, 0x7D00}) {
+    const auto r = bank_pair(apart, test::l1_machine()).run(kRepeat);
+    ASSERT_EQ(r[5].pipe, Pipe::V) << apart;
+    EXPECT_EQ(stall(r[4], StallReason::Bank), 1u) << apart << " bytes apart";
+  }
+  for (int apart : {4, 28, 36, 0x7D04}) {
+    const auto r = bank_pair(apart, test::l1_machine()).run(kRepeat);
+    ASSERT_EQ(r[5].pipe, Pipe::V) << apart;
+    EXPECT_EQ(stall(r[4], StallReason::Bank), 0u) << apart << " bytes apart";
+  }
+}
+
 // P5-TIMING 4.3 (b): two accesses to the same dword are a bank conflict too.
 TEST(BankConflict, SameDwordConflicts) {
   for (int d : {1, 4}) {

@@ -10,6 +10,7 @@
 #include <span>
 
 #include "../support/slot_totals.h"
+#include "driver/drive.h"
 #include "exec/executor.h"
 #include "timing/pipeline.h"
 
@@ -41,16 +42,12 @@ Outcome run(std::span<const uint8_t> code, Memory::Mode mode, bool memory_system
   Outcome o;
   pipeline.set_listener(&o.totals);
   ex.set_time_stamp_counter(TimeStampCounter(&pipeline.now()));
-  for (;;) {
-    Step& s = pipeline.next_step();
-    ex.step(s);
-    if (s.stop != StopReason::None) {
-      o.stop = s.stop;
-      break;
-    }
-    // An iteration every 64 steps, so that slots are also counted in bulk.
-    pipeline.feed(s, static_cast<uint32_t>(ex.steps() / 64));
-  }
+  // An iteration every 64 steps, so that slots are also counted in bulk.
+  uint32_t iteration = 0;
+  o.stop = drive(ex, pipeline, iteration, [&](const Step&) {
+             iteration = static_cast<uint32_t>(ex.steps() / 64);
+             return true;
+           }).stop;
   pipeline.finish();
   o.clock = pipeline.now();
   o.steps = ex.steps();

@@ -13,6 +13,7 @@
 
 #include "decode/program.h"
 #include "diff/sequence_generator.h"
+#include "driver/drive.h"
 #include "exec/executor.h"
 #include "support/slot_totals.h"
 #include "timing/pipeline.h"
@@ -63,14 +64,13 @@ Outcome run_loops(const Program& program, const GeneratedRun& run, bool memory_s
     for (uint32_t pass = 0; pass < kPasses; ++pass, ++iteration) {
       ex.cpu() = seq.initial;
       ex.cpu().eip = start;
-      for (int n = 0; ex.cpu().eip != end; ++n) {
-        Step& s = pipeline.next_step();
-        ex.step(s);
-        if (s.stop != StopReason::None || n == kPassStepLimit) {
-          ADD_FAILURE() << seq.start_label << " stopped: " << stop_reason_name(s.stop);
-          return o;
-        }
-        pipeline.feed(s, iteration);
+      int steps = 0;
+      const Step& s = drive(ex, pipeline, iteration, [&](const Step&) {
+        return ex.cpu().eip != end && ++steps < kPassStepLimit;
+      });
+      if (ex.cpu().eip != end) {
+        ADD_FAILURE() << seq.start_label << " stopped: " << stop_reason_name(s.stop);
+        return o;
       }
     }
   }

@@ -214,8 +214,8 @@ class Pipeline {
   bool replay_slots_ = true;
   SlotMember held_;
   std::array<Step, 2> steps_;  // next_step's buffers
-  PairMemoTable pair_memo_;
   SteadyTrace trace_;
+  PairMemoTable pair_memo_;
 
   Cycle now_ = 0;
   uint64_t seq_ = 0;

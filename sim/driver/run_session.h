@@ -67,7 +67,7 @@ struct TraceOptions {
   bool as_json = false;
   uint64_t max_lines = 1'000'000;
 };
-// `p5sim run`: the session run to its stop, traced as asked, and how it ended: the error
+// `p5sim run`: the program run to its stop, traced as asked, and how it ended: the error
 // of an aborted run, the warnings (the trace cut, the stack left its region) and the
 // notes (what RDTSC returned); `file` as the user named it, for the warnings.
 RunOutcome run_to_stop(RunSession& session, const std::string& file, const TraceOptions& trace,

@@ -95,7 +95,7 @@ class RenderSession {
     void count_memory_stalls(const SlotRecord& r, uint64_t times) {
       for (int i = 0; i < r.stall_count; ++i)
         if (is_memory_stall(r.stalls[static_cast<size_t>(i)].reason))
-          memory_cycles += r.stalls[static_cast<size_t>(i)].cycles * times;
+          memory_cycles += r.stalls[static_cast<size_t>(i)].clocks * times;
     }
     uint32_t bulk_from_iteration() const override { return analysis->bulk_from_iteration(); }
     void on_repeats(const SlotRecord& r, uint64_t times) override {

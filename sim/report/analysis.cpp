@@ -83,7 +83,7 @@ const Insn* Analysis::stable(const Insn* in) const {
 
 void Analysis::on_slot(const SlotRecord& s) {
   count(s, 1, counts_of(s.u_iteration));
-  const Cycle end = s.cycle + s.cycles;
+  const Cycle end = s.start + s.ex_clocks;
   end_iteration_at(s.u_iteration, end);
   if (s.v && s.v_iteration != s.u_iteration) [[unlikely]]
     end_iteration_at(s.v_iteration, end);
@@ -134,7 +134,7 @@ void Analysis::on_memory_stalls(const SlotRecord& s, uint64_t times) {
 void Analysis::count_stalls(const SlotRecord& s, uint64_t times, Counts& into) {
   for (int i = 0; i < s.stall_count; ++i) {
     const StallEntry& e = s.stalls[static_cast<size_t>(i)];
-    const uint64_t cycles = e.cycles * times;
+    const uint64_t cycles = e.clocks * times;
     into.stalls[static_cast<size_t>(e.reason)] += cycles;
     if (PerInstruction* p = per_instruction_of(e.culprit))
       p->caused[static_cast<size_t>(e.reason)] += cycles;
@@ -203,7 +203,7 @@ void Analysis::keep(IssueRecord r) {
     e.culprit = stable(e.culprit);
   }
   if (r.iteration < options_.timeline_iterations && !timeline_cut_) {
-    if (r.cycle < options_.timeline_cycles)
+    if (r.start < options_.timeline_cycles)
       timeline_.push_back(r);
     else
       timeline_cut_ = true;

@@ -78,7 +78,7 @@ nlohmann::json record_json(const Analysis& a, const IssueRecord& r) {
     const StallEntry& s = r.stalls[static_cast<size_t>(i)];
     stalls.push_back(
         {{"reason", stall_info(s.reason).key},
-         {"cycles", s.cycles},
+         {"cycles", s.clocks},
          {"register", s.gpr == kNoGpr ? nlohmann::json() : nlohmann::json(gpr_name(s.gpr))}});
   }
   const bool alone = r.pipe == Pipe::U && r.partner < 0;
@@ -86,8 +86,8 @@ nlohmann::json record_json(const Analysis& a, const IssueRecord& r) {
           {"iteration", r.iteration},
           {"index", a.index_of(*r.insn)},
           {"asm", r.insn->text},
-          {"cycle", r.cycle},
-          {"cycles", r.cycles},
+          {"cycle", r.start},
+          {"cycles", r.ex_clocks},
           {"pipe", r.pipe == Pipe::U ? "U" : "V"},
           {"paired_with", r.partner >= 0 ? nlohmann::json(r.partner) : nlohmann::json()},
           {"why_not_paired",

@@ -14,7 +14,7 @@ uint32_t front_stall_cycles(const IssueRecord& r) {
   uint32_t n = 0;
   for (int i = 0; i < r.stall_count; ++i)
     if (before_ex(r.stalls[static_cast<size_t>(i)].reason))
-      n += r.stalls[static_cast<size_t>(i)].cycles;
+      n += r.stalls[static_cast<size_t>(i)].clocks;
   return n;
 }
 
@@ -169,7 +169,7 @@ std::string memory_text(const Analysis& a, const MemoryCounters& c) {
 std::string pairs_text(const Analysis& a) {
   const auto& recs = a.last_iteration();
   if (recs.empty()) return "no complete iteration\n";
-  const Cycle base = recs.front().cycle - front_stall_cycles(recs.front());
+  const Cycle base = recs.front().start - front_stall_cycles(recs.front());
   std::string out =
       fmt::format("iteration {} (clocks counted from its first)\n", recs.front().iteration);
   // The columns are as wide as the widest instruction of the sample.
@@ -191,7 +191,7 @@ std::string pairs_text(const Analysis& a) {
     const IssueRecord* v =
         (i + 1 < recs.size() && recs[i + 1].partner == static_cast<int64_t>(u.seq)) ? &recs[i + 1]
                                                                                     : nullptr;
-    Cycle c = u.cycle - front_stall_cycles(u);
+    Cycle c = u.start - front_stall_cycles(u);
     for (int k = 0; k < u.stall_count; ++k) {
       const StallEntry& st = u.stalls[static_cast<size_t>(k)];
       if (!before_ex(st.reason)) continue;
@@ -200,8 +200,8 @@ std::string pairs_text(const Analysis& a) {
         why += fmt::format(": {} written in the previous clock", gpr_name(st.gpr));
       else if (st.culprit)
         why += fmt::format(": {}", st.culprit->text);
-      row(c, st.cycles, "-", "-", why);
-      c += st.cycles;
+      row(c, st.clocks, "-", "-", why);
+      c += st.clocks;
     }
     row(c++, 1, u.insn->text, v ? v->insn->text : "-",
         v ? "" : describe(u.verdict, *u.insn, u.next));
@@ -209,9 +209,9 @@ std::string pairs_text(const Analysis& a) {
       const StallEntry& st = u.stalls[static_cast<size_t>(k)];
       if (before_ex(st.reason)) continue;
       const std::string why =
-          fmt::format("{}: the slot takes {} clocks", stall_info(st.reason).key, u.cycles);
-      row(c, st.cycles, "...", v ? "..." : "-", why);
-      c += st.cycles;
+          fmt::format("{}: the slot takes {} clocks", stall_info(st.reason).key, u.ex_clocks);
+      row(c, st.clocks, "...", v ? "..." : "-", why);
+      c += st.clocks;
     }
   }
   if (a.sample_dropped())
@@ -232,7 +232,7 @@ std::string timeline_text(const Analysis& a) {
   }
   if (recs.empty()) return out;
   Cycle last = 0;
-  for (const auto& r : recs) last = std::max<Cycle>(last, r.cycle + r.cycles);
+  for (const auto& r : recs) last = std::max<Cycle>(last, r.start + r.ex_clocks);
   const Cycle width = std::min<Cycle>(last, a.options().timeline_cycles);
   out += fmt::format(
       "\niter  idx  clock 0..{}{}\n", width,
@@ -248,27 +248,27 @@ std::string timeline_text(const Analysis& a) {
       if (at < width) row[static_cast<size_t>(at)] = glyph;
     };
     // Front stalls sit in the clocks right before EX, flush first.
-    Cycle pos = r.cycle;
+    Cycle pos = r.start;
     for (int i = stalls.stall_count - 1; i >= 0; --i) {
       const StallEntry& s = stalls.stalls[static_cast<size_t>(i)];
       if (!before_ex(s.reason) || r.pipe == Pipe::V) continue;
-      for (uint16_t k = 0; k < s.cycles && pos > 0; ++k) put(--pos, stall_info(s.reason).glyph);
+      for (uint16_t k = 0; k < s.clocks && pos > 0; ++k) put(--pos, stall_info(s.reason).glyph);
     }
     // EX: the instruction's own clocks, its wait for the partner, then the memory system's.
     uint32_t memory = 0;
     for (int i = 0; i < stalls.stall_count; ++i)
       if (is_memory_stall(stalls.stalls[static_cast<size_t>(i)].reason) &&
           !before_ex(stalls.stalls[static_cast<size_t>(i)].reason))
-        memory += stalls.stalls[static_cast<size_t>(i)].cycles;
-    const uint32_t length = r.cycles > memory ? r.cycles - memory : 1;
+        memory += stalls.stalls[static_cast<size_t>(i)].clocks;
+    const uint32_t length = r.ex_clocks > memory ? r.ex_clocks - memory : 1;
     const uint32_t own = std::max<uint16_t>(1, ex_clocks(*r.insn, r.rep));
     for (uint32_t k = 0; k < length; ++k)
-      put(r.cycle + k, k == 0 ? (r.pipe == Pipe::U ? 'U' : 'V') : k < own ? '=' : '~');
-    Cycle at = r.cycle + length;
+      put(r.start + k, k == 0 ? (r.pipe == Pipe::U ? 'U' : 'V') : k < own ? '=' : '~');
+    Cycle at = r.start + length;
     for (int i = 0; i < stalls.stall_count; ++i) {
       const StallEntry& s = stalls.stalls[static_cast<size_t>(i)];
       if (!is_memory_stall(s.reason) || before_ex(s.reason)) continue;
-      for (uint16_t k = 0; k < s.cycles; ++k) put(at++, stall_info(s.reason).glyph);
+      for (uint16_t k = 0; k < s.clocks; ++k) put(at++, stall_info(s.reason).glyph);
     }
     out +=
         fmt::format("{:>4} {:>4}  {}  {}\n", r.iteration, a.index_of(*r.insn), row, r.insn->text);

@@ -32,14 +32,14 @@ inline uint16_t ex_clocks(const Insn& in, RepPart part) {
 
 struct StallEntry {
   StallReason reason;
-  uint16_t cycles;
+  uint16_t clocks;
   uint8_t gpr;          // the register behind an AGI, else kNoGpr
   const Insn* culprit;  // the instruction that caused it (branch, producer), may be null
 };
 
 // One dynamic instruction as the pipeline issued it: the form the views and tests read.
-// A slot's stalls are all recorded on its U member, so that summing stall cycles over
-// records counts each lost cycle once: cycles = slots + stall cycles.
+// A slot's stalls are all recorded on its U member, so that summing stall clocks over
+// records counts each lost clock once: clocks = slots + stall clocks.
 struct IssueRecord {
   // Each reason appears at most once in a slot (add_stall merges), so this never drops one.
   static constexpr int kMaxStalls = kStallReasonCount;
@@ -47,8 +47,8 @@ struct IssueRecord {
   uint64_t seq = 0;
   const Insn* insn = nullptr;
   uint32_t iteration = 0;
-  Cycle cycle = 0;      // first EX clock, from 0
-  uint16_t cycles = 1;  // EX clocks of the slot
+  Cycle start = 0;         // first EX clock, from 0
+  uint16_t ex_clocks = 1;  // EX clocks of the slot
   Pipe pipe = Pipe::U;
   int64_t partner = -1;  // seq of the other member of the pair
   // On a U record: why the next instruction did not pair (rule Paired if it did).
@@ -59,9 +59,9 @@ struct IssueRecord {
   RepPart rep = RepPart::None;
   bool mispredicted = false;
 
-  uint32_t stall_cycles() const {
+  uint32_t stall_clocks() const {
     uint32_t n = 0;
-    for (int i = 0; i < stall_count; ++i) n += stalls[static_cast<size_t>(i)].cycles;
+    for (int i = 0; i < stall_count; ++i) n += stalls[static_cast<size_t>(i)].clocks;
     return n;
   }
 };
@@ -74,9 +74,9 @@ struct SlotRecord {
   const Insn* u = nullptr;
   const Insn* v = nullptr;  // null when U ran alone
   uint32_t u_iteration = 0;
-  uint32_t v_iteration = 0;  // a block's last instruction may pair with the next pass's first
-  Cycle cycle = 0;
-  uint16_t cycles = 1;
+  uint32_t v_iteration = 0;    // a block's last instruction may pair with the next pass's first
+  Cycle start = 0;             // first EX clock
+  uint16_t ex_clocks = 1;      // EX clocks of the slot, its memory stalls included
   PairVerdict verdict;         // Paired when v is set
   const Insn* next = nullptr;  // the refused V candidate when v is null
   std::array<StallEntry, IssueRecord::kMaxStalls> stalls{};  // the first stall_count are set
@@ -92,8 +92,8 @@ struct SlotRecord {
     if (n == 0) return;
     for (int i = 0; i < stall_count; ++i) {
       if (stalls[static_cast<size_t>(i)].reason == r) {
-        stalls[static_cast<size_t>(i)].cycles =
-            static_cast<uint16_t>(stalls[static_cast<size_t>(i)].cycles + n);
+        stalls[static_cast<size_t>(i)].clocks =
+            static_cast<uint16_t>(stalls[static_cast<size_t>(i)].clocks + n);
         return;
       }
     }
@@ -118,7 +118,7 @@ class BulkSlotListener : public SlotListener {
  public:
   // Slots whose U belongs to this iteration or a later one may come in bulk.
   virtual uint32_t bulk_from_iteration() const = 0;
-  // `times` slots issued as s was (its seq, cycle and iterations are those of an earlier
+  // `times` slots issued as s was (its seq, start and iterations are those of an earlier
   // one), in any order with the other calls: they only count.
   virtual void on_repeats(const SlotRecord& s, uint64_t times) = 0;
   // The slots of `iteration` issued so far, bulk ones included, end at clock `end`: sent
@@ -134,8 +134,8 @@ inline IssueRecord SlotRecord::u_record() const {
   r.seq = seq;
   r.insn = u;
   r.iteration = u_iteration;
-  r.cycle = cycle;
-  r.cycles = cycles;
+  r.start = start;
+  r.ex_clocks = ex_clocks;
   r.pipe = Pipe::U;
   r.partner = v ? static_cast<int64_t>(seq + 1) : -1;
   r.verdict = verdict;
@@ -152,8 +152,8 @@ inline IssueRecord SlotRecord::v_record() const {
   r.seq = seq + 1;
   r.insn = v;
   r.iteration = v_iteration;
-  r.cycle = cycle;
-  r.cycles = cycles;
+  r.start = start;
+  r.ex_clocks = ex_clocks;
   r.pipe = Pipe::V;
   r.partner = static_cast<int64_t>(seq);
   r.verdict = PairVerdict{PairRule::Paired};

@@ -44,8 +44,8 @@ uint32_t charge_slot_memory(MemoryHierarchy& memory, const MachineConfig& m, con
     t += m.bank_conflict_clocks;
   }
   const uint32_t data = static_cast<uint32_t>(t - start) - fetch;
-  r.cycle += fetch;
-  r.cycles = static_cast<uint16_t>(r.cycles + data);
+  r.start += fetch;
+  r.ex_clocks = static_cast<uint16_t>(r.ex_clocks + data);
   return fetch + data;
 }
 

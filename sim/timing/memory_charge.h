@@ -17,7 +17,7 @@ namespace p5 {
 // Does not model: the overlap of U's and V's misses that 4.3(d) describes (the pair then
 // takes less than the sum); here they add.
 
-// Adds the stalls to r, moves r.cycle past the fetch clocks and lengthens r.cycles by the
+// Adds the stalls to r, moves r.start past the fetch clocks and lengthens r.ex_clocks by the
 // data clocks, for the slot whose EX would start at `start`; returns all the clocks.
 uint32_t charge_slot_memory(MemoryHierarchy& memory, const MachineConfig& m, const SlotMember& u,
                             const SlotMember* v, Cycle start, SlotRecord& r);

@@ -85,11 +85,11 @@ void Pipeline::compute_slot(const SlotMember& u, const SlotMember* v, PairVerdic
 }
 
 uint32_t Pipeline::emit_with_memory(const SlotMember& u, const SlotMember* v, SlotRecord& r) {
-  const uint16_t cycles = r.cycles;
+  const uint16_t ex_clocks = r.ex_clocks;
   const uint8_t stall_count = r.stall_count;
-  const uint32_t clocks = charge_slot_memory(memory_, m_, u, v, r.cycle, r);
+  const uint32_t clocks = charge_slot_memory(memory_, m_, u, v, r.start, r);
   emit(r);
-  r.cycles = cycles;
+  r.ex_clocks = ex_clocks;
   std::fill(r.stalls.begin() + stall_count, r.stalls.begin() + r.stall_count, StallEntry{});
   r.stall_count = stall_count;
   r.l1_misses[0] = r.l1_misses[1] = 0;

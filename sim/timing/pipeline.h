@@ -79,7 +79,7 @@ class Pipeline {
     r.seq = seq_;
     r.u_iteration = u.iteration;
     r.v_iteration = v ? v->iteration : u.iteration;
-    r.cycle = now_ + memo.start_offset;
+    r.start = now_ + memo.start_offset;
     uint32_t memory_clocks = 0;
     if (memo.fetches_free(memory_, u, v) && data_free(u, v)) [[likely]]
       emit(r);

@@ -37,8 +37,8 @@ SlotTiming time_slot(const SlotMember& u, const SlotMember* v, Cycle now, Carrie
   const SlotLength l = slot_length(ui, u.rep, vi, m);
   r.add_stall(StallReason::MultiCycle, static_cast<uint16_t>(l.slowest - 1));
   r.add_stall(StallReason::ImperfectPair, static_cast<uint16_t>(l.length - l.slowest));
-  r.cycle = start;
-  r.cycles = l.length;
+  r.start = start;
+  r.ex_clocks = l.length;
 
   if (!further) s.flush = branches.penalty(s, v ? *v : u, v != nullptr);
   const bool mispredicted = !further && s.flush > 0 && s.flush_reason == StallReason::Mispredict;

@@ -69,7 +69,7 @@ TEST(Analysis, TimelineStopsAtItsClockLimit) {
   ASSERT_TRUE(s);
   const Analysis& a = s->analysis();
   ASSERT_FALSE(a.timeline().empty());
-  for (const IssueRecord& r : a.timeline()) EXPECT_LT(r.cycle, 50u);
+  for (const IssueRecord& r : a.timeline()) EXPECT_LT(r.start, 50u);
   EXPECT_TRUE(a.timeline_cut());
 }
 

@@ -39,7 +39,7 @@ class SlotTotals : public BulkSlotListener {
   void stalls(const SlotRecord& s, uint64_t times) {
     for (int i = 0; i < s.stall_count; ++i) {
       const StallEntry& e = s.stalls[static_cast<size_t>(i)];
-      by_reason_[static_cast<size_t>(e.reason)] += e.cycles * times;
+      by_reason_[static_cast<size_t>(e.reason)] += e.clocks * times;
     }
     l1_misses_ += (s.l1_misses[0] + s.l1_misses[1]) * times;
   }

@@ -62,8 +62,8 @@ std::vector<IssueRecord> IssueTrace::run(int k) const {
   std::vector<IssueRecord> out(records.begin() + static_cast<std::ptrdiff_t>(begin),
                                records.begin() + static_cast<std::ptrdiff_t>(end));
   if (!out.empty()) {
-    const Cycle base = out.front().cycle;
-    for (IssueRecord& r : out) r.cycle -= base;
+    const Cycle base = out.front().start;
+    for (IssueRecord& r : out) r.start -= base;
   }
   return out;
 }
@@ -72,9 +72,9 @@ std::vector<std::string> IssueTrace::slots(int k) const {
   std::vector<std::string> out;
   for (const IssueRecord& r : run(k)) {
     if (r.pipe == Pipe::V)
-      out.push_back(fmt::format("{} V", r.cycle));
+      out.push_back(fmt::format("{} V", r.start));
     else
-      out.push_back(fmt::format("{} U {}", r.cycle, pair_rule_key(r.verdict.rule)));
+      out.push_back(fmt::format("{} U {}", r.start, pair_rule_key(r.verdict.rule)));
   }
   return out;
 }
@@ -95,7 +95,7 @@ std::vector<IssueRecord> IssueTrace::at(const std::string& label) const {
 
 uint64_t IssueTrace::stall_cycles() const {
   uint64_t n = 0;
-  for (const IssueRecord& r : records) n += r.stall_cycles();
+  for (const IssueRecord& r : records) n += r.stall_clocks();
   return n;
 }
 
@@ -105,7 +105,7 @@ uint32_t stall(const IssueRecord& r, StallReason reason) {
   uint32_t n = 0;
   for (int i = 0; i < r.stall_count; ++i) {
     const StallEntry& e = r.stalls[static_cast<size_t>(i)];
-    if (e.reason == reason) n += e.cycles;
+    if (e.reason == reason) n += e.clocks;
   }
   return n;
 }

@@ -151,7 +151,7 @@ TEST(BtbPrediction, NewTakenBranchMispredictsUntilItsEntryIsInPlace) {
     EXPECT_EQ(flush_before(t, jnz[i]), 4u) << i;
   }
   // Iterations 3 and 4: [mov/add] [dec/jnz] back to back.
-  EXPECT_EQ(jnz[2].cycle + 2, jnz[3].cycle);
+  EXPECT_EQ(jnz[2].start + 2, jnz[3].start);
   EXPECT_EQ(flush_before(t, jnz[2]), 0u);
 }
 
@@ -164,7 +164,7 @@ TEST(BtbPrediction, LoopExitMispredicts) {
   EXPECT_TRUE(exit.mispredicted);
   EXPECT_EQ(exit.pipe, Pipe::V);
   const IssueRecord nop = t.records.back();
-  EXPECT_EQ(nop.cycle, exit.cycle + 1 + 4);
+  EXPECT_EQ(nop.start, exit.start + 1 + 4);
   EXPECT_EQ(stall(nop, StallReason::Mispredict), 4u);
   EXPECT_FALSE(jnz[3].mispredicted);  // the iteration before: predicted taken, right
 }

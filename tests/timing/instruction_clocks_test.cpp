@@ -70,7 +70,7 @@ TEST_P(InstructionClocks, TakesTheClocksOfP5Timing) {
   unsigned clocks = 0, prefix = 0;
   for (const IssueRecord& r : t.run(kSteady)) {
     if (r.insn->addr != in->addr) continue;
-    clocks += r.cycles;
+    clocks += r.ex_clocks;
     prefix += stall(r, StallReason::Prefix);
     EXPECT_FALSE(r.mispredicted);
   }

@@ -172,12 +172,12 @@ TEST(WriteBuffers, ThirdWriteMissStallsInThePipeline) {
   ASSERT_EQ(r.size(), 3u);
   EXPECT_EQ(stall(r[0], StallReason::WriteBuffer), 0u);
   EXPECT_EQ(stall(r[1], StallReason::WriteBuffer), 0u);
-  EXPECT_EQ(r[2].cycle, 2u);
+  EXPECT_EQ(r[2].start, 2u);
   // Buffer 1 took the first write at clock 0 and drains bus_write_clocks later.
   const uint32_t wait = data_machine().bus_write_clocks - 2u;
   EXPECT_EQ(stall(r[2], StallReason::WriteBuffer), wait);
-  EXPECT_EQ(r[2].cycles, 1 + wait);
-  EXPECT_EQ(r[2].stall_cycles(), wait);
+  EXPECT_EQ(r[2].ex_clocks, 1 + wait);
+  EXPECT_EQ(r[2].stall_clocks(), wait);
 
   const auto two = issue(R"(
     start: mov [0x100000], eax
@@ -281,11 +281,11 @@ TEST(BankConflict, EqualBits2To4CostOneClock) {
     const auto clear = bank_pair(32004, m).run(kRepeat);
     ASSERT_EQ(clear[5].pipe, Pipe::V);
     EXPECT_EQ(stall(clear[4], StallReason::Bank), 0u);
-    EXPECT_EQ(conflict[4].cycles, clear[4].cycles + 1);
+    EXPECT_EQ(conflict[4].ex_clocks, clear[4].ex_clocks + 1);
   }
   // All in L1: 2 clocks against 1.
-  EXPECT_EQ(bank_pair(32000, test::l1_machine()).run(kRepeat)[4].cycles, 2);
-  EXPECT_EQ(bank_pair(32004, test::l1_machine()).run(kRepeat)[4].cycles, 1);
+  EXPECT_EQ(bank_pair(32000, test::l1_machine()).run(kRepeat)[4].ex_clocks, 2);
+  EXPECT_EQ(bank_pair(32004, test::l1_machine()).run(kRepeat)[4].ex_clocks, 1);
 }
 
 // P5-TIMING 4.4: bits 2-4 alone decide. 32 bytes apart is the same bank of another line
@@ -360,7 +360,7 @@ TEST(Misalignment, StallsTheInstructionInThePipeline) {
     const auto r = issue(text, test::l1_machine(), kTwice).run(kRepeat);
     ASSERT_EQ(r.size(), 3u);
     EXPECT_EQ(stall(r[2], StallReason::Misaligned), d == 3 ? 3u : 0u);
-    EXPECT_EQ(r[2].cycles, d == 3 ? 4 : 1);
+    EXPECT_EQ(r[2].ex_clocks, d == 3 ? 4 : 1);
   }
 }
 
@@ -494,8 +494,8 @@ TEST(SelfModifyingCode, PatchingLoopKeepsTheClockConsistent) {
     for (StallReason s : {StallReason::Mispredict, StallReason::Misapplied, StallReason::Agi,
                           StallReason::Prefix, StallReason::Icache, StallReason::Smc})
       front += stall(r, s);
-    EXPECT_EQ(r.cycle, end + front) << r.insn->text;
-    end = r.cycle + r.cycles;
+    EXPECT_EQ(r.start, end + front) << r.insn->text;
+    end = r.start + r.ex_clocks;
   }
   EXPECT_EQ(end, t.pipeline->now());
   EXPECT_EQ(t.pipeline->memory().counters().code_writes, 16u);  // 8 lines, twice

@@ -458,7 +458,7 @@ TEST(PairingPrefixes, MultiClockInstructionHidesTheNextPrefix) {
                               test::l1_machine(), kTwice);
   const auto s = shadowed.run(kRepeat);
   EXPECT_EQ(shadowed.slots(kRepeat), (Slots{"0 U prefix", "2 U paired", "2 V"}));
-  EXPECT_EQ(s[0].cycles, 2);
+  EXPECT_EQ(s[0].ex_clocks, 2);
   EXPECT_EQ(stall(s[1], StallReason::Prefix), 0u);
 
   const auto exposed = issue(R"(
@@ -468,7 +468,7 @@ TEST(PairingPrefixes, MultiClockInstructionHidesTheNextPrefix) {
                              test::l1_machine(), kTwice);
   const auto e = exposed.run(kRepeat);
   EXPECT_EQ(exposed.slots(kRepeat), (Slots{"0 U prefix", "2 U paired", "2 V"}));
-  EXPECT_EQ(e[0].cycles, 1);
+  EXPECT_EQ(e[0].ex_clocks, 1);
   EXPECT_EQ(stall(e[1], StallReason::Prefix), 1u);
 }
 
@@ -484,8 +484,8 @@ TEST(PairingPrefixes, CldHidesTheRepPrefixOfAFollowingStos) {
                               test::l1_machine(), kTwice);
   const auto s = shadowed.run(kRepeat);
   ASSERT_EQ(s.size(), 4u);
-  EXPECT_EQ(s[2].cycle, 1u);
-  EXPECT_EQ(s[3].cycle, 3u);
+  EXPECT_EQ(s[2].start, 1u);
+  EXPECT_EQ(s[3].start, 3u);
   EXPECT_EQ(stall(s[3], StallReason::Prefix), 0u);
 
   const auto exposed = issue(R"(
@@ -496,7 +496,7 @@ TEST(PairingPrefixes, CldHidesTheRepPrefixOfAFollowingStos) {
                              test::l1_machine(), kTwice);
   const auto e = exposed.run(kRepeat);
   ASSERT_EQ(e.size(), 4u);
-  EXPECT_EQ(e[3].cycle, 3u);  // nop at 1, prefix clock at 2
+  EXPECT_EQ(e[3].start, 3u);  // nop at 1, prefix clock at 2
   EXPECT_EQ(stall(e[3], StallReason::Prefix), 1u);
 }
 

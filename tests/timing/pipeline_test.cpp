@@ -38,8 +38,8 @@ TEST_P(PipelinePairCost, PairTakesTheClocksOfTheCostTable) {
   const auto t = issue(fmt::format("start: {}\n {}\n nop", c.u, c.v), test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   EXPECT_EQ(t.slots(kRepeat), (Slots{"0 U paired", "0 V", fmt::format("{} U no_next", c.clocks)}));
-  EXPECT_EQ(r[0].cycles, c.clocks);
-  EXPECT_EQ(r[1].cycles, c.clocks);
+  EXPECT_EQ(r[0].ex_clocks, c.clocks);
+  EXPECT_EQ(r[1].ex_clocks, c.clocks);
 }
 
 constexpr const char* kUReg = "mov ecx, edx";
@@ -64,7 +64,7 @@ TEST(PipelineTiming, TwoReadModifyWritePairsWaitTwoClocksForTheSequencing) {
   const auto t = issue("start: add [0x1000], ebx\n add [0x2004], edx", test::l1_machine(), kTwice);
   const auto r = t.run(kRepeat);
   ASSERT_EQ(r.size(), 2u);
-  EXPECT_EQ(r[0].cycles, 5);
+  EXPECT_EQ(r[0].ex_clocks, 5);
   EXPECT_EQ(stall(r[0], StallReason::MultiCycle), 2u);
   EXPECT_EQ(stall(r[0], StallReason::ImperfectPair), 2u);
 
@@ -120,8 +120,8 @@ TEST_P(PipelineSlots, EachSlotStartsWhenThePreviousEndsPlusItsStalls) {
     if (r.pipe == Pipe::V) {
       ASSERT_NE(u, nullptr);
       EXPECT_EQ(r.partner, static_cast<int64_t>(u->seq));
-      EXPECT_EQ(r.cycle, u->cycle);
-      EXPECT_EQ(r.cycles, u->cycles);
+      EXPECT_EQ(r.start, u->start);
+      EXPECT_EQ(r.ex_clocks, u->ex_clocks);
       continue;
     }
     const uint32_t front = stall(r, StallReason::Mispredict) + stall(r, StallReason::Misapplied) +
@@ -130,9 +130,9 @@ TEST_P(PipelineSlots, EachSlotStartsWhenThePreviousEndsPlusItsStalls) {
     const uint32_t body = stall(r, StallReason::MultiCycle) + stall(r, StallReason::ImperfectPair) +
                           stall(r, StallReason::Dcache) + stall(r, StallReason::WriteBuffer) +
                           stall(r, StallReason::Bank) + stall(r, StallReason::Misaligned);
-    EXPECT_EQ(r.cycle, end + front) << r.insn->text;
-    EXPECT_EQ(r.cycles, 1 + body) << r.insn->text;
-    end = r.cycle + r.cycles;
+    EXPECT_EQ(r.start, end + front) << r.insn->text;
+    EXPECT_EQ(r.ex_clocks, 1 + body) << r.insn->text;
+    end = r.start + r.ex_clocks;
     u = &r;
   }
   EXPECT_EQ(end, t.pipeline->now());

@@ -71,17 +71,17 @@ TEST_P(RepClocks, IterationsAddUpToTheRepRule) {
   const auto t = issue(rep_snippet(rule.insn, n), test::l1_machine(), kTwice);
   const RepRecords r = rep_records(t, kRepeat);
   ASSERT_EQ(r.iterations.size(), n);
-  EXPECT_EQ(r.after.cycle - r.iterations.front().cycle, rule.base + rule.per_iteration * n);
+  EXPECT_EQ(r.after.start - r.iterations.front().start, rule.base + rule.per_iteration * n);
   EXPECT_EQ(r.iterations.front().rep, RepPart::First);
-  EXPECT_EQ(r.iterations.front().cycles, rule.base + rule.per_iteration);
+  EXPECT_EQ(r.iterations.front().ex_clocks, rule.base + rule.per_iteration);
   // "+1 for REP decode unless shadowed" (and one for a 66h, 7.1)
   EXPECT_EQ(stall(r.iterations.front(), StallReason::Prefix),
             r.iterations.front().insn->decode_prefixes);
   for (size_t i = 1; i < r.iterations.size(); ++i) {
     SCOPED_TRACE(i);
     EXPECT_EQ(r.iterations[i].rep, RepPart::Further);
-    EXPECT_EQ(r.iterations[i].cycles, rule.per_iteration);
-    EXPECT_EQ(r.iterations[i].cycle, r.iterations[i - 1].cycle + r.iterations[i - 1].cycles);
+    EXPECT_EQ(r.iterations[i].ex_clocks, rule.per_iteration);
+    EXPECT_EQ(r.iterations[i].start, r.iterations[i - 1].start + r.iterations[i - 1].ex_clocks);
     EXPECT_EQ(r.iterations[i].stall_count, rule.per_iteration > 1 ? 1 : 0);  // multi_cycle only
   }
 }
@@ -104,7 +104,7 @@ TEST(RepClocks, ZeroCountRepTakesTheBaseClocks) {
     const RepRecords r = rep_records(t, kRepeat);
     ASSERT_EQ(r.iterations.size(), 1u);
     EXPECT_EQ(r.iterations[0].rep, RepPart::Empty);
-    EXPECT_EQ(r.after.cycle - r.iterations[0].cycle, rule.base);
+    EXPECT_EQ(r.after.start - r.iterations[0].start, rule.base);
     EXPECT_EQ(t.pipeline->memory().counters().reads + t.pipeline->memory().counters().writes, 0u);
   }
 }
@@ -128,10 +128,10 @@ TEST(RepMemory, RepStosdToMemoryNotInL1IsBoundByTheWriteBuffers) {
   // drains a write); past them the bus sets the pace.
   for (size_t i = 8; i < n; ++i) {
     SCOPED_TRACE(i);
-    EXPECT_EQ(r.iterations[i].cycle - r.iterations[i - 1].cycle, m.bus_write_clocks);
+    EXPECT_EQ(r.iterations[i].start - r.iterations[i - 1].start, m.bus_write_clocks);
     EXPECT_EQ(stall(r.iterations[i], StallReason::WriteBuffer), m.bus_write_clocks - 1u);
   }
-  const Cycle clocks = r.after.cycle - r.iterations.front().cycle;
+  const Cycle clocks = r.after.start - r.iterations.front().start;
   EXPECT_GE(clocks, Cycle{m.bus_write_clocks} * (n - 2));
 
   // With every access an L1 hit the same REP takes 10+n (11).
@@ -139,7 +139,7 @@ TEST(RepMemory, RepStosdToMemoryNotInL1IsBoundByTheWriteBuffers) {
   perfect.perfect_dcache = true;
   const auto p = issue(rep_snippet("rep stosd", n, 0x100000, 0x100000), perfect);
   const RepRecords rp = rep_records(p, 0);
-  EXPECT_EQ(rp.after.cycle - rp.iterations.front().cycle, 10 + n);
+  EXPECT_EQ(rp.after.start - rp.iterations.front().start, 10 + n);
   EXPECT_GT(clocks, 10 + n);
 }
 
@@ -179,7 +179,7 @@ TEST(RepBanks, RepMovsPaysABankClockWhenTheNextReadMeetsTheWrite) {
     ASSERT_EQ(r.iterations.size(), n);
     for (const IssueRecord& it : r.iterations)
       EXPECT_EQ(stall(it, StallReason::Bank), k.conflict ? 1u : 0u);
-    EXPECT_EQ(r.after.cycle - r.iterations.front().cycle, 12 + n + (k.conflict ? n : 0));
+    EXPECT_EQ(r.after.start - r.iterations.front().start, 12 + n + (k.conflict ? n : 0));
   }
 }
 
@@ -193,7 +193,7 @@ TEST(RepBanks, RepCmpsPaysABankClockWhenEsiAndEdiShareABank) {
     const auto t = issue(rep_snippet("repe cmpsd", n, esi, 0x2000), test::l1_machine(), kTwice);
     const RepRecords r = rep_records(t, kRepeat);
     ASSERT_EQ(r.iterations.size(), n);
-    EXPECT_EQ(r.after.cycle - r.iterations.front().cycle, 8 + 4 * n + (conflict ? n : 0));
+    EXPECT_EQ(r.after.start - r.iterations.front().start, 8 + 4 * n + (conflict ? n : 0));
   }
 }
 
@@ -207,11 +207,11 @@ TEST(RepMemory, MisalignedRepMovsdPaysForEveryAccess) {
   ASSERT_EQ(r.iterations.size(), n);
   for (const IssueRecord& it : r.iterations)
     EXPECT_EQ(stall(it, StallReason::Misaligned), 2u * m.misaligned_clocks);
-  EXPECT_EQ(r.after.cycle - r.iterations.front().cycle, 12 + n + 2 * m.misaligned_clocks * n);
+  EXPECT_EQ(r.after.start - r.iterations.front().start, 12 + n + 2 * m.misaligned_clocks * n);
 
   const auto aligned = issue(rep_snippet("rep movsd", n, 0x1000, 0x2008), m, kTwice);
   const RepRecords a = rep_records(aligned, kRepeat);
-  EXPECT_EQ(a.after.cycle - a.iterations.front().cycle, 12 + n);
+  EXPECT_EQ(a.after.start - a.iterations.front().start, 12 + n);
 }
 
 // P5-TIMING 6, 8: the further iterations compute no address in D2 and look nothing up in

@@ -26,8 +26,8 @@ uint32_t ChargeMemo::charge(MemoryHierarchy& h, const MachineConfig& m, BulkSlot
   stalls.u_iteration = u.iteration;
   stalls.v_iteration = v ? v->iteration : u.iteration;
   stalls.stall_count = 0;
-  stalls.cycle = 0;
-  stalls.cycles = 0;
+  stalls.start = 0;
+  stalls.ex_clocks = 0;
   clocks = charge_slot_memory(h, m, u, v, start, stalls);
   untold = 1;
   valid = plain;

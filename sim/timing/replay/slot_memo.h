@@ -29,7 +29,7 @@ struct SlotMemo {
   uint64_t untold = 0;            // bulk replays not yet passed to the listener
   uint64_t free_fetch_epoch = 0;  // the code epoch its fetches were last found free at
   int32_t trace_index = -1;       // its place in the steady trace, if it is in it
-  SlotRecord record;              // seq, iterations, cycle and accesses are set at each replay
+  SlotRecord record;              // seq, iterations, start and accesses are set at each replay
   ChargeMemo charge;              // of its bulk replays
 
   // The one test of whether the slot of u (ending in last) issues as remembered, from the

@@ -107,7 +107,6 @@ MemoryHierarchy::DataCost MemoryHierarchy::data_access_slow(const MemAccess& a, 
 
 void MemoryHierarchy::snoop_code(Addr a) {
   if (!l1i_.invalidate(a)) return;
-  hot_code_line_ = {kNoLine, kNoLine};
   ++code_epoch_;
   ++counters_.code_writes;
   written_code_.push_back(l1i_.line_of(a));
@@ -119,6 +118,7 @@ MemoryHierarchy::FetchCost MemoryHierarchy::fetch_lines(Addr addr, uint32_t leng
   const Addr last = addr + length - 1;
   Cycle t = now;
   for (Addr line = l1i_.line_of(addr);; line += m_.line_bytes) {
+    if (!l1i_.is_mru(line)) ++code_epoch_;  // a fill, or a hit that changes the LRU order
     if (!l1i_.access(line, false)) {
       if (auto w = std::find(written_code_.begin(), written_code_.end(), line);
           w != written_code_.end()) {
@@ -133,18 +133,6 @@ MemoryHierarchy::FetchCost MemoryHierarchy::fetch_lines(Addr addr, uint32_t leng
       if (auto evicted = l1i_.fill(line)) dropped_code_.push_back(evicted->line);
     }
     if (line == l1i_.line_of(last)) break;
-  }
-  // The newest line goes first; the other stays only if it is of another set (and so
-  // still its set's most recently used).
-  const Addr newest = l1i_.line_of(last);
-  if (hot_code_line_[0] != newest) {
-    ++code_epoch_;
-    const Addr other = hot_code_line_[0];
-    hot_code_line_[0] = newest;
-    hot_code_line_[1] =
-        other != kNoLine && l1i_.set_of(other) != l1i_.set_of(newest) && l1i_.contains(other)
-            ? other
-            : kNoLine;
   }
   return c;
 }

@@ -76,12 +76,12 @@ class MemoryHierarchy {
     counters_.reads += reads;
     counters_.writes += writes;
   }
-  // The common fetch costs nothing and changes nothing: the instruction lies in a line
-  // fetched last (present and the most recently used of its set).
+  // The common fetch costs nothing and changes nothing: every line of the instruction is
+  // present and the most recently used of its set.
   bool free_fetch(Addr addr, uint32_t length) const {
-    const Addr line = l1i_.line_of(addr);
-    return m_.perfect_icache || ((line == hot_code_line_[0] || line == hot_code_line_[1]) &&
-                                 line == l1i_.line_of(addr + length - 1));
+    if (m_.perfect_icache) return true;
+    const Addr first = l1i_.line_of(addr), last = l1i_.line_of(addr + length - 1);
+    return l1i_.is_mru(first) && (last == first || l1i_.is_mru(last));
   }
   static uint32_t clocks_after(Cycle from, Cycle to) {
     return static_cast<uint32_t>(to > from ? to - from : 0);
@@ -102,12 +102,8 @@ class MemoryHierarchy {
   std::vector<Addr> written_code_;  // lines written while in the code cache (10.5)
   std::vector<Addr> dropped_code_;
   MemoryCounters counters_;
-  // Code lines known to be present and their set's most recently used, for the common
-  // repeat fetch: the last two lines (no line starts at kNoLine).
-  static constexpr Addr kNoLine = 1;
-  std::array<Addr, 2> hot_code_line_{kNoLine, kNoLine};
-  // Changes whenever the lines free_fetch finds change: a fetch found free stays free
-  // while this stays the same.
+  // Changes whenever the code cache does (a fill, a line dropped, a hit that changes the
+  // LRU order): a fetch found free stays free while this stays the same.
   uint64_t code_epoch_ = 1;
 };
 

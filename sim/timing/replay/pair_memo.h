@@ -1,6 +1,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <deque>
 
 #include "core/machine_config.h"
 #include "timing/executed_code.h"
@@ -27,11 +28,7 @@ struct PairMemo {
 class PairMemoTable {
  public:
   PairMemo& lookup(const Insn& u, const Insn& v, ExecutedCode& executed, const MachineConfig& m) {
-    // Decoded instructions usually lie in order, sizeof(Insn) apart: u + 2v then gives
-    // consecutive pairs consecutive entries. Any layout is correct, only slower.
-    const uintptr_t h =
-        (reinterpret_cast<uintptr_t>(&u) + 2 * reinterpret_cast<uintptr_t>(&v)) / sizeof(Insn);
-    PairMemo& e = entries_[h % kSize];
+    PairMemo& e = entry_for(u, v);
     const bool same = e.u == &u && e.v == &v;
     e.seen = same;
     if (same && e.v_start_known) return e;
@@ -46,12 +43,45 @@ class PairMemoTable {
     return e;
   }
   void forget_all() {
-    for (PairMemo& e : entries_) e = PairMemo{};
+    sets_.fill({});
+    used_ = 0;
   }
 
  private:
-  static constexpr size_t kSize = 256;  // direct-mapped; a loop has far fewer pairs
-  std::array<PairMemo, kSize> entries_{};
+  // Sets by U's address, so that the instructions of a loop under kSets bytes never
+  // compete; two ways, for the two candidates a branch's U meets (taken and not).
+  static constexpr size_t kSets = 1024;
+  struct Set {
+    std::array<PairMemo*, 2> ways{};
+    uint8_t victim = 0;  // the way not used last
+  };
+  // The entry holding (u, v), or the one to take for it: an unused way, else the way not
+  // used last.
+  PairMemo& entry_for(const Insn& u, const Insn& v) {
+    Set& set = sets_[u.addr % kSets];
+    for (uint8_t w = 0; w < 2; ++w) {
+      PairMemo* e = set.ways[w];
+      if (!e || (e->u == &u && e->v == &v)) {
+        if (!e) e = set.ways[w] = fresh_entry();
+        set.victim = w ^ 1;
+        return *e;
+      }
+    }
+    PairMemo& e = *set.ways[set.victim];
+    set.victim ^= 1;
+    return e;
+  }
+  // Entries live in the pool, which only grows, so that a memo stays where it is while the
+  // steady trace or the bulk teller points at it; forget_all hands them out again.
+  PairMemo* fresh_entry() {
+    if (used_ == pool_.size()) pool_.emplace_back();
+    PairMemo* e = &pool_[used_++];
+    *e = PairMemo{};
+    return e;
+  }
+  std::array<Set, kSets> sets_{};
+  std::deque<PairMemo> pool_;
+  size_t used_ = 0;
 };
 
 }  // namespace p5

@@ -124,11 +124,16 @@ void put_f80(uint8_t* p, const F80& v) {
 }
 
 // FIP, FOP and FDP: kept for every non-control instruction.
-void note_pointers(Context& c) {
+// `address`: the memory operand's, when the instruction has one.
+void note_pointers(Context& c, Addr address) {
   X87State& f = c.cpu.fpu;
   f.last_ip = c.in.addr;
   f.last_opcode = static_cast<uint16_t>((opcode_of(c.in) & 7) << 8 | modrm_of(c.in));
-  if (const Operand* m = memory_operand(c.in)) f.last_operand = c.effective_address(m->mem);
+  if (memory_operand(c.in)) f.last_operand = address;
+}
+void note_pointers(Context& c) {
+  const Operand* m = memory_operand(c.in);
+  note_pointers(c, m ? c.effective_address(m->mem) : 0);
 }
 void set_conditions(X87State& f, uint16_t mask, uint16_t values) {
   f.status = static_cast<uint16_t>((f.status & ~mask) | (values & mask));
@@ -198,6 +203,7 @@ void exec_native(Context& c) {
   const Insn& in = c.in;
   const uint8_t opcode = opcode_of(in), modrm = modrm_of(in);
   const Operand* m = memory_operand(in);
+  const Addr address = m ? c.effective_address(m->mem) : 0;
   unsigned second = 1;  // ST(i) of the second register loaded
   uint8_t native_modrm = modrm;
   if (m) {
@@ -213,19 +219,22 @@ void exec_native(Context& c) {
   const x87host::Shape s = x87host::shape(native_opcode, native_modrm);
   int change = s.stores - s.loads;  // pushes less pops, on the host's stack
 
+  // Physical registers of the places before the instruction: 0 is ST(0), 1 is ST(second),
+  // -1 the register pushed.
+  const unsigned top = f.top();
+  const unsigned physical[3] = {(top - 1) & 7, top, (top + second) & 7};
+  auto physical_of = [&](int place) { return physical[place + 1]; };
+  auto empty_at = [&](int place) { return (f.empty >> physical_of(place) & 1) != 0; };
+
   x87host::Call call;
   call.control = f.control;
-  bool underflow = false;
-  for (unsigned k = 0; k < s.loads; ++k) {
-    const unsigned st = k == 0 ? 0 : second;
-    underflow |= f.is_empty(st);
-    call.in[k] = f.is_empty(st) ? kRealIndefinite : f.st(st);
-  }
-  const bool overflow = change > 0 && !underflow && (f.empty >> ((f.top() - 1) & 7) & 1) == 0;
-  if (overflow)  // the operation does not happen: its conditions are those of a NaN's
-    for (unsigned k = 0; k < s.loads; ++k) call.in[k] = kRealIndefinite;
-  if (m && reads(m->access) && !read_bytes(c, c.effective_address(m->mem), m->size, call.memory))
-    return;
+  const bool underflow = (s.loads >= 1 && empty_at(0)) || (s.loads >= 2 && empty_at(1));
+  const bool overflow = change > 0 && !underflow && !empty_at(-1);
+  // An empty operand loads as the real indefinite; after an overflow the operation does
+  // not happen, and its conditions are those of a NaN's.
+  for (int k = 0; k < s.loads; ++k)
+    call.in[k] = empty_at(k) || overflow ? kRealIndefinite : f.regs[physical_of(k)];
+  if (m && reads(m->access) && !read_bytes(c, address, m->size, call.memory)) return;
 
   x87host::run(native_opcode, native_modrm, call, f.status & kExceptions);
   uint16_t raised = call.raised;
@@ -247,28 +256,28 @@ void exec_native(Context& c) {
   const bool nan_result = call.out[0].exponent() == 0x7FFF && call.out[0].significand << 1 != 0;
   if ((in.op == Op::Fprem || in.op == Op::Fprem1) && nan_result) defined = C1 | C2;
   if (stops_on(c, raised)) return;
-  if (m && writes(m->access) && !write_bytes(c, c.effective_address(m->mem), m->size, call.memory))
-    return;
+  if (m && writes(m->access) && !write_bytes(c, address, m->size, call.memory)) return;
 
-  // Places before the instruction: 0 is ST(0), 1 is ST(second), -1 the register pushed.
   // The host's stack also gives back the operands it did not change: written back alike,
   // except after a stack fault, which writes only the destination.
-  auto st_of = [&](int place) { return place == 1 ? second : static_cast<unsigned>(place); };
-  const unsigned stores = is_compare(in.op) ? 0 : static_cast<unsigned>(s.loads + change);
+  const int stores = is_compare(in.op) ? 0 : s.loads + change;
   const int destination = destination_place(in, second);
-  for (unsigned j = 0; j < stores; ++j) {
-    const int place = static_cast<int>(j) - change;
+  uint8_t empty = f.empty;
+  for (int j = 0; j < stores; ++j) {
+    const int place = j - change;
     if ((underflow || overflow) && place >= 0 && place != destination) continue;
-    const unsigned p = (f.top() + st_of(place)) & 7;
+    const unsigned p = physical_of(place);
     f.regs[p] = call.out[j];
-    f.empty = static_cast<uint8_t>(f.empty & ~(1u << p));
+    empty = static_cast<uint8_t>(empty & ~(1u << p));
   }
   if (pop_after) change = -1;
-  for (int place = 0; place < -change; ++place) set_empty(f, st_of(place), true);
-  f.set_top(static_cast<unsigned>(static_cast<int>(f.top()) - change));
+  for (int place = 0; place < -change; ++place)
+    empty |= static_cast<uint8_t>(1u << physical_of(place));
+  f.empty = empty;
+  f.set_top(static_cast<unsigned>(static_cast<int>(top) - change));
   f.status |= raised;
   set_conditions(f, defined, conditions);
-  note_pointers(c);
+  note_pointers(c, address);
 }
 
 // FXAM of an empty register is told by the tag alone: C3 and C0 set, C1 the sign bit of

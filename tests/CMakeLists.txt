@@ -32,6 +32,7 @@ add_executable(p5_unit_tests
   timing/replay_equivalence_test.cpp
   timing/fp_rules_test.cpp
   timing/random_loop_replay_test.cpp
+  timing/replay_lookup_test.cpp
   report/analysis_test.cpp)
 target_link_libraries(p5_unit_tests PRIVATE p5_test_support p5_sequence_generator p5_workloads
                                             p5_report p5_driver GTest::gtest_main)

@@ -6,10 +6,13 @@
 namespace p5::workloads {
 
 // A triangle corner: integer screen position, texture position in 26:6 fixed point
-// (fatmap.txt section 7's vertex).
+// (fatmap.txt section 7's vertex), and 1/z of its camera-space depth, with which u/z, v/z
+// and 1/z are what varies linearly on the screen (1 for the scenes made on the screen,
+// where affine mapping is exact).
 struct Vertex {
   int x = 0, y = 0;
   int u = 0, v = 0;
+  double inv_z = 1;
 };
 
 // One scanline to draw: `width` pixels from column x on row y, the texture position of the

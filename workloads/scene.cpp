@@ -17,7 +17,8 @@ constexpr double kDegrees = std::numbers::pi / 180;
 // vertex's 16:16 edge arithmetic cannot overflow.
 constexpr double kGuardBand = 1000;
 
-// A polygon corner: camera-space or screen position and texture position in texels.
+// A polygon corner: camera-space position and texture position in texels, or on the
+// screen, x, y, 1/z, u/z and v/z.
 struct Corner {
   double x, y, z, u, v;
 };
@@ -41,9 +42,9 @@ std::vector<Corner> clip(const std::vector<Corner>& poly, Inside inside) {
   return out;
 }
 
-Vertex vertex(double x, double y, double u, double v) {
+Vertex vertex(double x, double y, double u, double v, double inv_z = 1) {
   return {static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y)),
-          static_cast<int>(std::lround(u * 64)), static_cast<int>(std::lround(v * 64))};
+          static_cast<int>(std::lround(u * 64)), static_cast<int>(std::lround(v * 64)), inv_z};
 }
 
 // The whole screen, its texture turned by `degrees` about the texture's centre and scaled
@@ -164,10 +165,12 @@ std::vector<Triangle> project(const Mesh& m, const Placement& p, Culled* culled)
       continue;
     }
     // The part in front of the near plane, clipped in camera space where u and v are
-    // linear; then its screen image within the guard band, where the rasterizer's affine
-    // u and v are linear (so the clipped pieces draw what the whole would, in 16:16 range).
+    // linear; then its screen image within the guard band (so that its corners fit the
+    // 16:16 arithmetic), clipped where 1/z, u/z and v/z are linear: a corner made there
+    // gets the u and v of the surface at that point.
     std::vector<Corner> poly = clip({a, b, c}, [](const Corner& k) { return k.z - kNearPlane; });
-    for (Corner& k : poly) k = {160 + kFocal * k.x / k.z, 100 - kFocal * k.y / k.z, 0, k.u, k.v};
+    for (Corner& k : poly)
+      k = {160 + kFocal * k.x / k.z, 100 - kFocal * k.y / k.z, 1 / k.z, k.u / k.z, k.v / k.z};
     poly = clip(poly, [](const Corner& k) { return k.x + kGuardBand; });
     poly = clip(poly, [](const Corner& k) { return Frame::kWidth + kGuardBand - k.x; });
     poly = clip(poly, [](const Corner& k) { return k.y + kGuardBand; });
@@ -176,10 +179,13 @@ std::vector<Triangle> project(const Mesh& m, const Placement& p, Culled* culled)
       ++counts.off_screen;
       continue;
     }
-    const Vertex first = vertex(poly[0].x, poly[0].y, poly[0].u, poly[0].v);
+    // The screen corner's z holds 1/z, its u and v hold u/z and v/z.
+    auto screen_vertex = [](const Corner& k) {
+      return vertex(k.x, k.y, k.u / k.z, k.v / k.z, k.z);
+    };
+    const Vertex first = screen_vertex(poly[0]);
     for (size_t k = 1; k + 1 < poly.size(); ++k)
-      out.push_back({first, vertex(poly[k].x, poly[k].y, poly[k].u, poly[k].v),
-                     vertex(poly[k + 1].x, poly[k + 1].y, poly[k + 1].u, poly[k + 1].v)});
+      out.push_back({first, screen_vertex(poly[k]), screen_vertex(poly[k + 1])});
   }
   if (culled) *culled = counts;
   return out;

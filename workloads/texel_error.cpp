@@ -6,14 +6,14 @@
 namespace p5::workloads {
 namespace {
 
-// Texture coordinate t (26:6 at the vertices) at screen point (x, y), exact.
-double affine(const Triangle& t, int Vertex::*c, double x, double y) {
+// The weights of the triangle's corners at screen point (x, y).
+std::array<double, 3> barycentric(const Triangle& t, double x, double y) {
   const Vertex &a = t[0], &b = t[1], &d = t[2];
   const double den =
       static_cast<double>(b.x - a.x) * (d.y - a.y) - static_cast<double>(d.x - a.x) * (b.y - a.y);
   const double wb = ((x - a.x) * (d.y - a.y) - (d.x - a.x) * (y - a.y)) / den;
   const double wd = ((b.x - a.x) * (y - a.y) - (x - a.x) * (b.y - a.y)) / den;
-  return ((1 - wb - wd) * (a.*c) + wb * (b.*c) + wd * (d.*c)) / 64;
+  return {1 - wb - wd, wb, wd};
 }
 
 // Distance between a texel index and an exact coordinate, on the 256-texel torus.
@@ -22,11 +22,35 @@ double wrapped(double exact, int texel) {
   return std::min(d, 256 - d);
 }
 
+// The distance from the texel read to the ideal position, in texels.
+double distance(const TexelCoord& ideal, const TexelPos& read) {
+  return std::hypot(wrapped(std::floor(ideal.u), read.u), wrapped(std::floor(ideal.v), read.v));
+}
+
 }  // namespace
+
+TexelCoord ideal_affine(const Triangle& t, double x, double y) {
+  const auto w = barycentric(t, x, y);
+  auto at = [&](int Vertex::*c) {
+    return (w[0] * (t[0].*c) + w[1] * (t[1].*c) + w[2] * (t[2].*c)) / 64;
+  };
+  return {at(&Vertex::u), at(&Vertex::v)};
+}
+
+TexelCoord ideal_perspective(const Triangle& t, double x, double y) {
+  const auto w = barycentric(t, x, y);
+  const double inv_z = w[0] * t[0].inv_z + w[1] * t[1].inv_z + w[2] * t[2].inv_z;
+  auto at = [&](int Vertex::*c) {
+    return (w[0] * t[0].inv_z * (t[0].*c) + w[1] * t[1].inv_z * (t[1].*c) +
+            w[2] * t[2].inv_z * (t[2].*c)) /
+           (64 * inv_z);
+  };
+  return {at(&Vertex::u), at(&Vertex::v)};
+}
 
 TexelError texel_error(const Scene& scene, const RasterOptions& options, SpanKind kind) {
   TexelError e;
-  double sum = 0;
+  double sum = 0, perspective_sum = 0;
   std::vector<int32_t> table;
   auto setup = [&](const TriangleSetup& t) {
     if (kind == SpanKind::Lookup)
@@ -41,15 +65,19 @@ TexelError texel_error(const Scene& scene, const RasterOptions& options, SpanKin
             : kind == SpanKind::PalmerRightToLeft ? texel_palmer(s, PalmerDirection::RightToLeft, i)
             : kind == SpanKind::PalmerLeftToRight ? texel_palmer(s, PalmerDirection::LeftToRight, i)
                                                   : texel_lookup(s, table, i);
-        const double du = wrapped(std::floor(affine(t, &Vertex::u, s.x + i, s.y)), p.u);
-        const double dv = wrapped(std::floor(affine(t, &Vertex::v, s.x + i, s.y)), p.v);
-        const double d = std::hypot(du, dv);
+        const double d = distance(ideal_affine(t, s.x + i, s.y), p);
+        const double dp = distance(ideal_perspective(t, s.x + i, s.y), p);
         sum += d;
+        perspective_sum += dp;
         e.max = std::max(e.max, d);
+        e.perspective_max = std::max(e.perspective_max, dp);
         ++e.pixels;
       }
     });
-  if (e.pixels) e.mean = sum / static_cast<double>(e.pixels);
+  if (e.pixels) {
+    e.mean = sum / static_cast<double>(e.pixels);
+    e.perspective_mean = perspective_sum / static_cast<double>(e.pixels);
+  }
   return e;
 }
 

@@ -133,6 +133,10 @@ nlohmann::json workload_json(const LoopRender& out, const RenderInputs& in) {
       {"setup_ticks_per_scanline", r.fit ? nlohmann::json(r.fit->per_scanline) : nlohmann::json()},
       {"texel_error_mean", out.texel ? nlohmann::json(out.texel->mean) : nlohmann::json()},
       {"texel_error_max", out.texel ? nlohmann::json(out.texel->max) : nlohmann::json()},
+      {"perspective_texel_error_mean",
+       out.texel ? nlohmann::json(out.texel->perspective_mean) : nlohmann::json()},
+      {"perspective_texel_error_max",
+       out.texel ? nlohmann::json(out.texel->perspective_max) : nlohmann::json()},
       {"pair_rate", r.pair_rate},
       {"stalls_per_pixel", stalls},
       {"scanline_width_histogram", widths},
@@ -233,11 +237,12 @@ std::string render_detail_text(const LoopRender& out, const RenderInputs& in,
                         out.ticks_per_pixel_all_in_l1);
   text += fmt::format("scanline widths:{}\n", widths_text(r.width_histogram));
   if (out.texel)
-    text +=
-        fmt::format("texel error against an ideal float mapper: mean {:.3f}, max {:.3f} texels\n",
-                    out.texel->mean, out.texel->max);
+    text += fmt::format(
+        "texel error against the exact affine mapper: mean {:.3f}, max {:.3f} texels; against "
+        "the exact perspective mapper: mean {:.3f}, max {:.3f}\n",
+        out.texel->mean, out.texel->max, out.texel->perspective_mean, out.texel->perspective_max);
   else
-    text += fmt::format("texel error against an ideal float mapper: {}\n", kTexelNotMeasured);
+    text += fmt::format("texel error against the exact mappers: {}\n", kTexelNotMeasured);
   std::string stalls;
   for (int k = 0; k < kStallReasonCount; ++k)
     if (r.stalls_per_pixel[static_cast<size_t>(k)] >= 0.005)
@@ -266,9 +271,9 @@ std::string render_detail_text(const LoopRender& out, const RenderInputs& in,
 std::string render_table_text(const std::vector<LoopRender>& outs, const RenderInputs& in) {
   std::string text = fmt::format("scene {} ({} triangles), {} pixels drawn per loop\n",
                                  in.scene.name, in.scene.triangles.size(), in.pixels);
-  text += fmt::format("{:<22} {:>10} {:>12} {:>9} {:>9} {:>9} {:<24} {:>11}\n", "loop",
+  text += fmt::format("{:<22} {:>10} {:>12} {:>9} {:>9} {:>9} {:<24} {:>11} {:>11}\n", "loop",
                       "mismatched", "clocks/pixel", "all in L1", "in loop", "pair rate",
-                      "main stall per pixel", "texel error");
+                      "main stall per pixel", "affine err", "persp err");
   for (const LoopRender& out : outs) {
     const std::string name = std::filesystem::path(out.loop).stem().string();
     if (out.error) {
@@ -276,10 +281,14 @@ std::string render_table_text(const std::vector<LoopRender>& outs, const RenderI
       continue;
     }
     const auto& r = out.result;
-    text += fmt::format("{:<22} {:>10} {:>12.2f} {:>9.2f} {:>9} {:>8.1f}% {:<24} {:>11}\n", name,
-                        r.mismatched_pixels, r.ticks_per_pixel, out.ticks_per_pixel_all_in_l1,
+    auto error = [&](double workloads::TexelError::*e) {
+      return out.texel ? fmt::format("{:.3f}", *out.texel.*e) : "-";
+    };
+    text += fmt::format("{:<22} {:>10} {:>12.2f} {:>9.2f} {:>9} {:>8.1f}% {:<24} {:>11} {:>11}\n",
+                        name, r.mismatched_pixels, r.ticks_per_pixel, out.ticks_per_pixel_all_in_l1,
                         r.fit ? fmt::format("{:.2f}", r.fit->per_pixel) : "-", 100 * r.pair_rate,
-                        main_stall(r), out.texel ? fmt::format("{:.3f}", out.texel->mean) : "-");
+                        main_stall(r), error(&workloads::TexelError::mean),
+                        error(&workloads::TexelError::perspective_mean));
   }
   return text;
 }

@@ -48,10 +48,15 @@ expect InputErrorsWithJsonPrintAnErrorObject 2 '"kind": "usage"' '' -- \
   render --loop tmap_6tick --scene quad0 --rotate 1,2,3 --json
 
 # The texel error is the loop's only when its pixels match.
-expect TexelErrorIsNotMeasuredForALoopThatDiffers 1 'texel error against an ideal float mapper: not measured' '' -- \
+expect TexelErrorIsNotMeasuredForALoopThatDiffers 1 'texel error against the exact mappers: not measured' '' -- \
   render --loop "$scratch/span_nop.asm"
 expect TexelErrorIsNullInJsonForALoopThatDiffers 1 '"texel_error_mean": null' '' -- \
   render --loop "$scratch/span_nop.asm" --json
+expect PerspectiveTexelErrorIsNullInJsonForALoopThatDiffers 1 '"perspective_texel_error_mean": null' '' -- \
+  render --loop "$scratch/span_nop.asm" --json
+# On the cube's receding faces the perspective yardstick is many texels from the loop.
+expect PerspectiveTexelErrorIsInTheJson 0 '"perspective_texel_error_mean": [1-9][0-9]\.' '' -- \
+  render --loop tmap_16_16 --scene cube --prestep --json
 
 # The fitted cost never has a negative setup.
 expect FittedSetupIsNeverNegative 0 'fitted: [0-9.]+ per pixel \+ [0-9.]+ per scanline' '' -- \

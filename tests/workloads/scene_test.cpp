@@ -3,9 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <set>
 #include <unistd.h>
 
 #include "workloads/textures.h"
@@ -204,6 +206,38 @@ TEST(Projection, AHugeFaceIsClippedToTheGuardBandAndDrawsTheScreen) {
     draw_texture_triangle(t, {}, [&](const Span& s) { pixels += s.width; });
   }
   EXPECT_EQ(pixels, 64000u);
+}
+
+TEST(Projection, VerticesKeepTheirDepth) {
+  const auto tris = project(facing_triangle(2, 4, 5), {0, 0, 0, 0});
+  ASSERT_EQ(tris.size(), 1u);
+  std::multiset<double> inv_z;
+  for (const Vertex& v : tris[0]) inv_z.insert(v.inv_z);
+  EXPECT_EQ(inv_z, (std::multiset<double>{1.0 / 5, 1.0 / 4, 1.0 / 2}));
+  for (const Vertex& v : builtin_scene("quad45")->triangles[0]) EXPECT_EQ(v.inv_z, 1);
+}
+
+// A floor (y = -1) wider than the guard band, u = 64 x: a corner made on the band's edge
+// gets the u of the floor point seen there, not the screen-linear mix of its edge's ends.
+TEST(Projection, ACornerMadeAtTheGuardBandHasTheSurfacesTexturePosition) {
+  Mesh m;
+  m.points = {{-100, -1, 1, -6400, 0}, {0, -1, 50, 0, 0}, {100, -1, 1, 6400, 0}};
+  m.faces = {{0, 1, 2}};
+  const auto tris = project(m, {0, 0, 0, 0});
+  ASSERT_FALSE(tris.empty());
+  int checked = 0;
+  for (const Triangle& t : tris)
+    for (const Vertex& v : t) {
+      // On the band's left edge, where it cuts the face's edge from (x, z) = (-100, 1) to
+      // (0, 50), not the near one at z = 1.
+      if (v.x != -1000 || v.inv_z == 1) continue;
+      // The floor point seen there: x / z = (v.x - 160) / 100 and x = -100 + k (z - 1).
+      const double slope = (v.x - 160) / 100.0, k = 100.0 / 49, z = (-100 - k) / (slope - k);
+      EXPECT_NEAR(v.inv_z, 1 / z, 1e-9);
+      EXPECT_NEAR(v.u / 64.0, 64 * slope * z, 1.0 / 64);
+      ++checked;
+    }
+  EXPECT_GT(checked, 0);
 }
 
 TEST(Scenes, TheMeshScenesTakeAPlacementAndTheScreenScenesNone) {

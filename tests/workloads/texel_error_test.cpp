@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
 namespace p5::workloads {
 namespace {
 
@@ -51,6 +55,49 @@ TEST(TexelError, TheLookupLoopIgnoresTheScanlinesStartingFractions) {
   pre.prestep = true;
   EXPECT_GT(texel_error(s, pre, SpanKind::Lookup).mean,
             texel_error(s, pre, SpanKind::Fixed24_8).mean);
+}
+
+// A floor (y = -1) seen from the camera's focal length 100: its points at depth z lie on
+// row 100 + 100 / z, and u = 100 x + 128, v = 40 z. The perspective mapper finds, at every
+// pixel, the texture position of the floor point seen through it; the affine one does not.
+TEST(IdealPerspective, IsTheSurfaceSeenThroughEachPixel) {
+  auto corner = [](double x, double z) {
+    return Vertex{static_cast<int>(std::lround(160 + 100 * x / z)),
+                  static_cast<int>(std::lround(100 + 100 / z)),
+                  static_cast<int>(std::lround((100 * x + 128) * 64)),
+                  static_cast<int>(std::lround(40 * z * 64)), 1 / z};
+  };
+  const Triangle t{corner(-1, 1), corner(1, 1), corner(-1, 5)};  // rows 200 and 120
+  double worst_affine = 0;
+  for (const auto& [px, py] : {std::pair{100, 190}, {130, 150}, {140, 125}, {120, 170}}) {
+    const double z = 100.0 / (py - 100), x = (px - 160) * z / 100;
+    const TexelCoord p = ideal_perspective(t, px, py);
+    EXPECT_NEAR(p.u, 100 * x + 128, 1e-9) << px << "," << py;
+    EXPECT_NEAR(p.v, 40 * z, 1e-9) << px << "," << py;
+    const TexelCoord a = ideal_affine(t, px, py);
+    worst_affine = std::max(worst_affine, std::fabs(a.v - 40 * z));
+  }
+  EXPECT_GT(worst_affine, 20);  // texels
+}
+
+// Where the depth is constant (the scenes made on the screen), the two yardsticks agree.
+TEST(IdealPerspective, IsTheAffineMappingAtConstantDepth) {
+  for (const char* name : {"quad45", "random"}) {
+    const TexelError e = texel_error(*builtin_scene(name), {}, SpanKind::Fixed16_16);
+    EXPECT_EQ(e.perspective_mean, e.mean) << name;
+    EXPECT_EQ(e.perspective_max, e.max) << name;
+  }
+}
+
+// The cube's faces recede: a 16:16 loop with pre-stepping is within a tenth of a texel of
+// the affine mapper on average, and many texels from what the viewer sees.
+TEST(TexelError, AffineMappingOfTheCubeIsFarFromThePerspectiveView) {
+  RasterOptions pre;
+  pre.prestep = true;
+  const TexelError e = texel_error(*builtin_scene("cube"), pre, SpanKind::Fixed16_16);
+  EXPECT_LT(e.mean, 0.1);
+  EXPECT_GT(e.perspective_mean, 5);
+  EXPECT_GT(e.perspective_max, e.max);
 }
 
 TEST(ReferenceSpan, SixteenSixteenReadsTheWholeParts) {

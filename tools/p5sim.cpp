@@ -143,7 +143,7 @@ int list_command() {
   for (const auto& l : loops) fmt::print("  {}\n", l);
   fmt::print("scenes:\n");
   for (const auto& name : p5::workloads::scene_names())
-    fmt::print("  {:<8} {}\n", name, p5::workloads::builtin_scene(name)->description);
+    fmt::print("  {:<10} {}\n", name, p5::workloads::builtin_scene(name)->description);
   fmt::print("textures:\n  {}\nmachine presets:\n  p54c-120  Pentium P54C at 120 MHz with 256 KiB "
              "L2, as in fatmap.txt sections 19-20 (the default)\n",
              fmt::join(p5::workloads::texture_names(), ", "));

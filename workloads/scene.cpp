@@ -107,6 +107,44 @@ Mesh sphere_mesh() {
   return m;
 }
 
+// A quad from corners a, b, c, d (counter-clockwise seen from the side it faces) carrying
+// the whole texture: the seed's integer setup keeps a triangle's texture coordinates
+// within a few hundred texels, so large surfaces are tiled, as games tiled them.
+void add_tile(Mesh& m, const std::array<std::array<double, 3>, 4>& corners) {
+  static constexpr double kUv[4][2] = {{0, 255}, {255, 255}, {255, 0}, {0, 0}};
+  const int base = static_cast<int>(m.points.size());
+  for (int k = 0; k < 4; ++k)
+    m.points.push_back({corners[k][0], corners[k][1], corners[k][2], kUv[k][0], kUv[k][1]});
+  m.faces.push_back({base, base + 1, base + 2});
+  m.faces.push_back({base, base + 2, base + 3});
+}
+
+// A floor one unit below the camera, 128 units wide, from z = 1 to its far edge at z = 65
+// near the horizon, in tiles 32 units across and 8 deep: long scanlines, and depth that
+// changes 65-fold down the screen.
+Mesh floor_mesh() {
+  Mesh m;
+  for (double z = 1; z < 65; z += 8)
+    for (double x = -64; x < 64; x += 32)
+      add_tile(m, {{{x, -1, z}, {x, -1, z + 8}, {x + 32, -1, z + 8}, {x + 32, -1, z}}});
+  return m;
+}
+
+// A square corridor two units across from z = 1 to 33, seen along its axis: four walls
+// in tiles 4 units deep.
+Mesh tunnel_mesh() {
+  Mesh m;
+  // The walls' corners in the x-y plane, in order around the axis.
+  static constexpr double kCorners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  for (double z = 1; z < 33; z += 4)
+    for (int w = 0; w < 4; ++w) {
+      const auto& a = kCorners[w];
+      const auto& b = kCorners[(w + 1) % 4];
+      add_tile(m, {{{a[0], a[1], z}, {a[0], a[1], z + 4}, {b[0], b[1], z + 4}, {b[0], b[1], z}}});
+    }
+  return m;
+}
+
 Scene random_scene() {
   std::mt19937 rng(1996);
   std::uniform_int_distribution<int> x(-20, 339), y(-20, 219), t(0, 255 * 64);
@@ -192,12 +230,14 @@ std::vector<Triangle> project(const Mesh& m, const Placement& p, Culled* culled)
 }
 
 std::vector<std::string> scene_names() {
-  return {"quad0", "quad45", "quad90", "cube", "mesh", "random"};
+  return {"quad0", "quad45", "quad90", "cube", "near_cube", "mesh", "floor", "tunnel", "random"};
 }
 
 std::optional<Placement> builtin_placement(const std::string& name) {
   if (name == "cube") return Placement{30, 40, 10, 4};
+  if (name == "near_cube") return Placement{30, 40, 10, 2.2};
   if (name == "mesh") return Placement{20, 30, 0, 2.5};
+  if (name == "floor" || name == "tunnel") return Placement{0, 0, 0, 0};
   return std::nullopt;
 }
 
@@ -210,9 +250,11 @@ std::optional<Scene> builtin_scene(const std::string& name,
   auto projected = [&](const Mesh& m, std::string description) {
     if (placement) {
       std::ostringstream d;
-      d << (name == "cube" ? "a cube" : "a sphere of small triangles") << " turned "
-        << placement->rotate_x << "/" << placement->rotate_y << "/" << placement->rotate_z
-        << " degrees at distance " << placement->distance;
+      d << (name == "cube" || name == "near_cube" ? "a cube"
+            : name == "mesh"                      ? "a sphere of small triangles"
+                                                  : "the " + name)
+        << " turned " << placement->rotate_x << "/" << placement->rotate_y << "/"
+        << placement->rotate_z << " degrees at distance " << placement->distance;
       description = d.str();
     }
     Scene s{name, std::move(description), {}, {}};
@@ -221,6 +263,11 @@ std::optional<Scene> builtin_scene(const std::string& name,
   };
   if (name == "cube")
     return projected(cube_mesh(), "a cube turned 30/40/10 degrees, its 3 visible faces");
+  if (name == "near_cube")
+    return projected(cube_mesh(),
+                     "the cube turned 30/40/10 degrees close to the camera, at distance 2.2");
+  if (name == "floor") return projected(floor_mesh(), "a textured floor receding to the horizon");
+  if (name == "tunnel") return projected(tunnel_mesh(), "a square corridor seen along its axis");
   if (name == "mesh")
     return projected(
         sphere_mesh(),

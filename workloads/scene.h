@@ -60,10 +60,12 @@ struct Scene {
 std::vector<Triangle> project(const Mesh& m, const Placement& p, Culled* culled = nullptr);
 
 // The built-in scenes: quad0, quad45, quad90 (a full-screen quad with its texture rotated;
-// at 90 the texture is walked vertically), cube, mesh (about 850 small visible triangles,
-// most scanlines 1-2 pixels wide), random (seeded triangles). Back faces are culled.
-// cube and mesh are meshes: `placement` replaces where they sit (builtin_placement is
-// theirs, none for the scenes made on the screen).
+// at 90 the texture is walked vertically), cube, near_cube (the cube close to the camera),
+// mesh (about 850 small visible triangles, most scanlines 1-2 pixels wide), floor (a
+// floor receding to the horizon), tunnel (a square corridor seen along its axis), random
+// (seeded triangles). Back faces are culled. All but the quads and random are meshes:
+// `placement` replaces where they sit (builtin_placement is theirs, none for the scenes
+// made on the screen).
 std::vector<std::string> scene_names();
 std::optional<Scene> builtin_scene(const std::string& name,
                                    const std::optional<Placement>& placement = std::nullopt);

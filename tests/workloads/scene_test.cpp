@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -238,6 +239,39 @@ TEST(Projection, ACornerMadeAtTheGuardBandHasTheSurfacesTexturePosition) {
       ++checked;
     }
   EXPECT_GT(checked, 0);
+}
+
+// The perspective scenes: long scanlines over a depth that changes many times over.
+TEST(Scenes, TheFloorRecedesToTheHorizonOnLongScanlines) {
+  const Scene floor = *builtin_scene("floor");
+  double nearest = 0, farthest = 1;
+  for (const Triangle& t : floor.triangles)
+    for (const Vertex& v : t) {
+      nearest = std::max(nearest, v.inv_z);
+      farthest = std::min(farthest, v.inv_z);
+    }
+  EXPECT_GT(nearest / farthest, 30);
+  std::map<int, int> rows;  // pixels drawn per row
+  for (const Triangle& t : floor.triangles)
+    draw_texture_triangle(t, {}, [&](const Span& sp) { rows[sp.y] += sp.width; });
+  EXPECT_EQ(rows.rbegin()->second, Frame::kWidth);  // the nearest row is all floor
+  EXPECT_LE(rows.begin()->first, 102);              // the far edge lies at the horizon
+  EXPECT_TRUE(rows.count(99) == 0);                 // nothing above it
+}
+
+TEST(Scenes, TheTunnelAndTheNearCubeHaveDepth) {
+  for (const char* name : {"tunnel", "near_cube"}) {
+    const Scene s = *builtin_scene(name);
+    double nearest = 0, farthest = 1e9;
+    for (const Triangle& t : s.triangles)
+      for (const Vertex& v : t) {
+        nearest = std::max(nearest, v.inv_z);
+        farthest = std::min(farthest, v.inv_z);
+      }
+    EXPECT_GT(nearest / farthest, 2) << name;
+  }
+  const Scene tunnel = *builtin_scene("tunnel");
+  EXPECT_EQ(tunnel.triangles.size(), 64u);  // every wall tile faces the camera
 }
 
 TEST(Scenes, TheMeshScenesTakeAPlacementAndTheScreenScenesNone) {

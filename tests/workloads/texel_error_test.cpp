@@ -100,6 +100,19 @@ TEST(TexelError, AffineMappingOfTheCubeIsFarFromThePerspectiveView) {
   EXPECT_GT(e.perspective_max, e.max);
 }
 
+// Where perspective matters, affine mapping itself is the error: a 16:16 loop with
+// pre-stepping stays within a tenth of a texel of the affine mapper, and tens of texels
+// from what the viewer sees.
+TEST(TexelError, OnThePerspectiveScenesAffineMappingIsTensOfTexelsOff) {
+  RasterOptions pre;
+  pre.prestep = true;
+  for (const char* name : {"floor", "tunnel", "near_cube"}) {
+    const TexelError e = texel_error(*builtin_scene(name), pre, SpanKind::Fixed16_16);
+    EXPECT_LT(e.mean, 0.1) << name;
+    EXPECT_GT(e.perspective_mean, 20) << name;
+  }
+}
+
 TEST(ReferenceSpan, SixteenSixteenReadsTheWholeParts) {
   Texture tex;
   for (int i = 0; i < 256 * 256; ++i)

@@ -12,6 +12,13 @@
 ;                 (section 20's alternating direction) as long as every pixel gets the
 ;                 texel it gets left to right
 ;
+; For the perspective loops (a `perspective-...` reference) also, in single precision:
+;   [left_w]      1/z at the first pixel's top-left corner
+;   [left_uw]     u/z there (u in texels)                 [left_vw]  v/z
+;   [dwdx]        1/z per pixel    [duwdx]  u/z per pixel  [dvwdx]    v/z per pixel
+; The x87 is as the loop left it at its previous scanline (FNINIT's state before the
+; first): a loop leaves its stack empty.
+;
 ; A file may also define a `triangle` routine: the harness calls it once before each
 ; triangle's scanlines, with [dudx], [dvdx], [du], [dv] set for the triangle and
 ;   [table]         where per-triangle tables go (section 13)
@@ -20,7 +27,8 @@
 ;
 ; The first line of the form `; REFERENCE: NAME` names the C++ span whose arithmetic the
 ; loop must reproduce pixel for pixel (workloads/reference_spans.h): 24.8 (the default),
-; 16.16, lookup, palmer-rtl, palmer-ltr or tiled. For `tiled` the harness stores the
+; 16.16, lookup, palmer-rtl, palmer-ltr, tiled or perspective-fdiv
+; (workloads/perspective.h). For `tiled` the harness stores the
 ; texture in section 20's 8x4-texel tiles (asm/tiled_texture.inc) instead of row by row;
 ; the loop steps u and v in 16:16, and its frame is the 16.16 loop's.
 ;
@@ -42,6 +50,12 @@ texture         equ SPAN_VARS + 32
 table           equ SPAN_VARS + 36
 table_length    equ SPAN_VARS + 40
 span_y          equ SPAN_VARS + 44
+left_w          equ SPAN_VARS + 48
+left_uw         equ SPAN_VARS + 52
+left_vw         equ SPAN_VARS + 56
+dwdx            equ SPAN_VARS + 60
+duwdx           equ SPAN_VARS + 64
+dvwdx           equ SPAN_VARS + 68
 
 ; The `start` of a loop file: the variables of one 320-pixel scanline from u = 16,
 ; v = 32.5 with du = 0.75, dv = 0.25 per pixel, for `p5sim analyze` and `p5sim run`.
@@ -57,4 +71,16 @@ span_y          equ SPAN_VARS + 44
         mov     dword [texture], TEXTURE_BASE
         mov     dword [table], 0x00700000
         mov     dword [table_length], 321
+%endmacro
+
+; The same for a perspective loop: 1/z = 0.5 all along, u/z from 64 in steps of 0.32, v/z
+; 64: u from 128 texels in steps of 0.64, v 128.
+%macro ONE_PERSPECTIVE_SCANLINE 0
+        ONE_SCANLINE
+        mov     dword [left_w], 0x3F000000      ; 0.5
+        mov     dword [left_uw], 0x42800000     ; 64.0
+        mov     dword [left_vw], 0x42800000     ; 64.0
+        mov     dword [dwdx], 0
+        mov     dword [duwdx], 0x3EA3D70A       ; 0.32
+        mov     dword [dvwdx], 0
 %endmacro

@@ -28,6 +28,7 @@ add_executable(p5_unit_tests
   workloads/texel_error_test.cpp
   workloads/palmer_span_test.cpp
   workloads/fpu_math_test.cpp
+  workloads/perspective_test.cpp
   report/checks_test.cpp
   timing/replay_equivalence_test.cpp
   timing/fp_rules_test.cpp

@@ -134,6 +134,7 @@ constexpr std::pair<const char*, SpanKind> kSpanKindNames[] = {
     {"palmer-rtl", SpanKind::PalmerRightToLeft},
     {"palmer-ltr", SpanKind::PalmerLeftToRight},
     {"tiled", SpanKind::Tiled},
+    {"perspective-fdiv", SpanKind::PerspectiveFdiv},
 };
 
 }  // namespace

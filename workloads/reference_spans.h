@@ -66,7 +66,16 @@ std::vector<uint8_t> tiled_layout(const Texture& t);
 void span_tiled(const Span& s, const std::vector<uint8_t>& tiled, Frame& f);
 
 // The arithmetic a loop reproduces, named by the `; REFERENCE:` line of its file.
-enum class SpanKind { Fixed24_8, Fixed16_16, Lookup, PalmerRightToLeft, PalmerLeftToRight, Tiled };
+// PerspectiveFdiv: one FDIV per pixel (workloads/perspective.h).
+enum class SpanKind {
+  Fixed24_8,
+  Fixed16_16,
+  Lookup,
+  PalmerRightToLeft,
+  PalmerLeftToRight,
+  Tiled,
+  PerspectiveFdiv
+};
 std::optional<SpanKind> parse_span_kind(const std::string& name);
 std::string span_kind_names();  // "24.8, 16.16, lookup, ...": what parse_span_kind accepts
 

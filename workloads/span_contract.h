@@ -20,6 +20,14 @@ inline constexpr uint32_t kTextureVar = kVars + 32;
 inline constexpr uint32_t kTableVar = kVars + 36;
 inline constexpr uint32_t kTableLength = kVars + 40;
 inline constexpr uint32_t kSpanY = kVars + 44;
+// The perspective loops' floats (workloads/perspective.h): 1/z, u/z, v/z at the first
+// pixel, then their steps per pixel.
+inline constexpr uint32_t kLeftW = kVars + 48;
+inline constexpr uint32_t kLeftUW = kVars + 52;
+inline constexpr uint32_t kLeftVW = kVars + 56;
+inline constexpr uint32_t kDwdx = kVars + 60;
+inline constexpr uint32_t kDuwdx = kVars + 64;
+inline constexpr uint32_t kDvwdx = kVars + 68;
 inline constexpr uint32_t kTable = 0x00700000;  // per-triangle tables (section 13)
 
 }  // namespace p5::workloads::contract

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "workloads/perspective.h"
+
 namespace p5::workloads {
 namespace {
 
@@ -56,11 +58,16 @@ TexelError texel_error(const Scene& scene, const RasterOptions& options, SpanKin
     if (kind == SpanKind::Lookup)
       table = lookup_table(t, std::min(t.longest_width, Frame::kWidth + 1));
   };
-  for (const Triangle& t : scene.triangles)
+  std::vector<TexelPos> perspective;
+  for (const Triangle& t : scene.triangles) {
+    const PerspectivePlanes planes = perspective_planes(t);
     draw_texture_triangle(t, options, setup, [&](const Span& s) {
+      if (kind == SpanKind::PerspectiveFdiv)
+        perspective = perspective_fdiv_texels(perspective_span(planes, s.x, s.y), s.width);
       for (int i = 0; i < s.width; ++i) {
         const TexelPos p =
-            kind == SpanKind::Fixed24_8                               ? texel_24_8(s, i)
+            kind == SpanKind::PerspectiveFdiv ? perspective[static_cast<size_t>(i)]
+            : kind == SpanKind::Fixed24_8     ? texel_24_8(s, i)
             : kind == SpanKind::Fixed16_16 || kind == SpanKind::Tiled ? texel_16_16(s, i)
             : kind == SpanKind::PalmerRightToLeft ? texel_palmer(s, PalmerDirection::RightToLeft, i)
             : kind == SpanKind::PalmerLeftToRight ? texel_palmer(s, PalmerDirection::LeftToRight, i)
@@ -74,6 +81,7 @@ TexelError texel_error(const Scene& scene, const RasterOptions& options, SpanKin
         ++e.pixels;
       }
     });
+  }
   if (e.pixels) {
     e.mean = sum / static_cast<double>(e.pixels);
     e.perspective_mean = perspective_sum / static_cast<double>(e.pixels);

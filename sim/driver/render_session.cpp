@@ -2,9 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <bit>
+#include <optional>
+
 #include "driver/drive.h"
 #include "report/json_report.h"
 #include "report/render_report.h"
+#include "workloads/perspective.h"
 #include "workloads/span_contract.h"
 #include "workloads/texel_error.h"
 
@@ -214,9 +218,11 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
     r.triangle_cycles += spent;
   };
   for (const workloads::Triangle& tri : options_.scene.triangles) {
+    const workloads::PerspectivePlanes planes = workloads::perspective_planes(tri);
     workloads::draw_texture_triangle(
         tri, options_.raster, on_setup, [&](const workloads::Span& sp) {
           if (error) return;
+          std::optional<workloads::PerspectiveSpan> perspective;
           switch (reference_kind_) {
             case workloads::SpanKind::Fixed24_8:
               workloads::span_24_8(sp, options_.texture, reference_);
@@ -238,6 +244,10 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
             case workloads::SpanKind::Tiled:
               workloads::span_tiled(sp, tiled_texture_, reference_);
               break;
+            case workloads::SpanKind::PerspectiveFdiv:
+              perspective = workloads::perspective_span(planes, sp.x, sp.y);
+              workloads::span_perspective_fdiv(sp, *perspective, options_.texture, reference_);
+              break;
           }
           const Addr dest =
               contract::kFrame + static_cast<Addr>(sp.y * workloads::Frame::kWidth + sp.x);
@@ -253,6 +263,13 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
           for (size_t i = 0; i < std::size(vars); ++i)
             mem.write(contract::kVars + 4 * static_cast<Addr>(i), 4, vars[i]);
           mem.write(contract::kSpanY, 4, static_cast<uint32_t>(sp.y));
+          if (perspective) {
+            const float floats[] = {perspective->w,  perspective->uw,  perspective->vw,
+                                    perspective->dw, perspective->duw, perspective->dvw};
+            for (size_t i = 0; i < std::size(floats); ++i)
+              mem.write(contract::kLeftW + 4 * static_cast<Addr>(i), 4,
+                        std::bit_cast<uint32_t>(floats[i]));
+          }
           Cycle spent = 0;
           const Cycle memory_before = span_records_.memory_cycles;
           span_records_.in_span = true;

@@ -74,26 +74,41 @@ TEST(RenderLoops, IncludeEveryFatmapSpanLoop) {
     EXPECT_NE(std::find(loops.begin(), loops.end(), loop), loops.end()) << loop;
 }
 
-// Palmer's left-to-right loop with `adc edx, ebp` made `add`: the carry out of u's fraction
-// no longer reaches u's whole part, so u advances only by whole texels.
-TEST(RenderLoops, ALoopThatDropsACarryMismatches) {
+// A copy of loop `name` (beside asm/'s includes) with its first `from` made `to`.
+fs::path broken_loop(const std::string& name, const std::string& from, const std::string& to) {
   const fs::path dir = fs::path(::testing::TempDir()) / "p5sim_broken_loop";
   fs::create_directories(dir);
   for (const auto& entry : fs::directory_iterator(kAsmDir))
     if (entry.path().extension() == ".inc")
       fs::copy_file(entry.path(), dir / entry.path().filename(),
                     fs::copy_options::overwrite_existing);
-  std::string text = read_text(kAsmDir / "tmap_palmer_ltr.asm");
-  const std::string carry = "adc     edx, ebp";
-  const size_t at = text.find(carry);
-  ASSERT_NE(at, std::string::npos) << "the loop changed: cannot derive the broken one";
-  text.replace(at, carry.size(), "add     edx, ebp");
-  const fs::path broken = dir / "tmap_palmer_ltr_broken.asm";
+  std::string text = read_text(kAsmDir / (name + ".asm"));
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "the loop changed: cannot derive the broken one";
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  const fs::path broken = dir / (name + "_broken.asm");
   std::ofstream(broken) << text;
+  return broken;
+}
 
-  const Rendered r = render(broken, "quad0");
+// Palmer's left-to-right loop with `adc edx, ebp` made `add`: the carry out of u's fraction
+// no longer reaches u's whole part, so u advances only by whole texels.
+TEST(RenderLoops, ALoopThatDropsACarryMismatches) {
+  const Rendered r =
+      render(broken_loop("tmap_palmer_ltr", "adc     edx, ebp", "add     edx, ebp"), "quad0");
   ASSERT_EQ(r.error, "");
   EXPECT_GT(r.result.mismatched_pixels, 1000u);
+}
+
+// The perspective loop without its half before the first FISTP rounds u to the nearest
+// integer, not down: about half the floor's pixels read the next texel.
+TEST(RenderLoops, APerspectiveLoopThatRoundsToNearestMismatches) {
+  const Rendered r =
+      render(broken_loop("tmap_persp_fdiv", "fsub    dword [half]\n        fistp   dword [texel_u]",
+                         "fistp   dword [texel_u]"),
+             "floor");
+  ASSERT_EQ(r.error, "");
+  EXPECT_GT(r.result.mismatched_pixels, 5000u);
 }
 
 // --- The seed's cache claims (sections 19-20), as relations on the p54c-120 ---

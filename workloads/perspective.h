@@ -1,0 +1,45 @@
+#pragma once
+#include <vector>
+
+#include "workloads/reference_spans.h"
+#include "workloads/scene.h"
+
+namespace p5::workloads {
+
+// A triangle's 1/z, u/z and v/z (u and v in texels) as planes on the screen: each is
+// exactly linear in x and y, from the vertices' inv_z (P = at + ddx (x - x0) + ddy (y - y0)
+// from the first vertex), in double.
+struct PerspectivePlanes {
+  struct Plane {
+    double at = 0, ddx = 0, ddy = 0;
+  };
+  int x0 = 0, y0 = 0;
+  Plane w, uw, vw;  // 1/z, u/z, v/z
+};
+PerspectivePlanes perspective_planes(const Triangle& t);
+
+// What the harness stores for a perspective loop before a scanline (asm/span_contract.inc):
+// the values at the first pixel's top-left corner, where fatmap samples, and their steps per
+// pixel, in single precision as the loop loads them.
+struct PerspectiveSpan {
+  float w, uw, vw;
+  float dw, duw, dvw;
+};
+PerspectiveSpan perspective_span(const PerspectivePlanes& p, int x, int y);
+
+// The texels that asm/tmap_persp_fdiv.asm reads, pixel by pixel, computed as its x87
+// instructions compute them (the host's long double is the x87's 80-bit format, and its
+// control word the FNINIT one the loop keeps: 64-bit precision, rounding to nearest): w,
+// u/z and v/z kept in registers and stepped by the single-precision steps, z = 1 / w per
+// pixel, u = u/z * z - 1/2 and v likewise converted by FISTP to the nearest integer, which
+// is the texel the point lies in.
+std::vector<TexelPos> perspective_fdiv_texels(const PerspectiveSpan& s, int width);
+
+// The span as asm/tmap_persp_fdiv.asm draws it.
+void span_perspective_fdiv(const Span& s, const PerspectiveSpan& p, const Texture& t, Frame& f);
+
+// FISTP m32 of an x87 value under rounding to nearest: the integer indefinite (INT32_MIN)
+// when it does not fit.
+int32_t fistp32(long double x);
+
+}  // namespace p5::workloads

@@ -1,5 +1,6 @@
 #include "workloads/perspective.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace p5::workloads {
@@ -58,12 +59,98 @@ std::vector<TexelPos> perspective_fdiv_texels(const PerspectiveSpan& s, int widt
   return texels;
 }
 
-void span_perspective_fdiv(const Span& s, const PerspectiveSpan& p, const Texture& t, Frame& f) {
-  const std::vector<TexelPos> texels = perspective_fdiv_texels(p, s.width);
+namespace {
+
+// FISTP m32 under rounding toward zero.
+int32_t fistp32_chop(long double x) {
+  if (!(x > -2147483649.0L && x < 2147483648.0L)) return INT32_MIN;
+  return static_cast<int32_t>(x);
+}
+
+// The host's x87 control word, set for a scope and restored (inline asm: C++ has no
+// precision control).
+class X87ControlWord {
+ public:
+  explicit X87ControlWord(uint16_t cw) {
+    asm volatile("fnstcw %0" : "=m"(saved_));
+    asm volatile("fldcw %0" : : "m"(cw));
+  }
+  ~X87ControlWord() { asm volatile("fldcw %0" : : "m"(saved_)); }
+  X87ControlWord(const X87ControlWord&) = delete;
+  X87ControlWord& operator=(const X87ControlWord&) = delete;
+
+ private:
+  uint16_t saved_;
+};
+constexpr uint16_t kSingleChop = 0x0C7F;  // 24-bit precision, toward zero, all masked
+
+// Out of line, so that no x87 operation of it moves past the control word's change.
+[[gnu::noinline]] std::vector<TexelPos> segment_texels(const PerspectiveSpan& s, int width) {
+  constexpr int kSegment = 16;
+  std::vector<TexelPos> texels;
+  texels.reserve(static_cast<size_t>(width));
+  long double w = s.w, uw = s.uw, vw = s.vw;
+  auto convert = [&](int32_t& u, int32_t& v) {
+    const long double z = 1.0L / w;
+    u = fistp32_chop(z * uw * 65536.0L);
+    v = fistp32_chop(z * vw * 65536.0L);
+  };
+  auto step = [&](int pixels) {
+    const long double n = pixels;
+    w += n * s.dw;
+    uw += n * s.duw;
+    vw += n * s.dvw;
+  };
+  auto per_pixel = [](int32_t end, int32_t start, int length) {
+    const int32_t d = wrap(int64_t{end} - start);
+    return length == kSegment ? d >> 4 : d / length;
+  };
+  int32_t u = 0, v = 0, u_end = 0, v_end = 0;
+  convert(u, v);
+  int left = width, length = std::min(left, kSegment);
+  step(length);
+  convert(u_end, v_end);
+  for (;;) {
+    const int32_t du = per_pixel(u_end, u, length), dv = per_pixel(v_end, v, length);
+    left -= length;
+    const int next = std::min(left, kSegment);
+    if (left > 0) step(next);
+    uint32_t pu = static_cast<uint32_t>(u), pv = static_cast<uint32_t>(v);
+    for (int i = 0; i < length; ++i) {  // 16:16 sums, wrapping like the loop's registers
+      texels.push_back({static_cast<int>(pu >> 16 & 0xFF), static_cast<int>(pv >> 16 & 0xFF)});
+      pu += static_cast<uint32_t>(du);
+      pv += static_cast<uint32_t>(dv);
+    }
+    u = u_end;
+    v = v_end;
+    if (left == 0) break;
+    convert(u_end, v_end);
+    length = next;
+  }
+  return texels;
+}
+
+void draw(const Span& s, const std::vector<TexelPos>& texels, const Texture& t, Frame& f) {
   for (int i = 0; i < s.width; ++i) {
     const TexelPos& q = texels[static_cast<size_t>(i)];
     f.at(s.x + i, s.y) = t.at(q.u, q.v);
   }
+}
+
+}  // namespace
+
+std::vector<TexelPos> perspective_segment_texels(const PerspectiveSpan& s, int width) {
+  const X87ControlWord single_chop(kSingleChop);
+  return segment_texels(s, width);
+}
+
+void span_perspective_fdiv(const Span& s, const PerspectiveSpan& p, const Texture& t, Frame& f) {
+  draw(s, perspective_fdiv_texels(p, s.width), t, f);
+}
+
+void span_perspective_segments(const Span& s, const PerspectiveSpan& p, const Texture& t,
+                               Frame& f) {
+  draw(s, perspective_segment_texels(p, s.width), t, f);
 }
 
 }  // namespace p5::workloads

@@ -135,6 +135,7 @@ constexpr std::pair<const char*, SpanKind> kSpanKindNames[] = {
     {"palmer-ltr", SpanKind::PalmerLeftToRight},
     {"tiled", SpanKind::Tiled},
     {"perspective-fdiv", SpanKind::PerspectiveFdiv},
+    {"perspective-16", SpanKind::Perspective16},
 };
 
 }  // namespace

@@ -66,7 +66,8 @@ std::vector<uint8_t> tiled_layout(const Texture& t);
 void span_tiled(const Span& s, const std::vector<uint8_t>& tiled, Frame& f);
 
 // The arithmetic a loop reproduces, named by the `; REFERENCE:` line of its file.
-// PerspectiveFdiv: one FDIV per pixel (workloads/perspective.h).
+// PerspectiveFdiv: one FDIV per pixel; Perspective16: one per 16 pixels
+// (workloads/perspective.h).
 enum class SpanKind {
   Fixed24_8,
   Fixed16_16,
@@ -74,7 +75,8 @@ enum class SpanKind {
   PalmerRightToLeft,
   PalmerLeftToRight,
   Tiled,
-  PerspectiveFdiv
+  PerspectiveFdiv,
+  Perspective16
 };
 std::optional<SpanKind> parse_span_kind(const std::string& name);
 std::string span_kind_names();  // "24.8, 16.16, lookup, ...": what parse_span_kind accepts

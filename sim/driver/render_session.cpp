@@ -248,6 +248,10 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
               perspective = workloads::perspective_span(planes, sp.x, sp.y);
               workloads::span_perspective_fdiv(sp, *perspective, options_.texture, reference_);
               break;
+            case workloads::SpanKind::Perspective16:
+              perspective = workloads::perspective_span(planes, sp.x, sp.y);
+              workloads::span_perspective_segments(sp, *perspective, options_.texture, reference_);
+              break;
           }
           const Addr dest =
               contract::kFrame + static_cast<Addr>(sp.y * workloads::Frame::kWidth + sp.x);

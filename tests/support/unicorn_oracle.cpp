@@ -45,6 +45,10 @@ void UnicornOracle::set_state(const CpuState& s) {
   uint32_t eip = s.eip, fl = s.eflags;
   check(uc_reg_write(uc_, UC_X86_REG_EIP, &eip), "uc_reg_write eip");
   check(uc_reg_write(uc_, UC_X86_REG_EFLAGS, &fl), "uc_reg_write eflags");
+  // Unicorn's x87 does not start as after FNINIT (its control word reads 0): given p5sim's,
+  // so that FNSTCW and the precision and rounding in force agree.
+  uint16_t control = s.fpu.control;
+  check(uc_reg_write(uc_, UC_X86_REG_FPCW, &control), "uc_reg_write fpcw");
 }
 
 CpuState UnicornOracle::state() const {
@@ -56,6 +60,7 @@ CpuState UnicornOracle::state() const {
   }
   uc_reg_read(uc_, UC_X86_REG_EIP, &s.eip);
   uc_reg_read(uc_, UC_X86_REG_EFLAGS, &s.eflags);
+  uc_reg_read(uc_, UC_X86_REG_FPCW, &s.fpu.control);
   return s;
 }
 

@@ -23,6 +23,8 @@ class UnicornOracle {
   void write(Addr addr, std::span<const uint8_t> bytes);
   void read(Addr addr, std::span<uint8_t> out) const;
 
+  // The general registers, EIP, EFLAGS and the x87 control word (the rest of the x87
+  // state stays Unicorn's).
   void set_state(const CpuState& s);
   CpuState state() const;
 

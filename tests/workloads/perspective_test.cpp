@@ -77,5 +77,34 @@ TEST(PerspectiveFdiv, AFloatReferenceWouldDifferOnTheFloor) {
   EXPECT_GT(differ, 10u);
 }
 
+uint16_t host_control_word() {
+  uint16_t cw;
+  asm volatile("fnstcw %0" : "=m"(cw));
+  return cw;
+}
+
+// 1/z constant: u = 2 u/z exactly; 20 pixels are a segment of 16 and one of 4, each
+// starting at the previous one's end, so the 17th pixel reads exactly u at pixel 16.
+TEST(PerspectiveSegments, TheLastShorterSegmentStartsAtTheEndOfTheOneBefore) {
+  const PerspectiveSpan s{0.5f, 10.0f, 5.0f, 0, 0.5f, 0.25f};  // u = 20 + i, v = 10 + i/2
+  const uint16_t before = host_control_word();
+  const auto texels = perspective_segment_texels(s, 20);
+  EXPECT_EQ(host_control_word(), before);  // the reference leaves the host's x87 as it was
+  ASSERT_EQ(texels.size(), 20u);
+  for (int i = 0; i < 20; ++i) {
+    EXPECT_EQ(texels[static_cast<size_t>(i)].u, 20 + i) << i;
+    EXPECT_EQ(texels[static_cast<size_t>(i)].v, 10 + i / 2) << i;
+  }
+}
+
+// Single precision with rounding toward zero, as the loop sets it: the divide of 1 by 3
+// truncated to 24 bits is below one third, so u = 3 * (1/3) * 65536 truncates to 65535:
+// texel 0. At the host's default (64 bits, to nearest) it would be 65536: texel 1.
+TEST(PerspectiveSegments, TheArithmeticIsSinglePrecisionTowardZero) {
+  const PerspectiveSpan s{3.0f, 3.0f, 0, 0, 0, 0};
+  EXPECT_EQ(perspective_segment_texels(s, 1)[0].u, 0);
+  EXPECT_EQ(perspective_fdiv_texels(s, 1)[0].u, 0);  // round(1 - 1/2) to even: 0 as well
+}
+
 }  // namespace
 }  // namespace p5::workloads

@@ -16,6 +16,7 @@
 
 #include "driver/render_session.h"
 #include "support/render_loops.h"
+#include "workloads/texel_error.h"
 #include "workloads/textures.h"
 
 namespace p5 {
@@ -190,6 +191,24 @@ Diag render_error(const std::string& source) {
   auto r = render_text(source, *workloads::builtin_scene("quad0"));
   EXPECT_TRUE(std::holds_alternative<Diag>(r)) << source;
   return std::holds_alternative<Diag>(r) ? std::get<Diag>(r) : Diag{};
+}
+
+// --- The perspective family on the floor (the relations) ---
+
+TEST(PerspectiveClaims, OneDividePerSixteenPixelsIsThreeTimesFasterAndAsExact) {
+  const Rendered per_pixel = render(kAsmDir / "tmap_persp_fdiv.asm", "floor");
+  const Rendered per_16 = render(kAsmDir / "tmap_persp16.asm", "floor");
+  ASSERT_EQ(per_pixel.error, "");
+  ASSERT_EQ(per_16.error, "");
+  EXPECT_GE(per_pixel.result.ticks_per_pixel, 3 * per_16.result.ticks_per_pixel);
+  const workloads::RasterOptions o;
+  const auto floor = *workloads::builtin_scene("floor");
+  const double affine =
+      workloads::texel_error(floor, o, workloads::SpanKind::Fixed16_16).perspective_mean;
+  const double segments =
+      workloads::texel_error(floor, o, workloads::SpanKind::Perspective16).perspective_mean;
+  EXPECT_LE(segments, affine / 10);
+  EXPECT_LT(segments, 0.1);
 }
 
 TEST(RenderSession, ASpanThatNeverReturnsStopsAtTheStepLimitOfItsCall) {

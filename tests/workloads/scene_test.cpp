@@ -215,7 +215,8 @@ TEST(Projection, VerticesKeepTheirDepth) {
   std::multiset<double> inv_z;
   for (const Vertex& v : tris[0]) inv_z.insert(v.inv_z);
   EXPECT_EQ(inv_z, (std::multiset<double>{1.0 / 5, 1.0 / 4, 1.0 / 2}));
-  for (const Vertex& v : builtin_scene("quad45")->triangles[0]) EXPECT_EQ(v.inv_z, 1);
+  const Scene quad = *builtin_scene("quad45");
+  for (const Vertex& v : quad.triangles[0]) EXPECT_EQ(v.inv_z, 1);
 }
 
 // A floor (y = -1) wider than the guard band, u = 64 x: a corner made on the band's edge

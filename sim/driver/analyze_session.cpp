@@ -38,26 +38,31 @@ AnalyzeSession::create(const AnalyzeOptions& o) {
     const auto size = std::filesystem::file_size(path, ec);
     if (!ec) a->mem_ranges_.emplace_back(addr, addr + static_cast<Addr>(size));
   }
-  a->pipeline_ = std::make_unique<Pipeline>(o.run.machine);
-  a->pipeline_->set_replay_slots(o.replay_slots);
-  a->analysis_ = std::make_unique<Analysis>(
-      a->code_.insns,
-      Analysis::Options{o.iterations, a->warmup(), o.timeline_iterations, o.timeline_cycles});
-  a->pipeline_->set_listener(a->analysis_.get());
-  a->session_->executor().set_time_stamp_counter(TimeStampCounter(&a->pipeline_->now()));
+  a->start_timing();
+  return a;
+}
+
+void AnalyzeSession::start_timing() {
+  const AnalyzeOptions& o = options_;
+  pipeline_ = std::make_unique<Pipeline>(o.run.machine);
+  pipeline_->set_replay_slots(o.replay_slots);
+  Analysis::Options counting{o.iterations, warmup(), o.timeline_iterations, o.timeline_cycles};
+  counting.bulk_counting = o.bulk_counting;
+  analysis_ = std::make_unique<Analysis>(code_.insns, counting);
+  pipeline_->set_listener(analysis_.get());
+  session_->executor().set_time_stamp_counter(TimeStampCounter(&pipeline_->now()));
   IterationFacts facts;
-  facts.rule = a->is_loop() ? a->loop_.rule : "one pass from the entry to its return (or hlt)";
-  if (a->loop_.branch) {
-    const Program& p = a->session_->program();
-    facts.branch = a->loop_.branch;
-    facts.branch_line = p.line_at(*a->loop_.branch);
-    for (const Insn& in : a->code_.insns)
-      if (in.addr == *a->loop_.branch) facts.branch_text = in.text;
+  facts.rule = is_loop() ? loop_.rule : "one pass from the entry to its return (or hlt)";
+  if (loop_.branch) {
+    const Program& p = session_->program();
+    facts.branch = loop_.branch;
+    facts.branch_line = p.line_at(*loop_.branch);
+    for (const Insn& in : code_.insns)
+      if (in.addr == *loop_.branch) facts.branch_text = in.text;
   }
   facts.requested = o.iterations;
-  facts.warmup_requested = a->warmup();
-  a->analysis_->set_facts(facts);
-  return a;
+  facts.warmup_requested = warmup();
+  analysis_->set_facts(facts);
 }
 
 AnalyzeRun analyze(const AnalyzeOptions& o) {
@@ -134,6 +139,17 @@ std::optional<Diag> AnalyzeSession::run() {
     break;
   }
   pipeline_->finish();
+  if (!error && iteration < options_.iterations && options_.bulk_counting &&
+      iteration > analysis_->bulk_from_iteration()) {
+    // The same program again from its start, every slot told one by one.
+    options_.bulk_counting = false;
+    auto again = RunSession::create(options_.run);
+    if (auto* d = std::get_if<Diag>(&again)) return *d;  // its files changed meanwhile
+    session_ = std::move(std::get<std::unique_ptr<RunSession>>(again));
+    session_->executor().share_decoded(code_.insns);
+    start_timing();
+    return run();
+  }
   IterationFacts facts = analysis_->facts();
   uint32_t warmup = this->warmup();
   if (iteration < options_.iterations) {

@@ -22,6 +22,10 @@ struct AnalyzeOptions {
   // False: every slot is computed from the rules, none replayed from a memo (slower; the
   // check that replaying is a shortcut and not a model).
   bool replay_slots = true;
+  // False: no slot is counted in bulk (each is told to the analysis). run() turns it off
+  // and runs again when the code stops inside an iteration after bulk counting began: the
+  // bulk counts cannot tell that unfinished iteration's slots from the steady ones.
+  bool bulk_counting = true;
 };
 
 // `p5sim analyze`: runs the code through executor and pipeline. Code with a backward
@@ -55,6 +59,8 @@ class AnalyzeSession {
 
  private:
   AnalyzeSession() = default;
+  // The pipeline and the analysis, new, on the session's executor.
+  void start_timing();
 
   AnalyzeOptions options_;
   std::unique_ptr<RunSession> session_;

@@ -94,6 +94,7 @@ void Analysis::on_slot(const SlotRecord& s) {
 // The slots of iteration warmup + 1 complete the pairs sample (keep), so they must come
 // one by one; so must the kept iterations'. Every bulk slot is then a steady one.
 uint32_t Analysis::bulk_from_iteration() const {
+  if (!options_.bulk_counting) return UINT32_MAX;
   const uint64_t after_sample = static_cast<uint64_t>(options_.warmup) + 2;
   return static_cast<uint32_t>(std::min<uint64_t>(
       UINT32_MAX, std::max<uint64_t>(options_.timeline_iterations, after_sample)));

@@ -39,6 +39,7 @@ class Analysis : public BulkSlotListener {
     uint32_t timeline_iterations = 16;                  // records kept for --timeline
     uint32_t timeline_cycles = kDefaultTimelineCycles;  // ... that start EX before this clock
     uint32_t sample_records = kDefaultSampleRecords;    // the --pairs sample's budget
+    bool bulk_counting = true;  // false: every slot is told one by one (bulk_from_iteration)
   };
   // statics: every instruction of the assembled file in address order.
   Analysis(const std::vector<Insn>& statics, Options options);

@@ -128,6 +128,17 @@ TEST(ReplayEquivalence, EveryFigureMatchesSlotBySlotCountingAndComputing) {
   EXPECT_GT(expect_same_figures_for_files_in({"/asm", "/asm/rules", "/asm/math"}), 40);
 }
 
+// A run that returns inside an iteration after bulk counting began (tests/report/
+// early_return/): the unfinished iteration is not steady, and its slots, which repeat
+// steady ones, must not be counted as such.
+TEST(ReplayEquivalence, ARunThatReturnsInsideAnIterationMatchesSlotBySlot) {
+  EXPECT_GE(expect_same_figures_for_files_in({"/tests/report/early_return"}), 1);
+  const Figures f = analyze(
+      std::string(P5SIM_SOURCE_DIR) + "/tests/report/early_return/inner_loop_tail.asm", true, 16);
+  EXPECT_EQ(f.iterations, 39u);
+  EXPECT_EQ(f.stalls[static_cast<size_t>(StallReason::MultiCycle)], 16);
+}
+
 // REP string loops (tests/report/rep/): each iteration of a REP is a slot, its further
 // iterations replayed from one memo and their write misses from one charge memo
 // (P5-TIMING 11, 9.4), and none of it in a trace.

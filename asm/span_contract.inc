@@ -27,8 +27,8 @@
 ;
 ; The first line of the form `; REFERENCE: NAME` names the C++ span whose arithmetic the
 ; loop must reproduce pixel for pixel (workloads/reference_spans.h): 24.8 (the default),
-; 16.16, lookup, palmer-rtl, palmer-ltr, tiled, perspective-fdiv or perspective-16
-; (workloads/perspective.h). For `tiled` the harness stores the
+; 16.16, lookup, palmer-rtl, palmer-ltr, tiled, perspective-fdiv, perspective-16 or
+; perspective-8 (workloads/perspective.h). For `tiled` the harness stores the
 ; texture in section 20's 8x4-texel tiles (asm/tiled_texture.inc) instead of row by row;
 ; the loop steps u and v in 16:16, and its frame is the 16.16 loop's.
 ;

@@ -1,6 +1,7 @@
 #include "workloads/perspective.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 namespace p5::workloads {
@@ -85,8 +86,9 @@ class X87ControlWord {
 constexpr uint16_t kSingleChop = 0x0C7F;  // 24-bit precision, toward zero, all masked
 
 // Out of line, so that no x87 operation of it moves past the control word's change.
-[[gnu::noinline]] std::vector<TexelPos> segment_texels(const PerspectiveSpan& s, int width) {
-  constexpr int kSegment = 16;
+[[gnu::noinline]] std::vector<TexelPos> segment_texels(const PerspectiveSpan& s, int width,
+                                                       int segment) {
+  const int shift = std::countr_zero(static_cast<unsigned>(segment));
   std::vector<TexelPos> texels;
   texels.reserve(static_cast<size_t>(width));
   long double w = s.w, uw = s.uw, vw = s.vw;
@@ -101,19 +103,19 @@ constexpr uint16_t kSingleChop = 0x0C7F;  // 24-bit precision, toward zero, all 
     uw += n * s.duw;
     vw += n * s.dvw;
   };
-  auto per_pixel = [](int32_t end, int32_t start, int length) {
+  auto per_pixel = [segment, shift](int32_t end, int32_t start, int length) {
     const int32_t d = wrap(int64_t{end} - start);
-    return length == kSegment ? d >> 4 : d / length;
+    return length == segment ? d >> shift : d / length;
   };
   int32_t u = 0, v = 0, u_end = 0, v_end = 0;
   convert(u, v);
-  int left = width, length = std::min(left, kSegment);
+  int left = width, length = std::min(left, segment);
   step(length);
   convert(u_end, v_end);
   for (;;) {
     const int32_t du = per_pixel(u_end, u, length), dv = per_pixel(v_end, v, length);
     left -= length;
-    const int next = std::min(left, kSegment);
+    const int next = std::min(left, segment);
     if (left > 0) step(next);
     uint32_t pu = static_cast<uint32_t>(u), pv = static_cast<uint32_t>(v);
     for (int i = 0; i < length; ++i) {  // 16:16 sums, wrapping like the loop's registers
@@ -130,27 +132,33 @@ constexpr uint16_t kSingleChop = 0x0C7F;  // 24-bit precision, toward zero, all 
   return texels;
 }
 
-void draw(const Span& s, const std::vector<TexelPos>& texels, const Texture& t, Frame& f) {
+}  // namespace
+
+std::vector<TexelPos> perspective_segment_texels(const PerspectiveSpan& s, int width, int segment) {
+  const X87ControlWord single_chop(kSingleChop);
+  return segment_texels(s, width, segment);
+}
+
+bool is_perspective(SpanKind kind) {
+  return kind == SpanKind::PerspectiveFdiv || kind == SpanKind::Perspective16 ||
+         kind == SpanKind::Perspective8;
+}
+
+std::vector<TexelPos> perspective_texels(SpanKind kind, const PerspectiveSpan& s, int width) {
+  switch (kind) {
+    case SpanKind::Perspective16: return perspective_segment_texels(s, width, 16);
+    case SpanKind::Perspective8: return perspective_segment_texels(s, width, 8);
+    default: return perspective_fdiv_texels(s, width);
+  }
+}
+
+void span_perspective(SpanKind kind, const Span& s, const PerspectiveSpan& p, const Texture& t,
+                      Frame& f) {
+  const std::vector<TexelPos> texels = perspective_texels(kind, p, s.width);
   for (int i = 0; i < s.width; ++i) {
     const TexelPos& q = texels[static_cast<size_t>(i)];
     f.at(s.x + i, s.y) = t.at(q.u, q.v);
   }
-}
-
-}  // namespace
-
-std::vector<TexelPos> perspective_segment_texels(const PerspectiveSpan& s, int width) {
-  const X87ControlWord single_chop(kSingleChop);
-  return segment_texels(s, width);
-}
-
-void span_perspective_fdiv(const Span& s, const PerspectiveSpan& p, const Texture& t, Frame& f) {
-  draw(s, perspective_fdiv_texels(p, s.width), t, f);
-}
-
-void span_perspective_segments(const Span& s, const PerspectiveSpan& p, const Texture& t,
-                               Frame& f) {
-  draw(s, perspective_segment_texels(p, s.width), t, f);
 }
 
 }  // namespace p5::workloads

@@ -35,19 +35,22 @@ PerspectiveSpan perspective_span(const PerspectivePlanes& p, int x, int y);
 // is the texel the point lies in.
 std::vector<TexelPos> perspective_fdiv_texels(const PerspectiveSpan& s, int width);
 
-// The texels that asm/tmap_persp16.asm reads: one divide per `segment` pixels, u and v
-// stepped linearly (16:16) in between, with the x87 at single precision and rounding toward
-// zero, as the loop sets them (FLDCW) for its span. Per segment: z = 1 / w at the segment's
-// end, u = (z * u/z) * 65536 and v likewise converted by FISTP (truncated); the steps are
-// the difference to the segment's start over its length (an arithmetic shift by 4 for 16
-// pixels, IDIV for the last, shorter one), each segment starting exactly at the previous
-// one's end. w, u/z and v/z move to a segment's end by adding its length times their steps.
-std::vector<TexelPos> perspective_segment_texels(const PerspectiveSpan& s, int width);
+// The texels that asm/tmap_persp16.asm and tmap_persp8.asm read (asm/persp_segments.inc):
+// one divide per `segment` pixels (a power of two), u and v stepped linearly (16:16) in
+// between, with the x87 at single precision and rounding toward zero, as the loop sets
+// them (FLDCW) for its span. Per segment: z = 1 / w at the segment's end, u = (z * u/z) *
+// 65536 and v likewise converted by FISTP (truncated); the steps are the difference to the
+// segment's start over its length (an arithmetic shift for a whole segment, IDIV for the
+// last, shorter one), each segment starting exactly at the previous one's end. w, u/z and
+// v/z move to a segment's end by adding its length times their steps.
+std::vector<TexelPos> perspective_segment_texels(const PerspectiveSpan& s, int width, int segment);
 
-// The span as asm/tmap_persp_fdiv.asm draws it.
-void span_perspective_fdiv(const Span& s, const PerspectiveSpan& p, const Texture& t, Frame& f);
-// The span as asm/tmap_persp16.asm draws it.
-void span_perspective_segments(const Span& s, const PerspectiveSpan& p, const Texture& t, Frame& f);
+// The perspective family's reference kinds (their loops get the contract's floats), and
+// the texels a kind's loop reads on a span, which span_perspective draws.
+bool is_perspective(SpanKind kind);
+std::vector<TexelPos> perspective_texels(SpanKind kind, const PerspectiveSpan& s, int width);
+void span_perspective(SpanKind kind, const Span& s, const PerspectiveSpan& p, const Texture& t,
+                      Frame& f);
 
 // FISTP m32 of an x87 value under rounding to nearest: the integer indefinite (INT32_MIN)
 // when it does not fit.

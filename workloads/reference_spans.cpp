@@ -136,6 +136,7 @@ constexpr std::pair<const char*, SpanKind> kSpanKindNames[] = {
     {"tiled", SpanKind::Tiled},
     {"perspective-fdiv", SpanKind::PerspectiveFdiv},
     {"perspective-16", SpanKind::Perspective16},
+    {"perspective-8", SpanKind::Perspective8},
 };
 
 }  // namespace

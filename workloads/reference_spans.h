@@ -66,8 +66,8 @@ std::vector<uint8_t> tiled_layout(const Texture& t);
 void span_tiled(const Span& s, const std::vector<uint8_t>& tiled, Frame& f);
 
 // The arithmetic a loop reproduces, named by the `; REFERENCE:` line of its file.
-// PerspectiveFdiv: one FDIV per pixel; Perspective16: one per 16 pixels
-// (workloads/perspective.h).
+// PerspectiveFdiv: one FDIV per pixel; Perspective16 and Perspective8: one per 16 or 8
+// pixels (workloads/perspective.h).
 enum class SpanKind {
   Fixed24_8,
   Fixed16_16,
@@ -76,7 +76,8 @@ enum class SpanKind {
   PalmerLeftToRight,
   Tiled,
   PerspectiveFdiv,
-  Perspective16
+  Perspective16,
+  Perspective8
 };
 std::optional<SpanKind> parse_span_kind(const std::string& name);
 std::string span_kind_names();  // "24.8, 16.16, lookup, ...": what parse_span_kind accepts

@@ -62,15 +62,12 @@ TexelError texel_error(const Scene& scene, const RasterOptions& options, SpanKin
   for (const Triangle& t : scene.triangles) {
     const PerspectivePlanes planes = perspective_planes(t);
     draw_texture_triangle(t, options, setup, [&](const Span& s) {
-      if (kind == SpanKind::PerspectiveFdiv)
-        perspective = perspective_fdiv_texels(perspective_span(planes, s.x, s.y), s.width);
-      if (kind == SpanKind::Perspective16)
-        perspective = perspective_segment_texels(perspective_span(planes, s.x, s.y), s.width);
+      if (is_perspective(kind))
+        perspective = perspective_texels(kind, perspective_span(planes, s.x, s.y), s.width);
       for (int i = 0; i < s.width; ++i) {
         const TexelPos p =
-            kind == SpanKind::PerspectiveFdiv || kind == SpanKind::Perspective16
-                ? perspective[static_cast<size_t>(i)]
-            : kind == SpanKind::Fixed24_8                             ? texel_24_8(s, i)
+            is_perspective(kind)          ? perspective[static_cast<size_t>(i)]
+            : kind == SpanKind::Fixed24_8 ? texel_24_8(s, i)
             : kind == SpanKind::Fixed16_16 || kind == SpanKind::Tiled ? texel_16_16(s, i)
             : kind == SpanKind::PalmerRightToLeft ? texel_palmer(s, PalmerDirection::RightToLeft, i)
             : kind == SpanKind::PalmerLeftToRight ? texel_palmer(s, PalmerDirection::LeftToRight, i)

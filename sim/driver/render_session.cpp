@@ -245,12 +245,11 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
               workloads::span_tiled(sp, tiled_texture_, reference_);
               break;
             case workloads::SpanKind::PerspectiveFdiv:
-              perspective = workloads::perspective_span(planes, sp.x, sp.y);
-              workloads::span_perspective_fdiv(sp, *perspective, options_.texture, reference_);
-              break;
             case workloads::SpanKind::Perspective16:
+            case workloads::SpanKind::Perspective8:
               perspective = workloads::perspective_span(planes, sp.x, sp.y);
-              workloads::span_perspective_segments(sp, *perspective, options_.texture, reference_);
+              workloads::span_perspective(reference_kind_, sp, *perspective, options_.texture,
+                                          reference_);
               break;
           }
           const Addr dest =

@@ -88,7 +88,7 @@ uint16_t host_control_word() {
 TEST(PerspectiveSegments, TheLastShorterSegmentStartsAtTheEndOfTheOneBefore) {
   const PerspectiveSpan s{0.5f, 10.0f, 5.0f, 0, 0.5f, 0.25f};  // u = 20 + i, v = 10 + i/2
   const uint16_t before = host_control_word();
-  const auto texels = perspective_segment_texels(s, 20);
+  const auto texels = perspective_segment_texels(s, 20, 16);
   EXPECT_EQ(host_control_word(), before);  // the reference leaves the host's x87 as it was
   ASSERT_EQ(texels.size(), 20u);
   for (int i = 0; i < 20; ++i) {
@@ -102,7 +102,7 @@ TEST(PerspectiveSegments, TheLastShorterSegmentStartsAtTheEndOfTheOneBefore) {
 // texel 0. At the host's default (64 bits, to nearest) it would be 65536: texel 1.
 TEST(PerspectiveSegments, TheArithmeticIsSinglePrecisionTowardZero) {
   const PerspectiveSpan s{3.0f, 3.0f, 0, 0, 0, 0};
-  EXPECT_EQ(perspective_segment_texels(s, 1)[0].u, 0);
+  EXPECT_EQ(perspective_segment_texels(s, 1, 16)[0].u, 0);
   EXPECT_EQ(perspective_fdiv_texels(s, 1)[0].u, 0);  // round(1 - 1/2) to even: 0 as well
 }
 

@@ -71,7 +71,8 @@ INSTANTIATE_TEST_SUITE_P(AsmLoops, RenderLoop,
 
 TEST(RenderLoops, IncludeEveryFatmapSpanLoop) {
   const std::vector<std::string> loops = render_loops();
-  for (const char* loop : {"tmap_6tick", "tmap_palmer_rtl", "tmap_palmer_ltr", "tmap_lookup_dword"})
+  for (const char* loop : {"tmap_6tick", "tmap_palmer_rtl", "tmap_palmer_ltr", "tmap_lookup_dword",
+                           "tmap_persp_fdiv", "tmap_persp16", "tmap_persp8"})
     EXPECT_NE(std::find(loops.begin(), loops.end(), loop), loops.end()) << loop;
 }
 

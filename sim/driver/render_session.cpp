@@ -331,6 +331,15 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
   if (analysis_->instructions())
     r.pair_rate = static_cast<double>(analysis_->paired_instructions()) /
                   static_cast<double>(analysis_->instructions());
+  for (size_t i = 0; i < analysis_->rows().size(); ++i) {
+    const Insn* in = analysis_->rows()[i].insn;
+    if (!in || in->fp.kind != FpKind::Divide) continue;
+    const Analysis::PerInstruction& p = analysis_->per_instruction(static_cast<int>(i));
+    r.divides += p.executed;
+    for (StallReason k :
+         {StallReason::FpOperand, StallReason::FpBusy, StallReason::MultiplyAfterDivide})
+      r.divide_exposed_clocks += p.caused[static_cast<size_t>(k)];
+  }
   r.fit = fit_cost(r.width_histogram, sw, sc, sww, swc, r.no_fit);
   return r;
 }

@@ -137,6 +137,14 @@ nlohmann::json workload_json(const LoopRender& out, const RenderInputs& in) {
        out.texel ? nlohmann::json(out.texel->perspective_mean) : nlohmann::json()},
       {"perspective_texel_error_max",
        out.texel ? nlohmann::json(out.texel->perspective_max) : nlohmann::json()},
+      {"divides", r.divides},
+      {"pixels_per_divide",
+       r.divides ? nlohmann::json(static_cast<double>(r.pixels) / static_cast<double>(r.divides))
+                 : nlohmann::json()},
+      {"divide_exposed_clocks", r.divides
+                                    ? nlohmann::json(static_cast<double>(r.divide_exposed_clocks) /
+                                                     static_cast<double>(r.divides))
+                                    : nlohmann::json()},
       {"pair_rate", r.pair_rate},
       {"stalls_per_pixel", stalls},
       {"scanline_width_histogram", widths},
@@ -243,6 +251,12 @@ std::string render_detail_text(const LoopRender& out, const RenderInputs& in,
         out.texel->mean, out.texel->max, out.texel->perspective_mean, out.texel->perspective_max);
   else
     text += fmt::format("texel error against the exact mappers: {}\n", kTexelNotMeasured);
+  if (r.divides)
+    text += fmt::format(
+        "divides {}, one per {:.1f} pixels; {:.1f} clocks of each not hidden (the waits it "
+        "caused)\n",
+        r.divides, static_cast<double>(r.pixels) / static_cast<double>(r.divides),
+        static_cast<double>(r.divide_exposed_clocks) / static_cast<double>(r.divides));
   std::string stalls;
   for (int k = 0; k < kStallReasonCount; ++k)
     if (r.stalls_per_pixel[static_cast<size_t>(k)] >= 0.005)
@@ -271,9 +285,9 @@ std::string render_detail_text(const LoopRender& out, const RenderInputs& in,
 std::string render_table_text(const std::vector<LoopRender>& outs, const RenderInputs& in) {
   std::string text = fmt::format("scene {} ({} triangles), {} pixels drawn per loop\n",
                                  in.scene.name, in.scene.triangles.size(), in.pixels);
-  text += fmt::format("{:<22} {:>10} {:>12} {:>9} {:>9} {:>9} {:<24} {:>11} {:>11}\n", "loop",
-                      "mismatched", "clocks/pixel", "all in L1", "in loop", "pair rate",
-                      "main stall per pixel", "affine err", "persp err");
+  text += fmt::format("{:<22} {:>10} {:>12} {:>9} {:>9} {:>9} {:<24} {:>11} {:>11} {:>8} {:>8}\n",
+                      "loop", "mismatched", "clocks/pixel", "all in L1", "in loop", "pair rate",
+                      "main stall per pixel", "affine err", "persp err", "px/div", "div wait");
   for (const LoopRender& out : outs) {
     const std::string name = std::filesystem::path(out.loop).stem().string();
     if (out.error) {
@@ -284,11 +298,16 @@ std::string render_table_text(const std::vector<LoopRender>& outs, const RenderI
     auto error = [&](double workloads::TexelError::*e) {
       return out.texel ? fmt::format("{:.3f}", *out.texel.*e) : "-";
     };
-    text += fmt::format("{:<22} {:>10} {:>12.2f} {:>9.2f} {:>9} {:>8.1f}% {:<24} {:>11} {:>11}\n",
-                        name, r.mismatched_pixels, r.ticks_per_pixel, out.ticks_per_pixel_all_in_l1,
-                        r.fit ? fmt::format("{:.2f}", r.fit->per_pixel) : "-", 100 * r.pair_rate,
-                        main_stall(r), error(&workloads::TexelError::mean),
-                        error(&workloads::TexelError::perspective_mean));
+    auto per_divide = [&](double v) {
+      return r.divides ? fmt::format("{:.1f}", v / static_cast<double>(r.divides)) : "-";
+    };
+    text += fmt::format(
+        "{:<22} {:>10} {:>12.2f} {:>9.2f} {:>9} {:>8.1f}% {:<24} {:>11} {:>11} {:>8} {:>8}\n", name,
+        r.mismatched_pixels, r.ticks_per_pixel, out.ticks_per_pixel_all_in_l1,
+        r.fit ? fmt::format("{:.2f}", r.fit->per_pixel) : "-", 100 * r.pair_rate, main_stall(r),
+        error(&workloads::TexelError::mean), error(&workloads::TexelError::perspective_mean),
+        per_divide(static_cast<double>(r.pixels)),
+        per_divide(static_cast<double>(r.divide_exposed_clocks)));
   }
   return text;
 }

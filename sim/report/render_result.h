@@ -45,6 +45,11 @@ struct RenderResult {
   // replays tell their stalls late, so the clock of a write does not place them.
   std::vector<Cycle> memory_cycles_per_pixel;
   double pair_rate = 0;  // of the span routines' instructions
+  // The divides the span routines ran (FDIV, FDIVR, FIDIV, FIDIVR and the P forms), and the
+  // stall clocks they caused (the FP waits and the multiplies held up for them): what the
+  // integer work between them did not hide. Whole run.
+  uint64_t divides = 0;
+  uint64_t divide_exposed_clocks = 0;
   // Stall cycles per pixel by reason, in the span routines after the warm-up
   // (StallReason order).
   std::array<double, kStallReasonCount> stalls_per_pixel{};

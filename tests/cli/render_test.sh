@@ -55,6 +55,10 @@ expect TexelErrorIsNullInJsonForALoopThatDiffers 1 '"texel_error_mean": null' ''
 expect PerspectiveTexelErrorIsNullInJsonForALoopThatDiffers 1 '"perspective_texel_error_mean": null' '' -- \
   render --loop "$scratch/span_nop.asm" --json
 # On the cube's receding faces the perspective yardstick is many texels from the loop.
+expect DividesAreInTheJson 0 '"pixels_per_divide": 1\.0' '' -- \
+  render --loop tmap_persp_fdiv --scene quad0 --json
+expect AnAffineLoopHasNoDivides 0 '"pixels_per_divide": null' '' -- \
+  render --loop tmap_16_16 --scene quad0 --json
 expect PerspectiveTexelErrorIsInTheJson 0 '"perspective_texel_error_mean": [1-9][0-9]\.' '' -- \
   render --loop tmap_16_16 --scene cube --prestep --json
 

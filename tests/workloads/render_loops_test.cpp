@@ -212,6 +212,22 @@ TEST(PerspectiveClaims, OneDividePerSixteenPixelsIsThreeTimesFasterAndAsExact) {
   EXPECT_LT(segments, 0.1);
 }
 
+// A divide's clocks that the integer work does not hide: all but its issue clock with a
+// divide per pixel (asm/tmap_persp_fdiv.asm's derivation: FLD ST(0) waits 38), a few
+// with the divide started before 16 pixels; the affine loops divide nothing.
+TEST(PerspectiveClaims, TheDividesAndTheirClocksNotHiddenAreCounted) {
+  const Rendered per_pixel = render(kAsmDir / "tmap_persp_fdiv.asm", "floor");
+  const Rendered per_16 = render(kAsmDir / "tmap_persp16.asm", "floor");
+  const Rendered affine = render(kAsmDir / "tmap_16_16.asm", "floor");
+  ASSERT_EQ(per_pixel.error, "");
+  EXPECT_EQ(per_pixel.result.divides, per_pixel.result.pixels);
+  EXPECT_EQ(per_pixel.result.divide_exposed_clocks, 38 * per_pixel.result.divides);
+  ASSERT_GT(per_16.result.divides, 0u);
+  EXPECT_GT(per_16.result.pixels, 8 * per_16.result.divides);
+  EXPECT_LT(per_16.result.divide_exposed_clocks, 8 * per_16.result.divides);
+  EXPECT_EQ(affine.result.divides, 0u);
+}
+
 TEST(RenderSession, ASpanThatNeverReturnsStopsAtTheStepLimitOfItsCall) {
   for (const char* source : {"span: jmp span\n", "span: call span\n"}) {
     const Diag d = render_error(source);

@@ -1,8 +1,9 @@
 ; The span routine of the perspective loops that divide once per SEGMENT_PIXELS pixels
 ; (asm/tmap_persp16.asm, asm/tmap_persp8.asm), and their `start`, as two macros that the
 ; including file expands after its `start:` and `span:` labels. It sets SEGMENT_PIXELS (a
-; power of two) and SEGMENT_SHIFT (its log2) and includes span_contract.inc first. What
-; it computes: perspective_segment_texels in workloads/perspective.h.
+; power of two) and SEGMENT_SHIFT (its log2), defines MAGIC_CONVERSION for the
+; magic-number conversion (below), and includes span_contract.inc first. What it computes:
+; perspective_segment_texels in workloads/perspective.h.
 ;
 ; One FDIV per segment, u and v interpolated linearly (16:16) in between, and the divide
 ; for the next segment's end started before the current segment's pixels, so that it runs
@@ -11,6 +12,11 @@
 ; word back at its end. The last segment may be shorter: its steps come from IDIV by its
 ; length instead of a shift. Each segment starts exactly at the previous one's end, so the
 ; linear error never adds up.
+;
+; With MAGIC_CONVERSION (asm/tmap_persp4.asm) the span sets 53-bit precision and rounding
+; to nearest instead, and converts u and v to 16:16 by adding 1.5 * 2^36 and storing the
+; double (FSTP m64, 2 clocks, against FISTP's 6): its low dword is then u * 65536 rounded
+; to the nearest integer (P5-TIMING 12.14). The divide takes 33 clocks at that precision.
 %macro PERSPECTIVE_SEGMENTS_START 0
         ONE_PERSPECTIVE_SCANLINE
         mov     dword [scanlines], 8    ; enough segments for `analyze`
@@ -22,7 +28,7 @@
 
 %macro PERSPECTIVE_SEGMENTS_SPAN 0
         fnstcw  [saved_cw]
-        fldcw   [single_chop]
+        fldcw   [span_control]
         mov     edi, [span_dest]
         mov     ecx, [span_width]
         mov     [left], ecx
@@ -106,15 +112,24 @@
         fldcw   [saved_cw]
         ret
 
-; z w uw vw -> w uw vw: [u_end] = (z * u/z) * 65536 and [v_end] likewise, truncated.
+; z w uw vw -> w uw vw: [u_end] = (z * u/z) * 65536 and [v_end] likewise, truncated (or,
+; by the magic number, rounded).
 convert:
         fld     st0
         fmul    st0, st3
+%ifdef MAGIC_CONVERSION
+        fadd    qword [magic]           ; 1.5 * 2^36: the double's low dword is u in 16:16
+        fstp    qword [u_end]
+        fmul    st0, st3
+        fadd    qword [magic]
+        fstp    qword [v_end]
+%else
         fmul    dword [f65536]
         fistp   dword [u_end]
         fmul    st0, st3
         fmul    dword [f65536]
         fistp   dword [v_end]
+%endif
         ret
 
 ; w uw vw -> the same [seg_len] pixels on.
@@ -136,14 +151,24 @@ step_by:
 ; The variables the span writes lie in lines of their own: a write into a line of the
 ; code cache would invalidate it (10.5).
 align 32
+%ifdef MAGIC_CONVERSION
+magic:       dq 103079215104.0          ; 1.5 * 2^36
+span_control: dw 0x027F                 ; 53-bit precision, to nearest, all masked
+%else
 f65536:      dd 65536.0
-single_chop: dw 0x0C7F
+span_control: dw 0x0C7F                 ; 24-bit precision, toward zero, all masked
+%endif
 saved_cw:    dw 0
 left:        dd 0
 seg_len:     dd 0
 next_len:    dd 0
 dv_seg:      dd 0
 scanlines:   dd 0
+%ifdef MAGIC_CONVERSION
+u_end:       dq 0                       ; FSTP writes the double; the loop reads its low dword
+v_end:       dq 0
+%else
 u_end:       dd 0
 v_end:       dd 0
+%endif
 %endmacro

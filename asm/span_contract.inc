@@ -27,10 +27,10 @@
 ;
 ; The first line of the form `; REFERENCE: NAME` names the C++ span whose arithmetic the
 ; loop must reproduce pixel for pixel (workloads/reference_spans.h): 24.8 (the default),
-; 16.16, lookup, palmer-rtl, palmer-ltr, tiled, perspective-fdiv, perspective-16 or
-; perspective-8 (workloads/perspective.h). For `tiled` the harness stores the
-; texture in section 20's 8x4-texel tiles (asm/tiled_texture.inc) instead of row by row;
-; the loop steps u and v in 16:16, and its frame is the 16.16 loop's.
+; 16.16, lookup, palmer-rtl, palmer-ltr, tiled, perspective-fdiv, perspective-16,
+; perspective-8 or perspective-4-magic (workloads/perspective.h). For `tiled` the harness
+; stores the texture in section 20's 8x4-texel tiles (asm/tiled_texture.inc) instead of
+; row by row; the loop steps u and v in 16:16, and its frame is the 16.16 loop's.
 ;
 ; Memory map: code at 0x00400000, texture at 0x00500000, frame buffer at 0x00600000
 ; (320x200 bytes), these variables at 0x00620000, tables at 0x00700000, stack below

@@ -86,16 +86,24 @@ class X87ControlWord {
 constexpr uint16_t kSingleChop = 0x0C7F;  // 24-bit precision, toward zero, all masked
 
 // Out of line, so that no x87 operation of it moves past the control word's change.
+// The magic-number conversion: x + 1.5 * 2^36 rounded to a double (53-bit precision), whose
+// low dword is x * 65536 rounded to nearest.
+int32_t magic_16_16(long double x) {
+  const double d = static_cast<double>(x + 0x1.8p36L);
+  return static_cast<int32_t>(static_cast<uint32_t>(std::bit_cast<uint64_t>(d)));
+}
+constexpr uint16_t kDoubleNearest = 0x027F;  // 53-bit precision, to nearest, all masked
+
 [[gnu::noinline]] std::vector<TexelPos> segment_texels(const PerspectiveSpan& s, int width,
-                                                       int segment) {
+                                                       int segment, bool magic) {
   const int shift = std::countr_zero(static_cast<unsigned>(segment));
   std::vector<TexelPos> texels;
   texels.reserve(static_cast<size_t>(width));
   long double w = s.w, uw = s.uw, vw = s.vw;
   auto convert = [&](int32_t& u, int32_t& v) {
     const long double z = 1.0L / w;
-    u = fistp32_chop(z * uw * 65536.0L);
-    v = fistp32_chop(z * vw * 65536.0L);
+    u = magic ? magic_16_16(z * uw) : fistp32_chop(z * uw * 65536.0L);
+    v = magic ? magic_16_16(z * vw) : fistp32_chop(z * vw * 65536.0L);
   };
   auto step = [&](int pixels) {
     const long double n = pixels;
@@ -134,20 +142,22 @@ constexpr uint16_t kSingleChop = 0x0C7F;  // 24-bit precision, toward zero, all 
 
 }  // namespace
 
-std::vector<TexelPos> perspective_segment_texels(const PerspectiveSpan& s, int width, int segment) {
-  const X87ControlWord single_chop(kSingleChop);
-  return segment_texels(s, width, segment);
+std::vector<TexelPos> perspective_segment_texels(const PerspectiveSpan& s, int width, int segment,
+                                                 bool magic) {
+  const X87ControlWord loops(magic ? kDoubleNearest : kSingleChop);
+  return segment_texels(s, width, segment, magic);
 }
 
 bool is_perspective(SpanKind kind) {
   return kind == SpanKind::PerspectiveFdiv || kind == SpanKind::Perspective16 ||
-         kind == SpanKind::Perspective8;
+         kind == SpanKind::Perspective8 || kind == SpanKind::Perspective4Magic;
 }
 
 std::vector<TexelPos> perspective_texels(SpanKind kind, const PerspectiveSpan& s, int width) {
   switch (kind) {
     case SpanKind::Perspective16: return perspective_segment_texels(s, width, 16);
     case SpanKind::Perspective8: return perspective_segment_texels(s, width, 8);
+    case SpanKind::Perspective4Magic: return perspective_segment_texels(s, width, 4, true);
     default: return perspective_fdiv_texels(s, width);
   }
 }

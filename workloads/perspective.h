@@ -35,7 +35,8 @@ PerspectiveSpan perspective_span(const PerspectivePlanes& p, int x, int y);
 // is the texel the point lies in.
 std::vector<TexelPos> perspective_fdiv_texels(const PerspectiveSpan& s, int width);
 
-// The texels that asm/tmap_persp16.asm and tmap_persp8.asm read (asm/persp_segments.inc):
+// The texels that asm/tmap_persp16.asm, tmap_persp8.asm and tmap_persp4.asm read
+// (asm/persp_segments.inc):
 // one divide per `segment` pixels (a power of two), u and v stepped linearly (16:16) in
 // between, with the x87 at single precision and rounding toward zero, as the loop sets
 // them (FLDCW) for its span. Per segment: z = 1 / w at the segment's end, u = (z * u/z) *
@@ -43,7 +44,11 @@ std::vector<TexelPos> perspective_fdiv_texels(const PerspectiveSpan& s, int widt
 // segment's start over its length (an arithmetic shift for a whole segment, IDIV for the
 // last, shorter one), each segment starting exactly at the previous one's end. w, u/z and
 // v/z move to a segment's end by adding its length times their steps.
-std::vector<TexelPos> perspective_segment_texels(const PerspectiveSpan& s, int width, int segment);
+// With `magic`, as asm/tmap_persp4.asm (MAGIC_CONVERSION): 53-bit precision and rounding
+// to nearest, and u and v converted by adding 1.5 * 2^36 and taking the low dword of the
+// double, which is (z * u/z) * 65536 rounded to the nearest integer.
+std::vector<TexelPos> perspective_segment_texels(const PerspectiveSpan& s, int width, int segment,
+                                                 bool magic = false);
 
 // The perspective family's reference kinds (their loops get the contract's floats), and
 // the texels a kind's loop reads on a span, which span_perspective draws.

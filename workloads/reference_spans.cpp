@@ -137,6 +137,7 @@ constexpr std::pair<const char*, SpanKind> kSpanKindNames[] = {
     {"perspective-fdiv", SpanKind::PerspectiveFdiv},
     {"perspective-16", SpanKind::Perspective16},
     {"perspective-8", SpanKind::Perspective8},
+    {"perspective-4-magic", SpanKind::Perspective4Magic},
 };
 
 }  // namespace

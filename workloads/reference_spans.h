@@ -67,7 +67,8 @@ void span_tiled(const Span& s, const std::vector<uint8_t>& tiled, Frame& f);
 
 // The arithmetic a loop reproduces, named by the `; REFERENCE:` line of its file.
 // PerspectiveFdiv: one FDIV per pixel; Perspective16 and Perspective8: one per 16 or 8
-// pixels (workloads/perspective.h).
+// pixels; Perspective4Magic: one per 4, the magic-number conversion
+// (workloads/perspective.h).
 enum class SpanKind {
   Fixed24_8,
   Fixed16_16,
@@ -77,7 +78,8 @@ enum class SpanKind {
   Tiled,
   PerspectiveFdiv,
   Perspective16,
-  Perspective8
+  Perspective8,
+  Perspective4Magic
 };
 std::optional<SpanKind> parse_span_kind(const std::string& name);
 std::string span_kind_names();  // "24.8, 16.16, lookup, ...": what parse_span_kind accepts

@@ -106,5 +106,16 @@ TEST(PerspectiveSegments, TheArithmeticIsSinglePrecisionTowardZero) {
   EXPECT_EQ(perspective_fdiv_texels(s, 1)[0].u, 0);  // round(1 - 1/2) to even: 0 as well
 }
 
+// The magic number rounds u * 65536 to the nearest integer: 3 * (1/3) at 53 bits is within
+// half a 16:16 unit of 1, so u is exactly 1.0 (texel 1), where truncation at single
+// precision gives texel 0.
+TEST(PerspectiveSegments, TheMagicNumberRoundsToNearestAtDoublePrecision) {
+  const PerspectiveSpan s{3.0f, 3.0f, 0, 0, 0, 0};
+  const uint16_t before = host_control_word();
+  EXPECT_EQ(perspective_segment_texels(s, 1, 4, true)[0].u, 1);
+  EXPECT_EQ(host_control_word(), before);
+  EXPECT_EQ(perspective_segment_texels(s, 1, 4, false)[0].u, 0);
+}
+
 }  // namespace
 }  // namespace p5::workloads

@@ -72,7 +72,7 @@ INSTANTIATE_TEST_SUITE_P(AsmLoops, RenderLoop,
 TEST(RenderLoops, IncludeEveryFatmapSpanLoop) {
   const std::vector<std::string> loops = render_loops();
   for (const char* loop : {"tmap_6tick", "tmap_palmer_rtl", "tmap_palmer_ltr", "tmap_lookup_dword",
-                           "tmap_persp_fdiv", "tmap_persp16", "tmap_persp8"})
+                           "tmap_persp_fdiv", "tmap_persp16", "tmap_persp8", "tmap_persp4"})
     EXPECT_NE(std::find(loops.begin(), loops.end(), loop), loops.end()) << loop;
 }
 
@@ -210,6 +210,19 @@ TEST(PerspectiveClaims, OneDividePerSixteenPixelsIsThreeTimesFasterAndAsExact) {
       workloads::texel_error(floor, o, workloads::SpanKind::Perspective16).perspective_mean;
   EXPECT_LE(segments, affine / 10);
   EXPECT_LT(segments, 0.1);
+}
+
+// Shorter segments and the rounding conversion at 53-bit precision bring u and v closer to
+// the perspective-correct ones.
+TEST(PerspectiveClaims, FourPixelSegmentsAreCloserToThePerspectiveMapperThanSixteen) {
+  const workloads::RasterOptions o;
+  for (const char* name : {"floor", "tunnel"}) {
+    const auto scene = *workloads::builtin_scene(name);
+    EXPECT_LT(
+        workloads::texel_error(scene, o, workloads::SpanKind::Perspective4Magic).perspective_mean,
+        workloads::texel_error(scene, o, workloads::SpanKind::Perspective16).perspective_mean)
+        << name;
+  }
 }
 
 // A divide's clocks that the integer work does not hide: all but its issue clock with a

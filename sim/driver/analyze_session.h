@@ -59,7 +59,7 @@ class AnalyzeSession {
 
  private:
   AnalyzeSession() = default;
-  // The pipeline and the analysis, new, on the session's executor.
+  // A new pipeline and analysis on the run's executor.
   void start_timing();
 
   AnalyzeOptions options_;

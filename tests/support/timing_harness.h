@@ -26,6 +26,13 @@ inline MachineConfig data_machine() {
   return m;
 }
 
+// Real code cache, data in L1: the fetch rules alone.
+inline MachineConfig code_machine() {
+  MachineConfig m = p54c();
+  m.perfect_dcache = true;
+  return m;
+}
+
 // Expected rows of IssueTrace::slots(), "<cycle> <pipe> <rule>".
 using Slots = std::vector<std::string>;
 

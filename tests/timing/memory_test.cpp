@@ -11,6 +11,7 @@
 namespace p5 {
 namespace {
 
+using test::code_machine;
 using test::data_machine;
 using test::issue;
 using test::stall;
@@ -19,13 +20,6 @@ constexpr int kTwice = 2;
 constexpr int kRepeat = 1;
 constexpr Addr kData = 0x100000;
 constexpr Addr kWay = 4096;  // L1 lines this far apart share a set (9.2)
-
-// Real code cache, data in L1: the fetch rules alone.
-MachineConfig code_machine() {
-  MachineConfig m = p54c();
-  m.perfect_dcache = true;
-  return m;
-}
 
 MemAccess rd(Addr a, uint8_t size = 1) { return {a, size, false}; }
 MemAccess wr(Addr a, uint8_t size = 1) { return {a, size, true}; }

@@ -13,14 +13,10 @@
 namespace p5 {
 namespace {
 
+using test::code_machine;
+
 constexpr Addr kCode = 0x400000;
 constexpr Addr kWay = 4096;  // code lines this far apart share a set (9.2)
-
-MachineConfig code_machine() {
-  MachineConfig m = p54c();
-  m.perfect_dcache = true;
-  return m;
-}
 
 // Eight code lines, each alone in its set: after one pass every fetch is free, and a
 // second pass leaves the code epoch as it was.

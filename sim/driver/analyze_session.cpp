@@ -139,9 +139,10 @@ std::optional<Diag> AnalyzeSession::run() {
     break;
   }
   pipeline_->finish();
+  // The unfinished iteration is number `iteration`: counted in bulk once that is past
+  // bulk_from_iteration. The same program again from its start, every slot told one by one.
   if (!error && iteration < options_.iterations && options_.bulk_counting &&
-      iteration > analysis_->bulk_from_iteration()) {
-    // The same program again from its start, every slot told one by one.
+      iteration >= analysis_->bulk_from_iteration()) {
     options_.bulk_counting = false;
     auto again = RunSession::create(options_.run);
     if (auto* d = std::get_if<Diag>(&again)) return *d;  // its files changed meanwhile

@@ -2,13 +2,14 @@
 ; variables and calls the file's `span` routine, which draws the scanline and returns.
 ; Everything a loop needs per scanline comes from here; registers are free for it.
 ;
-;   [span_dest]   address of the first pixel (frame buffer + y * 320 + x)
+;   [span_dest]   address of the first pixel (frame buffer + y * WIDTH + x; WIDTH is
+;                 320 unless `render --size` sets another)
 ;   [span_width]  pixels to draw, > 0
 ;   [left_u]      u of the first pixel, 16:16        [left_v]   v, 16:16
 ;   [dudx]        du per pixel, 16:16                [dvdx]     dv per pixel, 16:16
 ;   [du]          du per pixel, 24:8 (dudx >> 8)     [dv]       dv per pixel, 24:8
 ;   [texture]     texture base, 256x256 bytes, aligned on 64 KiB
-;   [span_y]      the scanline's row, 0-199: a loop may draw odd rows right to left
+;   [span_y]      the scanline's row from 0: a loop may draw odd rows right to left
 ;                 (section 20's alternating direction) as long as every pixel gets the
 ;                 texel it gets left to right
 ;
@@ -32,12 +33,12 @@
 ; stores the texture in section 20's 8x4-texel tiles (asm/tiled_texture.inc) instead of
 ; row by row; the loop steps u and v in 16:16, and its frame is the 16.16 loop's.
 ;
-; Memory map: code at 0x00400000, texture at 0x00500000, frame buffer at 0x00600000
-; (320x200 bytes), these variables at 0x00620000, tables at 0x00700000, stack below
-; 0x00800000.
+; Memory map: code and data at 0x00400000 (up to these variables), these variables at
+; 0x004E0000, texture at 0x00500000, frame buffer at 0x00600000 (WIDTH x HEIGHT bytes, at
+; most 1 MiB), tables at 0x00700000, stack below 0x00800000.
 TEXTURE_BASE    equ 0x00500000
 FRAME_BASE      equ 0x00600000
-SPAN_VARS       equ 0x00620000
+SPAN_VARS       equ 0x004E0000
 span_dest       equ SPAN_VARS + 0
 span_width      equ SPAN_VARS + 4
 left_u          equ SPAN_VARS + 8

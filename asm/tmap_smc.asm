@@ -70,7 +70,7 @@
 ; CHECK: workload.stalls_per_pixel.smc == 4.14 +- 0.01
 %include "span_contract.inc"
 
-PIXELS          equ 320                 ; the widest scanline
+PIXELS          equ 4096                ; the widest scanline: render --size's widest
 BLOCK_BYTES     equ 12                  ; the code of one pixel
 
 ; Writes each pixel's offset into the displacement of its load, from pixel 0 (the last

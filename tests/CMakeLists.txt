@@ -34,7 +34,8 @@ add_executable(p5_unit_tests
   timing/fp_rules_test.cpp
   timing/random_loop_replay_test.cpp
   timing/replay_lookup_test.cpp
-  report/analysis_test.cpp)
+  report/analysis_test.cpp
+  report/render_pictures_test.cpp)
 target_link_libraries(p5_unit_tests PRIVATE p5_test_support p5_sequence_generator p5_workloads
                                             p5_report p5_driver GTest::gtest_main)
 target_compile_definitions(p5_unit_tests PRIVATE

@@ -16,6 +16,7 @@
 #include "report/render_report.h"
 #include "tools/cli_numbers.h"
 #include "workloads/png_io.h"
+#include "workloads/span_contract.h"
 #include "workloads/textures.h"
 
 namespace p5::cli {
@@ -59,6 +60,28 @@ Diag obj_error(const std::string& path, const std::string& e) {
   return d;
 }
 
+// "WxH" within what the frame buffer's room in the memory map holds.
+std::variant<wl::Screen, Diag> parse_size(const std::string& text) {
+  wl::Screen s;
+  const char* end = text.data() + text.size();
+  auto [x, e1] = std::from_chars(text.data(), end, s.width);
+  const bool parsed = e1 == std::errc() && x < end && (*x == 'x' || *x == 'X') &&
+                      std::from_chars(x + 1, end, s.height) == std::from_chars_result{end, {}};
+  if (!parsed)
+    return option_error(fmt::format("--size: '{}' is not WIDTHxHEIGHT, such as 640x480", text));
+  const auto bytes = static_cast<uint64_t>(std::max(s.width, 0)) * std::max(s.height, 0);
+  if (s.width < wl::kMinScreenSide || s.height < wl::kMinScreenSide ||
+      s.width > wl::kMaxScreenSide || s.height > wl::kMaxScreenSide ||
+      bytes > wl::contract::kFrameBytes)
+    return option_error(
+        fmt::format("--size: {}x{} does not fit: each side {} to {} pixels, and at most {} "
+                    "pixels in all (the frame buffer's room at 0x{:08x})",
+                    s.width, s.height, wl::kMinScreenSide, wl::kMaxScreenSide,
+                    wl::contract::kFrameBytes, wl::contract::kFrame),
+        {"1024x768 and 1280x800 fit"});
+  return s;
+}
+
 // The options that make sense only together, and the values in range.
 std::optional<Diag> validate(const RenderFlags& f) {
   for (double a : f.rotate)
@@ -68,14 +91,15 @@ std::optional<Diag> validate(const RenderFlags& f) {
   if (f.distance && (!std::isfinite(*f.distance) || std::fabs(*f.distance) > wl::kMaxCoordinate))
     return option_error(fmt::format("--distance: {} is not a finite distance within +-{}",
                                     *f.distance, wl::kMaxCoordinate));
-  for (const auto& [flag, value] : {std::pair{"--png", &f.png}, std::pair{"--heatmap", &f.heatmap},
-                                    std::pair{"--memory-heatmap", &f.memory_heatmap}}) {
+  for (const auto& [flag, value] :
+       {std::pair{"--png", &f.png}, std::pair{"--heatmap", &f.heatmap},
+        std::pair{"--memory-heatmap", &f.memory_heatmap}, std::pair{"--error-image", &f.error_image}}) {
     if (value->empty()) continue;
     if (f.loops.size() > 1)
       return option_error(
           fmt::format("{} writes one loop's picture, and {} loops are given", flag, f.loops.size()),
-          {"with several --loop, --out DIR writes LOOP.png, LOOP-heatmap.png and "
-           "LOOP-memory.png for each"});
+          {"with several --loop, --out DIR writes LOOP.png, LOOP-heatmap.png, "
+           "LOOP-memory.png and LOOP-error.png for each"});
     if (!f.out_dir.empty())
       return option_error(
           fmt::format("{} and --out both name the pictures: give one of them", flag));
@@ -85,6 +109,9 @@ std::optional<Diag> validate(const RenderFlags& f) {
 
 std::optional<Diag> prepare(const RenderFlags& f, Inputs& in) {
   if (auto d = validate(f)) return d;
+  const auto size = parse_size(f.size);
+  if (auto* d = std::get_if<Diag>(&size)) return *d;
+  const wl::Screen screen = std::get<wl::Screen>(size);
   RenderOptions& o = in.options;
   const bool placed = !f.rotate.empty() || f.distance;
   const bool builtin = wl::builtin_scene(f.scene).has_value();
@@ -112,12 +139,13 @@ std::optional<Diag> prepare(const RenderFlags& f, Inputs& in) {
     if (f.distance) in.placement->distance = *f.distance;
   }
   if (builtin) {
-    o.scene = *wl::builtin_scene(f.scene, placed ? in.placement : std::nullopt);
+    o.scene = *wl::builtin_scene(f.scene, placed ? in.placement : std::nullopt, screen);
   } else {
     auto mesh = wl::load_obj(f.scene, f.max_faces);
     if (auto* e = std::get_if<std::string>(&mesh)) return obj_error(f.scene, *e);
-    o.scene = {f.scene, "OBJ file", {}, {}};
-    o.scene.triangles = wl::project(std::get<wl::Mesh>(mesh), *in.placement, &o.scene.culled);
+    o.scene = {f.scene, "OBJ file", {}, {}, screen};
+    o.scene.triangles =
+        wl::project(std::get<wl::Mesh>(mesh), *in.placement, screen, &o.scene.culled);
   }
   if (auto tex = wl::builtin_texture(f.texture)) {
     o.texture = *tex;
@@ -131,6 +159,7 @@ std::optional<Diag> prepare(const RenderFlags& f, Inputs& in) {
     o.texture = std::get<wl::PalettedTexture>(png).texture;
     in.palette = std::get<wl::PalettedTexture>(png).palette;
   }
+  o.raster.clip_to(screen);
   o.raster.prestep = f.prestep;
   if (f.pursey) o.raster.formula = wl::DeltaFormula::Pursey;
   o.machine = f.machine.config();
@@ -142,23 +171,36 @@ std::optional<Diag> prepare(const RenderFlags& f, Inputs& in) {
   return std::nullopt;
 }
 
-// The pictures of one loop: the paths --png, --heatmap and --memory-heatmap or --out give.
+// The pictures of one loop: the paths --png, --heatmap, --memory-heatmap and --error-image
+// or --out give.
+PicturePaths picture_paths(const std::string& loop, const RenderFlags& f) {
+  if (f.out_dir.empty()) return {f.png, f.heatmap, f.memory_heatmap, f.error_image};
+  const std::string stem = f.out_dir + "/" + std::filesystem::path(loop).stem().string();
+  return {stem + ".png", stem + "-heatmap.png", stem + "-memory.png", stem + "-error.png"};
+}
+
 int write_pictures(const LoopRender& out, const RenderFlags& f, const Inputs& in) {
-  const std::string stem = std::filesystem::path(out.loop).stem().string();
-  const bool dir = !f.out_dir.empty();
-  const std::string png = dir ? f.out_dir + "/" + stem + ".png" : f.png;
-  const std::string heat = dir ? f.out_dir + "/" + stem + "-heatmap.png" : f.heatmap;
-  const std::string memory = dir ? f.out_dir + "/" + stem + "-memory.png" : f.memory_heatmap;
+  const PicturePaths to = picture_paths(out.loop, f);
   const auto& r = out.result;
   int code = kExitOk;
-  for (const std::string& e :
-       {png.empty() ? std::string() : wl::write_indexed_png(png, 320, 200, out.frame, in.palette),
-        heat.empty() ? std::string() : write_heatmap(heat, r.cycles_per_pixel, r.drawn),
-        memory.empty() ? std::string() : write_heatmap(memory, r.memory_cycles_per_pixel, r.drawn)})
-    if (!e.empty()) {
-      fmt::print(stderr, "error: {}\n", e);
-      code = kExitInput;
-    }
+  auto report = [&](const std::string& e) {
+    if (e.empty()) return;
+    fmt::print(stderr, "error: {}\n", e);
+    code = kExitInput;
+  };
+  if (!to.frame.empty())
+    report(wl::write_indexed_png(to.frame, out.frame.width, out.frame.height, out.frame.pixels,
+                                 in.palette));
+  if (!to.heatmap.empty()) report(write_heatmap(to.heatmap, r.cycles_per_pixel, r.drawn, r.screen));
+  if (!to.memory_heatmap.empty())
+    report(write_heatmap(to.memory_heatmap, r.memory_cycles_per_pixel, r.drawn, r.screen));
+  // The error image measures the loop's reference span, so only when the loop matches it;
+  // the mismatch is the error then, and its exit code the run's.
+  if (!to.error_image.empty() && out.texel)
+    report(write_error_image(to.error_image, out.texel->perspective_per_pixel, r.drawn, r.screen));
+  else if (!f.error_image.empty())
+    fmt::print(stderr, "warning: {}: no texel-error image: {}'s pixels differ from its reference "
+               "span's\n", f.error_image, out.loop);
   return code;
 }
 
@@ -178,14 +220,19 @@ CLI::App* add_render_subcommand(CLI::App& app, RenderFlags& f) {
         "--distance", [&f](const double& d) { f.distance = d; },
         "distance along +z of cube, mesh or an OBJ file (OBJ default 3)")
       ->check(real_number());
+  rc->add_option("--size", f.size, "WxH of the screen; the built-in scenes fill it (default 320x200)")
+      ->type_name("WxH");
   rc->add_option("--texture", f.texture,
                  "checker, xor, noise, or a 256x256 8-bit PNG (default xor)");
   rc->add_option("--png", f.png, "write the simulated frame");
   rc->add_option("--heatmap", f.heatmap, "write the clocks spent per pixel");
   rc->add_option("--memory-heatmap", f.memory_heatmap,
                  "write the memory stall clocks per pixel (misses, write buffers)");
+  rc->add_option("--error-image", f.error_image,
+                 "write each pixel's texel error against the exact perspective mapper");
   rc->add_option("--out", f.out_dir,
-                 "write LOOP.png, LOOP-heatmap.png and LOOP-memory.png here, for every loop");
+                 "write LOOP.png, LOOP-heatmap.png, LOOP-memory.png and LOOP-error.png here, for "
+                 "every loop");
   rc->add_option(
         "--max-steps", f.max_steps,
         fmt::format("stop with an error when a span call runs this many steps (default {})",
@@ -257,7 +304,7 @@ int render_command(const RenderFlags& f) {
   } else if (table) {
     fmt::print("{}", render_table_text(outs, report));
   } else if (!outs[0].error) {
-    fmt::print("{}", render_detail_text(outs[0], report, f.heatmap, f.memory_heatmap));
+    fmt::print("{}", render_detail_text(outs[0], report, picture_paths(outs[0].loop, f)));
   }
   return code;
 }

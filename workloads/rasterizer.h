@@ -30,13 +30,28 @@ enum class DeltaFormula {
   Pursey,           // section 8: Mark Pursey's formula, no longest scanline needed
 };
 
+// The screen the scenes are made for and the frame buffer's size: the seed's 320x200 (mode
+// 13h) unless `p5sim render --size` says otherwise.
+struct Screen {
+  int width = 320, height = 200;
+  bool operator==(const Screen&) const = default;
+};
+// The sides `p5sim render --size` takes: the guard band and the 16:16 edges need no more.
+inline constexpr int kMinScreenSide = 16, kMaxScreenSide = 4096;
+
 struct RasterOptions {
   DeltaFormula formula = DeltaFormula::LongestScanline;
   // Section 15: move u, v of each scanline back by the fraction of x that truncation cut.
   bool prestep = false;
   // Section 17: scanline clipping to [left, right) x [top, bottom).
   bool clip = true;
-  int clip_left = 0, clip_right = 320, clip_top = 0, clip_bottom = 200;
+  int clip_left = 0, clip_right = Screen{}.width, clip_top = 0, clip_bottom = Screen{}.height;
+  // Clipping to the whole of `screen`.
+  void clip_to(Screen screen) {
+    clip_left = clip_top = 0;
+    clip_right = screen.width;
+    clip_bottom = screen.height;
+  }
 };
 
 using SpanSink = std::function<void(const Span&)>;

@@ -1,4 +1,5 @@
 #pragma once
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -9,12 +10,15 @@
 
 namespace p5::workloads {
 
-// The 320x200 8-bit frame buffer of the seed (mode 13h).
+// An 8-bit frame buffer, row by row: the seed's 320x200 (mode 13h) by default.
 struct Frame {
-  static constexpr int kWidth = 320, kHeight = 200;
-  std::vector<uint8_t> pixels = std::vector<uint8_t>(kWidth * kHeight, 0);
-  uint8_t& at(int x, int y) { return pixels[static_cast<size_t>(y * kWidth + x)]; }
-  uint8_t at(int x, int y) const { return pixels[static_cast<size_t>(y * kWidth + x)]; }
+  Frame(Screen s = {})  // NOLINT(google-explicit-constructor): a screen makes its frame
+      : width(s.width), height(s.height), pixels(static_cast<size_t>(width * height), 0) {}
+  int width, height;
+  std::vector<uint8_t> pixels;
+  Screen screen() const { return {width, height}; }
+  uint8_t& at(int x, int y) { return pixels[static_cast<size_t>(y * width + x)]; }
+  uint8_t at(int x, int y) const { return pixels[static_cast<size_t>(y * width + x)]; }
 };
 
 // A 256x256 8-bit texture, row v at v * 256.
@@ -38,6 +42,11 @@ void span_16_16(const Span& s, const Texture& t, Frame& f);
 // passes 255), u and v starting at 0 and stepped by the 24:8 deltas: the offset of pixel i
 // from the scanline's first texel. `length` entries (the longest scanline).
 std::vector<int32_t> lookup_table(const TriangleSetup& t, int length);
+// The table's length for a triangle drawn on `screen`: its longest scanline, which no
+// clipped scanline passes, rounded up.
+inline int lookup_table_length(const TriangleSetup& t, Screen screen) {
+  return std::min(t.longest_width, screen.width + 1);
+}
 // The table-lookup loop: pixel i reads texel (start + table[i]) where start is the whole
 // u and v of the scanline's first pixel; the fractions are ignored (section 14's
 // distortion) and offsets past the 64 KiB texture read what memory holds there, zero.

@@ -49,17 +49,20 @@ Vertex vertex(double x, double y, double u, double v, double inv_z = 1) {
 
 // The whole screen, its texture turned by `degrees` about the texture's centre and scaled
 // so that 256 texels span the screen's height.
-Scene quad(const std::string& name, double degrees) {
+Scene quad(const std::string& name, double degrees, Screen screen) {
   const double c = std::cos(degrees * kDegrees), s = std::sin(degrees * kDegrees);
+  const double w = screen.width, h = screen.height;
   auto corner = [&](double x, double y) {
-    const double dx = (x - 160) * 256 / 200, dy = (y - 100) * 256 / 200;
+    const double dx = (x - w / 2) * 256 / h, dy = (y - h / 2) * 256 / h;
     return vertex(x, y, 128 + c * dx - s * dy, 128 + s * dx + c * dy);
   };
-  const Vertex a = corner(0, 0), b = corner(320, 0), d = corner(320, 200), e = corner(0, 200);
+  const Vertex a = corner(0, 0), b = corner(w, 0), d = corner(w, h), e = corner(0, h);
   return {name,
           "full-screen quad, texture turned " + std::to_string(static_cast<int>(degrees)) +
               " degrees",
-          {{a, b, d}, {a, d, e}}};
+          {{a, b, d}, {a, d, e}},
+          {},
+          screen};
 }
 
 Mesh cube_mesh() {
@@ -145,13 +148,17 @@ Mesh tunnel_mesh() {
   return m;
 }
 
-Scene random_scene() {
+// Drawn for 320x200 and scaled to the screen.
+Scene random_scene(Screen screen) {
   std::mt19937 rng(1996);
   std::uniform_int_distribution<int> x(-20, 339), y(-20, 219), t(0, 255 * 64);
-  Scene s{"random", "200 seeded random triangles, some partly off-screen", {}, {}};
+  Scene s{"random", "200 seeded random triangles, some partly off-screen", {}, {}, screen};
   for (int n = 0; n < 200; ++n) {
     Triangle tri;
-    for (Vertex& v : tri) v = {x(rng), y(rng), t(rng), t(rng)};
+    for (Vertex& v : tri) {
+      const int vx = x(rng), vy = y(rng);
+      v = {vx * screen.width / 320, vy * screen.height / 200, t(rng), t(rng)};
+    }
     s.triangles.push_back(tri);
   }
   return s;
@@ -168,11 +175,14 @@ std::string bound(double limit) { return std::to_string(static_cast<long>(limit)
 
 }  // namespace
 
-std::vector<Triangle> project(const Mesh& m, const Placement& p, Culled* culled) {
+std::vector<Triangle> project(const Mesh& m, const Placement& p, Screen screen,
+                              Culled* culled) {
   const double cx = std::cos(p.rotate_x * kDegrees), sx = std::sin(p.rotate_x * kDegrees);
   const double cy = std::cos(p.rotate_y * kDegrees), sy = std::sin(p.rotate_y * kDegrees);
   const double cz = std::cos(p.rotate_z * kDegrees), sz = std::sin(p.rotate_z * kDegrees);
-  constexpr double kFocal = 100;  // y = +-1 at z = 1 spans the 200 rows
+  // y = +-1 at z = 1 spans the screen's rows.
+  const double focal = screen.height / 2.0, centre_x = screen.width / 2.0,
+               centre_y = screen.height / 2.0;
   Culled counts;
   std::vector<Corner> camera;
   for (const Mesh::Point& q : m.points) {
@@ -208,11 +218,12 @@ std::vector<Triangle> project(const Mesh& m, const Placement& p, Culled* culled)
     // gets the u and v of the surface at that point.
     std::vector<Corner> poly = clip({a, b, c}, [](const Corner& k) { return k.z - kNearPlane; });
     for (Corner& k : poly)
-      k = {160 + kFocal * k.x / k.z, 100 - kFocal * k.y / k.z, 1 / k.z, k.u / k.z, k.v / k.z};
+      k = {centre_x + focal * k.x / k.z, centre_y - focal * k.y / k.z, 1 / k.z, k.u / k.z,
+           k.v / k.z};
     poly = clip(poly, [](const Corner& k) { return k.x + kGuardBand; });
-    poly = clip(poly, [](const Corner& k) { return Frame::kWidth + kGuardBand - k.x; });
+    poly = clip(poly, [&](const Corner& k) { return screen.width + kGuardBand - k.x; });
     poly = clip(poly, [](const Corner& k) { return k.y + kGuardBand; });
-    poly = clip(poly, [](const Corner& k) { return Frame::kHeight + kGuardBand - k.y; });
+    poly = clip(poly, [&](const Corner& k) { return screen.height + kGuardBand - k.y; });
     if (poly.size() < 3) {
       ++counts.off_screen;
       continue;
@@ -242,10 +253,10 @@ std::optional<Placement> builtin_placement(const std::string& name) {
 }
 
 std::optional<Scene> builtin_scene(const std::string& name,
-                                   const std::optional<Placement>& placement) {
-  if (name == "quad0") return quad(name, 0);
-  if (name == "quad45") return quad(name, 45);
-  if (name == "quad90") return quad(name, 90);
+                                   const std::optional<Placement>& placement, Screen screen) {
+  if (name == "quad0") return quad(name, 0, screen);
+  if (name == "quad45") return quad(name, 45, screen);
+  if (name == "quad90") return quad(name, 90, screen);
   // A placement given replaces the one the description names.
   auto projected = [&](const Mesh& m, std::string description) {
     if (placement) {
@@ -257,8 +268,8 @@ std::optional<Scene> builtin_scene(const std::string& name,
         << placement->rotate_z << " degrees at distance " << placement->distance;
       description = d.str();
     }
-    Scene s{name, std::move(description), {}, {}};
-    s.triangles = project(m, placement.value_or(*builtin_placement(name)), &s.culled);
+    Scene s{name, std::move(description), {}, {}, screen};
+    s.triangles = project(m, placement.value_or(*builtin_placement(name)), screen, &s.culled);
     return s;
   };
   if (name == "cube")
@@ -272,7 +283,7 @@ std::optional<Scene> builtin_scene(const std::string& name,
     return projected(
         sphere_mesh(),
         "a sphere showing about 850 small triangles; most scanlines are 1 or 2 pixels");
-  if (name == "random") return random_scene();
+  if (name == "random") return random_scene(screen);
   return std::nullopt;
 }
 

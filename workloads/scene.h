@@ -51,13 +51,15 @@ struct Scene {
   std::string description;
   std::vector<Triangle> triangles;
   Culled culled;  // a projected scene's faces left out
+  Screen screen;  // the screen it was made for
 };
 
-// Projects onto the 320x200 screen (focal length chosen so that y = +-1 at distance 1
-// spans the screen height), rounding to whole pixels and 26:6 texels. Faces turned away
-// from the camera (wound clockwise as seen) are left out; the others are clipped to the
-// near plane in camera space and to a guard band around the screen, and become fans.
-std::vector<Triangle> project(const Mesh& m, const Placement& p, Culled* culled = nullptr);
+// Projects onto the screen (focal length chosen so that y = +-1 at distance 1 spans the
+// screen height), rounding to whole pixels and 26:6 texels. Faces turned away from the
+// camera (wound clockwise as seen) are left out; the others are clipped to the near plane
+// in camera space and to a guard band around the screen, and become fans.
+std::vector<Triangle> project(const Mesh& m, const Placement& p, Screen screen = {},
+                              Culled* culled = nullptr);
 
 // The built-in scenes: quad0, quad45, quad90 (a full-screen quad with its texture rotated;
 // at 90 the texture is walked vertically), cube, near_cube (the cube close to the camera),
@@ -65,10 +67,11 @@ std::vector<Triangle> project(const Mesh& m, const Placement& p, Culled* culled 
 // floor receding to the horizon), tunnel (a square corridor seen along its axis), random
 // (seeded triangles). Back faces are culled. All but the quads and random are meshes:
 // `placement` replaces where they sit (builtin_placement is theirs, none for the scenes
-// made on the screen).
+// made on the screen). Every scene fills `screen` as it fills 320x200.
 std::vector<std::string> scene_names();
 std::optional<Scene> builtin_scene(const std::string& name,
-                                   const std::optional<Placement>& placement = std::nullopt);
+                                   const std::optional<Placement>& placement = std::nullopt,
+                                   Screen screen = {});
 std::optional<Placement> builtin_placement(const std::string& name);
 
 // A Wavefront OBJ file (v, vt, f; polygons triangulated as fans). Coordinates must be

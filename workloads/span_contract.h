@@ -6,8 +6,12 @@
 namespace p5::workloads::contract {
 
 inline constexpr uint32_t kTexture = 0x00500000;  // 64 KiB aligned
-inline constexpr uint32_t kFrame = 0x00600000;    // 320x200 bytes
-inline constexpr uint32_t kVars = 0x00620000;
+// The frame buffer, row by row: 320x200 bytes unless `render --size`, up to kFrameBytes.
+inline constexpr uint32_t kFrame = 0x00600000;
+inline constexpr uint32_t kFrameBytes = 0x00100000;
+// Below the texture: in the same L1 and L2 sets as 0x00620000, where it was when the
+// frame was always 320x200, so that the figures stay those of that layout.
+inline constexpr uint32_t kVars = 0x004E0000;
 inline constexpr uint32_t kSpanDest = kVars + 0;
 inline constexpr uint32_t kSpanWidth = kVars + 4;
 inline constexpr uint32_t kLeftU = kVars + 8;

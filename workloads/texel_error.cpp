@@ -50,18 +50,25 @@ TexelCoord ideal_perspective(const Triangle& t, double x, double y) {
   return {at(&Vertex::u), at(&Vertex::v)};
 }
 
-TexelError texel_error(const Scene& scene, const RasterOptions& options, SpanKind kind) {
+TexelError texel_error(const Scene& scene, const RasterOptions& raster, SpanKind kind) {
+  RasterOptions options = raster;
+  options.clip_to(scene.screen);
   TexelError e;
+  e.perspective_per_pixel.assign(
+      static_cast<size_t>(scene.screen.width) * static_cast<size_t>(scene.screen.height), 0);
   double sum = 0, perspective_sum = 0;
   std::vector<int32_t> table;
   auto setup = [&](const TriangleSetup& t) {
     if (kind == SpanKind::Lookup)
-      table = lookup_table(t, std::min(t.longest_width, Frame::kWidth + 1));
+      table = lookup_table(t, lookup_table_length(t, scene.screen));
   };
   std::vector<TexelPos> perspective;
   for (const Triangle& t : scene.triangles) {
     const PerspectivePlanes planes = perspective_planes(t);
+    const bool has_area = (t[1].x - t[0].x) * int64_t{t[2].y - t[0].y} !=
+                          (t[2].x - t[0].x) * int64_t{t[1].y - t[0].y};
     draw_texture_triangle(t, options, setup, [&](const Span& s) {
+      if (!has_area) return;
       if (is_perspective(kind))
         perspective = perspective_texels(kind, perspective_span(planes, s.x, s.y), s.width);
       for (int i = 0; i < s.width; ++i) {
@@ -78,6 +85,8 @@ TexelError texel_error(const Scene& scene, const RasterOptions& options, SpanKin
         perspective_sum += dp;
         e.max = std::max(e.max, d);
         e.perspective_max = std::max(e.perspective_max, dp);
+        e.perspective_per_pixel[static_cast<size_t>(s.y * scene.screen.width + s.x + i)] =
+            static_cast<float>(dp);
         ++e.pixels;
       }
     });

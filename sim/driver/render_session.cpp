@@ -60,10 +60,25 @@ std::variant<std::unique_ptr<RenderSession>, Diag> RenderSession::create(RenderO
       d->notes.push_back("a render loop provides a `span` routine; see asm/span_contract.inc");
     return *d;
   }
+  const workloads::Screen screen = o.scene.screen;
+  if (static_cast<uint64_t>(screen.width) * static_cast<uint64_t>(screen.height) >
+      contract::kFrameBytes)
+    return Diag{"", 0,
+                fmt::format("a {}x{} frame does not fit the {} bytes at 0x{:08x}", screen.width,
+                            screen.height, contract::kFrameBytes, contract::kFrame),
+                {}, DiagKind::Usage, std::nullopt};
   std::unique_ptr<RenderSession> s(new RenderSession(std::move(o)));
   s->run_ = std::move(std::get<std::unique_ptr<RunSession>>(created));
+  s->options_.raster.clip_to(screen);
+  s->reference_ = s->simulated_ = workloads::Frame(screen);
   s->span_entry_ = s->run_->entry();
   const Program& program = s->run_->program();
+  if (program.memory_end() > contract::kVars)
+    return Diag{program.source_path(), 0,
+                fmt::format("the loop's code and data (0x{:08x}-0x{:08x}) run into the span "
+                            "variables at 0x{:08x}",
+                            program.origin(), program.memory_end() - 1, contract::kVars),
+                {"see the memory map in asm/span_contract.inc"}, DiagKind::Input, std::nullopt};
   s->triangle_entry_ = program.symbol("triangle");
   for (int line = 1; line <= program.line_count(); ++line) {
     const std::string text = program.source_line(line);
@@ -186,7 +201,8 @@ std::optional<Diag> RenderSession::call(Addr entry, const char* name, Cycle& spe
 
 std::variant<RenderSession::Result, Diag> RenderSession::render() {
   Result r;
-  r.cycles_per_pixel.assign(workloads::Frame::kWidth * workloads::Frame::kHeight, 0);
+  r.screen = options_.scene.screen;
+  r.cycles_per_pixel.assign(reference_.pixels.size(), 0);
   r.memory_cycles_per_pixel.assign(r.cycles_per_pixel.size(), 0);
   r.drawn.assign(r.cycles_per_pixel.size(), 0);
   std::vector<Cycle> span_cycles;
@@ -200,7 +216,7 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
   auto on_setup = [&](const workloads::TriangleSetup& t) {
     if (error) return;
     ++r.triangles;
-    const int length = std::min(t.longest_width, workloads::Frame::kWidth + 1);
+    const int length = workloads::lookup_table_length(t, options_.scene.screen);
     if (reference_kind_ == workloads::SpanKind::Lookup) table = workloads::lookup_table(t, length);
     if (!triangle_entry_) return;
     const uint32_t vars[][2] = {{contract::kDudx, static_cast<uint32_t>(t.dudx)},
@@ -254,7 +270,7 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
               break;
           }
           const Addr dest =
-              contract::kFrame + static_cast<Addr>(sp.y * workloads::Frame::kWidth + sp.x);
+              contract::kFrame + static_cast<Addr>(sp.y * reference_.width + sp.x);
           const uint32_t vars[] = {dest,
                                    static_cast<uint32_t>(sp.width),
                                    static_cast<uint32_t>(sp.u),
@@ -300,7 +316,7 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
           ++r.width_histogram[static_cast<size_t>(sp.width)];
           const Cycle memory = span_records_.memory_cycles - memory_before;
           for (int i = 0; i < sp.width; ++i) {
-            const size_t at = static_cast<size_t>(sp.y * workloads::Frame::kWidth + sp.x + i);
+            const size_t at = static_cast<size_t>(sp.y * reference_.width + sp.x + i);
             r.drawn[at] = 1;
             r.cycles_per_pixel[at] = span_cycles[static_cast<size_t>(i)];
             r.memory_cycles_per_pixel[at] = memory / static_cast<Cycle>(sp.width);
@@ -377,7 +393,7 @@ LoopRender render_loop(const RenderOptions& o, const std::string& loop) {
   // the loop drew what its reference span draws.
   if (!out.result.mismatched_pixels)
     out.texel = workloads::texel_error(o.scene, o.raster, session.reference_kind());
-  out.frame = session.simulated().pixels;
+  out.frame = session.simulated();
   out.memory = memory_json(session.pipeline().memory().counters());
   out.analysis =
       span_analysis_json(session.analysis(), session.code().lines, o.loop_file, o.machine);

@@ -54,41 +54,49 @@ uint8_t heat(Cycle c, const Scale& s) {
   return static_cast<uint8_t>(kCold + (c - s.low) * (kHot - kCold) / (s.high - s.low));
 }
 
-// Digits 0-9 in 3x5 pixels, a row per 3 bits.
+// Digits 0-9 and the decimal point in 3x5 pixels, a row per 3 bits.
 constexpr uint8_t kDigits[10][5] = {
     {7, 5, 5, 5, 7}, {2, 6, 2, 2, 7}, {7, 1, 7, 4, 7}, {7, 1, 7, 1, 7}, {5, 5, 7, 1, 1},
     {7, 4, 7, 1, 7}, {7, 4, 7, 5, 7}, {7, 1, 1, 1, 1}, {7, 5, 7, 5, 7}, {7, 5, 7, 1, 7}};
+constexpr uint8_t kPoint[5] = {0, 0, 0, 0, 2};
 
-// The number at (x, y), its digits 6x10 pixels each with a 2-pixel gap.
-void draw_number(std::vector<uint8_t>& image, int x, int y, Cycle n) {
-  for (char ch : std::to_string(n)) {
+// A number's text at (x, y), each character 6x10 pixels with a 2-pixel gap.
+void draw_label(std::vector<uint8_t>& image, int width, int x, int y, const std::string& text) {
+  for (char ch : text) {
+    const uint8_t* glyph = ch == '.' ? kPoint : kDigits[ch - '0'];
     for (int row = 0; row < 10; ++row)
       for (int col = 0; col < 6; ++col)
-        if (kDigits[ch - '0'][row / 2] & (4 >> (col / 2)))
-          image[static_cast<size_t>((y + row) * 320 + x + col)] = kText;
+        if (glyph[row / 2] & (4 >> (col / 2)))
+          image[static_cast<size_t>((y + row) * width + x + col)] = kText;
     x += 8;
   }
 }
-int number_width(Cycle n) { return static_cast<int>(std::to_string(n).size()) * 8 - 2; }
+int label_width(const std::string& text) { return static_cast<int>(text.size()) * 8 - 2; }
 
-// The frame, then a legend: the colour bar from the scale's low end (left) to its high end
-// (right), with the low, middle and high values under it.
+// The frame's colours (kUndrawn or kCold..kHot per pixel), then a legend: the colour bar
+// from kCold (left) to kHot (right), with the values of its ends and middle under it.
 constexpr int kLegendRows = 24;
-std::string draw_heatmap(const std::string& path, const std::vector<Cycle>& per_pixel,
-                         const std::vector<uint8_t>& drawn, const Scale& s) {
-  constexpr int kW = wl::Frame::kWidth, kH = wl::Frame::kHeight;
-  std::vector<uint8_t> image(static_cast<size_t>(kW * (kH + kLegendRows)), kUndrawn);
-  for (size_t i = 0; i < per_pixel.size(); ++i)
-    if (drawn[i]) image[i] = heat(per_pixel[i], s);
+std::string draw_picture(const std::string& path, std::vector<uint8_t> image, wl::Screen screen,
+                         const std::array<std::string, 3>& labels) {
+  const int kW = screen.width, kH = screen.height;
+  image.resize(static_cast<size_t>(kW * (kH + kLegendRows)), kUndrawn);
   for (int y = kH + 2; y < kH + 10; ++y)
     for (int x = 0; x < kW; ++x)
       image[static_cast<size_t>(y * kW + x)] =
           static_cast<uint8_t>(kCold + x * (kHot - kCold) / (kW - 1));
-  const Cycle middle = (s.low + s.high) / 2;
-  draw_number(image, 1, kH + 12, s.low);
-  draw_number(image, (kW - number_width(middle)) / 2, kH + 12, middle);
-  draw_number(image, kW - 1 - number_width(s.high), kH + 12, s.high);
+  draw_label(image, kW, 1, kH + 12, labels[0]);
+  draw_label(image, kW, (kW - label_width(labels[1])) / 2, kH + 12, labels[1]);
+  draw_label(image, kW, kW - 1 - label_width(labels[2]), kH + 12, labels[2]);
   return wl::write_indexed_png(path, kW, kH + kLegendRows, image, heat_palette());
+}
+
+// The texel-error image's scale: logarithmic from kLeastError (kCold) to kMostError (kHot)
+// texels, two decades either side of one texel, so that pictures of different loops compare.
+constexpr double kLeastError = 0.01, kMostError = 100;
+uint8_t error_colour(double texels) {
+  const double at = std::log10(std::clamp(texels, kLeastError, kMostError) / kLeastError) /
+                    std::log10(kMostError / kLeastError);
+  return static_cast<uint8_t>(kCold + std::lround(at * (kHot - kCold)));
 }
 
 std::string main_stall(const RenderResult& r) {
@@ -175,6 +183,7 @@ std::string widths_text(const std::vector<uint64_t>& h) {
 nlohmann::json parameters_json(const std::vector<LoopRender>& outs, const RenderInputs& in) {
   nlohmann::json p = {
       {"scene", in.scene.name},
+      {"size", fmt::format("{}x{}", in.scene.screen.width, in.scene.screen.height)},
       {"texture", in.texture},
       {"prestep", in.raster.prestep},
       {"formula", in.raster.formula == wl::DeltaFormula::Pursey ? "pursey" : "longest_scanline"},
@@ -196,6 +205,12 @@ nlohmann::json parameters_json(const std::vector<LoopRender>& outs, const Render
     p["distance"] = nullptr;
   }
   return p;
+}
+
+// " at WxH" when the screen is not the default 320x200.
+std::string screen_text(const wl::Scene& s) {
+  return s.screen == wl::Screen{} ? ""
+                                  : fmt::format(" at {}x{}", s.screen.width, s.screen.height);
 }
 
 }  // namespace
@@ -224,11 +239,11 @@ std::string nothing_drawn(const RenderInputs& in, const std::string& scene) {
 }
 
 std::string render_detail_text(const LoopRender& out, const RenderInputs& in,
-                               const std::string& heatmap, const std::string& memory_heatmap) {
+                               const PicturePaths& pictures) {
   const auto& r = out.result;
-  std::string text =
-      fmt::format("loop {}, scene {} ({} triangles: {}), texture {}\n", out.loop, in.scene.name,
-                  in.scene.triangles.size(), in.scene.description, in.texture);
+  std::string text = fmt::format("loop {}, scene {}{} ({} triangles: {}), texture {}\n", out.loop,
+                                 in.scene.name, screen_text(in.scene), in.scene.triangles.size(),
+                                 in.scene.description, in.texture);
   text += fmt::format("scanlines {}, pixels {}, mismatching pixels {}\n", r.scanlines, r.pixels,
                       r.mismatched_pixels);
   if (r.triangle_cycles)
@@ -264,27 +279,32 @@ std::string render_detail_text(const LoopRender& out, const RenderInputs& in,
                             r.stalls_per_pixel[static_cast<size_t>(k)]);
   text += fmt::format("pair rate {:.1f}%, stall clocks per pixel:{}\n", 100 * r.pair_rate,
                       stalls.empty() ? " none" : stalls);
-  if (!heatmap.empty()) {
+  if (!pictures.heatmap.empty()) {
     const Scale s = scale_of(r.cycles_per_pixel, r.drawn);
     text += fmt::format(
         "heatmap {}: blue = {} up to yellow = {} clocks per pixel (1st to 99th percentile), "
-        "gray = not "
-        "drawn\n",
-        heatmap, s.low, s.high);
+        "gray = not drawn\n",
+        pictures.heatmap, s.low, s.high);
   }
-  if (!memory_heatmap.empty()) {
+  if (!pictures.memory_heatmap.empty()) {
     const Scale s = scale_of(r.memory_cycles_per_pixel, r.drawn);
     text += fmt::format(
         "memory heatmap {}: blue = {} up to yellow = {} memory stall clocks per pixel (1st to 99th "
         "percentile; a scanline's average), gray = not drawn\n",
-        memory_heatmap, s.low, s.high);
+        pictures.memory_heatmap, s.low, s.high);
   }
+  if (!pictures.error_image.empty() && out.texel)
+    text += fmt::format(
+        "texel-error image {}: texels from the exact perspective mapper, blue = {} or less, red "
+        "= 1, yellow = {} or more, gray = not drawn\n",
+        pictures.error_image, kLeastError, kMostError);
   return text;
 }
 
 std::string render_table_text(const std::vector<LoopRender>& outs, const RenderInputs& in) {
-  std::string text = fmt::format("scene {} ({} triangles), {} pixels drawn per loop\n",
-                                 in.scene.name, in.scene.triangles.size(), in.pixels);
+  std::string text =
+      fmt::format("scene {}{} ({} triangles), {} pixels drawn per loop\n", in.scene.name,
+                  screen_text(in.scene), in.scene.triangles.size(), in.pixels);
   text += fmt::format("{:<22} {:>10} {:>12} {:>9} {:>9} {:>9} {:<24} {:>11} {:>11} {:>8} {:>8}\n",
                       "loop", "mismatched", "clocks/pixel", "all in L1", "in loop", "pair rate",
                       "main stall per pixel", "affine err", "persp err", "px/div", "div wait");
@@ -313,8 +333,22 @@ std::string render_table_text(const std::vector<LoopRender>& outs, const RenderI
 }
 
 std::string write_heatmap(const std::string& path, const std::vector<Cycle>& per_pixel,
-                          const std::vector<uint8_t>& drawn) {
-  return draw_heatmap(path, per_pixel, drawn, scale_of(per_pixel, drawn));
+                          const std::vector<uint8_t>& drawn, workloads::Screen screen) {
+  const Scale s = scale_of(per_pixel, drawn);
+  std::vector<uint8_t> image(per_pixel.size(), kUndrawn);
+  for (size_t i = 0; i < per_pixel.size(); ++i)
+    if (drawn[i]) image[i] = heat(per_pixel[i], s);
+  return draw_picture(path, std::move(image), screen,
+                      {std::to_string(s.low), std::to_string((s.low + s.high) / 2),
+                       std::to_string(s.high)});
+}
+
+std::string write_error_image(const std::string& path, const std::vector<float>& per_pixel,
+                              const std::vector<uint8_t>& drawn, workloads::Screen screen) {
+  std::vector<uint8_t> image(per_pixel.size(), kUndrawn);
+  for (size_t i = 0; i < per_pixel.size(); ++i)
+    if (drawn[i]) image[i] = error_colour(per_pixel[i]);
+  return draw_picture(path, std::move(image), screen, {"0.01", "1", "100"});
 }
 
 nlohmann::json span_analysis_json(const Analysis& a, const std::vector<int>& lines,

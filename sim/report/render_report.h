@@ -34,9 +34,13 @@ struct RenderInputs {
 // draws some.
 std::string nothing_drawn(const RenderInputs& in, const std::string& name);
 
-// One loop: its figures, and where the heatmaps went (an empty path: none written).
+// Where a loop's pictures go; an empty path: none written.
+struct PicturePaths {
+  std::string frame, heatmap, memory_heatmap, error_image;
+};
+// One loop: its figures, and what its heatmaps and texel-error image show.
 std::string render_detail_text(const LoopRender& out, const RenderInputs& in,
-                               const std::string& heatmap, const std::string& memory_heatmap);
+                               const PicturePaths& pictures);
 // Several loops: a row each.
 std::string render_table_text(const std::vector<LoopRender>& outs, const RenderInputs& in);
 // One loop: its span routines' analyze report plus `workload`; several: one `workloads`
@@ -49,6 +53,11 @@ nlohmann::json span_analysis_json(const Analysis& a, const std::vector<int>& lin
 // A heatmap PNG of clocks per pixel, its colour scale from the 1st to the 99th percentile
 // of the drawn pixels, with a legend; the error message, or empty.
 std::string write_heatmap(const std::string& path, const std::vector<Cycle>& per_pixel,
-                          const std::vector<uint8_t>& drawn);
+                          const std::vector<uint8_t>& drawn, workloads::Screen screen);
+// The texel-error image: each drawn pixel's distance from the exact perspective mapper
+// (TexelError::perspective_per_pixel) on a fixed logarithmic scale, blue = 0.01 texels or
+// less, red = 1, yellow = 100 or more, with the same legend.
+std::string write_error_image(const std::string& path, const std::vector<float>& per_pixel,
+                              const std::vector<uint8_t>& drawn, workloads::Screen screen);
 
 }  // namespace p5

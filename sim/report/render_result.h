@@ -33,6 +33,7 @@ struct RenderResult {
   std::optional<CostFit> fit;
   std::string no_fit;
   std::vector<uint64_t> width_histogram;  // scanlines by width (index = width)
+  workloads::Screen screen;               // of the per-pixel maps below
   // Per frame pixel: whether a span of the reference rasterizer covers it.
   std::vector<uint8_t> drawn;
   // Per frame pixel: the clocks from the loop's previous write into its scanline to its
@@ -61,7 +62,7 @@ struct LoopRender {
   std::optional<Diag> error;  // the loop could not be assembled, or its run aborted
   RenderResult result;
   std::optional<workloads::TexelError> texel;  // only when the pixels match the reference
-  std::vector<uint8_t> frame;
+  workloads::Frame frame;
   nlohmann::json analysis;  // the span routines' analyze report (iterations are scanlines)
   nlohmann::json memory;    // the memory hierarchy's counters
   // Steady ticks per pixel with every data access an L1 hit: the figure the loops' headers

@@ -111,11 +111,11 @@ check PairsFoldLeavesOneRowPerReason bash -c \
 check PairsColumnsHoldLongOperands bash -c \
   "'$p5sim' analyze '$asm/tmap_6tick.asm' --pairs --perfect-dcache | awk '
      /^ +clock  U pipe/ { col = index(\$0, \"V pipe\"); next }
-     col && /dword ptr \\[0x62001c\\]/ { if (substr(\$0, col - 1, 1) != \" \" || substr(\$0, col, 1) == \" \") exit 1; seen = 1 }
+     col && /dword ptr \\[0x4e001c\\]/ { if (substr(\$0, col - 1, 1) != \" \" || substr(\$0, col, 1) == \" \") exit 1; seen = 1 }
      END { exit !seen }'"
 expect TimelineDrawsDcacheStalls 0 'D = waiting for a data line fill' '' -- \
   analyze "$asm/tmap_6tick.asm" --timeline --timeline-max-iterations 2 --timeline-max-cycles 1000
-expect TimelineDrawsWriteBufferStallsWithTheirGlyph 0 'UWWWWWWWW +mov dword ptr \[0x620008\], 0x100000' '' -- \
+expect TimelineDrawsWriteBufferStallsWithTheirGlyph 0 'UWWWWWWWW +mov dword ptr \[0x4e0008\], 0x100000' '' -- \
   analyze "$asm/tmap_6tick.asm" --timeline --timeline-max-iterations 2 --timeline-max-cycles 1000
 expect TimelineRowsShowTheIteration 0 '^ +1 +[0-9]+  .*jne' '' -- \
   analyze "$asm/tmap_6tick.asm" --timeline --timeline-max-iterations 2 --timeline-max-cycles 1000

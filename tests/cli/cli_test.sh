@@ -91,7 +91,7 @@ span_vars() {
 }
 # The frame accesses of FILE's span routine, one "r|w ADDRESS SIZE" a line.
 frame_accesses() {
-  "$p5sim" run "$1" --entry span --mem 0x620000="$scratch/vars.bin" --trace |
+  "$p5sim" run "$1" --entry span --mem 0x4e0000="$scratch/vars.bin" --trace |
     grep -oE '\[[rw] 0060[0-9a-f]{4}:[0-9]' | tr '[:' '  '
 }
 

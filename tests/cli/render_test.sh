@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # p5sim render end to end: how a loop's failures are reported, the options it validates, the
-# scenes that draw nothing, the JSON's errors and parameters, the heatmaps.
+# scenes that draw nothing, the JSON's errors and parameters, the heatmaps, the screen size.
 source "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh" "$@"
 
 in="$dir/inputs"
@@ -9,6 +9,8 @@ cp "$in"/span_*.asm "$asm/span_contract.inc" "$scratch/"
 printf '%%include "span_contract.inc"\nspan: call span\n' >"$scratch/span_call.asm"
 printf '%%include "span_contract.inc"\nspan: pop eax\n ret\n' >"$scratch/span_pop.asm"
 printf '%%include "span_contract.inc"\nspan: hlt\n' >"$scratch/span_hlt.asm"
+# A loop whose u drifts by 1/256 a pixel: its pixels differ from its reference span's.
+sed 's/^\(        add     ecx, esi .*\)$/\1\n        inc     ecx/' "$asm/tmap_6tick.asm" >"$scratch/tmap_6tick_broken.asm"
 # check writes its own output into $out and $err: keep the last expect's first.
 keep() { cp "$out" "$scratch/stdout"; cp "$err" "$scratch/stderr"; }
 
@@ -129,5 +131,28 @@ expect HeatmapScaleIsPercentiles 0 'heatmap .*: blue = [0-9]+ up to yellow = [0-
 check HeatmapIsWritten test -s "$scratch/heat.png"
 expect WidthHistogramCoversWideSpans 0 'scanline widths: 1-[0-9]+:[0-9]+ .* [0-9]+-320:[0-9]+$' '' -- \
   render --loop tmap_6tick --scene quad0 --perfect-dcache
+
+# --size: the screen and the frame buffer; the built-in scenes fill it.
+expect SizeScalesTheScene 0 'pixels 307200, mismatching pixels 0' '' -- \
+  render --loop tmap_6tick --scene quad0 --size 640x480 --png "$scratch/big.png"
+keep
+check SizeIsInTheHeader grep -q 'scene quad0 at 640x480 (2 triangles' "$scratch/stdout"
+check SizedFrameIsWritten test "$(od -An -tx1 -j16 -N8 "$scratch/big.png" | tr -d ' \n')" = 00000280000001e0
+expect SizeIsAParameter 0 '"size": "1024x768"' '' -- render --loop tmap_6tick --scene mesh --size 1024x768 --json
+expect SizeNeedsWidthAndHeight 2 '' "--size: '640' is not WIDTHxHEIGHT" -- render --loop tmap_6tick --size 640
+expect SizeMustFitTheFrameBuffer 2 '' '--size: 2048x1024 does not fit' -- render --loop tmap_6tick --size 2048x1024
+expect SizeHasASmallest 2 '' '--size: 8x200 does not fit: each side 16 to 4096' -- render --loop tmap_6tick --size 8x200
+printf '%%include "span_contract.inc"\nspan: ret\nsection .bss\nbig: resb 0xF0000\n' >"$scratch/span_big.asm"
+expect CodeAndDataMustStopAtTheVariables 2 '' "the loop's code and data \\(0x00400000-0x004f0003\\) run into the span variables at 0x004e0000" -- \
+  render --loop "$scratch/span_big.asm"
+
+# The texel-error image: per pixel against the exact perspective mapper, on a fixed scale.
+expect ErrorImageScaleIsFixed 0 'texel-error image .*: texels from the exact perspective mapper, blue = 0.01 or less, red = 1, yellow = 100 or more' '' -- \
+  render --loop tmap_persp16 --scene floor --error-image "$scratch/error.png"
+check ErrorImageIsWritten test -s "$scratch/error.png"
+expect OutWritesTheErrorImages 0 '' '' -- render --loop tmap_6tick --loop tmap_persp8 --scene cube --out "$scratch/pictures"
+check OutWroteTheErrorImage test -s "$scratch/pictures/tmap_persp8-error.png"
+expect ErrorImageNeedsMatchingPixels 1 '' 'no texel-error image: .*pixels differ from its reference' -- \
+  render --loop "$scratch/tmap_6tick_broken.asm" --scene quad0 --error-image "$scratch/broken.png"
 
 finish

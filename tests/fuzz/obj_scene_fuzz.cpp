@@ -27,11 +27,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const std::vector<uint8_t> tiled = wl::tiled_layout(texture);
   wl::Frame frame;
   std::vector<int32_t> table;
-  for (const wl::Triangle& t : wl::project(*mesh, wl::Placement{}, &culled))
+  for (const wl::Triangle& t : wl::project(*mesh, wl::Placement{}, {}, &culled))
     wl::draw_texture_triangle(
         t, wl::RasterOptions{},
         [&](const wl::TriangleSetup& setup) {
-          table = wl::lookup_table(setup, std::min(setup.longest_width, wl::Frame::kWidth + 1));
+          table = wl::lookup_table(setup, wl::lookup_table_length(setup, frame.screen()));
         },
         [&](const wl::Span& s) {
           if (s.y < 0 || s.y >= 200 || s.x < 0 || s.width <= 0 || s.x + s.width > 320) std::abort();

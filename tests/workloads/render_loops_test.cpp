@@ -36,10 +36,11 @@ struct Rendered {
 };
 
 // The scene with the CLI's default texture, xor, on the p54c-120 (or the given machine).
-Rendered render(const fs::path& loop, const std::string& scene, MachineConfig machine = p54c()) {
+Rendered render(const fs::path& loop, const std::string& scene, MachineConfig machine = p54c(),
+                workloads::Screen screen = {}) {
   RenderOptions o;
   o.loop_file = loop.string();
-  o.scene = *workloads::builtin_scene(scene);
+  o.scene = *workloads::builtin_scene(scene, std::nullopt, screen);
   o.texture = *workloads::builtin_texture("xor");
   o.machine = machine;
   auto created = RenderSession::create(std::move(o));
@@ -65,6 +66,27 @@ TEST_P(RenderLoop, DrawsTheSceneExactlyAsItsReferenceSpan) {
 INSTANTIATE_TEST_SUITE_P(AsmLoops, RenderLoop,
                          ::testing::Combine(::testing::ValuesIn(render_loops()),
                                             ::testing::ValuesIn(workloads::scene_names())),
+                         [](const ::testing::TestParamInfo<LoopAndScene>& info) {
+                           return std::get<0>(info.param) + "_on_" + std::get<1>(info.param);
+                         });
+
+// At 1024x768 the floor's scanlines reach 512 pixels and the mesh's 19.
+class RenderLoopAt1024x768 : public ::testing::TestWithParam<LoopAndScene> {};
+
+TEST_P(RenderLoopAt1024x768, DrawsTheSceneExactlyAsItsReferenceSpan) {
+  const auto& [loop, scene] = GetParam();
+  const workloads::Screen screen{1024, 768};
+  const Rendered r = render(kAsmDir / (loop + ".asm"), scene, p54c(), screen);
+  ASSERT_EQ(r.error, "");
+  EXPECT_GT(r.result.pixels, 0u);
+  EXPECT_EQ(r.result.mismatched_pixels, 0u);
+  EXPECT_EQ(r.result.screen, screen);
+  EXPECT_EQ(r.result.drawn.size(), 1024u * 768u);
+}
+
+INSTANTIATE_TEST_SUITE_P(AsmLoops, RenderLoopAt1024x768,
+                         ::testing::Combine(::testing::ValuesIn(render_loops()),
+                                            ::testing::Values("mesh", "floor")),
                          [](const ::testing::TestParamInfo<LoopAndScene>& info) {
                            return std::get<0>(info.param) + "_on_" + std::get<1>(info.param);
                          });

@@ -38,6 +38,46 @@ TEST(Scenes, EveryBuiltinSceneIsDeterministicAndDrawsPixels) {
   EXPECT_FALSE(builtin_scene("teapot").has_value());
 }
 
+uint64_t pixels_drawn(const Scene& s) {
+  RasterOptions o;
+  o.clip_to(s.screen);
+  uint64_t n = 0;
+  for (const Triangle& t : s.triangles)
+    draw_texture_triangle(t, o, [&](const Span& sp) { n += static_cast<uint64_t>(sp.width); });
+  return n;
+}
+
+TEST(Scenes, EveryBuiltinSceneFillsABiggerScreenAsItFills320x200) {
+  const Screen twice{640, 400};
+  for (const std::string& name : scene_names()) {
+    const Scene small = *builtin_scene(name), big = *builtin_scene(name, std::nullopt, twice);
+    EXPECT_EQ(small.screen, Screen{});
+    EXPECT_EQ(big.screen, twice);
+    EXPECT_EQ(big.triangles.size(), small.triangles.size()) << name;
+    // Twice the width and height: four times the pixels, give or take the edges' rounding.
+    const double ratio =
+        static_cast<double>(pixels_drawn(big)) / static_cast<double>(pixels_drawn(small));
+    EXPECT_NEAR(ratio, 4, 0.15) << name;
+    // And the same texture positions at the corners that are on the screen: the picture is
+    // scaled, not moved (off the screen the guard band, as wide at both sizes, clips
+    // elsewhere).
+    for (size_t i = 0; i < small.triangles.size(); ++i) {
+      const Triangle& s = small.triangles[i];
+      if (!std::all_of(s.begin(), s.end(), [](const Vertex& v) {
+            return v.x >= 0 && v.x <= 320 && v.y >= 0 && v.y <= 200;
+          }))
+        continue;
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(big.triangles[i][k].x, 2 * s[k].x, 2) << name;
+        EXPECT_NEAR(big.triangles[i][k].y, 2 * s[k].y, 2) << name;
+        EXPECT_NEAR(big.triangles[i][k].u, s[k].u, 64 * 2) << name;
+      }
+    }
+  }
+  const Scene quad = *builtin_scene("quad0", std::nullopt, {1024, 768});
+  EXPECT_EQ(pixels_drawn(quad), 1024u * 768u);
+}
+
 TEST(Scenes, TheDenseMeshIsMostlyOneAndTwoPixelScanlines) {
   const Scene mesh = *builtin_scene("mesh");
   EXPECT_GT(mesh.triangles.size(), 800u);  // about 850 facing the camera
@@ -157,11 +197,11 @@ Mesh facing_triangle(double z0, double z1, double z2) {
 
 TEST(Projection, FacesBehindTheCameraAreNotDrawn) {
   Culled culled;
-  EXPECT_TRUE(project(facing_triangle(-3, -3, -3), {0, 0, 0, 0}, &culled).empty());
+  EXPECT_TRUE(project(facing_triangle(-3, -3, -3), {0, 0, 0, 0}, {}, &culled).empty());
   EXPECT_EQ(culled.behind_camera, 1);
   EXPECT_EQ(culled.back_faces, 0);
   // Moved past the camera by a negative distance, as --distance -5 does.
-  EXPECT_TRUE(project(facing_triangle(0, 0, 0), {0, 0, 0, -5}, &culled).empty());
+  EXPECT_TRUE(project(facing_triangle(0, 0, 0), {0, 0, 0, -5}, {}, &culled).empty());
   EXPECT_EQ(culled.behind_camera, 1);
 }
 
@@ -169,7 +209,7 @@ TEST(Projection, AFaceCrossingTheNearPlaneIsClippedToIt) {
   Culled culled;
   // One corner behind the camera: the part in front is drawn, no corner pinned to the
   // near plane's screen-filling image.
-  const auto tris = project(facing_triangle(-3, 3, 3), {0, 0, 0, 0}, &culled);
+  const auto tris = project(facing_triangle(-3, 3, 3), {0, 0, 0, 0}, {}, &culled);
   ASSERT_FALSE(tris.empty());
   EXPECT_EQ(culled.behind_camera, 0);
   for (const Triangle& t : tris)
@@ -191,7 +231,7 @@ TEST(Projection, BackFacesAreCountedAsCulled) {
   Mesh m = facing_triangle(3, 3, 3);
   std::swap(m.faces[0][1], m.faces[0][2]);
   Culled culled;
-  EXPECT_TRUE(project(m, {0, 0, 0, 0}, &culled).empty());
+  EXPECT_TRUE(project(m, {0, 0, 0, 0}, {}, &culled).empty());
   EXPECT_EQ(culled.back_faces, 1);
 }
 
@@ -255,7 +295,7 @@ TEST(Scenes, TheFloorRecedesToTheHorizonOnLongScanlines) {
   std::map<int, int> rows;  // pixels drawn per row
   for (const Triangle& t : floor.triangles)
     draw_texture_triangle(t, {}, [&](const Span& sp) { rows[sp.y] += sp.width; });
-  EXPECT_EQ(rows.rbegin()->second, Frame::kWidth);  // the nearest row is all floor
+  EXPECT_EQ(rows.rbegin()->second, Screen{}.width);  // the nearest row is all floor
   EXPECT_LE(rows.begin()->first, 102);              // the far edge lies at the horizon
   EXPECT_TRUE(rows.count(99) == 0);                 // nothing above it
 }

@@ -174,9 +174,23 @@ std::string memory_text(const Analysis& a, const MemoryCounters& c) {
   return out + "\n";
 }
 
+// Which clocks of a divide or square root in the FP unit a row's clocks are, "fdiv 3-10 of
+// 19"; empty outside it.
+std::string unit_clocks_text(const IssueRecord* divide, Cycle c, uint32_t clocks) {
+  if (!divide || c < divide->start) return "";
+  const Cycle first = c - divide->start + 1, last = std::min<Cycle>(first + clocks - 1, divide->unit_clocks);
+  if (first > divide->unit_clocks) return "";
+  const std::string& text = divide->insn->text;
+  const std::string name = text.substr(0, text.find(' '));
+  return first == last ? fmt::format("{} {} of {}", name, first, divide->unit_clocks)
+                       : fmt::format("{} {}-{} of {}", name, first, last, divide->unit_clocks);
+}
+
 // One row per clock: the issue clock of each slot shows its U and V instructions and why
 // nothing went to V; the clocks lost before it (flush, AGI, prefix decode) and the extra
 // EX clocks after it get a row per reason that names it, its clocks folded into a range.
+// When the iteration divides, an FP unit column shows which clocks of the divide each row
+// runs beside (12.3).
 std::string pairs_text(const Analysis& a) {
   const auto& recs = a.last_iteration();
   if (recs.empty()) return "no complete iteration\n";
@@ -186,16 +200,23 @@ std::string pairs_text(const Analysis& a) {
   // The columns are as wide as the widest instruction of the sample.
   size_t width = 12;
   for (const IssueRecord& r : recs) width = std::max(width, r.insn->text.size());
+  const bool divides = std::any_of(recs.begin(), recs.end(),
+                                   [](const IssueRecord& r) { return r.unit_clocks > 0; });
+  const size_t unit_width = divides ? 22 : 0;
+  const IssueRecord* divide = nullptr;  // the last divide or square root issued
   auto row = [&](Cycle c, uint32_t clocks, const std::string& u, const std::string& v,
                  const std::string& why) {
     const std::string at = clocks > 1 ? fmt::format("{}-{}", c - base, c - base + clocks - 1)
                                       : std::to_string(c - base);
-    std::string line = fmt::format("{:>9}  {:<{}} {:<{}} {}", at, u, width, v, width, why);
+    std::string line = fmt::format("{:>9}  {:<{}} {:<{}} ", at, u, width, v, width);
+    if (divides) line += fmt::format("{:<{}} ", unit_clocks_text(divide, c, clocks), unit_width);
+    line += why;
     line.erase(line.find_last_not_of(' ') + 1);  // a paired row has no reason to pad
     out += line + "\n";
   };
-  out += fmt::format("{:>9}  {:<{}} {:<{}} {}\n", "clock", "U pipe", width, "V pipe", width,
-                     "why nothing paired / what the clock waits for");
+  out += fmt::format("{:>9}  {:<{}} {:<{}} ", "clock", "U pipe", width, "V pipe", width);
+  if (divides) out += fmt::format("{:<{}} ", "FP unit", unit_width);
+  out += "why nothing paired / what the clock waits for\n";
   for (size_t i = 0; i < recs.size(); ++i) {
     const IssueRecord& u = recs[i];
     if (u.pipe != Pipe::U) continue;
@@ -203,6 +224,7 @@ std::string pairs_text(const Analysis& a) {
         (i + 1 < recs.size() && recs[i + 1].partner == static_cast<int64_t>(u.seq)) ? &recs[i + 1]
                                                                                     : nullptr;
     Cycle c = u.start - front_stall_cycles(u);
+    if (u.unit_clocks) divide = &u;
     for (int k = 0; k < u.stall_count; ++k) {
       const StallEntry& st = u.stalls[static_cast<size_t>(k)];
       if (!before_ex(st.reason)) continue;
@@ -237,6 +259,9 @@ std::string timeline_text(const Analysis& a) {
       "Legend: U/V = starts EX in that pipe, = further EX clocks of the instruction,\n"
       "        ~ waits for its pair partner, and the clocks lost to each reason:\n";
   const bool fp_code = ran_fp_code(a);
+  if (fp_code)
+    out += "        : = a divide or square root still running in the FP unit, while later "
+           "instructions issue (12.3)\n";
   for (int r = 0; r < kStallReasonCount; ++r) {
     const auto reason = static_cast<StallReason>(r);
     if (reason == StallReason::MultiCycle || reason == StallReason::ImperfectPair) continue;
@@ -277,6 +302,7 @@ std::string timeline_text(const Analysis& a) {
     const uint32_t own = std::max<uint16_t>(1, ex_clocks(*r.insn, r.rep));
     for (uint32_t k = 0; k < length; ++k)
       put(r.start + k, k == 0 ? (r.pipe == Pipe::U ? 'U' : 'V') : k < own ? '=' : '~');
+    for (uint32_t k = length; k < r.unit_clocks; ++k) put(r.start + k, ':');
     Cycle at = r.start + length;
     for (int i = 0; i < stalls.stall_count; ++i) {
       const StallEntry& s = stalls.stalls[static_cast<size_t>(i)];

@@ -85,6 +85,13 @@ uint16_t fp_wait(const Insn& u, const Insn* v, const FpScoreboard& fp, uint16_t 
   return static_cast<uint16_t>(wait + imperfect);
 }
 
+uint8_t fp_unit_clocks(const Insn& u, const FpScoreboard& fp) {
+  const FpFacts& f = u.fp;
+  return f.kind == FpKind::Divide || f.kind == FpKind::Sqrt
+             ? static_cast<uint8_t>(latency_of(f, fp))
+             : uint8_t{0};
+}
+
 void fp_advance(FpScoreboard& fp, const SlotMember& u, const SlotMember* v, uint16_t start,
                 uint16_t length) {
   if (!fp.active && u.insn->fp.kind == FpKind::None) [[likely]]

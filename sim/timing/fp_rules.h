@@ -31,6 +31,9 @@ uint16_t fp_wait(const Insn& u, const Insn* v, const FpScoreboard& fp, uint16_t 
 // slot ended and held EX `length` clocks.
 void fp_advance(FpScoreboard& fp, const SlotMember& u, const SlotMember* v, uint16_t start,
                 uint16_t length);
+// The clocks a divide or square root runs in the FP unit, at the precision control the
+// board holds (12.3); 0 for every other instruction.
+uint8_t fp_unit_clocks(const Insn& u, const FpScoreboard& fp);
 // Instructions that load the control word, whose precision times later divides: their
 // slots are not remembered, since a replay would keep the precision they loaded once.
 bool sets_fp_precision(const Insn& in);

@@ -58,6 +58,9 @@ struct IssueRecord {
   uint8_t stall_count = 0;
   RepPart rep = RepPart::None;
   bool mispredicted = false;
+  // A divide or square root: the clocks it runs in the FP unit from its EX clock (12.3),
+  // while later instructions issue; 0 for every other instruction.
+  uint8_t unit_clocks = 0;
 
   uint32_t stall_clocks() const {
     uint32_t n = 0;
@@ -83,6 +86,7 @@ struct SlotRecord {
   uint8_t stall_count = 0;
   RepPart rep = RepPart::None;  // of U
   bool mispredicted = false;    // of the slot's last instruction
+  uint8_t unit_clocks = 0;      // of U, as IssueRecord::unit_clocks
   // Data accesses of U and V, and how many of them missed L1.
   uint8_t accesses[2] = {0, 0};
   uint8_t l1_misses[2] = {0, 0};
@@ -144,6 +148,7 @@ inline IssueRecord SlotRecord::u_record() const {
   r.stall_count = stall_count;
   r.rep = rep;
   r.mispredicted = v ? false : mispredicted;
+  r.unit_clocks = unit_clocks;
   return r;
 }
 

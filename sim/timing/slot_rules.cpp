@@ -63,6 +63,7 @@ SlotTiming time_slot(const SlotMember& u, const SlotMember* v, Cycle now, Carrie
     s.prev_u_addr = ui.addr;
     s.have_prev_slot = true;
   }
+  r.unit_clocks = fp_unit_clocks(ui, s.fp);
   fp_advance(s.fp, u, v, static_cast<uint16_t>(start - now), l.length);
   return {start, l.length};
 }

@@ -159,4 +159,17 @@ export PATTERN='^  pairing_rules +[1-9][0-9]*\.[0-9]+$'; bottleneck BottlenecksS
 export PATTERN='^  icache +[0-9]+\.[0-9]+$'; bottleneck BottlenecksShowIcache "$in/memcpy.asm"
 export PATTERN='^  fp_waits +17\.00$'; bottleneck BottlenecksShowFpWaits "$asm/rules/fpu_precision_fixed.asm" "${l1[@]}"
 
+# What the FP unit does while the integer instructions issue (12.3): an FP unit column in
+# --pairs when the iteration divides, the divide's clocks as ':' in --timeline.
+expect PairsShowWhichClockOfTheDivideEachRowRuns 0 'adc bh, dh +mov byte ptr \[edi \+ 3\], al +fdiv 19 of 19' '' -- \
+  analyze "$asm/tmap_persp_unrolled.asm" --perfect-dcache --pairs
+expect PairsTimeTheDivideAtItsPrecision 0 'fdiv 33 of 33' '' -- \
+  analyze "$asm/tmap_persp4.asm" --perfect-dcache --pairs
+expect PairsOfIntegerCodeHaveNoFpUnitColumn 0 'V pipe +why nothing paired' '' -- \
+  analyze "$asm/tmap_6tick.asm" --perfect-dcache --pairs
+expect TimelineShowsTheDivideRunning 0 'U:{38} +fdiv st\(3\)' '' -- \
+  analyze "$asm/tmap_persp_fdiv.asm" --perfect-dcache --timeline --timeline-max-iterations 2 --timeline-max-cycles 1000
+expect TimelineLegendNamesTheFpUnit 0 ': = a divide or square root still running in the FP unit' '' -- \
+  analyze "$asm/tmap_persp_fdiv.asm" --perfect-dcache --timeline
+
 finish

@@ -98,6 +98,9 @@ foreach(doc pairing json ci)
 endforeach()
 add_test(NAME readme_doc COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_outputs_test.sh
          $<TARGET_FILE:p5sim> ${CMAKE_SOURCE_DIR} README.md)
+# The pictures the README shows, redrawn.
+add_test(NAME readme_pictures_doc COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_pictures_test.sh
+         $<TARGET_FILE:p5sim> ${CMAKE_SOURCE_DIR} README.md)
 
 # The same inputs give byte-identical reports (two concurrent runs of every asm/ file).
 add_test(NAME determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism/determinism_test.sh

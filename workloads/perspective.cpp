@@ -94,6 +94,16 @@ int32_t magic_16_16(long double x) {
 }
 constexpr uint16_t kDoubleNearest = 0x027F;  // 53-bit precision, to nearest, all masked
 
+// 16:16 texels from (u, v) by (du, dv), wrapping like the loops' registers.
+void linear_texels(uint32_t u, uint32_t v, int32_t du, int32_t dv, int length,
+                   std::vector<TexelPos>& texels) {
+  for (int i = 0; i < length; ++i) {
+    texels.push_back({static_cast<int>(u >> 16 & 0xFF), static_cast<int>(v >> 16 & 0xFF)});
+    u += static_cast<uint32_t>(du);
+    v += static_cast<uint32_t>(dv);
+  }
+}
+
 [[gnu::noinline]] std::vector<TexelPos> segment_texels(const PerspectiveSpan& s, int width,
                                                        int segment, bool magic) {
   const int shift = std::countr_zero(static_cast<unsigned>(segment));
@@ -125,12 +135,7 @@ constexpr uint16_t kDoubleNearest = 0x027F;  // 53-bit precision, to nearest, al
     left -= length;
     const int next = std::min(left, segment);
     if (left > 0) step(next);
-    uint32_t pu = static_cast<uint32_t>(u), pv = static_cast<uint32_t>(v);
-    for (int i = 0; i < length; ++i) {  // 16:16 sums, wrapping like the loop's registers
-      texels.push_back({static_cast<int>(pu >> 16 & 0xFF), static_cast<int>(pv >> 16 & 0xFF)});
-      pu += static_cast<uint32_t>(du);
-      pv += static_cast<uint32_t>(dv);
-    }
+    linear_texels(static_cast<uint32_t>(u), static_cast<uint32_t>(v), du, dv, length, texels);
     u = u_end;
     v = v_end;
     if (left == 0) break;
@@ -140,7 +145,59 @@ constexpr uint16_t kDoubleNearest = 0x027F;  // 53-bit precision, to nearest, al
   return texels;
 }
 
+[[gnu::noinline]] std::vector<TexelPos> unrolled_texels(const PerspectiveSpan& s, int width) {
+  constexpr int kSegment = 16;
+  std::vector<TexelPos> texels;
+  texels.reserve(static_cast<size_t>(width));
+  if (width == 1) {  // one pixel: its texel from 65536 / w
+    const long double z = 65536.0L / s.w;
+    const int32_t u = fistp32_chop(z * s.uw), v = fistp32_chop(z * s.vw);
+    texels.push_back({u >> 16 & 0xFF, v >> 16 & 0xFF});
+    return texels;
+  }
+  // A segment of n pixels ends p pixels on, n rounded up to a power of two.
+  auto end_of = [](int n) { return static_cast<int>(std::bit_ceil(static_cast<unsigned>(n))); };
+  int left = width, length = std::min(left, kSegment), p = end_of(length);
+  left -= length;
+  // In the loop's order: the first segment's end, one divide for the reciprocals (times
+  // 65536) at the start and at that end, the start converted.
+  const long double w0 = s.w;
+  long double w = p * static_cast<long double>(s.dw) + w0;
+  const long double r = 65536.0L / (w0 * w);
+  long double uu = p * static_cast<long double>(s.duw) + s.uw;
+  long double vv = p * static_cast<long double>(s.dvw) + s.vw;
+  const long double z0 = r * w;
+  long double z = r * w0;
+  int32_t u = fistp32_chop(z0 * s.uw), v = fistp32_chop(z0 * s.vw);
+  for (;;) {
+    const int shift = std::countr_zero(static_cast<unsigned>(p));
+    const int32_t u_end = fistp32_chop(z * uu), v_end = fistp32_chop(z * vv);
+    const int32_t du = wrap(int64_t{u_end} - u) >> shift, dv = wrap(int64_t{v_end} - v) >> shift;
+    const int drawn = length;
+    if (left > 0) {
+      length = std::min(left, kSegment);
+      left -= length;
+      p = end_of(length);
+      w += p * static_cast<long double>(s.dw);
+      uu += p * static_cast<long double>(s.duw);
+      vv += p * static_cast<long double>(s.dvw);
+      z = 65536.0L / w;
+    } else {
+      length = 0;
+    }
+    linear_texels(static_cast<uint32_t>(u), static_cast<uint32_t>(v), du, dv, drawn, texels);
+    if (length == 0) return texels;
+    u = u_end;
+    v = v_end;
+  }
+}
+
 }  // namespace
+
+std::vector<TexelPos> perspective_unrolled_texels(const PerspectiveSpan& s, int width) {
+  const X87ControlWord loops(kSingleChop);
+  return unrolled_texels(s, width);
+}
 
 std::vector<TexelPos> perspective_segment_texels(const PerspectiveSpan& s, int width, int segment,
                                                  bool magic) {
@@ -150,7 +207,8 @@ std::vector<TexelPos> perspective_segment_texels(const PerspectiveSpan& s, int w
 
 bool is_perspective(SpanKind kind) {
   return kind == SpanKind::PerspectiveFdiv || kind == SpanKind::Perspective16 ||
-         kind == SpanKind::Perspective8 || kind == SpanKind::Perspective4Magic;
+         kind == SpanKind::Perspective8 || kind == SpanKind::Perspective4Magic ||
+         kind == SpanKind::Perspective16Unrolled;
 }
 
 std::vector<TexelPos> perspective_texels(SpanKind kind, const PerspectiveSpan& s, int width) {
@@ -158,6 +216,7 @@ std::vector<TexelPos> perspective_texels(SpanKind kind, const PerspectiveSpan& s
     case SpanKind::Perspective16: return perspective_segment_texels(s, width, 16);
     case SpanKind::Perspective8: return perspective_segment_texels(s, width, 8);
     case SpanKind::Perspective4Magic: return perspective_segment_texels(s, width, 4, true);
+    case SpanKind::Perspective16Unrolled: return perspective_unrolled_texels(s, width);
     default: return perspective_fdiv_texels(s, width);
   }
 }

@@ -50,6 +50,14 @@ std::vector<TexelPos> perspective_fdiv_texels(const PerspectiveSpan& s, int widt
 std::vector<TexelPos> perspective_segment_texels(const PerspectiveSpan& s, int width, int segment,
                                                  bool magic = false);
 
+// The texels that asm/tmap_persp_unrolled.asm reads: perspective_segment_texels' arithmetic
+// for 16-pixel segments (single precision, toward zero) with two changes. The span's
+// first two reciprocals come from one divide: r = 1 / (w1 * w0), 1/w0 = r * w1 and 1/w1 =
+// w0 * r, w1 = 16 * dw + w0. And every segment ends 16 pixels on, the last one too, past
+// the span's end when it is shorter: its steps are those of a whole segment, a shift.
+// u/z and v/z are kept times 65536, which changes no rounding.
+std::vector<TexelPos> perspective_unrolled_texels(const PerspectiveSpan& s, int width);
+
 // The perspective family's reference kinds (their loops get the contract's floats), and
 // the texels a kind's loop reads on a span, which span_perspective draws.
 bool is_perspective(SpanKind kind);

@@ -138,6 +138,7 @@ constexpr std::pair<const char*, SpanKind> kSpanKindNames[] = {
     {"perspective-16", SpanKind::Perspective16},
     {"perspective-8", SpanKind::Perspective8},
     {"perspective-4-magic", SpanKind::Perspective4Magic},
+    {"perspective-16-unrolled", SpanKind::Perspective16Unrolled},
 };
 
 }  // namespace

@@ -76,7 +76,8 @@ void span_tiled(const Span& s, const std::vector<uint8_t>& tiled, Frame& f);
 
 // The arithmetic a loop reproduces, named by the `; REFERENCE:` line of its file.
 // PerspectiveFdiv: one FDIV per pixel; Perspective16 and Perspective8: one per 16 or 8
-// pixels; Perspective4Magic: one per 4, the magic-number conversion
+// pixels; Perspective4Magic: one per 4, the magic-number conversion; Perspective16Unrolled:
+// one per 16, whole-segment steps throughout and the span's first two divides made one
 // (workloads/perspective.h).
 enum class SpanKind {
   Fixed24_8,
@@ -88,7 +89,8 @@ enum class SpanKind {
   PerspectiveFdiv,
   Perspective16,
   Perspective8,
-  Perspective4Magic
+  Perspective4Magic,
+  Perspective16Unrolled
 };
 std::optional<SpanKind> parse_span_kind(const std::string& name);
 std::string span_kind_names();  // "24.8, 16.16, lookup, ...": what parse_span_kind accepts

@@ -264,6 +264,7 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
             case workloads::SpanKind::Perspective16:
             case workloads::SpanKind::Perspective8:
             case workloads::SpanKind::Perspective4Magic:
+            case workloads::SpanKind::Perspective16Unrolled:
               perspective = workloads::perspective_span(planes, sp.x, sp.y);
               workloads::span_perspective(reference_kind_, sp, *perspective, options_.texture,
                                           reference_);

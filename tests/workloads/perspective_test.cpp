@@ -117,5 +117,42 @@ TEST(PerspectiveSegments, TheMagicNumberRoundsToNearestAtDoublePrecision) {
   EXPECT_EQ(perspective_segment_texels(s, 1, 4, false)[0].u, 0);
 }
 
+// The unrolled loop's arithmetic with 1/z constant: u = 2 u/z and v likewise, exactly, at
+// every width: one pixel, a short segment, whole segments and a shorter last one.
+TEST(PerspectiveUnrolled, IsExactWhereUAndVAreLinear) {
+  const PerspectiveSpan s{0.5f, 10.0f, 5.0f, 0, 0.5f, 0.25f};  // u = 20 + i, v = 10 + i/2
+  const uint16_t before = host_control_word();
+  for (int width = 1; width <= 40; ++width) {
+    const auto texels = perspective_unrolled_texels(s, width);
+    ASSERT_EQ(texels.size(), static_cast<size_t>(width));
+    for (int i = 0; i < width; ++i) {
+      EXPECT_EQ(texels[static_cast<size_t>(i)].u, 20 + i) << width << " " << i;
+      EXPECT_EQ(texels[static_cast<size_t>(i)].v, 10 + i / 2) << width << " " << i;
+    }
+  }
+  EXPECT_EQ(host_control_word(), before);
+}
+
+// A segment of n pixels ends where one of n rounded up to a power of two does: a span of
+// 5 pixels reads the first 5 texels of a span of 8, with 1/z changing along it.
+TEST(PerspectiveUnrolled, AShortSegmentEndsAtThePowerOfTwoAboveIt) {
+  const PerspectiveSpan s{0.5f, 10.0f, 5.0f, 0.1f, 9.0f, 3.0f};
+  for (const auto& [n, p] : {std::pair{2, 2}, std::pair{3, 4}, std::pair{5, 8}, std::pair{9, 16}}) {
+    const auto shorter = perspective_unrolled_texels(s, n);
+    const auto whole = perspective_unrolled_texels(s, p);
+    for (int i = 0; i < n; ++i) {
+      EXPECT_EQ(shorter[static_cast<size_t>(i)].u, whole[static_cast<size_t>(i)].u) << n;
+      EXPECT_EQ(shorter[static_cast<size_t>(i)].v, whole[static_cast<size_t>(i)].v) << n;
+    }
+  }
+  // Not so with persp16's last segment, which ends at the span's end.
+  const auto five = perspective_segment_texels(s, 5, 16), eight = perspective_segment_texels(s, 8, 16);
+  bool differ = false;
+  for (int i = 0; i < 5; ++i)
+    differ |= five[static_cast<size_t>(i)].u != eight[static_cast<size_t>(i)].u ||
+              five[static_cast<size_t>(i)].v != eight[static_cast<size_t>(i)].v;
+  EXPECT_TRUE(differ);
+}
+
 }  // namespace
 }  // namespace p5::workloads

@@ -94,7 +94,8 @@ INSTANTIATE_TEST_SUITE_P(AsmLoops, RenderLoopAt1024x768,
 TEST(RenderLoops, IncludeEveryFatmapSpanLoop) {
   const std::vector<std::string> loops = render_loops();
   for (const char* loop : {"tmap_6tick", "tmap_palmer_rtl", "tmap_palmer_ltr", "tmap_lookup_dword",
-                           "tmap_persp_fdiv", "tmap_persp16", "tmap_persp8", "tmap_persp4"})
+                           "tmap_persp_fdiv", "tmap_persp16", "tmap_persp8", "tmap_persp4",
+                           "tmap_persp_unrolled"})
     EXPECT_NE(std::find(loops.begin(), loops.end(), loop), loops.end()) << loop;
 }
 
@@ -133,6 +134,24 @@ TEST(RenderLoops, APerspectiveLoopThatRoundsToNearestMismatches) {
              "floor");
   ASSERT_EQ(r.error, "");
   EXPECT_GT(r.result.mismatched_pixels, 5000u);
+}
+
+// The unrolled perspective loop with a wrong step: a segment of 5 to 8 pixels shifting its
+// ends' difference by 2, not 3 (its end is 8 pixels on), steps twice too far.
+TEST(RenderLoops, AnUnrolledPerspectiveLoopWithAWrongStepMismatches) {
+  const Rendered r = render(broken_loop("tmap_persp_unrolled", "dd 0, 0, 1, 2, 2, 3, 3, 3, 3,",
+                                        "dd 0, 0, 1, 2, 2, 2, 3, 3, 3,"),
+                            "mesh");
+  ASSERT_EQ(r.error, "");
+  EXPECT_GT(r.result.mismatched_pixels, 50u);
+}
+
+// The same loop rounding up instead of toward zero: every conversion is off.
+TEST(RenderLoops, AnUnrolledPerspectiveLoopWithAnotherRoundingMismatches) {
+  const Rendered r =
+      render(broken_loop("tmap_persp_unrolled", "equ 0x0C7F", "equ 0x087F"), "floor");
+  ASSERT_EQ(r.error, "");
+  EXPECT_GT(r.result.mismatched_pixels, 1000u);
 }
 
 // --- The seed's cache claims (sections 19-20), as relations on the p54c-120 ---
@@ -245,6 +264,29 @@ TEST(PerspectiveClaims, FourPixelSegmentsAreCloserToThePerspectiveMapperThanSixt
         workloads::texel_error(scene, o, workloads::SpanKind::Perspective16).perspective_mean)
         << name;
   }
+}
+
+// The best loop of the family (asm/tmap_persp_unrolled.asm) beats persp16 on the long
+// scanlines of the floor and on the mesh's short ones, and stays as close to the
+// perspective mapper on the floor.
+TEST(PerspectiveClaims, TheUnrolledLoopBeatsSixteenPixelSegmentsOnTheFloorAndTheMesh) {
+  for (const char* scene : {"floor", "mesh"}) {
+    const Rendered unrolled = render(kAsmDir / "tmap_persp_unrolled.asm", scene);
+    const Rendered per_16 = render(kAsmDir / "tmap_persp16.asm", scene);
+    ASSERT_EQ(unrolled.error, "");
+    ASSERT_EQ(per_16.error, "");
+    EXPECT_LT(unrolled.result.ticks_per_pixel, per_16.result.ticks_per_pixel / 1.3) << scene;
+    const Rendered unrolled_l1 = render(kAsmDir / "tmap_persp_unrolled.asm", scene, all_in_l1());
+    const Rendered per_16_l1 = render(kAsmDir / "tmap_persp16.asm", scene, all_in_l1());
+    EXPECT_LT(unrolled_l1.result.ticks_per_pixel, per_16_l1.result.ticks_per_pixel / 1.7)
+        << scene;
+  }
+  const workloads::RasterOptions o;
+  const auto floor = *workloads::builtin_scene("floor");
+  EXPECT_LT(
+      workloads::texel_error(floor, o, workloads::SpanKind::Perspective16Unrolled).perspective_mean,
+      workloads::texel_error(floor, o, workloads::SpanKind::Perspective16).perspective_mean +
+          0.005);
 }
 
 // A divide's clocks that the integer work does not hide: all but its issue clock with a

@@ -305,9 +305,10 @@ std::string render_table_text(const std::vector<LoopRender>& outs, const RenderI
   std::string text =
       fmt::format("scene {}{} ({} triangles), {} pixels drawn per loop\n", in.scene.name,
                   screen_text(in.scene), in.scene.triangles.size(), in.pixels);
-  text += fmt::format("{:<22} {:>10} {:>12} {:>9} {:>9} {:>9} {:<24} {:>11} {:>11} {:>8} {:>8}\n",
+  text += fmt::format("{:<22} {:>10} {:>12} {:>9} {:>9} {:>9} {:<24} {:>14} {:>14} {:>8} {:>8}\n",
                       "loop", "mismatched", "clocks/pixel", "all in L1", "in loop", "pair rate",
-                      "main stall per pixel", "affine err", "persp err", "px/div", "div wait");
+                      "main stall per pixel", "affine err/max", "persp err/max", "px/div",
+                      "div wait");
   for (const LoopRender& out : outs) {
     const std::string name = std::filesystem::path(out.loop).stem().string();
     if (out.error) {
@@ -315,17 +316,19 @@ std::string render_table_text(const std::vector<LoopRender>& outs, const RenderI
       continue;
     }
     const auto& r = out.result;
-    auto error = [&](double workloads::TexelError::*e) {
-      return out.texel ? fmt::format("{:.3f}", *out.texel.*e) : "-";
+    // Mean and max texels from a yardstick.
+    auto error = [&](double workloads::TexelError::*mean, double workloads::TexelError::*max) {
+      return out.texel ? fmt::format("{:.3f}/{:.1f}", *out.texel.*mean, *out.texel.*max) : "-";
     };
     auto per_divide = [&](double v) {
       return r.divides ? fmt::format("{:.1f}", v / static_cast<double>(r.divides)) : "-";
     };
     text += fmt::format(
-        "{:<22} {:>10} {:>12.2f} {:>9.2f} {:>9} {:>8.1f}% {:<24} {:>11} {:>11} {:>8} {:>8}\n", name,
+        "{:<22} {:>10} {:>12.2f} {:>9.2f} {:>9} {:>8.1f}% {:<24} {:>14} {:>14} {:>8} {:>8}\n", name,
         r.mismatched_pixels, r.ticks_per_pixel, out.ticks_per_pixel_all_in_l1,
         r.fit ? fmt::format("{:.2f}", r.fit->per_pixel) : "-", 100 * r.pair_rate, main_stall(r),
-        error(&workloads::TexelError::mean), error(&workloads::TexelError::perspective_mean),
+        error(&workloads::TexelError::mean, &workloads::TexelError::max),
+        error(&workloads::TexelError::perspective_mean, &workloads::TexelError::perspective_max),
         per_divide(static_cast<double>(r.pixels)),
         per_divide(static_cast<double>(r.divide_exposed_clocks)));
   }

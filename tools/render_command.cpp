@@ -91,9 +91,9 @@ std::optional<Diag> validate(const RenderFlags& f) {
   if (f.distance && (!std::isfinite(*f.distance) || std::fabs(*f.distance) > wl::kMaxCoordinate))
     return option_error(fmt::format("--distance: {} is not a finite distance within +-{}",
                                     *f.distance, wl::kMaxCoordinate));
-  for (const auto& [flag, value] :
-       {std::pair{"--png", &f.png}, std::pair{"--heatmap", &f.heatmap},
-        std::pair{"--memory-heatmap", &f.memory_heatmap}, std::pair{"--error-image", &f.error_image}}) {
+  for (const auto& [flag, value] : {std::pair{"--png", &f.png}, std::pair{"--heatmap", &f.heatmap},
+                                    std::pair{"--memory-heatmap", &f.memory_heatmap},
+                                    std::pair{"--error-image", &f.error_image}}) {
     if (value->empty()) continue;
     if (f.loops.size() > 1)
       return option_error(
@@ -199,8 +199,10 @@ int write_pictures(const LoopRender& out, const RenderFlags& f, const Inputs& in
   if (!to.error_image.empty() && out.texel)
     report(write_error_image(to.error_image, out.texel->perspective_per_pixel, r.drawn, r.screen));
   else if (!f.error_image.empty())
-    fmt::print(stderr, "warning: {}: no texel-error image: {}'s pixels differ from its reference "
-               "span's\n", f.error_image, out.loop);
+    fmt::print(stderr,
+               "warning: {}: no texel-error image: {}'s pixels differ from its reference "
+               "span's\n",
+               f.error_image, out.loop);
   return code;
 }
 
@@ -220,7 +222,8 @@ CLI::App* add_render_subcommand(CLI::App& app, RenderFlags& f) {
         "--distance", [&f](const double& d) { f.distance = d; },
         "distance along +z of cube, mesh or an OBJ file (OBJ default 3)")
       ->check(real_number());
-  rc->add_option("--size", f.size, "WxH of the screen; the built-in scenes fill it (default 320x200)")
+  rc->add_option("--size", f.size,
+                 "WxH of the screen; the built-in scenes fill it (default 320x200)")
       ->type_name("WxH");
   rc->add_option("--texture", f.texture,
                  "checker, xor, noise, or a 256x256 8-bit PNG (default xor)");

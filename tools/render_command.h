@@ -21,8 +21,7 @@ inline constexpr int kExitAborted = 3;
 
 struct RenderFlags {
   std::vector<std::string> loops;
-  std::string scene = "quad0", texture = "xor", png, heatmap, memory_heatmap, error_image,
-      out_dir;
+  std::string scene = "quad0", texture = "xor", png, heatmap, memory_heatmap, error_image, out_dir;
   std::string size = "320x200";    // WxH of the screen and frame buffer
   std::vector<double> rotate;      // empty: the scene's own
   std::optional<double> distance;  // none: the scene's own (3 for an OBJ file)

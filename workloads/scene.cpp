@@ -175,8 +175,7 @@ std::string bound(double limit) { return std::to_string(static_cast<long>(limit)
 
 }  // namespace
 
-std::vector<Triangle> project(const Mesh& m, const Placement& p, Screen screen,
-                              Culled* culled) {
+std::vector<Triangle> project(const Mesh& m, const Placement& p, Screen screen, Culled* culled) {
   const double cx = std::cos(p.rotate_x * kDegrees), sx = std::sin(p.rotate_x * kDegrees);
   const double cy = std::cos(p.rotate_y * kDegrees), sy = std::sin(p.rotate_y * kDegrees);
   const double cz = std::cos(p.rotate_z * kDegrees), sz = std::sin(p.rotate_z * kDegrees);

@@ -59,8 +59,7 @@ TexelError texel_error(const Scene& scene, const RasterOptions& raster, SpanKind
   double sum = 0, perspective_sum = 0;
   std::vector<int32_t> table;
   auto setup = [&](const TriangleSetup& t) {
-    if (kind == SpanKind::Lookup)
-      table = lookup_table(t, lookup_table_length(t, scene.screen));
+    if (kind == SpanKind::Lookup) table = lookup_table(t, lookup_table_length(t, scene.screen));
   };
   std::vector<TexelPos> perspective;
   for (const Triangle& t : scene.triangles) {

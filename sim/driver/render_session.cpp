@@ -63,10 +63,13 @@ std::variant<std::unique_ptr<RenderSession>, Diag> RenderSession::create(RenderO
   const workloads::Screen screen = o.scene.screen;
   if (static_cast<uint64_t>(screen.width) * static_cast<uint64_t>(screen.height) >
       contract::kFrameBytes)
-    return Diag{"", 0,
+    return Diag{"",
+                0,
                 fmt::format("a {}x{} frame does not fit the {} bytes at 0x{:08x}", screen.width,
                             screen.height, contract::kFrameBytes, contract::kFrame),
-                {}, DiagKind::Usage, std::nullopt};
+                {},
+                DiagKind::Usage,
+                std::nullopt};
   std::unique_ptr<RenderSession> s(new RenderSession(std::move(o)));
   s->run_ = std::move(std::get<std::unique_ptr<RunSession>>(created));
   s->options_.raster.clip_to(screen);
@@ -74,11 +77,14 @@ std::variant<std::unique_ptr<RenderSession>, Diag> RenderSession::create(RenderO
   s->span_entry_ = s->run_->entry();
   const Program& program = s->run_->program();
   if (program.memory_end() > contract::kVars)
-    return Diag{program.source_path(), 0,
+    return Diag{program.source_path(),
+                0,
                 fmt::format("the loop's code and data (0x{:08x}-0x{:08x}) run into the span "
                             "variables at 0x{:08x}",
                             program.origin(), program.memory_end() - 1, contract::kVars),
-                {"see the memory map in asm/span_contract.inc"}, DiagKind::Input, std::nullopt};
+                {"see the memory map in asm/span_contract.inc"},
+                DiagKind::Input,
+                std::nullopt};
   s->triangle_entry_ = program.symbol("triangle");
   for (int line = 1; line <= program.line_count(); ++line) {
     const std::string text = program.source_line(line);
@@ -270,8 +276,7 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
                                           reference_);
               break;
           }
-          const Addr dest =
-              contract::kFrame + static_cast<Addr>(sp.y * reference_.width + sp.x);
+          const Addr dest = contract::kFrame + static_cast<Addr>(sp.y * reference_.width + sp.x);
           const uint32_t vars[] = {dest,
                                    static_cast<uint32_t>(sp.width),
                                    static_cast<uint32_t>(sp.u),

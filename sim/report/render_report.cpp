@@ -209,8 +209,7 @@ nlohmann::json parameters_json(const std::vector<LoopRender>& outs, const Render
 
 // " at WxH" when the screen is not the default 320x200.
 std::string screen_text(const wl::Scene& s) {
-  return s.screen == wl::Screen{} ? ""
-                                  : fmt::format(" at {}x{}", s.screen.width, s.screen.height);
+  return s.screen == wl::Screen{} ? "" : fmt::format(" at {}x{}", s.screen.width, s.screen.height);
 }
 
 }  // namespace
@@ -305,10 +304,10 @@ std::string render_table_text(const std::vector<LoopRender>& outs, const RenderI
   std::string text =
       fmt::format("scene {}{} ({} triangles), {} pixels drawn per loop\n", in.scene.name,
                   screen_text(in.scene), in.scene.triangles.size(), in.pixels);
-  text += fmt::format("{:<22} {:>10} {:>12} {:>9} {:>9} {:>9} {:<24} {:>14} {:>14} {:>8} {:>8}\n",
-                      "loop", "mismatched", "clocks/pixel", "all in L1", "in loop", "pair rate",
-                      "main stall per pixel", "affine err/max", "persp err/max", "px/div",
-                      "div wait");
+  text +=
+      fmt::format("{:<22} {:>10} {:>12} {:>9} {:>9} {:>9} {:<24} {:>14} {:>14} {:>8} {:>8}\n",
+                  "loop", "mismatched", "clocks/pixel", "all in L1", "in loop", "pair rate",
+                  "main stall per pixel", "affine err/max", "persp err/max", "px/div", "div wait");
   for (const LoopRender& out : outs) {
     const std::string name = std::filesystem::path(out.loop).stem().string();
     if (out.error) {
@@ -341,9 +340,9 @@ std::string write_heatmap(const std::string& path, const std::vector<Cycle>& per
   std::vector<uint8_t> image(per_pixel.size(), kUndrawn);
   for (size_t i = 0; i < per_pixel.size(); ++i)
     if (drawn[i]) image[i] = heat(per_pixel[i], s);
-  return draw_picture(path, std::move(image), screen,
-                      {std::to_string(s.low), std::to_string((s.low + s.high) / 2),
-                       std::to_string(s.high)});
+  return draw_picture(
+      path, std::move(image), screen,
+      {std::to_string(s.low), std::to_string((s.low + s.high) / 2), std::to_string(s.high)});
 }
 
 std::string write_error_image(const std::string& path, const std::vector<float>& per_pixel,

@@ -178,7 +178,8 @@ std::string memory_text(const Analysis& a, const MemoryCounters& c) {
 // 19"; empty outside it.
 std::string unit_clocks_text(const IssueRecord* divide, Cycle c, uint32_t clocks) {
   if (!divide || c < divide->start) return "";
-  const Cycle first = c - divide->start + 1, last = std::min<Cycle>(first + clocks - 1, divide->unit_clocks);
+  const Cycle first = c - divide->start + 1,
+              last = std::min<Cycle>(first + clocks - 1, divide->unit_clocks);
   if (first > divide->unit_clocks) return "";
   const std::string& text = divide->insn->text;
   const std::string name = text.substr(0, text.find(' '));
@@ -200,8 +201,8 @@ std::string pairs_text(const Analysis& a) {
   // The columns are as wide as the widest instruction of the sample.
   size_t width = 12;
   for (const IssueRecord& r : recs) width = std::max(width, r.insn->text.size());
-  const bool divides = std::any_of(recs.begin(), recs.end(),
-                                   [](const IssueRecord& r) { return r.unit_clocks > 0; });
+  const bool divides =
+      std::any_of(recs.begin(), recs.end(), [](const IssueRecord& r) { return r.unit_clocks > 0; });
   const size_t unit_width = divides ? 22 : 0;
   const IssueRecord* divide = nullptr;  // the last divide or square root issued
   auto row = [&](Cycle c, uint32_t clocks, const std::string& u, const std::string& v,

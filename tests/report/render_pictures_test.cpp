@@ -59,9 +59,9 @@ TEST(ErrorImage, ColoursEachPixelOnTheFixedScaleAndLeavesTheUndrawnGray) {
   EXPECT_GE(p.pixels[2][0], 250);
   EXPECT_LE(p.pixels[2][1], 2);
   EXPECT_LE(p.pixels[2][2], 2);
-  EXPECT_GT(p.pixels[5][2], 0);    // 0.1: still some blue
-  EXPECT_EQ(p.pixels[5][1], 0);    // and no green
-  EXPECT_GT(p.pixels[6][1], 100);  // 10: on its way to yellow
+  EXPECT_GT(p.pixels[5][2], 0);               // 0.1: still some blue
+  EXPECT_EQ(p.pixels[5][1], 0);               // and no green
+  EXPECT_GT(p.pixels[6][1], 100);             // 10: on its way to yellow
   EXPECT_EQ(p.pixels[7], (Rgb{48, 48, 48}));  // not drawn
 }
 

@@ -146,7 +146,8 @@ TEST(PerspectiveUnrolled, AShortSegmentEndsAtThePowerOfTwoAboveIt) {
     }
   }
   // Not so with persp16's last segment, which ends at the span's end.
-  const auto five = perspective_segment_texels(s, 5, 16), eight = perspective_segment_texels(s, 8, 16);
+  const auto five = perspective_segment_texels(s, 5, 16),
+             eight = perspective_segment_texels(s, 8, 16);
   bool differ = false;
   for (int i = 0; i < 5; ++i)
     differ |= five[static_cast<size_t>(i)].u != eight[static_cast<size_t>(i)].u ||

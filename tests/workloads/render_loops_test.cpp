@@ -93,9 +93,9 @@ INSTANTIATE_TEST_SUITE_P(AsmLoops, RenderLoopAt1024x768,
 
 TEST(RenderLoops, IncludeEveryFatmapSpanLoop) {
   const std::vector<std::string> loops = render_loops();
-  for (const char* loop : {"tmap_6tick", "tmap_palmer_rtl", "tmap_palmer_ltr", "tmap_lookup_dword",
-                           "tmap_persp_fdiv", "tmap_persp16", "tmap_persp8", "tmap_persp4",
-                           "tmap_persp_unrolled"})
+  for (const char* loop :
+       {"tmap_6tick", "tmap_palmer_rtl", "tmap_palmer_ltr", "tmap_lookup_dword", "tmap_persp_fdiv",
+        "tmap_persp16", "tmap_persp8", "tmap_persp4", "tmap_persp_unrolled"})
     EXPECT_NE(std::find(loops.begin(), loops.end(), loop), loops.end()) << loop;
 }
 
@@ -278,8 +278,7 @@ TEST(PerspectiveClaims, TheUnrolledLoopBeatsSixteenPixelSegmentsOnTheFloorAndThe
     EXPECT_LT(unrolled.result.ticks_per_pixel, per_16.result.ticks_per_pixel / 1.3) << scene;
     const Rendered unrolled_l1 = render(kAsmDir / "tmap_persp_unrolled.asm", scene, all_in_l1());
     const Rendered per_16_l1 = render(kAsmDir / "tmap_persp16.asm", scene, all_in_l1());
-    EXPECT_LT(unrolled_l1.result.ticks_per_pixel, per_16_l1.result.ticks_per_pixel / 1.7)
-        << scene;
+    EXPECT_LT(unrolled_l1.result.ticks_per_pixel, per_16_l1.result.ticks_per_pixel / 1.7) << scene;
   }
   const workloads::RasterOptions o;
   const auto floor = *workloads::builtin_scene("floor");

@@ -296,8 +296,8 @@ TEST(Scenes, TheFloorRecedesToTheHorizonOnLongScanlines) {
   for (const Triangle& t : floor.triangles)
     draw_texture_triangle(t, {}, [&](const Span& sp) { rows[sp.y] += sp.width; });
   EXPECT_EQ(rows.rbegin()->second, Screen{}.width);  // the nearest row is all floor
-  EXPECT_LE(rows.begin()->first, 102);              // the far edge lies at the horizon
-  EXPECT_TRUE(rows.count(99) == 0);                 // nothing above it
+  EXPECT_LE(rows.begin()->first, 102);               // the far edge lies at the horizon
+  EXPECT_TRUE(rows.count(99) == 0);                  // nothing above it
 }
 
 TEST(Scenes, TheTunnelAndTheNearCubeHaveDepth) {

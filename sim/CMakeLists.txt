@@ -4,7 +4,7 @@ target_include_directories(p5_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_library(p5_decode STATIC decode/insn.cpp decode/decoder.cpp decode/reg_fixups.cpp
                              decode/program.cpp decode/timing_class.cpp decode/x87_forms.cpp
-                             decode/fp_facts.cpp)
+                             decode/fp_facts.cpp decode/tool_run.cpp decode/front_end.cpp)
 target_link_libraries(p5_decode PUBLIC p5_core fmt::fmt PRIVATE PkgConfig::CAPSTONE)
 
 add_library(p5_exec STATIC exec/memory.cpp exec/predecode_cache.cpp exec/executor.cpp

@@ -10,6 +10,7 @@ target_link_libraries(p5_test_support PUBLIC p5_exec p5_timing PkgConfig::UNICOR
 add_executable(p5_unit_tests
   decode/decoder_test.cpp
   decode/program_test.cpp
+  decode/front_end_test.cpp
   exec/memory_test.cpp
   exec/executor_test.cpp
   exec/rep_string_test.cpp

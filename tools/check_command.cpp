@@ -19,6 +19,7 @@
 #include <set>
 #include <sstream>
 
+#include "decode/front_end.h"
 #include "report/checks.h"
 #include "report/json_report.h"
 #include "tools/render_command.h"
@@ -387,7 +388,8 @@ void check_file(const std::string& file, bool update, Tally& t) {
   std::stringstream buf;
   buf << in.rdbuf();
   const std::string text = buf.str();
-  const ParsedChecks parsed = parse_checks(file, text, t.max_checks);
+  const ParsedChecks parsed =
+      parse_checks(file, text, t.max_checks, line_comment(source_language(file)));
   for (const Diag& w : parsed.warnings) t.say("warning", w);
   t.warnings += static_cast<int>(parsed.warnings.size());
   if (!parsed.errors.empty()) {
@@ -399,7 +401,7 @@ void check_file(const std::string& file, bool update, Tally& t) {
     t.say("error",
           {file,
            0,
-           "no '; RUN:' lines",
+           fmt::format("no '{} RUN:' lines", line_comment(source_language(file))),
            {"every asm file that p5sim check reads needs RUN and CHECK lines; name included files "
             "*.inc"}});
     t.fail(kExitInput);

@@ -66,6 +66,15 @@ void add_memory_limit(CLI::App& command, uint32_t& mib) {
       ->type_name("MIB");
 }
 
+void add_build_options(CLI::App& command, BuildOptions& build) {
+  command.add_option("-I", build.include_dirs,
+                     "a folder that %include, #include and .include search (repeatable)");
+  command.add_option("-D", build.defines,
+                     "NAME[=VALUE] for NASM and the C preprocessor (repeatable)");
+  command.add_option("--cflags", build.cflags,
+                     fmt::format("GCC's options for a .c source (default \"{}\")", build.cflags));
+}
+
 CLI::Validator real_number() {
   return CLI::Validator(
       [](std::string& value) -> std::string {

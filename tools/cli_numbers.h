@@ -6,6 +6,8 @@
 #include <string_view>
 #include <variant>
 
+#include "decode/front_end.h"
+
 namespace p5::cli {
 
 // Numbers on the command line: decimal (10) or hex (0x0A). A leading zero is an error
@@ -27,5 +29,9 @@ CLI::Validator real_number();
 // --max-memory MIB: the memory the sandbox allocates for a program's writes (run, analyze
 // and render alike).
 void add_memory_limit(CLI::App& command, uint32_t& mib);
+
+// -I DIR, -D NAME[=VALUE] and --cflags: how a source is built (run, analyze and render
+// alike).
+void add_build_options(CLI::App& command, BuildOptions& build);
 
 }  // namespace p5::cli

@@ -161,9 +161,13 @@ int p5::cli::run_command_line(int argc, char** argv) {
   std::vector<std::string> regs, mems;
   p5::TraceOptions trace;
   bool json = false;
-  auto* run_cmd = app.add_subcommand("run", "execute a NASM file functionally");
-  run_cmd->add_option("file", run.file, "NASM source (32-bit, no org: p5sim loads it at 0x400000)")
+  auto* run_cmd = app.add_subcommand("run", "execute a program functionally");
+  run_cmd
+      ->add_option("file", run.file,
+                   "source: .asm NASM (32-bit, no org: p5sim loads it at 0x400000), .s GNU as, "
+                   ".S preprocessed GNU as, .c C")
       ->required();
+  p5::cli::add_build_options(*run_cmd, run.build);
   run_cmd->add_option("--entry", run.entry,
                       "label to start at (default: start, else the first byte)");
   run_cmd->add_option("--reg", regs, "initial register value, e.g. --reg eax=0x10 (repeatable)");
@@ -186,7 +190,8 @@ int p5::cli::run_command_line(int argc, char** argv) {
   std::vector<std::string> a_regs, a_mems;
   AnalyzeFlags a_flags;
   auto* an = app.add_subcommand("analyze", "predict the timing of a loop or block");
-  an->add_option("file", analyze.run.file, "NASM source")->required();
+  an->add_option("file", analyze.run.file, "source: .asm NASM, .s GNU as, .S, .c C")->required();
+  p5::cli::add_build_options(*an, analyze.run.build);
   an->add_option("--entry", analyze.run.entry, "label to start at (default: start)");
   an->add_option("--reg", a_regs, "initial register value, e.g. --reg ebp=320");
   an->add_option("--mem", a_mems, "load a file into memory, e.g. --mem 0x500000=tex.raw");

@@ -165,6 +165,7 @@ std::optional<Diag> prepare(const RenderFlags& f, Inputs& in) {
   o.machine = f.machine.config();
   if (f.max_steps) o.max_steps_per_span = f.max_steps;
   o.max_memory_mib = f.max_memory_mib;
+  o.build = f.build;
   for (const wl::Triangle& t : o.scene.triangles)
     wl::draw_texture_triangle(
         t, o.raster, [&](const wl::Span& s) { in.pixels += static_cast<uint64_t>(s.width); });
@@ -243,6 +244,7 @@ CLI::App* add_render_subcommand(CLI::App& app, RenderFlags& f) {
       ->check(whole_number(1, ~uint64_t{0}))
       ->type_name("N");
   add_memory_limit(*rc, f.max_memory_mib);
+  add_build_options(*rc, f.build);
   rc->add_option(
         "--max-faces", f.max_faces,
         fmt::format("triangles an OBJ file may hold, at most (default {})", wl::kDefaultMaxFaces))

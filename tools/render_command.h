@@ -30,6 +30,7 @@ struct RenderFlags {
   size_t max_faces = workloads::kDefaultMaxFaces;  // of an OBJ file
   bool json = false, prestep = false, pursey = false;
   MachineFlags machine;  // as `p5sim analyze` takes it
+  BuildOptions build;    // --cflags
 };
 
 // Declares `p5sim render` and its options on the app, filling f when parsed.

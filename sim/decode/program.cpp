@@ -1,10 +1,6 @@
 #include "decode/program.h"
 
-#include <fcntl.h>
 #include <fmt/format.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
@@ -15,20 +11,12 @@
 #include <fstream>
 #include <sstream>
 
-extern char** environ;
+#include "decode/tool_run.h"
 
 namespace p5 {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::optional<std::string> slurp(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) return std::nullopt;
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
 
 std::vector<std::string> split_lines(const std::string& text) {
   std::vector<std::string> out;
@@ -291,15 +279,6 @@ parse_listing(const std::string& text, const std::string& source_path, Addr orig
   return out;
 }
 
-// The folder NASM writes into, removed however assemble() returns.
-struct TempDir {
-  fs::path path;
-  ~TempDir() {
-    std::error_code ec;
-    if (!path.empty()) fs::remove_all(path, ec);
-  }
-};
-
 // NASM prints "file:line: error: message" (or fatal), then lines that belong to it ("...
 // from macro `x' defined here"): each error is a Diag with those as its notes; the later
 // errors go in the first one's `more`.
@@ -397,19 +376,19 @@ std::variant<Program, Diag> load_nasm_output(const std::string& source_path, Add
                  std::get<std::vector<Program::LineStart>>(std::move(lines)), split_lines(*src));
 }
 
-std::variant<Program, Diag> assemble(const std::string& source_path, Addr origin) {
+std::variant<Program, Diag> assemble(const std::string& source_path, Addr origin,
+                                     const std::vector<std::string>& include_dirs,
+                                     const std::vector<std::string>& defines) {
   std::error_code ec;
   const fs::file_status st = fs::status(source_path, ec);
   if (!fs::exists(st)) return Diag{source_path, 0, "no such file", {}};
   if (fs::is_directory(st))
     return Diag{source_path, 0, "is a directory, not a NASM source file", {}};
   if (!fs::is_regular_file(st)) return Diag{source_path, 0, "not a regular file", {}};
-  std::string dir_template = (fs::temp_directory_path(ec) / "p5sim-nasm-XXXXXX").string();
-  if (ec || !mkdtemp(dir_template.data()))
-    return Diag{source_path, 0, "cannot create a temporary folder", {}};
-  const TempDir dir{dir_template};
-  const std::string bin = dir.path / "out.bin", map = dir.path / "out.map",
-                    lst = dir.path / "out.lst", err = dir.path / "stderr.txt";
+  const TempDir dir("p5sim-nasm");
+  if (dir.path().empty()) return Diag{source_path, 0, "cannot create a temporary folder", {}};
+  const std::string bin = dir.path() / "out.bin", map = dir.path() / "out.map",
+                    lst = dir.path() / "out.lst";
   const std::string org = fmt::format("org 0x{:x}", origin);
   const std::string map_directive = fmt::format("[map all {}]", map);
   // %include looks next to the source file first, as a C compiler does.
@@ -423,25 +402,15 @@ std::variant<Program, Diag> assemble(const std::string& source_path, Addr origin
     args.insert(args.end(), {"--before", line});
   // NASM would read a name starting with '-' as an option.
   const std::string nasm_source = source_path.starts_with('-') ? "./" + source_path : source_path;
-  args.insert(args.end(),
-              {"-i", include_dir.empty() ? "./" : include_dir, "-l", lst, "-o", bin, nasm_source});
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  pid_t pid;
-  int rc = posix_spawnp(&pid, "nasm", &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0)
+  args.insert(args.end(), {"-i", include_dir.empty() ? "./" : include_dir});
+  for (const std::string& dir_name : include_dirs)
+    args.insert(args.end(), {"-i", (fs::path(dir_name) / "").string()});
+  for (const std::string& define : defines) args.push_back("-d" + define);
+  args.insert(args.end(), {"-l", lst, "-o", bin, nasm_source});
+  const ToolRun nasm = run_tool(args, dir.path());
+  if (!nasm.started)
     return Diag{source_path, 0, "cannot run nasm", {"install it with: apt-get install nasm"}};
-  int status = 0;
-  waitpid(pid, &status, 0);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    return nasm_errors(source_path, nasm_source, slurp(err).value_or(""));
+  if (nasm.exit_code != 0) return nasm_errors(source_path, nasm_source, nasm.errors);
   return load_nasm_output(source_path, origin, bin, map, lst);
 }
 

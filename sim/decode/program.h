@@ -75,6 +75,9 @@ std::variant<Program, Diag> load_nasm_output(const std::string& source_path, Add
 // its own origin or BITS; p5sim does (as if it began with `bits 32` and `org origin`).
 // NASM errors come back as a Diag with the file and line NASM reported, the later ones in
 // its `more`.
-std::variant<Program, Diag> assemble(const std::string& source_path, Addr origin = kLoadAddress);
+// include_dirs and defines are NASM's -i and -d.
+std::variant<Program, Diag> assemble(const std::string& source_path, Addr origin = kLoadAddress,
+                                     const std::vector<std::string>& include_dirs = {},
+                                     const std::vector<std::string>& defines = {});
 
 }  // namespace p5

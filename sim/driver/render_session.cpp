@@ -50,6 +50,7 @@ std::optional<RenderSession::Result::CostFit> fit_cost(const std::vector<uint64_
 std::variant<std::unique_ptr<RenderSession>, Diag> RenderSession::create(RenderOptions o) {
   RunOptions run;
   run.file = o.loop_file;
+  run.build = o.build;
   run.entry = "span";
   run.machine = o.machine;
   run.max_steps = UINT64_MAX;  // the limit applies per scanline, below
@@ -88,7 +89,8 @@ std::variant<std::unique_ptr<RenderSession>, Diag> RenderSession::create(RenderO
   s->triangle_entry_ = program.symbol("triangle");
   for (int line = 1; line <= program.line_count(); ++line) {
     const std::string text = program.source_line(line);
-    const std::string key = "; REFERENCE:";
+    const std::string key =
+        std::string(line_comment(source_language(program.source_path()))) + " REFERENCE:";
     if (text.rfind(key, 0) != 0) continue;
     std::string kind = text.substr(key.size());
     kind.erase(0, kind.find_first_not_of(' '));

@@ -17,7 +17,8 @@
 namespace p5 {
 
 struct RenderOptions {
-  std::string loop_file;  // a NASM file with a `span` routine (asm/span_contract.inc)
+  std::string loop_file;  // a source with a `span` routine (asm/span_contract.inc)
+  BuildOptions build;     // for a loop in C
   workloads::Scene scene;
   workloads::Texture texture;
   workloads::RasterOptions raster;

@@ -107,7 +107,7 @@ RunSession::RunSession(Program program, Memory::Mode mode)
     : program_(std::move(program)), memory_(mode) {}
 
 std::variant<std::unique_ptr<RunSession>, Diag> RunSession::create(const RunOptions& o) {
-  auto assembled = assemble(o.file);
+  auto assembled = build_program(o.file, o.build);
   if (auto* d = std::get_if<Diag>(&assembled)) return *d;
   if (const Program& p = std::get<Program>(assembled); !holds_code(p))
     return Diag{o.file, 0, "no code in this file",

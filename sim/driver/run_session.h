@@ -7,6 +7,7 @@
 #include <variant>
 #include <vector>
 
+#include "decode/front_end.h"
 #include "decode/program.h"
 #include "exec/executor.h"
 #include "report/run_report.h"
@@ -17,7 +18,8 @@ namespace p5 {
 void warn_on_stderr(const std::string& text);
 
 struct RunOptions {
-  std::string file;
+  std::string file;  // NASM, GNU as or C, by its extension (decode/front_end.h)
+  BuildOptions build;
   std::string entry;  // label; empty means `start` if defined, else the first byte
   std::vector<std::pair<std::string, uint32_t>> regs;   // "eax" = value
   std::vector<std::pair<Addr, std::string>> mem_files;  // load file contents at address

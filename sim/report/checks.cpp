@@ -221,7 +221,8 @@ std::variant<Check, Diag> parse_check(const std::string& file, int number, const
 
 }  // namespace
 
-ParsedChecks parse_checks(const std::string& file, const std::string& text, size_t max_lines) {
+ParsedChecks parse_checks(const std::string& file, const std::string& text, size_t max_lines,
+                          std::string_view comment) {
   ParsedChecks p;
   auto diag = [&](int number, std::string message, std::vector<std::string> notes = {}) {
     return Diag{file, number, std::move(message), std::move(notes)};
@@ -245,18 +246,20 @@ ParsedChecks parse_checks(const std::string& file, const std::string& text, size
     const size_t skip = number == 1 && line.starts_with(kBom) ? kBom.size() : 0;
     const size_t start = line.find_first_not_of(" \t", skip);
     if (start == std::string::npos) continue;
-    if (line[start] != ';') {
+    if (line.compare(start, comment.size(), comment) != 0) {
       // A directive in a comment after an instruction is not read: say so.
-      const size_t semi = line.find(';', start);
-      const size_t at = semi == std::string::npos ? semi : line.find_first_not_of(" \t", semi + 1);
+      const size_t semi = line.find(comment, start);
+      const size_t at =
+          semi == std::string::npos ? semi : line.find_first_not_of(" \t", semi + comment.size());
       if (at != std::string::npos && (line.compare(at, kRun.size(), kRun) == 0 ||
                                       line.compare(at, kCheck.size(), kCheck) == 0))
         p.warnings.push_back(diag(number, "a RUN or CHECK comment after an instruction is not read",
                                   {"put it on a line of its own"}));
       continue;
     }
-    const size_t at = line.find_first_not_of(" \t", start + 1);
-    if (at == std::string::npos || line[at] == ';') continue;  // `;;` disables a line
+    const size_t at = line.find_first_not_of(" \t", start + comment.size());
+    // The comment twice (`;;`, `##`) disables a line.
+    if (at == std::string::npos || line.compare(at, comment.size(), comment) == 0) continue;
     if (line.compare(at, kRun.size(), kRun) == 0) {
       auto args = split_args(line.substr(at + kRun.size()));
       if (auto* e = std::get_if<std::string>(&args)) {
@@ -298,7 +301,7 @@ ParsedChecks parse_checks(const std::string& file, const std::string& text, size
           diag(number,
                fmt::format("'{}' is not read as a {} line",
                            printable(line.substr(start, l->end - start)), l->marker),
-               {fmt::format("a {} line starts with '; {}:'", l->marker, l->marker)}));
+               {fmt::format("a {} line starts with '{} {}:'", l->marker, comment, l->marker)}));
   }
   return p;
 }

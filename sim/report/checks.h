@@ -40,13 +40,14 @@ struct ParsedChecks {
   std::vector<Diag> warnings;  // comments that look like a misspelt RUN or CHECK line
 };
 
-// The RUN and CHECK lines of a source text (LF or CRLF, with or without a UTF-8 BOM).
+// The RUN and CHECK lines of a source text (LF or CRLF, with or without a UTF-8 BOM), in
+// line comments that start with `comment` (";" in NASM, "#" in GNU as, "//" in C).
 // `;CHECK:` and `;  CHECK:` are read like `; CHECK:`; `;; CHECK:` is a disabled line.
 // Past max_lines RUN and CHECK lines (misspelt ones included) the file is an error, so
 // that a hostile file cannot start runs or print messages without end.
 inline constexpr size_t kDefaultMaxCheckLines = 10'000;
 ParsedChecks parse_checks(const std::string& file, const std::string& text,
-                          size_t max_lines = kDefaultMaxCheckLines);
+                          size_t max_lines = kDefaultMaxCheckLines, std::string_view comment = ";");
 
 // The value at a dot path ("summary.stalls.agi", "workloads.0.pixels"), null if absent.
 const nlohmann::json* json_at(const nlohmann::json& doc, const std::string& path);

@@ -1,0 +1,296 @@
+#include "decode/front_end.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <regex>
+#include <sstream>
+
+#include "decode/tool_run.h"
+
+namespace p5 {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> split_lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream s(text);
+  for (std::string line; std::getline(s, line);) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    out.push_back(std::move(line));
+  }
+  return out;
+}
+
+std::vector<std::string> words(const std::string& text) {
+  std::istringstream s(text);
+  std::vector<std::string> out;
+  for (std::string w; s >> w;) out.push_back(w);
+  return out;
+}
+
+// A tool's errors, "file:line[:column]: error: message" (GCC), "file:line: Error: message"
+// (GNU as) or "file:line: undefined reference to `x'" (ld), as a Diag each; the lines
+// around them are notes of the error they follow (or precede, before the first). The
+// later errors go in the first one's `more`.
+Diag tool_errors(const std::string& tool, const std::string& path, const std::string& text) {
+  static const std::regex kError(
+      R"(^(.+?):(\d+):(?:\d+:)? ?(?:(?:fatal )?error: |Error: |(undefined reference to ))(.*)$)");
+  std::vector<Diag> errors;
+  std::vector<std::string> before;
+  for (const std::string& line : split_lines(text)) {
+    std::smatch m;
+    if (!std::regex_match(line, m, kError)) {
+      if (!line.empty()) (errors.empty() ? before : errors.back().notes).push_back(line);
+      continue;
+    }
+    const int n = static_cast<int>(std::min<long>(std::stol(m[2].str().substr(0, 9)), INT32_MAX));
+    errors.push_back(
+        Diag{m[1].str(), n, m[3].str() + m[4].str(), {}, DiagKind::Assembly, std::nullopt});
+  }
+  if (errors.empty())
+    return Diag{path, 0, fmt::format("{} failed", tool), before, DiagKind::Assembly, std::nullopt};
+  Diag first = errors.front();
+  first.notes.insert(first.notes.begin(), before.begin(), before.end());
+  first.more.assign(errors.begin() + 1, errors.end());
+  return first;
+}
+
+// --- The linked ELF file: its sections, bytes and symbols --------------------------------
+
+template <typename T>
+std::optional<T> read_at(const std::string& file, size_t at) {
+  if (at > file.size() || file.size() - at < sizeof(T)) return std::nullopt;
+  T v;
+  std::memcpy(&v, file.data() + at, sizeof(T));
+  return v;
+}
+
+struct ElfSection {
+  uint32_t name = 0;  // offset in the section names
+  uint32_t type = 0, flags = 0, addr = 0, offset = 0, size = 0, link = 0;
+};
+constexpr uint32_t kProgbits = 1, kSymtab = 2, kNobits = 8, kAlloc = 2;
+
+std::string c_string(const std::string& file, size_t at) {
+  if (at >= file.size()) return {};
+  const size_t end = file.find('\0', at);
+  return file.substr(at, end == std::string::npos ? std::string::npos : end - at);
+}
+
+struct Linked {
+  std::vector<uint8_t> image;
+  std::vector<Program::Section> sections;
+  std::map<std::string, Addr> symbols;
+};
+
+std::variant<Linked, std::string> read_elf(const std::string& file, Addr origin) {
+  if (file.size() < 52 || file.compare(0, 4, "\x7f"
+                                               "ELF") != 0 ||
+      file[4] != 1)
+    return "not a 32-bit ELF file";
+  const auto shoff = read_at<uint32_t>(file, 32);
+  const auto shentsize = read_at<uint16_t>(file, 46), shnum = read_at<uint16_t>(file, 48),
+             shstrndx = read_at<uint16_t>(file, 50);
+  if (!shoff || !shnum || !shstrndx || shentsize != 40 || *shstrndx >= *shnum)
+    return "bad section headers";
+  std::vector<ElfSection> sections;
+  for (uint16_t i = 0; i < *shnum; ++i) {
+    const size_t at = *shoff + size_t{i} * 40;
+    uint32_t field[7];
+    for (int k = 0; k < 7; ++k) {
+      const auto v = read_at<uint32_t>(file, at + 4 * static_cast<size_t>(k));
+      if (!v) return "a section header past the file's end";
+      field[k] = *v;
+    }
+    const ElfSection s{field[0], field[1], field[2], field[3], field[4], field[5], field[6]};
+    if (s.type != kNobits && (s.offset > file.size() || file.size() - s.offset < s.size))
+      return "a section past the file's end";
+    sections.push_back(s);
+  }
+  const ElfSection& names = sections[*shstrndx];
+  auto name_of = [&](const ElfSection& s) { return c_string(file, size_t{names.offset} + s.name); };
+
+  Linked out;
+  Addr image_end = origin;
+  for (const ElfSection& s : sections) {
+    if (!(s.flags & kAlloc) || s.size == 0) continue;
+    if (s.addr < origin) return fmt::format("section {} is below 0x{:08x}", name_of(s), origin);
+    out.sections.push_back({name_of(s), s.addr, s.size, s.type == kNobits});
+    if (s.type == kProgbits) image_end = std::max<Addr>(image_end, s.addr + s.size);
+  }
+  std::sort(out.sections.begin(), out.sections.end(),
+            [](const auto& a, const auto& b) { return a.start < b.start; });
+  out.image.assign(image_end - origin, 0);
+  for (const ElfSection& s : sections)
+    if ((s.flags & kAlloc) && s.type == kProgbits && s.size)
+      std::memcpy(out.image.data() + (s.addr - origin), file.data() + s.offset, s.size);
+
+  for (const ElfSection& s : sections) {
+    if (s.type != kSymtab || s.link >= sections.size()) continue;
+    const ElfSection& strings = sections[s.link];
+    for (size_t at = s.offset + 16; at + 16 <= size_t{s.offset} + s.size; at += 16) {
+      const uint32_t name = *read_at<uint32_t>(file, at), value = *read_at<uint32_t>(file, at + 4);
+      const uint8_t info = static_cast<uint8_t>(file[at + 12]);
+      const uint16_t index = *read_at<uint16_t>(file, at + 14);
+      const unsigned type = info & 15;
+      if (index == 0 || type > 2) continue;  // undefined, or a section or file symbol
+      const std::string text = c_string(file, size_t{strings.offset} + name);
+      if (text.empty() || text.starts_with(".L")) continue;
+      out.symbols.emplace(text, value);
+    }
+  }
+  return out;
+}
+
+// --- Lines: objdump's decoded line table -------------------------------------------------
+
+// Rows "file line address [view] [x]" of `objdump --dwarf=decodedline`; a "-" line ends a
+// sequence. An address takes the last statement row given for it (else its last row),
+// its range running to the next address; rows of another file (a header's inline code)
+// leave their addresses without a line.
+std::vector<Program::LineStart> decoded_lines(const std::string& text, const std::string& path) {
+  struct Row {
+    Addr addr;
+    int line;  // 0: another file's, or a sequence's end
+    bool stmt;
+  };
+  const std::string base = fs::path(path).filename().string();
+  std::vector<Row> rows;
+  for (const std::string& l : split_lines(text)) {
+    const std::vector<std::string> w = words(l);
+    if (w.size() < 3 || !w[2].starts_with("0x")) continue;
+    char* end = nullptr;
+    const unsigned long addr = std::strtoul(w[2].c_str() + 2, &end, 16);
+    if (*end != '\0') continue;
+    const bool ours = w[0] == base || w[0] == path || fs::path(w[0]).filename() == base;
+    const int line = w[1] == "-" || !ours ? 0 : std::atoi(w[1].c_str());
+    rows.push_back({static_cast<Addr>(addr), line, w.back() == "x"});
+  }
+  std::stable_sort(rows.begin(), rows.end(),
+                   [](const Row& a, const Row& b) { return a.addr < b.addr; });
+  std::vector<Program::LineStart> out;
+  for (size_t i = 0; i < rows.size();) {
+    size_t j = i;
+    int line = 0;
+    bool stmt = false;
+    for (; j < rows.size() && rows[j].addr == rows[i].addr; ++j)
+      if (rows[j].stmt || !stmt) {
+        line = rows[j].line;
+        stmt = stmt || rows[j].stmt;
+      }
+    if (line > 0 && j < rows.size()) out.push_back({rows[i].addr, line, rows[j].addr});
+    i = j;
+  }
+  return out;
+}
+
+// Places the sections as NASM's bin format does: code, read-only data, data, then bss.
+std::string linker_script(Addr origin) {
+  return fmt::format(
+      "SECTIONS {{\n"
+      "  . = 0x{:x};\n"
+      "  .text : {{ *(.text .text.*) }}\n"
+      "  .rodata : {{ *(.rodata .rodata.*) }}\n"
+      "  .data : {{ *(.data .data.*) }}\n"
+      "  .bss (NOLOAD) : {{ *(.bss .bss.*) *(COMMON) }}\n"
+      "  /DISCARD/ : {{ *(.comment) *(.note*) *(.eh_frame*) }}\n"
+      "}}\n",
+      origin);
+}
+
+// The object of a GNU as or C file, in dir; the tool's errors as a Diag.
+std::variant<std::string, Diag> make_object(const std::string& path, SourceLanguage language,
+                                            const BuildOptions& o, const fs::path& dir) {
+  const std::string object = (dir / "source.o").string();
+  std::vector<std::string> args;
+  const std::string tool = language == SourceLanguage::GnuAs ? "as" : "gcc";
+  switch (language) {
+    case SourceLanguage::GnuAs: args = {"as", "--32", "-g"}; break;
+    case SourceLanguage::PreprocessedGnuAs: args = {"gcc", "-m32", "-c", "-g"}; break;
+    default:
+      args = {"gcc"};
+      for (const std::string& w : words(o.cflags)) args.push_back(w);
+      for (const char* flag : {"-fno-pie", "-fno-asynchronous-unwind-tables",
+                               "-fno-stack-protector", "-fcf-protection=none", "-g", "-c"})
+        args.emplace_back(flag);
+  }
+  for (const std::string& dir_name : o.include_dirs) args.insert(args.end(), {"-I", dir_name});
+  if (tool == "gcc")
+    for (const std::string& define : o.defines) args.push_back("-D" + define);
+  args.insert(args.end(), {"-o", object, path});
+  const ToolRun run = run_tool(args, dir);
+  if (!run.started)
+    return Diag{path, 0, fmt::format("cannot run {}", tool),
+                {tool == "as" ? "install it with: apt-get install binutils"
+                              : "install it with: apt-get install gcc"}};
+  if (run.exit_code != 0) return tool_errors(tool, path, run.errors);
+  return object;
+}
+
+std::variant<Program, Diag> build_elf(const std::string& path, SourceLanguage language,
+                                      const BuildOptions& o, Addr origin) {
+  const TempDir dir("p5sim-build");
+  if (dir.path().empty()) return Diag{path, 0, "cannot create a temporary folder", {}};
+  auto object = make_object(path, language, o, dir.path());
+  if (auto* d = std::get_if<Diag>(&object)) return *d;
+  const std::string script = (dir.path() / "image.ld").string(),
+                    elf = (dir.path() / "image.elf").string();
+  std::ofstream(script) << linker_script(origin);
+  const ToolRun ld = run_tool({"ld", "-m", "elf_i386", "-T", script, "-o", elf,
+                               std::get<std::string>(object)},
+                              dir.path());
+  if (!ld.started)
+    return Diag{path, 0, "cannot run ld", {"install it with: apt-get install binutils"}};
+  if (ld.exit_code != 0) return tool_errors("ld", path, ld.errors);
+  const auto linked_file = slurp(elf);
+  if (!linked_file) return Diag{path, 0, "cannot read the linked image", {}};
+  auto linked = read_elf(*linked_file, origin);
+  if (auto* e = std::get_if<std::string>(&linked))
+    return Diag{path, 0, "the linked image: " + *e, {}};
+  const ToolRun lines = run_tool({"objdump", "--dwarf=decodedline", elf}, dir.path(), true);
+  if (!lines.started || lines.exit_code != 0)
+    return Diag{path, 0, "cannot read the image's line information", {lines.errors}};
+  auto source = slurp(path);
+  Linked& l = std::get<Linked>(linked);
+  return Program(path, origin, std::move(l.image), std::move(l.sections), std::move(l.symbols),
+                 decoded_lines(lines.output, path), split_lines(source.value_or("")));
+}
+
+}  // namespace
+
+SourceLanguage source_language(const std::string& path) {
+  const std::string ext = fs::path(path).extension().string();
+  if (ext == ".s") return SourceLanguage::GnuAs;
+  if (ext == ".S") return SourceLanguage::PreprocessedGnuAs;
+  if (ext == ".c") return SourceLanguage::C;
+  return SourceLanguage::Nasm;
+}
+
+std::string_view line_comment(SourceLanguage language) {
+  switch (language) {
+    case SourceLanguage::Nasm: return ";";
+    case SourceLanguage::C: return "//";
+    default: return "#";
+  }
+}
+
+std::variant<Program, Diag> build_program(const std::string& path, const BuildOptions& options,
+                                          Addr origin) {
+  const SourceLanguage language = source_language(path);
+  if (language == SourceLanguage::Nasm)
+    return assemble(path, origin, options.include_dirs, options.defines);
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (!fs::exists(st)) return Diag{path, 0, "no such file", {}};
+  if (!fs::is_regular_file(st)) return Diag{path, 0, "not a regular file", {}};
+  return build_elf(path, language, options, origin);
+}
+
+}  // namespace p5

@@ -1,0 +1,35 @@
+#pragma once
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "core/diag.h"
+#include "decode/program.h"
+
+namespace p5 {
+
+// The languages p5sim reads, by a file's extension: .asm and .nasm (and any other) NASM,
+// .s GNU as (AT&T syntax unless the file says .intel_syntax), .S the C preprocessor then
+// GNU as, .c C compiled by GCC for the Pentium.
+enum class SourceLanguage { Nasm, GnuAs, PreprocessedGnuAs, C };
+SourceLanguage source_language(const std::string& path);
+// What starts a line comment in the language: ";" for NASM, "#" for GNU as, "//" for C.
+std::string_view line_comment(SourceLanguage language);
+
+struct BuildOptions {
+  std::vector<std::string> include_dirs;  // -I: searched by %include, #include and .include
+  std::vector<std::string> defines;       // -D NAME[=VALUE]: NASM's and the C preprocessor's
+  // GCC's options for a .c file; p5sim adds what a freestanding image at a fixed address
+  // needs (no PIC, no unwind tables, no stack protector, no CET) and -g for the lines.
+  std::string cflags = "-m32 -march=pentium -O2 -ffreestanding";
+};
+
+// The program of a source file in any of the languages: NASM assembles it (assemble()); GNU
+// as or GCC makes an object, which ld links at `origin` (code, then read-only data, data
+// and bss), and the program's lines come from the object's line information. A tool's
+// error is a Diag at the file and line it names.
+std::variant<Program, Diag> build_program(const std::string& path, const BuildOptions& options = {},
+                                          Addr origin = kLoadAddress);
+
+}  // namespace p5

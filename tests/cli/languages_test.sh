@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Sources other than NASM, end to end: a C file compiled by GCC, a GNU as file and its NASM
+# twin give the same figures; CHECK lines in each language's comments; views at the C or
+# GNU as line; the tools' errors at their file and line (exit 2).
+source "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh" "$@"
+in="$dir/inputs/languages"
+
+expect CFunctionIsTimed 0 '^3\.00$' '' -- analyze "$in/sum.c" --perfect-dcache --ticks-only
+expect GnuAsFileIsTimed 0 '^3\.00$' '' -- analyze "$in/loop.s" --perfect-dcache --ticks-only
+expect NasmTwinIsTimedAlike 0 '^3\.00$' '' -- analyze "$in/loop.asm" --perfect-dcache --ticks-only
+expect ViewsShowTheCLine 0 '^ +[0-9]+ +11  [0-9a-f]{8} .*add edx, dword ptr \[eax\]' '' -- \
+  analyze "$in/sum.c" --perfect-dcache
+expect ViewsShowTheGnuAsLine 0 '^ +[0-9]+ +8  [0-9a-f]{8} .*mov al, byte ptr \[ebx\]' '' -- \
+  analyze "$in/loop.s" --perfect-dcache
+expect CChecksUseSlashes 0 '2 passed, 0 failed' '' -- check "$in/sum.c"
+expect GnuAsChecksUseHashes 0 '1 passed, 0 failed' '' -- check "$in/loop.s"
+expect CflagsReachGcc 2 '' 'unrecognized command-line option .-fno-such-flag.' -- \
+  run "$in/sum.c" --cflags "-m32 -fno-such-flag"
+printf 'int start(void) { return ANSWER; }\n' >"$scratch/answer.c"
+expect ADefineReachesGcc 0 'eax=0000002a' '' -- run "$scratch/answer.c" -D ANSWER=42 --entry start
+
+printf 'int f(void) {\n  return 1\n}\n' >"$scratch/bad.c"
+expect CErrorIsAtItsLine 2 '' 'bad\.c:2: error: expected' -- run "$scratch/bad.c"
+printf 'start:\n  movl %%eax, %%ebx\n  frobnicate %%eax\n' >"$scratch/bad.s"
+expect GnuAsErrorIsAtItsLine 2 '' 'bad\.s:3: error: .*frobnicate' -- run "$scratch/bad.s"
+printf 'int missing(void);\nvoid start(void) { missing(); }\n' >"$scratch/undefined.c"
+expect UndefinedSymbolIsNamed 2 '' "undefined reference to .missing'" -- run "$scratch/undefined.c"
+
+finish

@@ -80,12 +80,13 @@ endforeach()
 add_test(NAME golden_views COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden_test.sh
          $<TARGET_FILE:p5sim> ${CMAKE_SOURCE_DIR})
 
-# The cycle expectations written in every asm/ file (`; RUN:` / `; CHECK:`), one test per
-# file, so that a moved prediction names its file.
-file(GLOB_RECURSE P5SIM_CHECKED_ASM CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/asm/*.asm)
+# The cycle expectations written in every asm/ file (`; RUN:` / `; CHECK:`, `// RUN:` in
+# C), one test per file, so that a moved prediction names its file.
+file(GLOB_RECURSE P5SIM_CHECKED_ASM CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/asm/*.asm
+     ${CMAKE_SOURCE_DIR}/asm/*.c)
 foreach(asm_file ${P5SIM_CHECKED_ASM})
   file(RELATIVE_PATH asm_path ${CMAKE_SOURCE_DIR} ${asm_file})
-  string(REGEX REPLACE "^asm/(.*)\\.asm$" "\\1" asm_name "${asm_path}")
+  string(REGEX REPLACE "^asm/(.*)\\.(asm|c)$" "\\1" asm_name "${asm_path}")
   string(REPLACE "/" "_" asm_name "${asm_name}")
   add_test(NAME check_${asm_name} COMMAND p5sim check ${asm_path}
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

@@ -91,8 +91,10 @@ struct Linked {
 };
 
 std::variant<Linked, std::string> read_elf(const std::string& file, Addr origin) {
-  if (file.size() < 52 || file.compare(0, 4, "\x7f"
-                                               "ELF") != 0 ||
+  if (file.size() < 52 ||
+      file.compare(0, 4,
+                   "\x7f"
+                   "ELF") != 0 ||
       file[4] != 1)
     return "not a 32-bit ELF file";
   const auto shoff = read_at<uint32_t>(file, 32);
@@ -193,16 +195,15 @@ std::vector<Program::LineStart> decoded_lines(const std::string& text, const std
 
 // Places the sections as NASM's bin format does: code, read-only data, data, then bss.
 std::string linker_script(Addr origin) {
-  return fmt::format(
-      "SECTIONS {{\n"
-      "  . = 0x{:x};\n"
-      "  .text : {{ *(.text .text.*) }}\n"
-      "  .rodata : {{ *(.rodata .rodata.*) }}\n"
-      "  .data : {{ *(.data .data.*) }}\n"
-      "  .bss (NOLOAD) : {{ *(.bss .bss.*) *(COMMON) }}\n"
-      "  /DISCARD/ : {{ *(.comment) *(.note*) *(.eh_frame*) }}\n"
-      "}}\n",
-      origin);
+  return fmt::format("SECTIONS {{\n"
+                     "  . = 0x{:x};\n"
+                     "  .text : {{ *(.text .text.*) }}\n"
+                     "  .rodata : {{ *(.rodata .rodata.*) }}\n"
+                     "  .data : {{ *(.data .data.*) }}\n"
+                     "  .bss (NOLOAD) : {{ *(.bss .bss.*) *(COMMON) }}\n"
+                     "  /DISCARD/ : {{ *(.comment) *(.note*) *(.eh_frame*) }}\n"
+                     "}}\n",
+                     origin);
 }
 
 // The object of a GNU as or C file, in dir; the tool's errors as a Diag.
@@ -227,7 +228,9 @@ std::variant<std::string, Diag> make_object(const std::string& path, SourceLangu
   args.insert(args.end(), {"-o", object, path});
   const ToolRun run = run_tool(args, dir);
   if (!run.started)
-    return Diag{path, 0, fmt::format("cannot run {}", tool),
+    return Diag{path,
+                0,
+                fmt::format("cannot run {}", tool),
                 {tool == "as" ? "install it with: apt-get install binutils"
                               : "install it with: apt-get install gcc"}};
   if (run.exit_code != 0) return tool_errors(tool, path, run.errors);
@@ -243,9 +246,8 @@ std::variant<Program, Diag> build_elf(const std::string& path, SourceLanguage la
   const std::string script = (dir.path() / "image.ld").string(),
                     elf = (dir.path() / "image.elf").string();
   std::ofstream(script) << linker_script(origin);
-  const ToolRun ld = run_tool({"ld", "-m", "elf_i386", "-T", script, "-o", elf,
-                               std::get<std::string>(object)},
-                              dir.path());
+  const ToolRun ld = run_tool(
+      {"ld", "-m", "elf_i386", "-T", script, "-o", elf, std::get<std::string>(object)}, dir.path());
   if (!ld.started)
     return Diag{path, 0, "cannot run ld", {"install it with: apt-get install binutils"}};
   if (ld.exit_code != 0) return tool_errors("ld", path, ld.errors);

@@ -73,16 +73,15 @@ std::optional<Addr> address_of_line(const Program& p, int line) {
   return std::nullopt;
 }
 
-constexpr const char* kSum =
-    "// A table's sum.\n"
-    "int table[64];\n"
-    "int result;\n"
-    "__attribute__((noinline)) int sum(const int *a, int n) {\n"
-    "  int s = 0;\n"
-    "  for (int i = 0; i < n; ++i) s += a[i];\n"
-    "  return s;\n"
-    "}\n"
-    "void start(void) { result = sum(table, 64); }\n";
+constexpr const char* kSum = "// A table's sum.\n"
+                             "int table[64];\n"
+                             "int result;\n"
+                             "__attribute__((noinline)) int sum(const int *a, int n) {\n"
+                             "  int s = 0;\n"
+                             "  for (int i = 0; i < n; ++i) s += a[i];\n"
+                             "  return s;\n"
+                             "}\n"
+                             "void start(void) { result = sum(table, 64); }\n";
 
 TEST(FrontEnd, TheLanguageFollowsTheExtension) {
   EXPECT_EQ(source_language("a.asm"), SourceLanguage::Nasm);
@@ -115,50 +114,46 @@ TEST(FrontEnd, ACFileIsCompiledForThePentiumAndLinkedAtTheLoadAddress) {
 }
 
 TEST(FrontEnd, ACFileRunsToItsResult) {
-  const SourceFile src("count.c",
-                       "int result;\n"
-                       "void start(void) {\n"
-                       "  int n = 0;\n"
-                       "  for (volatile int i = 0; i < 10; ++i) n += i;\n"
-                       "  result = n;\n"
-                       "}\n");
+  const SourceFile src("count.c", "int result;\n"
+                                  "void start(void) {\n"
+                                  "  int n = 0;\n"
+                                  "  for (volatile int i = 0; i < 10; ++i) n += i;\n"
+                                  "  result = n;\n"
+                                  "}\n");
   EXPECT_EQ(run_and_read(src.path(), "result"), 45u);
 }
 
 TEST(FrontEnd, AnAttSyntaxFileAndItsIntelTwinGiveTheSameBytes) {
-  const SourceFile att("loop.s",
-                       "# The six-tick loop's shape in AT&T syntax.\n"
-                       ".globl start\n"
-                       "start:\n"
-                       "  movl $100, %ecx\n"
-                       "1: movb (%esi,%ebx), %al\n"
-                       "  addl %ebp, %edx\n"
-                       "  movb %al, (%edi)\n"
-                       "  incl %edi\n"
-                       "  decl %ecx\n"
-                       "  jnz 1b\n"
-                       "  ret\n");
-  const SourceFile intel("loop.s",
-                         ".intel_syntax noprefix\n"
-                         ".globl start\n"
-                         "start:\n"
-                         "  mov ecx, 100\n"
-                         "1: mov al, [esi+ebx]\n"
-                         "  add edx, ebp\n"
-                         "  mov [edi], al\n"
-                         "  inc edi\n"
-                         "  dec ecx\n"
-                         "  jnz 1b\n"
-                         "  ret\n");
-  const SourceFile nasm("loop.asm",
-                        "start: mov ecx, 100\n"
-                        ".l: mov al, [esi+ebx]\n"
-                        " add edx, ebp\n"
-                        " mov [edi], al\n"
-                        " inc edi\n"
-                        " dec ecx\n"
-                        " jnz .l\n"
-                        " ret\n");
+  const SourceFile att("loop.s", "# The six-tick loop's shape in AT&T syntax.\n"
+                                 ".globl start\n"
+                                 "start:\n"
+                                 "  movl $100, %ecx\n"
+                                 "1: movb (%esi,%ebx), %al\n"
+                                 "  addl %ebp, %edx\n"
+                                 "  movb %al, (%edi)\n"
+                                 "  incl %edi\n"
+                                 "  decl %ecx\n"
+                                 "  jnz 1b\n"
+                                 "  ret\n");
+  const SourceFile intel("loop.s", ".intel_syntax noprefix\n"
+                                   ".globl start\n"
+                                   "start:\n"
+                                   "  mov ecx, 100\n"
+                                   "1: mov al, [esi+ebx]\n"
+                                   "  add edx, ebp\n"
+                                   "  mov [edi], al\n"
+                                   "  inc edi\n"
+                                   "  dec ecx\n"
+                                   "  jnz 1b\n"
+                                   "  ret\n");
+  const SourceFile nasm("loop.asm", "start: mov ecx, 100\n"
+                                    ".l: mov al, [esi+ebx]\n"
+                                    " add edx, ebp\n"
+                                    " mov [edi], al\n"
+                                    " inc edi\n"
+                                    " dec ecx\n"
+                                    " jnz .l\n"
+                                    " ret\n");
   const Program a = built(att.path()), i = built(intel.path()), n = built(nasm.path());
   EXPECT_EQ(a.image(), n.image());
   EXPECT_EQ(i.image(), n.image());
@@ -169,11 +164,10 @@ TEST(FrontEnd, AnAttSyntaxFileAndItsIntelTwinGiveTheSameBytes) {
 }
 
 TEST(FrontEnd, ThePreprocessorRunsFirstForADotCapitalS) {
-  const SourceFile src("def.S",
-                       "#include \"count.h\"\n"
-                       ".globl start\n"
-                       "start: movl $COUNT, %eax\n"
-                       "  ret\n");
+  const SourceFile src("def.S", "#include \"count.h\"\n"
+                                ".globl start\n"
+                                "start: movl $COUNT, %eax\n"
+                                "  ret\n");
   fs::create_directories(fs::path(src.dir()) / "inc");
   std::ofstream(fs::path(src.dir()) / "inc" / "count.h") << "#define COUNT BASE + 1\n";
   BuildOptions o;
@@ -213,10 +207,10 @@ TEST(FrontEnd, TheAttReversedX87FormsRunAsTheirBytes) {
   const SourceFile src("fsub.s",
                        ".globl start\n"
                        "start:\n"
-                       "  flds three\n"      // 6 bytes each: ST(3) = 3
-                       "  fldz\n"            // 2
-                       "  fldz\n"            // 2
-                       "  flds ten\n"        // 6: ST(0) = 10
+                       "  flds three\n"  // 6 bytes each: ST(3) = 3
+                       "  fldz\n"        // 2
+                       "  fldz\n"        // 2
+                       "  flds ten\n"    // 6: ST(0) = 10
                        "  fsub %st, %st(3)\n"
                        "  fstp %st(0)\n"
                        "  fstp %st(0)\n"

@@ -67,9 +67,10 @@ while [ "$i" -lt "$n" ]; do
     block+=("${lines[$i]}")
     i=$((i + 1))
   done
-  # shellcheck disable=SC2086  # ARGS are words, as written in the doc
+  # ARGS are words as a shell reads them, quotes included ("..." keeps blanks).
+  eval "words=($args)"
   # stdout, then stderr: a fixed order, as a terminal shows a run that flushes at exit.
-  actual=$("$p5sim" $args 2>"$errors"; cat "$errors")
+  actual=$("$p5sim" "${words[@]}" 2>"$errors"; cat "$errors")
   if [ "$kind" = excerpt ]; then
     out_lines+=("${block[@]}")
     if why=$(excerpt_mismatch "$args" "$actual" "${block[@]}"); then

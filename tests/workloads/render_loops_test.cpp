@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -16,6 +17,7 @@
 
 #include "driver/render_session.h"
 #include "support/render_loops.h"
+#include "workloads/span_contract.h"
 #include "workloads/texel_error.h"
 #include "workloads/textures.h"
 
@@ -90,6 +92,71 @@ INSTANTIATE_TEST_SUITE_P(AsmLoops, RenderLoopAt1024x768,
                          [](const ::testing::TestParamInfo<LoopAndScene>& info) {
                            return std::get<0>(info.param) + "_on_" + std::get<1>(info.param);
                          });
+
+// The seed's C inner loop (asm/tmap_seed_c.c), compiled by GCC, on every scene.
+class RenderCLoop : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RenderCLoop, DrawsTheSceneExactlyAsItsReferenceSpan) {
+  const Rendered r = render(kAsmDir / "tmap_seed_c.c", GetParam());
+  ASSERT_EQ(r.error, "");
+  EXPECT_GT(r.result.pixels, 0u);
+  EXPECT_EQ(r.result.mismatched_pixels, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(SeedC, RenderCLoop, ::testing::ValuesIn(workloads::scene_names()));
+
+// The span contract is written three times, for NASM, C and the harness: every variable
+// and base must have the same address in each.
+TEST(RenderLoops, TheContractsOfNasmCAndTheHarnessAgree) {
+  namespace contract = workloads::contract;
+  const std::map<std::string, uint32_t> harness = {{"TEXTURE_BASE", contract::kTexture},
+                                                   {"FRAME_BASE", contract::kFrame},
+                                                   {"SPAN_VARS", contract::kVars},
+                                                   {"span_dest", contract::kSpanDest},
+                                                   {"span_width", contract::kSpanWidth},
+                                                   {"left_u", contract::kLeftU},
+                                                   {"left_v", contract::kLeftV},
+                                                   {"dudx", contract::kDudx},
+                                                   {"dvdx", contract::kDvdx},
+                                                   {"du", contract::kDu},
+                                                   {"dv", contract::kDv},
+                                                   {"texture", contract::kTextureVar},
+                                                   {"table", contract::kTableVar},
+                                                   {"table_length", contract::kTableLength},
+                                                   {"span_y", contract::kSpanY},
+                                                   {"left_w", contract::kLeftW},
+                                                   {"left_uw", contract::kLeftUW},
+                                                   {"left_vw", contract::kLeftVW},
+                                                   {"dwdx", contract::kDwdx},
+                                                   {"duwdx", contract::kDuwdx},
+                                                   {"dvwdx", contract::kDvwdx}};
+  // NASM: `name equ SPAN_VARS + n` or `name equ 0x...`; C: `#define name 0x...` or
+  // `#define name P5SIM_SPAN_VAR(type, n)`.
+  std::map<std::string, uint32_t> nasm, c;
+  std::istringstream inc(read_text(kAsmDir / "span_contract.inc"));
+  for (std::string line; std::getline(inc, line);) {
+    std::istringstream w(line);
+    std::string name, equ, value, plus, offset;
+    if (!(w >> name >> equ >> value) || equ != "equ") continue;
+    nasm[name] = value == "SPAN_VARS" && (w >> plus >> offset)
+                     ? nasm["SPAN_VARS"] + static_cast<uint32_t>(std::stoul(offset))
+                     : static_cast<uint32_t>(std::stoul(value, nullptr, 16));
+  }
+  const std::regex base(R"(^#define (\w+) 0x([0-9A-Fa-f]+)$)"),
+      var(R"(^#define (\w+) P5SIM_SPAN_VAR\([^,]+, (\d+)\)$)");
+  std::istringstream header(read_text(kAsmDir / "span_contract.h"));
+  for (std::string line; std::getline(header, line);) {
+    std::smatch m;
+    if (std::regex_match(line, m, base))
+      c[m[1]] = static_cast<uint32_t>(std::stoul(m[2], nullptr, 16));
+    else if (std::regex_match(line, m, var))
+      c[m[1]] = c["SPAN_VARS"] + static_cast<uint32_t>(std::stoul(m[2]));
+  }
+  for (const auto& [name, addr] : harness) {
+    EXPECT_EQ(nasm[name], addr) << name << " in span_contract.inc";
+    EXPECT_EQ(c[name], addr) << name << " in span_contract.h";
+  }
+}
 
 TEST(RenderLoops, IncludeEveryFatmapSpanLoop) {
   const std::vector<std::string> loops = render_loops();

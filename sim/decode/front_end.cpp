@@ -39,7 +39,9 @@ std::vector<std::string> words(const std::string& text) {
 // (GNU as) or "file:line: undefined reference to `x'" (ld), as a Diag each; the lines
 // around them are notes of the error they follow (or precede, before the first). The
 // later errors go in the first one's `more`.
-Diag tool_errors(const std::string& tool, const std::string& path, const std::string& text) {
+}  // namespace
+
+Diag parse_tool_errors(const std::string& tool, const std::string& path, const std::string& text) {
   static const std::regex kError(
       R"(^(.+?):(\d+):(?:\d+:)? ?(?:(?:fatal )?error: |Error: |(undefined reference to ))(.*)$)");
   std::vector<Diag> errors;
@@ -61,6 +63,8 @@ Diag tool_errors(const std::string& tool, const std::string& path, const std::st
   first.more.assign(errors.begin() + 1, errors.end());
   return first;
 }
+
+namespace {
 
 // --- The linked ELF file: its sections, bytes and symbols --------------------------------
 
@@ -84,13 +88,9 @@ std::string c_string(const std::string& file, size_t at) {
   return file.substr(at, end == std::string::npos ? std::string::npos : end - at);
 }
 
-struct Linked {
-  std::vector<uint8_t> image;
-  std::vector<Program::Section> sections;
-  std::map<std::string, Addr> symbols;
-};
+}  // namespace
 
-std::variant<Linked, std::string> read_elf(const std::string& file, Addr origin) {
+std::variant<LinkedImage, std::string> read_linked_image(const std::string& file, Addr origin) {
   if (file.size() < 52 ||
       file.compare(0, 4,
                    "\x7f"
@@ -119,10 +119,13 @@ std::variant<Linked, std::string> read_elf(const std::string& file, Addr origin)
   const ElfSection& names = sections[*shstrndx];
   auto name_of = [&](const ElfSection& s) { return c_string(file, size_t{names.offset} + s.name); };
 
-  Linked out;
+  LinkedImage out;
   Addr image_end = origin;
   for (const ElfSection& s : sections) {
     if (!(s.flags & kAlloc) || s.size == 0) continue;
+    if (uint64_t{s.addr} + s.size > uint64_t{origin} + kMaxLinkedImage)
+      return fmt::format("section {} ends past 0x{:08x} + {} MiB", name_of(s), origin,
+                         kMaxLinkedImage >> 20);
     if (s.addr < origin) return fmt::format("section {} is below 0x{:08x}", name_of(s), origin);
     out.sections.push_back({name_of(s), s.addr, s.size, s.type == kNobits});
     if (s.type == kProgbits) image_end = std::max<Addr>(image_end, s.addr + s.size);
@@ -157,7 +160,8 @@ std::variant<Linked, std::string> read_elf(const std::string& file, Addr origin)
 // sequence. An address takes the last statement row given for it (else its last row),
 // its range running to the next address; rows of another file (a header's inline code)
 // leave their addresses without a line.
-std::vector<Program::LineStart> decoded_lines(const std::string& text, const std::string& path) {
+std::vector<Program::LineStart> parse_decoded_lines(const std::string& text,
+                                                    const std::string& path) {
   struct Row {
     Addr addr;
     int line;  // 0: another file's, or a sequence's end
@@ -192,6 +196,8 @@ std::vector<Program::LineStart> decoded_lines(const std::string& text, const std
   }
   return out;
 }
+
+namespace {
 
 // Places the sections as NASM's bin format does: code, read-only data, data, then bss.
 std::string linker_script(Addr origin) {
@@ -233,7 +239,7 @@ std::variant<std::string, Diag> make_object(const std::string& path, SourceLangu
                 fmt::format("cannot run {}", tool),
                 {tool == "as" ? "install it with: apt-get install binutils"
                               : "install it with: apt-get install gcc"}};
-  if (run.exit_code != 0) return tool_errors(tool, path, run.errors);
+  if (run.exit_code != 0) return parse_tool_errors(tool, path, run.errors);
   return object;
 }
 
@@ -250,19 +256,19 @@ std::variant<Program, Diag> build_elf(const std::string& path, SourceLanguage la
       {"ld", "-m", "elf_i386", "-T", script, "-o", elf, std::get<std::string>(object)}, dir.path());
   if (!ld.started)
     return Diag{path, 0, "cannot run ld", {"install it with: apt-get install binutils"}};
-  if (ld.exit_code != 0) return tool_errors("ld", path, ld.errors);
+  if (ld.exit_code != 0) return parse_tool_errors("ld", path, ld.errors);
   const auto linked_file = slurp(elf);
   if (!linked_file) return Diag{path, 0, "cannot read the linked image", {}};
-  auto linked = read_elf(*linked_file, origin);
+  auto linked = read_linked_image(*linked_file, origin);
   if (auto* e = std::get_if<std::string>(&linked))
     return Diag{path, 0, "the linked image: " + *e, {}};
   const ToolRun lines = run_tool({"objdump", "--dwarf=decodedline", elf}, dir.path(), true);
   if (!lines.started || lines.exit_code != 0)
     return Diag{path, 0, "cannot read the image's line information", {lines.errors}};
   auto source = slurp(path);
-  Linked& l = std::get<Linked>(linked);
+  LinkedImage& l = std::get<LinkedImage>(linked);
   return Program(path, origin, std::move(l.image), std::move(l.sections), std::move(l.symbols),
-                 decoded_lines(lines.output, path), split_lines(source.value_or("")));
+                 parse_decoded_lines(lines.output, path), split_lines(source.value_or("")));
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 #pragma once
+#include <map>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -31,5 +32,23 @@ struct BuildOptions {
 // error is a Diag at the file and line it names.
 std::variant<Program, Diag> build_program(const std::string& path, const BuildOptions& options = {},
                                           Addr origin = kLoadAddress);
+
+// The readers behind build_program, apart for tests and fuzzing.
+// A tool's stderr as a Diag: "file:line[:column]: error: message" (GCC), "file:line:
+// Error: message" (GNU as), "file:line: undefined reference to `x'" (ld); the other lines
+// are notes, the later errors in `more`.
+Diag parse_tool_errors(const std::string& tool, const std::string& path, const std::string& text);
+// A linked 32-bit ELF file: its allocated sections in address order, the image of their
+// bytes from `origin` (at most kMaxLinkedImage), and its defined symbols; else the problem.
+struct LinkedImage {
+  std::vector<uint8_t> image;
+  std::vector<Program::Section> sections;
+  std::map<std::string, Addr> symbols;
+};
+inline constexpr uint32_t kMaxLinkedImage = 64u << 20;
+std::variant<LinkedImage, std::string> read_linked_image(const std::string& elf, Addr origin);
+// `objdump --dwarf=decodedline` output as the line starts of `path`'s lines, ascending.
+std::vector<Program::LineStart> parse_decoded_lines(const std::string& text,
+                                                    const std::string& path);
 
 }  // namespace p5

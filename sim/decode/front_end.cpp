@@ -18,23 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> split_lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream s(text);
-  for (std::string line; std::getline(s, line);) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    out.push_back(std::move(line));
-  }
-  return out;
-}
-
-std::vector<std::string> words(const std::string& text) {
-  std::istringstream s(text);
-  std::vector<std::string> out;
-  for (std::string w; s >> w;) out.push_back(w);
-  return out;
-}
-
 // A tool's errors, "file:line[:column]: error: message" (GCC), "file:line: Error: message"
 // (GNU as) or "file:line: undefined reference to `x'" (ld), as a Diag each; the lines
 // around them are notes of the error they follow (or precede, before the first). The

@@ -18,23 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> split_lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream s(text);
-  for (std::string line; std::getline(s, line);) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    out.push_back(std::move(line));
-  }
-  return out;
-}
-
-std::vector<std::string> words(const std::string& line) {
-  std::istringstream s(line);
-  std::vector<std::string> out;
-  for (std::string w; s >> w;) out.push_back(w);
-  return out;
-}
-
 // A whole number in the given base, all of text; nullopt otherwise (never throws).
 std::optional<uint64_t> number(std::string_view text, int base) {
   uint64_t v = 0;

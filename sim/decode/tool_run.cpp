@@ -33,6 +33,23 @@ std::optional<std::string> slurp(const std::string& path) {
   return s.str();
 }
 
+std::vector<std::string> split_lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream s(text);
+  for (std::string line; std::getline(s, line);) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    out.push_back(std::move(line));
+  }
+  return out;
+}
+
+std::vector<std::string> words(const std::string& line) {
+  std::istringstream s(line);
+  std::vector<std::string> out;
+  for (std::string w; s >> w;) out.push_back(w);
+  return out;
+}
+
 ToolRun run_tool(const std::vector<std::string>& args, const fs::path& dir, bool keep_output) {
   const std::string out = (dir / "stdout.txt").string(), err = (dir / "stderr.txt").string();
   std::vector<std::string> copy = args;

@@ -34,5 +34,8 @@ ToolRun run_tool(const std::vector<std::string>& args, const std::filesystem::pa
 
 // A whole file's bytes; nullopt when it cannot be read.
 std::optional<std::string> slurp(const std::string& path);
+// A tool's text: its lines (LF or CRLF), and a line's blank-separated words.
+std::vector<std::string> split_lines(const std::string& text);
+std::vector<std::string> words(const std::string& line);
 
 }  // namespace p5

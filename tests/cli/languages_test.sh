@@ -4,18 +4,19 @@
 # GNU as line; the tools' errors at their file and line (exit 2).
 source "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh" "$@"
 in="$dir/inputs/languages"
+examples="$dir/../../docs/examples"
 
-expect CFunctionIsTimed 0 '^3\.00$' '' -- analyze "$in/sum.c" --perfect-dcache --ticks-only
-expect GnuAsFileIsTimed 0 '^3\.00$' '' -- analyze "$in/loop.s" --perfect-dcache --ticks-only
+expect CFunctionIsTimed 0 '^3\.00$' '' -- analyze "$examples/sum.c" --perfect-dcache --ticks-only
+expect GnuAsFileIsTimed 0 '^3\.00$' '' -- analyze "$examples/loop.s" --perfect-dcache --ticks-only
 expect NasmTwinIsTimedAlike 0 '^3\.00$' '' -- analyze "$in/loop.asm" --perfect-dcache --ticks-only
 expect ViewsShowTheCLine 0 '^ +[0-9]+ +11  [0-9a-f]{8} .*add edx, dword ptr \[eax\]' '' -- \
-  analyze "$in/sum.c" --perfect-dcache
+  analyze "$examples/sum.c" --perfect-dcache
 expect ViewsShowTheGnuAsLine 0 '^ +[0-9]+ +8  [0-9a-f]{8} .*mov al, byte ptr \[ebx\]' '' -- \
-  analyze "$in/loop.s" --perfect-dcache
-expect CChecksUseSlashes 0 '2 passed, 0 failed' '' -- check "$in/sum.c"
-expect GnuAsChecksUseHashes 0 '1 passed, 0 failed' '' -- check "$in/loop.s"
+  analyze "$examples/loop.s" --perfect-dcache
+expect CChecksUseSlashes 0 '2 passed, 0 failed' '' -- check "$examples/sum.c"
+expect GnuAsChecksUseHashes 0 '1 passed, 0 failed' '' -- check "$examples/loop.s"
 expect CflagsReachGcc 2 '' 'unrecognized command-line option .-fno-such-flag.' -- \
-  run "$in/sum.c" --cflags "-m32 -fno-such-flag"
+  run "$examples/sum.c" --cflags "-m32 -fno-such-flag"
 printf 'int start(void) { return ANSWER; }\n' >"$scratch/answer.c"
 expect ADefineReachesGcc 0 'eax=0000002a' '' -- run "$scratch/answer.c" -D ANSWER=42 --entry start
 

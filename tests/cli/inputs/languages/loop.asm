@@ -1,4 +1,4 @@
-; The NASM twin of loop.s: the same bytes, so the same figures.
+; The NASM twin of docs/examples/loop.s: the same bytes, so the same figures.
 ; RUN: analyze --perfect-dcache
 ; CHECK: summary.ticks_per_iteration == 3 +- 0.01
 start:  mov     ebx, 0x500000

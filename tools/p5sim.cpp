@@ -162,10 +162,11 @@ int p5::cli::run_command_line(int argc, char** argv) {
   p5::TraceOptions trace;
   bool json = false;
   auto* run_cmd = app.add_subcommand("run", "execute a program functionally");
+  std::vector<std::string> run_files, analyze_files;
   run_cmd
-      ->add_option("file", run.file,
+      ->add_option("files", run_files,
                    "source: .asm NASM (32-bit, no org: p5sim loads it at 0x400000), .s GNU as, "
-                   ".S preprocessed GNU as, .c C")
+                   ".S preprocessed GNU as, .c C; several are linked into one program")
       ->required();
   p5::cli::add_build_options(*run_cmd, run.build);
   run_cmd->add_option("--entry", run.entry,
@@ -190,7 +191,9 @@ int p5::cli::run_command_line(int argc, char** argv) {
   std::vector<std::string> a_regs, a_mems;
   AnalyzeFlags a_flags;
   auto* an = app.add_subcommand("analyze", "predict the timing of a loop or block");
-  an->add_option("file", analyze.run.file, "source: .asm NASM, .s GNU as, .S, .c C")->required();
+  an->add_option("files", analyze_files,
+                 "source: .asm NASM, .s GNU as, .S, .c C; several are linked into one program")
+      ->required();
   p5::cli::add_build_options(*an, analyze.run.build);
   an->add_option("--entry", analyze.run.entry, "label to start at (default: start)");
   an->add_option("--reg", a_regs, "initial register value, e.g. --reg ebp=320");
@@ -259,11 +262,20 @@ int p5::cli::run_command_line(int argc, char** argv) {
     return input_error(
         {"", 0, e.what(), {"run with --help for more information"}, p5::DiagKind::Usage}, json);
   }
-  if (run_cmd->parsed()) return run_command(run, regs, mems, trace, json);
+  // The first file names the program; the others are linked with it.
+  auto take_files = [](p5::RunOptions& o, const std::vector<std::string>& files) {
+    o.file = files.front();
+    o.linked_files.assign(files.begin() + 1, files.end());
+  };
+  if (run_cmd->parsed()) {
+    take_files(run, run_files);
+    return run_command(run, regs, mems, trace, json);
+  }
   if (rc->parsed()) return p5::cli::render_command(rf);
   if (list->parsed()) return list_command();
   if (ck->parsed()) return p5::cli::check_command(cf);
   if (an->parsed()) {
+    take_files(analyze.run, analyze_files);
     analyze.run.machine = a_flags.machine.config();
     return analyze_command(analyze, a_regs, a_mems, a_flags);
   }

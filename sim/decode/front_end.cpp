@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 
 Diag parse_tool_errors(const std::string& tool, const std::string& path, const std::string& text) {
   static const std::regex kError(
-      R"(^(.+?):(\d+):(?:\d+:)? ?(?:(?:fatal )?error: |Error: |(undefined reference to ))(.*)$)");
+      R"(^(.+?):(\d+):(?:\d+:)? ?(?:(?:fatal )?error: |Error: |(undefined reference to |multiple definition of ))(.*)$)");
   std::vector<Diag> errors;
   std::vector<std::string> before;
   for (const std::string& line : split_lines(text)) {
@@ -142,15 +142,23 @@ std::variant<LinkedImage, std::string> read_linked_image(const std::string& file
 // Rows "file line address [view] [x]" of `objdump --dwarf=decodedline`; a "-" line ends a
 // sequence. An address takes the last statement row given for it (else its last row),
 // its range running to the next address; rows of another file (a header's inline code)
-// leave their addresses without a line.
+// leave their addresses without a line. A row's file is the first of `paths` that it
+// names, by its path or its file name.
 std::vector<Program::LineStart> parse_decoded_lines(const std::string& text,
-                                                    const std::string& path) {
+                                                    const std::vector<std::string>& paths) {
   struct Row {
     Addr addr;
     int line;  // 0: another file's, or a sequence's end
     bool stmt;
+    uint16_t file;
   };
-  const std::string base = fs::path(path).filename().string();
+  auto file_of = [&](const std::string& name) -> std::optional<uint16_t> {
+    const fs::path base = fs::path(name).filename();
+    for (size_t i = 0; i < paths.size() && i < UINT16_MAX; ++i)
+      if (name == paths[i] || fs::path(paths[i]).filename() == base)
+        return static_cast<uint16_t>(i);
+    return std::nullopt;
+  };
   std::vector<Row> rows;
   for (const std::string& l : split_lines(text)) {
     const std::vector<std::string> w = words(l);
@@ -158,9 +166,9 @@ std::vector<Program::LineStart> parse_decoded_lines(const std::string& text,
     char* end = nullptr;
     const unsigned long addr = std::strtoul(w[2].c_str() + 2, &end, 16);
     if (*end != '\0') continue;
-    const bool ours = w[0] == base || w[0] == path || fs::path(w[0]).filename() == base;
-    const int line = w[1] == "-" || !ours ? 0 : std::atoi(w[1].c_str());
-    rows.push_back({static_cast<Addr>(addr), line, w.back() == "x"});
+    const auto file = file_of(w[0]);
+    const int line = w[1] == "-" || !file ? 0 : std::atoi(w[1].c_str());
+    rows.push_back({static_cast<Addr>(addr), line, w.back() == "x", file.value_or(0)});
   }
   std::stable_sort(rows.begin(), rows.end(),
                    [](const Row& a, const Row& b) { return a.addr < b.addr; });
@@ -168,13 +176,15 @@ std::vector<Program::LineStart> parse_decoded_lines(const std::string& text,
   for (size_t i = 0; i < rows.size();) {
     size_t j = i;
     int line = 0;
+    uint16_t file = 0;
     bool stmt = false;
     for (; j < rows.size() && rows[j].addr == rows[i].addr; ++j)
       if (rows[j].stmt || !stmt) {
         line = rows[j].line;
+        file = rows[j].file;
         stmt = stmt || rows[j].stmt;
       }
-    if (line > 0 && j < rows.size()) out.push_back({rows[i].addr, line, rows[j].addr});
+    if (line > 0 && j < rows.size()) out.push_back({rows[i].addr, line, rows[j].addr, file});
     i = j;
   }
   return out;
@@ -195,13 +205,26 @@ std::string linker_script(Addr origin) {
                      origin);
 }
 
-// The object of a GNU as or C file, in dir; the tool's errors as a Diag.
+// The object of a source file, in dir as `object`; the tool's errors as a Diag.
 std::variant<std::string, Diag> make_object(const std::string& path, SourceLanguage language,
-                                            const BuildOptions& o, const fs::path& dir) {
-  const std::string object = (dir / "source.o").string();
+                                            const BuildOptions& o, const fs::path& dir,
+                                            const std::string& object_name) {
+  const std::string object = (dir / object_name).string();
   std::vector<std::string> args;
-  const std::string tool = language == SourceLanguage::GnuAs ? "as" : "gcc";
+  const std::string tool = language == SourceLanguage::GnuAs  ? "as"
+                           : language == SourceLanguage::Nasm ? "nasm"
+                                                              : "gcc";
   switch (language) {
+    case SourceLanguage::Nasm: {
+      // %include looks next to the source file first, as for a program of one file.
+      const std::string here = (fs::path(path).parent_path() / "").string();
+      args = {"nasm", "-f", "elf32", "-g", "-F", "dwarf", "-i", here.empty() ? "./" : here};
+      for (const std::string& dir_name : o.include_dirs)
+        args.insert(args.end(), {"-i", (fs::path(dir_name) / "").string()});
+      for (const std::string& define : o.defines) args.push_back("-d" + define);
+      args.insert(args.end(), {"-o", object, path.starts_with('-') ? "./" + path : path});
+      break;
+    }
     case SourceLanguage::GnuAs: args = {"as", "--32", "-g"}; break;
     case SourceLanguage::PreprocessedGnuAs: args = {"gcc", "-m32", "-c", "-g"}; break;
     default:
@@ -211,47 +234,56 @@ std::variant<std::string, Diag> make_object(const std::string& path, SourceLangu
                                "-fno-stack-protector", "-fcf-protection=none", "-g", "-c"})
         args.emplace_back(flag);
   }
-  for (const std::string& dir_name : o.include_dirs) args.insert(args.end(), {"-I", dir_name});
-  if (tool == "gcc")
-    for (const std::string& define : o.defines) args.push_back("-D" + define);
-  args.insert(args.end(), {"-o", object, path});
+  if (language != SourceLanguage::Nasm) {
+    for (const std::string& dir_name : o.include_dirs) args.insert(args.end(), {"-I", dir_name});
+    if (tool == "gcc")
+      for (const std::string& define : o.defines) args.push_back("-D" + define);
+    args.insert(args.end(), {"-o", object, path});
+  }
   const ToolRun run = run_tool(args, dir);
   if (!run.started)
-    return Diag{path,
-                0,
-                fmt::format("cannot run {}", tool),
-                {tool == "as" ? "install it with: apt-get install binutils"
-                              : "install it with: apt-get install gcc"}};
+    return Diag{
+        path,
+        0,
+        fmt::format("cannot run {}", tool),
+        {fmt::format("install it with: apt-get install {}", tool == "as" ? "binutils" : tool)}};
   if (run.exit_code != 0) return parse_tool_errors(tool, path, run.errors);
   return object;
 }
 
-std::variant<Program, Diag> build_elf(const std::string& path, SourceLanguage language,
-                                      const BuildOptions& o, Addr origin) {
+// Every file made an object, the objects linked at origin, the lines read back.
+std::variant<Program, Diag> build_linked(const std::vector<std::string>& paths,
+                                         const BuildOptions& o, Addr origin) {
   const TempDir dir("p5sim-build");
-  if (dir.path().empty()) return Diag{path, 0, "cannot create a temporary folder", {}};
-  auto object = make_object(path, language, o, dir.path());
-  if (auto* d = std::get_if<Diag>(&object)) return *d;
+  if (dir.path().empty()) return Diag{paths[0], 0, "cannot create a temporary folder", {}};
   const std::string script = (dir.path() / "image.ld").string(),
                     elf = (dir.path() / "image.elf").string();
+  std::vector<std::string> link = {"ld", "-m", "elf_i386", "-T", script, "-o", elf};
+  for (size_t i = 0; i < paths.size(); ++i) {
+    auto object = make_object(paths[i], source_language(paths[i]), o, dir.path(),
+                              fmt::format("source{}.o", i));
+    if (auto* d = std::get_if<Diag>(&object)) return *d;
+    link.push_back(std::get<std::string>(object));
+  }
   std::ofstream(script) << linker_script(origin);
-  const ToolRun ld = run_tool(
-      {"ld", "-m", "elf_i386", "-T", script, "-o", elf, std::get<std::string>(object)}, dir.path());
+  const ToolRun ld = run_tool(link, dir.path());
   if (!ld.started)
-    return Diag{path, 0, "cannot run ld", {"install it with: apt-get install binutils"}};
-  if (ld.exit_code != 0) return parse_tool_errors("ld", path, ld.errors);
+    return Diag{paths[0], 0, "cannot run ld", {"install it with: apt-get install binutils"}};
+  if (ld.exit_code != 0) return parse_tool_errors("ld", paths[0], ld.errors);
   const auto linked_file = slurp(elf);
-  if (!linked_file) return Diag{path, 0, "cannot read the linked image", {}};
+  if (!linked_file) return Diag{paths[0], 0, "cannot read the linked image", {}};
   auto linked = read_linked_image(*linked_file, origin);
   if (auto* e = std::get_if<std::string>(&linked))
-    return Diag{path, 0, "the linked image: " + *e, {}};
+    return Diag{paths[0], 0, "the linked image: " + *e, {}};
   const ToolRun lines = run_tool({"objdump", "--dwarf=decodedline", elf}, dir.path(), true);
   if (!lines.started || lines.exit_code != 0)
-    return Diag{path, 0, "cannot read the image's line information", {lines.errors}};
-  auto source = slurp(path);
+    return Diag{paths[0], 0, "cannot read the image's line information", {lines.errors}};
+  std::vector<Program::SourceFile> files;
+  for (const std::string& path : paths)
+    files.push_back({path, split_lines(slurp(path).value_or(""))});
   LinkedImage& l = std::get<LinkedImage>(linked);
-  return Program(path, origin, std::move(l.image), std::move(l.sections), std::move(l.symbols),
-                 parse_decoded_lines(lines.output, path), split_lines(source.value_or("")));
+  return Program(std::move(files), origin, std::move(l.image), std::move(l.sections),
+                 std::move(l.symbols), parse_decoded_lines(lines.output, paths));
 }
 
 }  // namespace
@@ -272,16 +304,23 @@ std::string_view line_comment(SourceLanguage language) {
   }
 }
 
+std::variant<Program, Diag> build_program(const std::vector<std::string>& paths,
+                                          const BuildOptions& options, Addr origin) {
+  if (paths.empty()) return Diag{"", 0, "no source file", {}, DiagKind::Usage};
+  if (paths.size() == 1 && source_language(paths[0]) == SourceLanguage::Nasm)
+    return assemble(paths[0], origin, options.include_dirs, options.defines);
+  for (const std::string& path : paths) {
+    std::error_code ec;
+    const fs::file_status st = fs::status(path, ec);
+    if (!fs::exists(st)) return Diag{path, 0, "no such file", {}};
+    if (!fs::is_regular_file(st)) return Diag{path, 0, "not a regular file", {}};
+  }
+  return build_linked(paths, options, origin);
+}
+
 std::variant<Program, Diag> build_program(const std::string& path, const BuildOptions& options,
                                           Addr origin) {
-  const SourceLanguage language = source_language(path);
-  if (language == SourceLanguage::Nasm)
-    return assemble(path, origin, options.include_dirs, options.defines);
-  std::error_code ec;
-  const fs::file_status st = fs::status(path, ec);
-  if (!fs::exists(st)) return Diag{path, 0, "no such file", {}};
-  if (!fs::is_regular_file(st)) return Diag{path, 0, "not a regular file", {}};
-  return build_elf(path, language, options, origin);
+  return build_program(std::vector<std::string>{path}, options, origin);
 }
 
 }  // namespace p5

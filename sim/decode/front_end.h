@@ -32,6 +32,13 @@ struct BuildOptions {
 // error is a Diag at the file and line it names.
 std::variant<Program, Diag> build_program(const std::string& path, const BuildOptions& options = {},
                                           Addr origin = kLoadAddress);
+// Several files as one program: each made an object (NASM's as ELF, with its line
+// information), all linked at `origin` in the order given; every global symbol of each
+// is a label of the program. Undefined and duplicate symbols are ld's errors, at the file
+// and line it names. One NASM file alone is assembled as above.
+std::variant<Program, Diag> build_program(const std::vector<std::string>& paths,
+                                          const BuildOptions& options = {},
+                                          Addr origin = kLoadAddress);
 
 // The readers behind build_program, apart for tests and fuzzing.
 // A tool's stderr as a Diag: "file:line[:column]: error: message" (GCC), "file:line:
@@ -49,6 +56,6 @@ inline constexpr uint32_t kMaxLinkedImage = 64u << 20;
 std::variant<LinkedImage, std::string> read_linked_image(const std::string& elf, Addr origin);
 // `objdump --dwarf=decodedline` output as the line starts of `path`'s lines, ascending.
 std::vector<Program::LineStart> parse_decoded_lines(const std::string& text,
-                                                    const std::string& path);
+                                                    const std::vector<std::string>& paths);
 
 }  // namespace p5

@@ -303,9 +303,18 @@ Diag nasm_errors(const std::string& source_path, const std::string& nasm_source,
 Program::Program(std::string source_path, Addr origin, std::vector<uint8_t> image,
                  std::vector<Section> sections, std::map<std::string, Addr> symbols,
                  std::vector<LineStart> lines, std::vector<std::string> source_text)
-    : source_path_(std::move(source_path)), origin_(origin), image_(std::move(image)),
-      sections_(std::move(sections)), symbols_(std::move(symbols)), lines_(std::move(lines)),
-      source_text_(std::move(source_text)) {}
+    : Program({SourceFile{std::move(source_path), std::move(source_text)}}, origin,
+              std::move(image), std::move(sections), std::move(symbols), std::move(lines)) {}
+
+Program::Program(std::vector<SourceFile> files, Addr origin, std::vector<uint8_t> image,
+                 std::vector<Section> sections, std::map<std::string, Addr> symbols,
+                 std::vector<LineStart> lines)
+    : files_(std::move(files)), origin_(origin), image_(std::move(image)),
+      sections_(std::move(sections)), symbols_(std::move(symbols)), lines_(std::move(lines)) {
+  if (files_.empty()) files_.push_back({});
+  for (LineStart& l : lines_)
+    if (l.file >= files_.size()) l.file = 0;
+}
 
 Addr Program::memory_end() const {
   Addr e = end();
@@ -319,24 +328,43 @@ std::optional<Addr> Program::symbol(const std::string& name) const {
   return it->second;
 }
 
-int Program::line_at(Addr addr) const {
+const Program::LineStart* Program::statement_at(Addr addr) const {
   auto it = std::upper_bound(lines_.begin(), lines_.end(), addr,
                              [](Addr a, const LineStart& l) { return a < l.addr; });
-  if (it == lines_.begin() || addr >= std::prev(it)->end) return 0;
-  return std::prev(it)->line;
+  if (it == lines_.begin() || addr >= std::prev(it)->end) return nullptr;
+  return &*std::prev(it);
 }
 
-std::string Program::source_line(int line) const {
-  if (line < 1 || line > static_cast<int>(source_text_.size())) return {};
-  const std::string& s = source_text_[static_cast<size_t>(line - 1)];
+int Program::line_at(Addr addr) const {
+  const LineStart* s = statement_at(addr);
+  return s ? s->line : 0;
+}
+
+const std::string& Program::file_at(Addr addr) const {
+  const LineStart* s = statement_at(addr);
+  return files_[s ? s->file : 0].path;
+}
+
+namespace {
+std::string trimmed_line(const std::vector<std::string>& text, int line) {
+  if (line < 1 || line > static_cast<int>(text.size())) return {};
+  const std::string& s = text[static_cast<size_t>(line - 1)];
   auto b = s.find_first_not_of(" \t");
   if (b == std::string::npos) return {};
   return s.substr(b, s.find_last_not_of(" \t") - b + 1);
 }
+}  // namespace
+
+std::string Program::source_line(int line) const { return trimmed_line(files_.front().text, line); }
+
+std::string Program::source_text_at(Addr addr) const {
+  const LineStart* s = statement_at(addr);
+  return s ? trimmed_line(files_[s->file].text, s->line) : std::string();
+}
 
 std::string Program::location(Addr addr) const {
-  int line = line_at(addr);
-  return line ? fmt::format("{}:{}", source_path_, line) : source_path_;
+  const LineStart* s = statement_at(addr);
+  return s ? fmt::format("{}:{}", files_[s->file].path, s->line) : source_path();
 }
 
 std::variant<Program, Diag> load_nasm_output(const std::string& source_path, Addr origin,

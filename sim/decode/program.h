@@ -19,8 +19,14 @@ class Program {
  public:
   struct LineStart {
     Addr addr;
-    int line;  // 1-based line of the source file given to NASM
-    Addr end;  // past the statement's last byte: the next statement, or its section's end
+    int line;           // 1-based line of its source file
+    Addr end;           // past the statement's last byte: the next statement, or its section's end
+    uint16_t file = 0;  // index into files(): 0 is the program's first file
+  };
+  // A source file of the program and its text, a line each.
+  struct SourceFile {
+    std::string path;
+    std::vector<std::string> text;
   };
   struct Section {
     std::string name;
@@ -33,8 +39,14 @@ class Program {
   Program(std::string source_path, Addr origin, std::vector<uint8_t> image,
           std::vector<Section> sections, std::map<std::string, Addr> symbols,
           std::vector<LineStart> lines, std::vector<std::string> source_text);
+  // A program of several source files linked together; files[0] is the one it is named by.
+  Program(std::vector<SourceFile> files, Addr origin, std::vector<uint8_t> image,
+          std::vector<Section> sections, std::map<std::string, Addr> symbols,
+          std::vector<LineStart> lines);
 
-  const std::string& source_path() const { return source_path_; }
+  // The first source file's path: the program's name in messages about it as a whole.
+  const std::string& source_path() const { return files_.front().path; }
+  const std::vector<SourceFile>& files() const { return files_; }
   Addr origin() const { return origin_; }
   const std::vector<uint8_t>& image() const { return image_; }
   Addr end() const { return origin_ + static_cast<Addr>(image_.size()); }
@@ -45,10 +57,15 @@ class Program {
   Addr memory_end() const;
   const std::map<std::string, Addr>& symbols() const { return symbols_; }
   std::optional<Addr> symbol(const std::string& name) const;
-  // Source line of the statement that covers addr; 0 outside every statement.
+  // Source line of the statement that covers addr (in file_at(addr)); 0 outside every
+  // statement.
   int line_at(Addr addr) const;
-  int line_count() const { return static_cast<int>(source_text_.size()); }
-  // Text of a 1-based source line, trimmed; empty when out of range.
+  // The file of the statement that covers addr; the first file outside every statement.
+  const std::string& file_at(Addr addr) const;
+  // That statement's line, trimmed; empty outside every statement.
+  std::string source_text_at(Addr addr) const;
+  int line_count() const { return static_cast<int>(files_.front().text.size()); }
+  // Text of a 1-based line of the first source file, trimmed; empty when out of range.
   std::string source_line(int line) const;
   // Where each listing line with code or data starts, ascending.
   const std::vector<LineStart>& line_starts() const { return lines_; }
@@ -56,13 +73,14 @@ class Program {
   std::string location(Addr addr) const;
 
  private:
-  std::string source_path_;
+  const LineStart* statement_at(Addr addr) const;
+
+  std::vector<SourceFile> files_;
   Addr origin_;
   std::vector<uint8_t> image_;
   std::vector<Section> sections_;
   std::map<std::string, Addr> symbols_;
   std::vector<LineStart> lines_;  // ascending addresses
-  std::vector<std::string> source_text_;
 };
 
 // Reads NASM's outputs for a source assembled at origin (see assemble()).

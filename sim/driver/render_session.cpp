@@ -170,7 +170,7 @@ std::optional<Diag> RenderSession::call(Addr entry, const char* name, Cycle& spe
       }
     if (ex.steps() - steps_before < options_.max_steps_per_span) return true;
     runaway =
-        Diag{program.source_path(),
+        Diag{program.file_at(fed.insn->addr),
              program.line_at(fed.insn->addr),
              fmt::format("{} did not return after {} steps", name, options_.max_steps_per_span),
              {fmt::format("at 0x{:08x}: {}", fed.insn->addr, fed.insn->text),

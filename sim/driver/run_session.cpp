@@ -107,7 +107,9 @@ RunSession::RunSession(Program program, Memory::Mode mode)
     : program_(std::move(program)), memory_(mode) {}
 
 std::variant<std::unique_ptr<RunSession>, Diag> RunSession::create(const RunOptions& o) {
-  auto assembled = build_program(o.file, o.build);
+  std::vector<std::string> files = {o.file};
+  files.insert(files.end(), o.linked_files.begin(), o.linked_files.end());
+  auto assembled = build_program(files, o.build);
   if (auto* d = std::get_if<Diag>(&assembled)) return *d;
   if (const Program& p = std::get<Program>(assembled); !holds_code(p))
     return Diag{o.file, 0, "no code in this file",
@@ -189,7 +191,7 @@ DiagKind diag_kind_of(StopReason stop) {
 // Named after the instruction that led there: the branch, or the last one before the gap.
 Diag RunSession::fetch_fault_diag(Addr target) const {
   const Insn* from = executor_->last_insn();
-  Diag d{program_.source_path(), program_.line_at(target), "", {}, DiagKind::FetchFault, target};
+  Diag d{program_.file_at(target), program_.line_at(target), "", {}, DiagKind::FetchFault, target};
   d.notes.push_back("code is the program image, --mem files and bytes the program wrote");
   if (memory_.holds_code(target, 1)) {
     d.message = fmt::format("the instruction at 0x{:08x} runs past the end of the code", target);
@@ -199,6 +201,7 @@ Diag RunSession::fetch_fault_diag(Addr target) const {
     d.message = fmt::format("execution starts at 0x{:08x}, which holds no code", target);
     return d;
   }
+  d.file = program_.file_at(from->addr);
   d.line = program_.line_at(from->addr);
   d.address = from->addr;
   if (from->addr + from->length == target) {
@@ -207,7 +210,7 @@ Diag RunSession::fetch_fault_diag(Addr target) const {
     const char* what = from->op == Op::Call ? "call" : from->op == Op::Ret ? "return" : "jump";
     d.message = fmt::format("{} to 0x{:08x}, which holds no code", what, target);
   }
-  const std::string src = brief_source(program_.source_line(d.line));
+  const std::string src = brief_source(program_.source_text_at(from->addr));
   if (d.line && !src.empty()) d.message += fmt::format(" (from line {}: {})", d.line, src);
   d.notes.insert(d.notes.begin(), at_text(*from));
   return d;
@@ -217,7 +220,8 @@ Diag RunSession::stack_fault_diag(const Step& last) const {
   const Insn& in = *last.insn;
   const Addr esp = executor_->cpu().reg(Gpr::Esp);
   const StackRegion& st = executor_->stack();
-  Diag d{program_.source_path(), program_.line_at(in.addr), "", {}, DiagKind::StackFault, in.addr};
+  Diag d{
+      program_.file_at(in.addr), program_.line_at(in.addr), "", {}, DiagKind::StackFault, in.addr};
   if (last.fault_addr >= st.hi)
     d.message = fmt::format("stack underflow: access at 0x{:08x}, above the initial ESP "
                             "0x{:08x} (more pops than pushes?)",
@@ -242,7 +246,7 @@ std::optional<Diag> RunSession::stack_warning() const {
   const auto& w = executor_->stack_warning();
   if (!w) return std::nullopt;
   const StackRegion& st = executor_->stack();
-  Diag d{program_.source_path(),
+  Diag d{program_.file_at(w->insn_addr),
          program_.line_at(w->insn_addr),
          fmt::format("the stack left its 64 KiB region 0x{:08x}-0x{:08x}: ESP = 0x{:08x}", st.lo,
                      st.hi, w->esp),
@@ -259,7 +263,7 @@ Diag RunSession::abort_diag(const Step& last) const {
   if (last.stop == StopReason::StackFault) return stack_fault_diag(last);
   const Insn* in = last.insn;
   const Addr at = in ? in->addr : executor_->cpu().eip;
-  Diag d{program_.source_path(), program_.line_at(at), "", {}, diag_kind_of(last.stop), at};
+  Diag d{program_.file_at(at), program_.line_at(at), "", {}, diag_kind_of(last.stop), at};
   switch (last.stop) {
     case StopReason::StepLimit:
       d.message = fmt::format("step limit of {} reached (a runaway loop?); raise it with "
@@ -299,7 +303,7 @@ Diag RunSession::abort_diag(const Step& last) const {
   const Insn* shown = in ? in : executor_->insn_at(at);
   if (shown) {
     d.notes.push_back((in ? "" : "next: ") + at_text(*shown));
-    const std::string src = program_.source_line(program_.line_at(shown->addr));
+    const std::string src = program_.source_text_at(shown->addr);
     if (!src.empty()) d.notes.push_back("source: " + src);
   } else {
     d.notes.push_back(fmt::format("eip = 0x{:08x}", at));

@@ -19,6 +19,7 @@ void warn_on_stderr(const std::string& text);
 
 struct RunOptions {
   std::string file;  // NASM, GNU as or C, by its extension (decode/front_end.h)
+  std::vector<std::string> linked_files;  // more files linked with it into one program
   BuildOptions build;
   std::string entry;  // label; empty means `start` if defined, else the first byte
   std::vector<std::pair<std::string, uint32_t>> regs;   // "eax" = value

@@ -64,7 +64,7 @@ StaticCode static_code(const Program& p, const Decoder& d) {
   for (size_t i = 0; i < starts.size(); ++i) {
     const Addr begin = starts[i].addr;
     const Addr end = starts[i].end;
-    if (is_data_directive(statement(p.source_line(starts[i].line)))) continue;
+    if (is_data_directive(statement(p.source_text_at(begin)))) continue;
     for (Addr a = begin; a < end;) {
       const size_t off = a - p.origin();
       const size_t avail = std::min<size_t>(15, p.image().size() - off);
@@ -93,7 +93,7 @@ std::variant<LoopChoice, Diag> choose_loop(const Program& p, const StaticCode& c
     for (const Insn& in : code.insns)
       if (is_backward_branch(in) && in.branch_target == std::get<Addr>(target)) last = in.addr;
     if (!last)
-      return Diag{p.source_path(),
+      return Diag{p.file_at(std::get<Addr>(target)),
                   p.line_at(std::get<Addr>(target)),
                   fmt::format("--loop-label: no backward jmp, jcc or loop to '{}'", loop_label),
                   {},

@@ -103,7 +103,10 @@ std::string trace_line(const Program& program, const CpuState& after, const Insn
   }
   if (fx.branch_taken) line += fmt::format(" -> {:08x}", fx.next_eip);
   const int src = program.line_at(in.addr);
-  if (src) line += fmt::format("  ; line {}", src);
+  if (src && program.files().size() > 1)
+    line += fmt::format("  ; {}:{}", program.file_at(in.addr), src);
+  else if (src)
+    line += fmt::format("  ; line {}", src);
   return line;
 }
 
@@ -124,7 +127,10 @@ nlohmann::json trace_json(const Program& program, const CpuState& after, const I
                       {"writes", writes},
                       {"accesses", accesses}};
   if (fx.branch_taken) t["branch_target"] = fx.next_eip;
-  if (const int line = program.line_at(in.addr)) t["line"] = line;
+  if (const int line = program.line_at(in.addr)) {
+    t["line"] = line;
+    if (program.files().size() > 1) t["file"] = program.file_at(in.addr);
+  }
   if (has_trait(in.op, OpTrait::X87)) t["fpu_writes"] = fpu_changes_json(fpu_before, after.fpu);
   return t;
 }

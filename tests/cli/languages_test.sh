@@ -27,4 +27,17 @@ expect GnuAsErrorIsAtItsLine 2 '' 'bad\.s:3: error: .*frobnicate' -- run "$scrat
 printf 'int missing(void);\nvoid start(void) { missing(); }\n' >"$scratch/undefined.c"
 expect UndefinedSymbolIsNamed 2 '' "undefined reference to .missing'" -- run "$scratch/undefined.c"
 
+# Several files, one program: C calling NASM; ld's errors at their files.
+expect SeveralFilesRunAsOne 0 'eax=00000007' '' -- run "$examples/outer.c" "$examples/add3.asm"
+expect SeveralFilesAreAnalyzed 0 '^ +[0-9]+ +5  [0-9a-f]{8} .*add eax, 3' '' -- \
+  analyze "$examples/outer.c" "$examples/add3.asm" --perfect-dcache
+expect TraceNamesEachFile 0 'add eax, 3 .*; .*add3\.asm:5' '' -- \
+  run "$examples/outer.c" "$examples/add3.asm" --trace
+expect JsonTraceNamesEachFile 0 '"file": ".*add3\.asm"' '' -- \
+  run "$examples/outer.c" "$examples/add3.asm" --trace --json
+expect AMissingRoutineIsUndefined 2 '' "undefined reference to .add3'" -- run "$examples/outer.c"
+printf 'global add3\nadd3: ret\n' >"$scratch/again.asm"
+expect ARoutineTwiceIsAnError 2 '' 'again\.asm:2: error: multiple definition of .add3' -- \
+  run "$examples/outer.c" "$examples/add3.asm" "$scratch/again.asm"
+
 finish

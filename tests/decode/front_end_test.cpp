@@ -228,5 +228,55 @@ TEST(FrontEnd, TheAttReversedX87FormsRunAsTheirBytes) {
   EXPECT_EQ(run_and_read(src.path(), "result"), 0x40E00000u);  // 7.0f
 }
 
+// Several files of three languages make one program: C calls a NASM routine that calls a
+// GNU as one; each instruction keeps its own file and line.
+TEST(FrontEnd, FilesOfSeveralLanguagesLinkIntoOneProgram) {
+  const SourceFile c("outer.c", "int add3(int x);\n"
+                                "int result;\n"
+                                "void start(void) { result = add3(4); }\n");
+  const SourceFile nasm("add3.asm", "global add3\n"
+                                    "extern add1\n"
+                                    "section .text\n"
+                                    "add3:   mov     eax, [esp+4]\n"
+                                    "        add     eax, 2\n"
+                                    "        jmp     add1\n");
+  const SourceFile gas("add1.s", ".globl add1\n"
+                                 "add1:\n"
+                                 "  incl %eax\n"
+                                 "  ret\n");
+  RunOptions o;
+  o.file = c.path();
+  o.linked_files = {nasm.path(), gas.path()};
+  auto created = RunSession::create(o);
+  ASSERT_TRUE(std::holds_alternative<std::unique_ptr<RunSession>>(created))
+      << std::get<Diag>(created).format();
+  RunSession& s = *std::get<std::unique_ptr<RunSession>>(created);
+  ASSERT_EQ(s.run().stop, StopReason::Returned);
+  uint64_t result = 0;
+  ASSERT_TRUE(s.memory().read(*s.program().symbol("result"), 4, result));
+  EXPECT_EQ(result, 7u);
+  const Program& p = s.program();
+  EXPECT_EQ(p.source_path(), c.path());
+  EXPECT_EQ(p.location(*p.symbol("add3") + 4), nasm.path() + ":5");
+  EXPECT_EQ(p.source_text_at(*p.symbol("add3") + 4), "add     eax, 2");
+  EXPECT_EQ(p.location(*p.symbol("add1")), gas.path() + ":3");
+  EXPECT_EQ(p.file_at(*p.symbol("start")), c.path());
+}
+
+TEST(FrontEnd, UndefinedAndDuplicateSymbolsAreErrorsAtTheirFiles) {
+  const SourceFile c("caller.c", "int twice(int x);\nvoid start(void) { twice(1); }\n");
+  const SourceFile one("one.asm", "global twice\ntwice: ret\n");
+  const SourceFile two("two.asm", "global twice\ntwice: ret\n");
+  Diag d = failure(c.path());
+  EXPECT_NE(d.message.find("undefined reference to `twice'"), std::string::npos) << d.format();
+  EXPECT_EQ(d.file, c.path());
+  auto r = build_program(std::vector<std::string>{c.path(), one.path(), two.path()});
+  ASSERT_TRUE(std::holds_alternative<Diag>(r));
+  d = std::get<Diag>(r);
+  EXPECT_NE(d.message.find("multiple definition of `twice'"), std::string::npos) << d.format();
+  EXPECT_EQ(d.file, two.path());
+  EXPECT_EQ(d.line, 2);
+}
+
 }  // namespace
 }  // namespace p5

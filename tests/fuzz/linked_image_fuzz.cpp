@@ -33,7 +33,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       if (l->sections[i].start < p5::kLoadAddress) broken("sections at or above the origin");
     }
   }
-  const auto lines = p5::parse_decoded_lines(input, "fuzz.c");
+  const auto lines = p5::parse_decoded_lines(input, {"fuzz.c", "fuzz.asm"});
   for (size_t i = 0; i < lines.size(); ++i) {
     if (i > 0 && lines[i].addr <= lines[i - 1].addr) broken("line starts ascending");
     if (lines[i].end <= lines[i].addr) broken("a line's range is not empty");

@@ -166,6 +166,7 @@ std::optional<Diag> prepare(const RenderFlags& f, Inputs& in) {
   if (f.max_steps) o.max_steps_per_span = f.max_steps;
   o.max_memory_mib = f.max_memory_mib;
   o.build = f.build;
+  o.linked_files = f.link;
   for (const wl::Triangle& t : o.scene.triangles)
     wl::draw_texture_triangle(
         t, o.raster, [&](const wl::Span& s) { in.pixels += static_cast<uint64_t>(s.width); });
@@ -245,6 +246,9 @@ CLI::App* add_render_subcommand(CLI::App& app, RenderFlags& f) {
       ->type_name("N");
   add_memory_limit(*rc, f.max_memory_mib);
   add_build_options(*rc, f.build);
+  rc->add_option("--link", f.link,
+                 "a source file linked with every loop's (its helpers, in any language; "
+                 "repeatable)");
   rc->add_option(
         "--max-faces", f.max_faces,
         fmt::format("triangles an OBJ file may hold, at most (default {})", wl::kDefaultMaxFaces))

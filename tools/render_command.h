@@ -31,6 +31,7 @@ struct RenderFlags {
   bool json = false, prestep = false, pursey = false;
   MachineFlags machine;  // as `p5sim analyze` takes it
   BuildOptions build;    // --cflags
+  std::vector<std::string> link;  // files linked with every loop
 };
 
 // Declares `p5sim render` and its options on the app, filling f when parsed.

@@ -50,6 +50,7 @@ std::optional<RenderSession::Result::CostFit> fit_cost(const std::vector<uint64_
 std::variant<std::unique_ptr<RenderSession>, Diag> RenderSession::create(RenderOptions o) {
   RunOptions run;
   run.file = o.loop_file;
+  run.linked_files = o.linked_files;
   run.build = o.build;
   run.entry = "span";
   run.machine = o.machine;

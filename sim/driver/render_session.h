@@ -18,7 +18,8 @@ namespace p5 {
 
 struct RenderOptions {
   std::string loop_file;  // a source with a `span` routine (asm/span_contract.inc)
-  BuildOptions build;     // for a loop in C
+  std::vector<std::string> linked_files;  // linked with the loop's file (render --link)
+  BuildOptions build;                     // for a loop in C
   workloads::Scene scene;
   workloads::Texture texture;
   workloads::RasterOptions raster;

@@ -39,5 +39,9 @@ expect AMissingRoutineIsUndefined 2 '' "undefined reference to .add3'" -- run "$
 printf 'global add3\nadd3: ret\n' >"$scratch/again.asm"
 expect ARoutineTwiceIsAnError 2 '' 'again\.asm:2: error: multiple definition of .add3' -- \
   run "$examples/outer.c" "$examples/add3.asm" "$scratch/again.asm"
+expect RenderLinksTheLoopsHelpers 0 'mismatching pixels 0' '' -- \
+  render --loop "$in/span_call.c" --link "$in/draw.asm" -I "$asm" --scene mesh
+expect RenderWithoutTheHelperSaysWhatIsMissing 2 '' "undefined reference to .draw'" -- \
+  render --loop "$in/span_call.c" -I "$asm" --scene mesh
 
 finish

@@ -29,8 +29,8 @@ struct RenderFlags {
   uint32_t max_memory_mib = RenderOptions{}.max_memory_mib;
   size_t max_faces = workloads::kDefaultMaxFaces;  // of an OBJ file
   bool json = false, prestep = false, pursey = false;
-  MachineFlags machine;  // as `p5sim analyze` takes it
-  BuildOptions build;    // --cflags
+  MachineFlags machine;           // as `p5sim analyze` takes it
+  BuildOptions build;             // --cflags
   std::vector<std::string> link;  // files linked with every loop
 };
 

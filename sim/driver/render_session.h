@@ -17,7 +17,7 @@
 namespace p5 {
 
 struct RenderOptions {
-  std::string loop_file;  // a source with a `span` routine (asm/span_contract.inc)
+  std::string loop_file;                  // a source with a `span` routine (asm/span_contract.inc)
   std::vector<std::string> linked_files;  // linked with the loop's file (render --link)
   BuildOptions build;                     // for a loop in C
   workloads::Scene scene;

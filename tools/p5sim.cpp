@@ -120,8 +120,8 @@ int analyze_command(p5::AnalyzeOptions options, const std::vector<std::string>& 
   const bool ablate = f.views.needs(p5::ViewNeeds::AblationRuns);
   const std::vector<p5::Saving> bottlenecks =
       ablate ? p5::run_bottlenecks(options, a) : std::vector<p5::Saving>();
-  const p5::ViewInputs in{a, session.code().lines, session.pipeline().memory().counters(),
-                          ablate ? &bottlenecks : nullptr};
+  const p5::ViewInputs in{a, session.code().lines, session.code().files,
+                          session.pipeline().memory().counters(), ablate ? &bottlenecks : nullptr};
   if (f.ticks_only)
     fmt::print("{}", p5::ticks_only_text(a));
   else if (f.json)

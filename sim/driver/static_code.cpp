@@ -72,6 +72,7 @@ StaticCode static_code(const Program& p, const Decoder& d) {
       a += in.length;
       out.insns.push_back(std::move(in));
       out.lines.push_back(starts[i].line);
+      if (p.files().size() > 1) out.files.push_back(p.files()[starts[i].file].path);
     }
   }
   return out;

@@ -16,6 +16,8 @@ namespace p5 {
 struct StaticCode {
   std::vector<Insn> insns;
   std::vector<int> lines;  // source line of each
+  // The source file of each, when the program has several files; empty otherwise.
+  std::vector<std::string> files;
 };
 StaticCode static_code(const Program& p, const Decoder& d);
 

@@ -150,7 +150,8 @@ nlohmann::json summary_json(const Analysis& a) {
   return summary;
 }
 
-nlohmann::json instructions_json(const Analysis& a, const std::vector<int>& lines) {
+nlohmann::json instructions_json(const Analysis& a, const std::vector<int>& lines,
+                                 const std::vector<std::string>& files) {
   nlohmann::json insns = nlohmann::json::array();
   for (size_t i = 0; i < a.rows().size(); ++i) {
     const Analysis::Row& row = a.rows()[i];
@@ -180,6 +181,8 @@ nlohmann::json instructions_json(const Analysis& a, const std::vector<int>& line
          {"accesses", p.accesses},
          {"l1_misses", p.l1_misses},
          {"memory_stalls", memory_stalls(p)}});
+    if (row.static_index >= 0 && static_cast<size_t>(row.static_index) < files.size())
+      insns.back()["file"] = files[static_cast<size_t>(row.static_index)];
   }
   return insns;
 }

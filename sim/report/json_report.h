@@ -29,7 +29,9 @@ nlohmann::json memory_json(const MemoryCounters& c);
 // summary; a row per instruction (lines[i] is the source line of static instruction i);
 // the timeline's records; what each effect made free saves.
 nlohmann::json summary_json(const Analysis& a);
-nlohmann::json instructions_json(const Analysis& a, const std::vector<int>& lines);
+// `files` as instruction_info_text's: a `file` beside each `line` when there are several.
+nlohmann::json instructions_json(const Analysis& a, const std::vector<int>& lines,
+                                 const std::vector<std::string>& files = {});
 nlohmann::json timeline_json(const Analysis& a);
 nlohmann::json bottlenecks_json(const std::vector<Saving>& savings);
 

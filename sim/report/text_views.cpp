@@ -87,7 +87,8 @@ std::string summary_text(const Analysis& a) {
   return out;
 }
 
-std::string instruction_info_text(const Analysis& a, const std::vector<int>& lines) {
+std::string instruction_info_text(const Analysis& a, const std::vector<int>& lines,
+                                  const std::vector<std::string>& files) {
   std::string out =
       fmt::format("{:>5} {:>5}  {:<8}  {:<5} {:>6} {:>9} {:>6} {:>6} {:>9}  {:<24}  {}\n", "idx",
                   "line", "address", "class", "clocks", "executed", "U%", "V%", "alone",
@@ -108,10 +109,13 @@ std::string instruction_info_text(const Analysis& a, const std::vector<int>& lin
                          ? lines[static_cast<size_t>(row.static_index)]
                          : 0;
     versions = versions || row.version > 0;
+    const bool has_file =
+        row.static_index >= 0 && static_cast<size_t>(row.static_index) < files.size();
     out += fmt::format(
-        "{:>5} {:>5}  {:08x}  {:<5} {:>6} {:>9} {:>6.1f} {:>6.1f} {:>9}  {:<24}  {}\n",
+        "{:>5} {:>5}  {:08x}  {:<5} {:>6} {:>9} {:>6.1f} {:>6.1f} {:>9}  {:<24}  {}{}\n",
         fmt::format("{}{}", i, row.version ? "*" : ""), line ? std::to_string(line) : "-", in.addr,
-        pair_class_name(in.pair), in.clocks, p.executed, u, v, p.alone, why, in.text);
+        pair_class_name(in.pair), in.clocks, p.executed, u, v, p.alone, why, in.text,
+        has_file ? "  ; " + files[static_cast<size_t>(row.static_index)] : "");
   }
   if (versions)
     out += "    * code that ran at that address but is not the file's (written by the program, or "

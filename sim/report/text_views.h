@@ -14,7 +14,10 @@ namespace p5 {
 std::string summary_text(const Analysis& a);
 // One row per instruction (and per other version of the code that ran at an address):
 // lines[i] is the source line of static instruction i.
-std::string instruction_info_text(const Analysis& a, const std::vector<int>& lines);
+// `files`: each static instruction's source file when the program has several (then shown
+// after the instruction), else empty.
+std::string instruction_info_text(const Analysis& a, const std::vector<int>& lines,
+                                  const std::vector<std::string>& files = {});
 // One row per issue slot of the last complete iteration: U | V | why nothing paired; the
 // clocks of one stall fold into one row.
 std::string pairs_text(const Analysis& a);

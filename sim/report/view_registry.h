@@ -23,6 +23,7 @@ struct Saving {
 struct ViewInputs {
   const Analysis& analysis;
   const std::vector<int>& lines;                     // the source line of each static instruction
+  const std::vector<std::string>& files;             // its file, when there are several
   const MemoryCounters& memory;                      // whole-run counters of the memory hierarchy
   const std::vector<Saving>* bottlenecks = nullptr;  // when the ablation runs were made
 };

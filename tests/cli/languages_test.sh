@@ -29,8 +29,11 @@ expect UndefinedSymbolIsNamed 2 '' "undefined reference to .missing'" -- run "$s
 
 # Several files, one program: C calling NASM; ld's errors at their files.
 expect SeveralFilesRunAsOne 0 'eax=00000007' '' -- run "$examples/outer.c" "$examples/add3.asm"
-expect SeveralFilesAreAnalyzed 0 '^ +[0-9]+ +5  [0-9a-f]{8} .*add eax, 3' '' -- \
+expect SeveralFilesAreAnalyzed 0 '^ +[0-9]+ +5  [0-9a-f]{8} .*add eax, 3  ; .*add3\.asm$' '' -- \
   analyze "$examples/outer.c" "$examples/add3.asm" --perfect-dcache
+expect OneFileNamesNoFile 0 'add edx, dword ptr \[eax\]$' '' -- analyze "$examples/sum.c" --perfect-dcache
+expect TheJsonInstructionsNameTheirFile 0 '"file": ".*add3\.asm"' '' -- \
+  analyze "$examples/outer.c" "$examples/add3.asm" --json
 expect TraceNamesEachFile 0 'add eax, 3 .*; .*add3\.asm:5' '' -- \
   run "$examples/outer.c" "$examples/add3.asm" --trace
 expect JsonTraceNamesEachFile 0 '"file": ".*add3\.asm"' '' -- \

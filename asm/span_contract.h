@@ -28,6 +28,16 @@
 #define duwdx P5SIM_SPAN_VAR(float, 64)
 #define dvwdx P5SIM_SPAN_VAR(float, 68)
 
+/* For a triangle routine (render --triangle): the corners (x, y on the screen, u, v in
+   26:6) in the scene's order, the options and the clip rectangle, the frame's row. */
+#define tri_corners (&P5SIM_SPAN_VAR(int, 128))
+#define tri_prestep P5SIM_SPAN_VAR(int, 176)
+#define clip_left P5SIM_SPAN_VAR(int, 180)
+#define clip_top P5SIM_SPAN_VAR(int, 184)
+#define clip_right P5SIM_SPAN_VAR(int, 188)
+#define clip_bottom P5SIM_SPAN_VAR(int, 192)
+#define frame_width P5SIM_SPAN_VAR(int, 196)
+
 /* ONE_SCANLINE of span_contract.inc, for a `start` that `p5sim analyze` times: one
    320-pixel scanline from u = 16, v = 32.5 with du = 0.75, dv = 0.25 per pixel. */
 static inline void one_scanline(void) {

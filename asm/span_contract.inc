@@ -24,7 +24,8 @@
 ; triangle's scanlines, with [dudx], [dvdx], [du], [dv] set for the triangle and
 ;   [table]         where per-triangle tables go (section 13)
 ;   [table_length]  the longest scanline's width, rounded up, plus one
-; Its cycles are reported apart from the scanlines'.
+; Its cycles are reported apart from the scanlines'. (asm/span_contract.h is this contract
+; in C, with the variables of a triangle routine in C, asm/triangle.c, besides.)
 ;
 ; The first line of the form `; REFERENCE: NAME` names the C++ span whose arithmetic the
 ; loop must reproduce pixel for pixel (workloads/reference_spans.h): 24.8 (the default),

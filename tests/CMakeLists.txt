@@ -85,6 +85,11 @@ add_test(NAME golden_views COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden_tes
 file(GLOB_RECURSE P5SIM_CHECKED_ASM CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/asm/*.asm
      ${CMAKE_SOURCE_DIR}/asm/*.c)
 foreach(asm_file ${P5SIM_CHECKED_ASM})
+  # A C file of asm/ that is not a loop (asm/triangle.c) has no RUN lines to check.
+  file(STRINGS ${asm_file} run_lines REGEX "^// RUN:")
+  if(asm_file MATCHES "\\.c$" AND NOT run_lines)
+    continue()
+  endif()
   file(RELATIVE_PATH asm_path ${CMAKE_SOURCE_DIR} ${asm_file})
   string(REGEX REPLACE "^asm/(.*)\\.(asm|c)$" "\\1" asm_name "${asm_path}")
   string(REPLACE "/" "_" asm_name "${asm_name}")

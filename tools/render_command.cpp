@@ -24,10 +24,14 @@ namespace {
 
 namespace wl = workloads;
 
-// A loop is a file, or the name of one in asm/ ("tmap_6tick").
+// A loop is a file, or the name of one in asm/ ("tmap_6tick", "tmap_seed_c"): its .asm, else
+// its .c.
 std::string loop_path(const std::string& name) {
   if (std::filesystem::exists(name)) return name;
-  return std::string(P5SIM_ASM_DIR) + "/" + name + ".asm";
+  const std::string in_asm = std::string(P5SIM_ASM_DIR) + "/" + name;
+  return std::filesystem::exists(in_asm + ".c") && !std::filesystem::exists(in_asm + ".asm")
+             ? in_asm + ".c"
+             : in_asm + ".asm";
 }
 
 // An error in the options (kind Usage) or in an input file named by them (kind Input).
@@ -167,6 +171,7 @@ std::optional<Diag> prepare(const RenderFlags& f, Inputs& in) {
   o.max_memory_mib = f.max_memory_mib;
   o.build = f.build;
   o.linked_files = f.link;
+  o.triangle_file = f.triangle;
   for (const wl::Triangle& t : o.scene.triangles)
     wl::draw_texture_triangle(
         t, o.raster, [&](const wl::Span& s) { in.pixels += static_cast<uint64_t>(s.width); });
@@ -246,6 +251,9 @@ CLI::App* add_render_subcommand(CLI::App& app, RenderFlags& f) {
       ->type_name("N");
   add_memory_limit(*rc, f.max_memory_mib);
   add_build_options(*rc, f.build);
+  rc->add_option("--triangle", f.triangle,
+                 "also draw the scene with this triangle routine (asm/triangle.c) calling the "
+                 "loop per scanline, all in the simulator");
   rc->add_option("--link", f.link,
                  "a source file linked with every loop's (its helpers, in any language; "
                  "repeatable)");
@@ -291,9 +299,15 @@ int render_command(const RenderFlags& f) {
     if (out.result.mismatched_pixels)
       fmt::print(stderr, "error: {}: {} pixels differ from the reference rasterizer\n", loop,
                  out.result.mismatched_pixels);
-    code = std::max(code, out.error                      ? diag_exit_code(out.error->kind)
-                          : out.result.mismatched_pixels ? kExitMismatch
-                                                         : kExitOk);
+    const bool whole_mismatch = out.whole_triangle && out.whole_triangle->mismatched_pixels;
+    if (whole_mismatch)
+      fmt::print(stderr,
+                 "error: {}: {} pixels differ from the reference rasterizer with the "
+                 "triangle routine\n",
+                 loop, out.whole_triangle->mismatched_pixels);
+    code = std::max(code, out.error ? diag_exit_code(out.error->kind)
+                          : out.result.mismatched_pixels || whole_mismatch ? kExitMismatch
+                                                                           : kExitOk);
   }
   const bool table = f.loops.size() > 1;
   if (!f.out_dir.empty()) {

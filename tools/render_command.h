@@ -32,6 +32,7 @@ struct RenderFlags {
   MachineFlags machine;           // as `p5sim analyze` takes it
   BuildOptions build;             // --cflags
   std::vector<std::string> link;  // files linked with every loop
+  std::string triangle;           // --triangle: the triangle routine's file
 };
 
 // Declares `p5sim render` and its options on the app, filling f when parsed.

@@ -32,6 +32,15 @@ inline constexpr uint32_t kLeftVW = kVars + 56;
 inline constexpr uint32_t kDwdx = kVars + 60;
 inline constexpr uint32_t kDuwdx = kVars + 64;
 inline constexpr uint32_t kDvwdx = kVars + 68;
+// A triangle routine's (render --triangle): the corners, x y u v each (u, v 26:6), in
+// the scene's order; the prestep flag; the clip rectangle; the frame's row in bytes.
+inline constexpr uint32_t kTriCorners = kVars + 128;
+inline constexpr uint32_t kTriPrestep = kVars + 176;
+inline constexpr uint32_t kClipLeft = kVars + 180;
+inline constexpr uint32_t kClipTop = kVars + 184;
+inline constexpr uint32_t kClipRight = kVars + 188;
+inline constexpr uint32_t kClipBottom = kVars + 192;
+inline constexpr uint32_t kFrameWidth = kVars + 196;
 inline constexpr uint32_t kTable = 0x00700000;  // per-triangle tables (section 13)
 
 }  // namespace p5::workloads::contract

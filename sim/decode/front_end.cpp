@@ -248,6 +248,14 @@ std::variant<std::string, Diag> make_object(const std::string& path, SourceLangu
         fmt::format("cannot run {}", tool),
         {fmt::format("install it with: apt-get install {}", tool == "as" ? "binutils" : tool)}};
   if (run.exit_code != 0) return parse_tool_errors(tool, path, run.errors);
+  if (language == SourceLanguage::Nasm) {
+    // The render contract's routines are global, as other files call them: asm/'s loops
+    // are written as programs of their own, without `global`.
+    const ToolRun objcopy = run_tool(
+        {"objcopy", "--globalize-symbol=span", "--globalize-symbol=triangle", object}, dir);
+    if (!objcopy.started || objcopy.exit_code != 0)
+      return Diag{path, 0, "objcopy failed", {objcopy.errors}};
+  }
   return object;
 }
 

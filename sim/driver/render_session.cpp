@@ -143,7 +143,7 @@ Diag RenderSession::left_its_code(const char* name, Diag d, Addr at) const {
 }
 
 std::optional<Diag> RenderSession::call(Addr entry, const char* name, Cycle& spent,
-                                        const SpanPixels* pixels) {
+                                        const SpanPixels* pixels, uint64_t max_steps) {
   Executor& ex = run_->executor();
   const Program& program = run_->program();
   ex.cpu().reg(Gpr::Esp) = kInitialEsp;
@@ -169,15 +169,14 @@ std::optional<Diag> RenderSession::call(Addr entry, const char* name, Cycle& spe
         mark = now;
         last_written = static_cast<int>(end - 1);
       }
-    if (ex.steps() - steps_before < options_.max_steps_per_span) return true;
-    runaway =
-        Diag{program.file_at(fed.insn->addr),
-             program.line_at(fed.insn->addr),
-             fmt::format("{} did not return after {} steps", name, options_.max_steps_per_span),
-             {fmt::format("at 0x{:08x}: {}", fed.insn->addr, fed.insn->text),
-              "a runaway loop? raise the limit per call with --max-steps"},
-             DiagKind::StepLimit,
-             fed.insn->addr};
+    if (ex.steps() - steps_before < max_steps) return true;
+    runaway = Diag{program.file_at(fed.insn->addr),
+                   program.line_at(fed.insn->addr),
+                   fmt::format("{} did not return after {} steps", name, max_steps),
+                   {fmt::format("at 0x{:08x}: {}", fed.insn->addr, fed.insn->text),
+                    "a runaway loop? raise the limit per call with --max-steps"},
+                   DiagKind::StepLimit,
+                   fed.insn->addr};
     return false;
   });
   if (st.stop != StopReason::Returned) {
@@ -208,6 +207,102 @@ std::optional<Diag> RenderSession::call(Addr entry, const char* name, Cycle& spe
   return std::nullopt;
 }
 
+std::optional<workloads::PerspectiveSpan>
+RenderSession::draw_reference(const workloads::Span& sp, const std::vector<int32_t>& table,
+                              const workloads::PerspectivePlanes& planes) {
+  switch (reference_kind_) {
+    case workloads::SpanKind::Fixed24_8:
+      workloads::span_24_8(sp, options_.texture, reference_);
+      return std::nullopt;
+    case workloads::SpanKind::Fixed16_16:
+      workloads::span_16_16(sp, options_.texture, reference_);
+      return std::nullopt;
+    case workloads::SpanKind::Lookup:
+      workloads::span_lookup(sp, table, options_.texture, reference_);
+      return std::nullopt;
+    case workloads::SpanKind::PalmerRightToLeft:
+      workloads::span_palmer(sp, workloads::PalmerDirection::RightToLeft, options_.texture,
+                             reference_);
+      return std::nullopt;
+    case workloads::SpanKind::PalmerLeftToRight:
+      workloads::span_palmer(sp, workloads::PalmerDirection::LeftToRight, options_.texture,
+                             reference_);
+      return std::nullopt;
+    case workloads::SpanKind::Tiled:
+      workloads::span_tiled(sp, tiled_texture_, reference_);
+      return std::nullopt;
+    default: {
+      const workloads::PerspectiveSpan perspective =
+          workloads::perspective_span(planes, sp.x, sp.y);
+      workloads::span_perspective(reference_kind_, sp, perspective, options_.texture, reference_);
+      return perspective;
+    }
+  }
+}
+
+std::variant<RenderSession::WholeTriangles, Diag> RenderSession::render_whole_triangles() {
+  const Program& program = run_->program();
+  const auto entry = program.symbol("draw_triangle");
+  if (!entry)
+    return Diag{
+        options_.triangle_file, 0,           "no draw_triangle routine", {"see asm/triangle.c"},
+        DiagKind::Input,        std::nullopt};
+  if (workloads::is_perspective(reference_kind_) ||
+      options_.raster.formula == workloads::DeltaFormula::Pursey)
+    return Diag{options_.triangle_file,
+                0,
+                "the triangle routine gives a loop the affine contract with the longest "
+                "scanline's deltas: not a perspective loop, not --pursey",
+                {},
+                DiagKind::Usage,
+                std::nullopt};
+  Memory& mem = run_->memory();
+  const workloads::Screen screen = options_.scene.screen;
+  const uint32_t fixed[][2] = {{contract::kTriPrestep, options_.raster.prestep ? 1u : 0u},
+                               {contract::kClipLeft, 0},
+                               {contract::kClipTop, 0},
+                               {contract::kClipRight, static_cast<uint32_t>(screen.width)},
+                               {contract::kClipBottom, static_cast<uint32_t>(screen.height)},
+                               {contract::kFrameWidth, static_cast<uint32_t>(screen.width)},
+                               {contract::kTableVar, contract::kTable}};
+  for (const auto& [addr, value] : fixed) mem.write(addr, 4, value);
+  WholeTriangles w;
+  std::vector<int32_t> table;
+  for (const workloads::Triangle& tri : options_.scene.triangles) {
+    const workloads::PerspectivePlanes planes = workloads::perspective_planes(tri);
+    uint64_t spans = 0;
+    workloads::draw_texture_triangle(
+        tri, options_.raster,
+        [&](const workloads::TriangleSetup& t) {
+          const int length = workloads::lookup_table_length(t, screen);
+          if (reference_kind_ == workloads::SpanKind::Lookup)
+            table = workloads::lookup_table(t, length);
+          mem.write(contract::kTableLength, 4, static_cast<uint32_t>(length));
+        },
+        [&](const workloads::Span& sp) {
+          draw_reference(sp, table, planes);
+          w.pixels += static_cast<uint64_t>(sp.width);
+          ++spans;
+        });
+    for (size_t k = 0; k < tri.size(); ++k) {
+      const int corner[] = {tri[k].x, tri[k].y, tri[k].u, tri[k].v};
+      for (size_t i = 0; i < 4; ++i)
+        mem.write(contract::kTriCorners + static_cast<Addr>(16 * k + 4 * i), 4,
+                  static_cast<uint32_t>(corner[i]));
+    }
+    Cycle spent = 0;
+    // The step limit is per scanline, as for the span calls.
+    if (auto d = call(*entry, "draw_triangle", spent, nullptr,
+                      options_.max_steps_per_span * std::max<uint64_t>(1, spans + 1)))
+      return *d;
+    w.cycles += spent;
+  }
+  mem.read_block(contract::kFrame, simulated_.pixels);
+  for (size_t i = 0; i < simulated_.pixels.size(); ++i)
+    if (simulated_.pixels[i] != reference_.pixels[i]) ++w.mismatched_pixels;
+  return w;
+}
+
 std::variant<RenderSession::Result, Diag> RenderSession::render() {
   Result r;
   r.screen = options_.scene.screen;
@@ -236,7 +331,7 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
                                 {contract::kTableLength, static_cast<uint32_t>(length)}};
     for (const auto& [addr, value] : vars) mem.write(addr, 4, value);
     Cycle spent = 0;
-    if (auto d = call(*triangle_entry_, "triangle", spent)) {
+    if (auto d = call(*triangle_entry_, "triangle", spent, nullptr, options_.max_steps_per_span)) {
       d->notes.push_back(fmt::format("in the triangle setup of triangle {}", r.triangles - 1));
       error = std::move(*d);
     }
@@ -247,38 +342,8 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
     workloads::draw_texture_triangle(
         tri, options_.raster, on_setup, [&](const workloads::Span& sp) {
           if (error) return;
-          std::optional<workloads::PerspectiveSpan> perspective;
-          switch (reference_kind_) {
-            case workloads::SpanKind::Fixed24_8:
-              workloads::span_24_8(sp, options_.texture, reference_);
-              break;
-            case workloads::SpanKind::Fixed16_16:
-              workloads::span_16_16(sp, options_.texture, reference_);
-              break;
-            case workloads::SpanKind::Lookup:
-              workloads::span_lookup(sp, table, options_.texture, reference_);
-              break;
-            case workloads::SpanKind::PalmerRightToLeft:
-              workloads::span_palmer(sp, workloads::PalmerDirection::RightToLeft, options_.texture,
-                                     reference_);
-              break;
-            case workloads::SpanKind::PalmerLeftToRight:
-              workloads::span_palmer(sp, workloads::PalmerDirection::LeftToRight, options_.texture,
-                                     reference_);
-              break;
-            case workloads::SpanKind::Tiled:
-              workloads::span_tiled(sp, tiled_texture_, reference_);
-              break;
-            case workloads::SpanKind::PerspectiveFdiv:
-            case workloads::SpanKind::Perspective16:
-            case workloads::SpanKind::Perspective8:
-            case workloads::SpanKind::Perspective4Magic:
-            case workloads::SpanKind::Perspective16Unrolled:
-              perspective = workloads::perspective_span(planes, sp.x, sp.y);
-              workloads::span_perspective(reference_kind_, sp, *perspective, options_.texture,
-                                          reference_);
-              break;
-          }
+          const std::optional<workloads::PerspectiveSpan> perspective =
+              draw_reference(sp, table, planes);
           const Addr dest = contract::kFrame + static_cast<Addr>(sp.y * reference_.width + sp.x);
           const uint32_t vars[] = {dest,
                                    static_cast<uint32_t>(sp.width),
@@ -304,7 +369,7 @@ std::variant<RenderSession::Result, Diag> RenderSession::render() {
           span_records_.in_span = true;
           span_cycles.assign(static_cast<size_t>(sp.width), 0);
           const SpanPixels pixels{dest, sp.width, span_cycles.data()};
-          auto failed = call(span_entry_, "span", spent, &pixels);
+          auto failed = call(span_entry_, "span", spent, &pixels, options_.max_steps_per_span);
           span_records_.in_span = false;
           if (auto d = failed) {
             d->notes.push_back(
@@ -408,6 +473,24 @@ LoopRender render_loop(const RenderOptions& o, const std::string& loop) {
       span_analysis_json(session.analysis(), session.code().lines, o.loop_file, o.machine);
   out.ticks_per_pixel_all_in_l1 =
       o.machine.perfect_dcache ? out.result.ticks_per_pixel : ticks_per_pixel_all_in_l1(o);
+  if (!o.triangle_file.empty()) {
+    RenderOptions whole = o;
+    whole.linked_files.push_back(o.triangle_file);
+    auto with_triangles = RenderSession::create(whole);
+    if (auto* d = std::get_if<Diag>(&with_triangles)) {
+      out.error = *d;
+      return out;
+    }
+    auto drawn = std::get<std::unique_ptr<RenderSession>>(with_triangles)->render_whole_triangles();
+    if (auto* d = std::get_if<Diag>(&drawn)) {
+      out.error = *d;
+      return out;
+    }
+    const auto& w = std::get<RenderSession::WholeTriangles>(drawn);
+    out.whole_triangle = LoopRender::WholeTriangle{
+        w.pixels ? static_cast<double>(w.cycles) / static_cast<double>(w.pixels) : 0,
+        w.mismatched_pixels};
+  }
   return out;
 }
 

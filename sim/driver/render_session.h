@@ -11,6 +11,7 @@
 #include "report/analysis.h"
 #include "report/render_result.h"
 #include "timing/pipeline.h"
+#include "workloads/perspective.h"
 #include "workloads/reference_spans.h"
 #include "workloads/scene.h"
 
@@ -19,7 +20,10 @@ namespace p5 {
 struct RenderOptions {
   std::string loop_file;                  // a source with a `span` routine (asm/span_contract.inc)
   std::vector<std::string> linked_files;  // linked with the loop's file (render --link)
-  BuildOptions build;                     // for a loop in C
+  // A triangle routine (asm/triangle.c) linked with the loop for render_loop's
+  // whole-triangle figure; empty: none.
+  std::string triangle_file;
+  BuildOptions build;  // for a loop in C
   workloads::Scene scene;
   workloads::Texture texture;
   workloads::RasterOptions raster;
@@ -44,6 +48,16 @@ class RenderSession {
   using Result = RenderResult;
   // Renders the scene; a Diag when the loop aborts (fault, step limit, unsupported).
   std::variant<Result, Diag> render();
+  // Renders it with the program's draw_triangle routine called once per triangle (its
+  // corners, the prestep flag, the clip rectangle and the frame's row stored as
+  // asm/span_contract.h says), which calls `span` per scanline: the per-triangle and
+  // per-scanline setup in the simulator too. Compared with the reference pixel for pixel.
+  struct WholeTriangles {
+    Cycle cycles = 0;
+    uint64_t pixels = 0;
+    uint64_t mismatched_pixels = 0;
+  };
+  std::variant<WholeTriangles, Diag> render_whole_triangles();
 
   // The C++ span whose arithmetic the loop reproduces (`; REFERENCE:` in its header).
   workloads::SpanKind reference_kind() const { return reference_kind_; }
@@ -66,8 +80,13 @@ class RenderSession {
     int width = 0;
     Cycle* cycles = nullptr;
   };
-  std::optional<Diag> call(Addr entry, const char* name, Cycle& spent,
-                           const SpanPixels* pixels = nullptr);
+  std::optional<Diag> call(Addr entry, const char* name, Cycle& spent, const SpanPixels* pixels,
+                           uint64_t max_steps);
+  // Draws a span of the reference frame by the loop's reference kind; the perspective
+  // values it used, for a perspective loop.
+  std::optional<workloads::PerspectiveSpan>
+  draw_reference(const workloads::Span& sp, const std::vector<int32_t>& table,
+                 const workloads::PerspectivePlanes& planes);
   // A fetch fault of a routine reworded: it ran past the end of its code or jumped to `to`.
   Diag left_its_code(const char* name, Diag fetch_fault, Addr to) const;
 

@@ -137,6 +137,11 @@ nlohmann::json workload_json(const LoopRender& out, const RenderInputs& in) {
       {"ticks_per_pixel", r.ticks_per_pixel},
       {"ticks_per_pixel_cold", r.ticks_per_pixel_cold},
       {"ticks_per_pixel_all_in_l1", out.ticks_per_pixel_all_in_l1},
+      {"whole_triangle_ticks_per_pixel",
+       out.whole_triangle ? nlohmann::json(out.whole_triangle->ticks_per_pixel) : nlohmann::json()},
+      {"whole_triangle_mismatched_pixels",
+       out.whole_triangle ? nlohmann::json(out.whole_triangle->mismatched_pixels)
+                          : nlohmann::json()},
       {"loop_ticks_per_pixel", r.fit ? nlohmann::json(r.fit->per_pixel) : nlohmann::json()},
       {"setup_ticks_per_scanline", r.fit ? nlohmann::json(r.fit->per_scanline) : nlohmann::json()},
       {"texel_error_mean", out.texel ? nlohmann::json(out.texel->mean) : nlohmann::json()},
@@ -257,6 +262,11 @@ std::string render_detail_text(const LoopRender& out, const RenderInputs& in,
   if (!in.machine.perfect_dcache)
     text += fmt::format("clocks per pixel with every data access an L1 hit: {:.2f}\n",
                         out.ticks_per_pixel_all_in_l1);
+  if (out.whole_triangle)
+    text += fmt::format(
+        "clocks per pixel with the triangle routine in the simulator too: {:.2f} (every clock "
+        "of the scene, the triangle setup and scanline walk included), mismatching pixels {}\n",
+        out.whole_triangle->ticks_per_pixel, out.whole_triangle->mismatched_pixels);
   text += fmt::format("scanline widths:{}\n", widths_text(r.width_histogram));
   if (out.texel)
     text += fmt::format(
@@ -304,10 +314,14 @@ std::string render_table_text(const std::vector<LoopRender>& outs, const RenderI
   std::string text =
       fmt::format("scene {}{} ({} triangles), {} pixels drawn per loop\n", in.scene.name,
                   screen_text(in.scene), in.scene.triangles.size(), in.pixels);
-  text +=
-      fmt::format("{:<22} {:>10} {:>12} {:>9} {:>9} {:>9} {:<24} {:>14} {:>14} {:>8} {:>8}\n",
-                  "loop", "mismatched", "clocks/pixel", "all in L1", "in loop", "pair rate",
-                  "main stall per pixel", "affine err/max", "persp err/max", "px/div", "div wait");
+  // With --triangle, the whole triangle's clocks per pixel beside the span's (and its
+  // mismatches after a slash when there are any).
+  const bool whole = std::any_of(outs.begin(), outs.end(),
+                                 [](const LoopRender& o) { return o.whole_triangle.has_value(); });
+  text += fmt::format("{:<22} {:>10} {:>12} {:>9} {:>9} {:>9} {:<24} {:>14} {:>14} {:>8} {:>8}{}\n",
+                      "loop", "mismatched", "clocks/pixel", "all in L1", "in loop", "pair rate",
+                      "main stall per pixel", "affine err/max", "persp err/max", "px/div",
+                      "div wait", whole ? fmt::format(" {:>10}", "triangle") : "");
   for (const LoopRender& out : outs) {
     const std::string name = std::filesystem::path(out.loop).stem().string();
     if (out.error) {
@@ -322,14 +336,22 @@ std::string render_table_text(const std::vector<LoopRender>& outs, const RenderI
     auto per_divide = [&](double v) {
       return r.divides ? fmt::format("{:.1f}", v / static_cast<double>(r.divides)) : "-";
     };
+    std::string triangle;
+    if (whole)
+      triangle =
+          fmt::format(" {:>10}", !out.whole_triangle ? std::string("-")
+                                 : out.whole_triangle->mismatched_pixels
+                                     ? fmt::format("{:.2f}/{}", out.whole_triangle->ticks_per_pixel,
+                                                   out.whole_triangle->mismatched_pixels)
+                                     : fmt::format("{:.2f}", out.whole_triangle->ticks_per_pixel));
     text += fmt::format(
-        "{:<22} {:>10} {:>12.2f} {:>9.2f} {:>9} {:>8.1f}% {:<24} {:>14} {:>14} {:>8} {:>8}\n", name,
-        r.mismatched_pixels, r.ticks_per_pixel, out.ticks_per_pixel_all_in_l1,
+        "{:<22} {:>10} {:>12.2f} {:>9.2f} {:>9} {:>8.1f}% {:<24} {:>14} {:>14} {:>8} {:>8}{}\n",
+        name, r.mismatched_pixels, r.ticks_per_pixel, out.ticks_per_pixel_all_in_l1,
         r.fit ? fmt::format("{:.2f}", r.fit->per_pixel) : "-", 100 * r.pair_rate, main_stall(r),
         error(&workloads::TexelError::mean, &workloads::TexelError::max),
         error(&workloads::TexelError::perspective_mean, &workloads::TexelError::perspective_max),
         per_divide(static_cast<double>(r.pixels)),
-        per_divide(static_cast<double>(r.divide_exposed_clocks)));
+        per_divide(static_cast<double>(r.divide_exposed_clocks)), triangle);
   }
   return text;
 }

@@ -68,6 +68,14 @@ struct LoopRender {
   // Steady ticks per pixel with every data access an L1 hit: the figure the loops' headers
   // derive, beside the memory system's.
   double ticks_per_pixel_all_in_l1 = 0;
+  // With a triangle routine (render --triangle): every clock of drawing the scene per
+  // pixel, its per-triangle and per-scanline setup included, and that run's pixels
+  // differing from the reference.
+  struct WholeTriangle {
+    double ticks_per_pixel = 0;
+    uint64_t mismatched_pixels = 0;
+  };
+  std::optional<WholeTriangle> whole_triangle;
 };
 
 }  // namespace p5

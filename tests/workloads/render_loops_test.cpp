@@ -158,6 +158,82 @@ TEST(RenderLoops, TheContractsOfNasmCAndTheHarnessAgree) {
   }
 }
 
+// The scene drawn with asm/triangle.c calling the loop per scanline, all in the simulator.
+std::variant<RenderSession::WholeTriangles, std::string>
+render_whole(const fs::path& loop, const fs::path& triangle, const std::string& scene) {
+  RenderOptions o;
+  o.loop_file = loop.string();
+  o.linked_files = {triangle.string()};
+  o.triangle_file = triangle.string();
+  o.scene = *workloads::builtin_scene(scene);
+  o.texture = *workloads::builtin_texture("xor");
+  auto created = RenderSession::create(std::move(o));
+  if (auto* d = std::get_if<Diag>(&created)) return d->format();
+  auto drawn = std::get<std::unique_ptr<RenderSession>>(created)->render_whole_triangles();
+  if (auto* d = std::get_if<Diag>(&drawn)) return d->format();
+  return std::get<RenderSession::WholeTriangles>(drawn);
+}
+
+// Every affine loop (and the seed's C loop) under the triangle routine draws what the
+// reference rasterizer draws.
+class RenderWholeTriangles : public ::testing::TestWithParam<LoopAndScene> {};
+
+TEST_P(RenderWholeTriangles, DrawTheSceneExactlyAsTheReference) {
+  const auto& [loop, scene] = GetParam();
+  const fs::path file = kAsmDir / (loop + (loop == "tmap_seed_c" ? ".c" : ".asm"));
+  const auto r = render_whole(file, kAsmDir / "triangle.c", scene);
+  ASSERT_TRUE(std::holds_alternative<RenderSession::WholeTriangles>(r)) << std::get<std::string>(r);
+  const auto& w = std::get<RenderSession::WholeTriangles>(r);
+  EXPECT_GT(w.pixels, 0u);
+  EXPECT_EQ(w.mismatched_pixels, 0u);
+}
+
+std::vector<std::string> affine_loops() {
+  std::vector<std::string> loops = {"tmap_seed_c"};
+  for (const std::string& l : render_loops())
+    if (l.find("persp") == std::string::npos) loops.push_back(l);
+  return loops;
+}
+
+INSTANTIATE_TEST_SUITE_P(AffineLoops, RenderWholeTriangles,
+                         ::testing::Combine(::testing::ValuesIn(affine_loops()),
+                                            ::testing::Values("mesh", "floor", "quad45", "random")),
+                         [](const ::testing::TestParamInfo<LoopAndScene>& info) {
+                           return std::get<0>(info.param) + "_on_" + std::get<1>(info.param);
+                         });
+
+// The seed's point: on small triangles the per-triangle and per-scanline setup costs more
+// than the pixels; on long scanlines little.
+TEST(WholeTriangleClaims, TheSetupDominatesSmallTrianglesAndNotLongScanlines) {
+  for (const auto& [scene, least, most] :
+       {std::tuple{"mesh", 4.0, 20.0}, std::tuple{"floor", 1.0, 1.3}}) {
+    const Rendered span_only = render(kAsmDir / "tmap_6tick.asm", scene);
+    const auto whole = render_whole(kAsmDir / "tmap_6tick.asm", kAsmDir / "triangle.c", scene);
+    ASSERT_TRUE(std::holds_alternative<RenderSession::WholeTriangles>(whole));
+    const auto& w = std::get<RenderSession::WholeTriangles>(whole);
+    const double ratio = static_cast<double>(w.cycles) / static_cast<double>(w.pixels) /
+                         span_only.result.ticks_per_pixel_cold;
+    EXPECT_GT(ratio, least) << scene;
+    EXPECT_LT(ratio, most) << scene;
+  }
+}
+
+// A triangle routine that presteps when it is not asked to is caught.
+TEST(WholeTriangleClaims, ATriangleRoutineWithTheWrongPrestepMismatches) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "p5sim_broken_triangle";
+  fs::create_directories(dir);
+  fs::copy_file(kAsmDir / "span_contract.h", dir / "span_contract.h",
+                fs::copy_options::overwrite_existing);
+  std::string text = read_text(kAsmDir / "triangle.c");
+  const size_t at = text.find("if (tri_prestep)");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 16, "if (!tri_prestep)");
+  std::ofstream(dir / "triangle.c") << text;
+  const auto r = render_whole(kAsmDir / "tmap_6tick.asm", dir / "triangle.c", "quad45");
+  ASSERT_TRUE(std::holds_alternative<RenderSession::WholeTriangles>(r));
+  EXPECT_GT(std::get<RenderSession::WholeTriangles>(r).mismatched_pixels, 1000u);
+}
+
 TEST(RenderLoops, IncludeEveryFatmapSpanLoop) {
   const std::vector<std::string> loops = render_loops();
   for (const char* loop :

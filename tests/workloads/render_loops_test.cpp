@@ -202,6 +202,14 @@ INSTANTIATE_TEST_SUITE_P(AffineLoops, RenderWholeTriangles,
                            return std::get<0>(info.param) + "_on_" + std::get<1>(info.param);
                          });
 
+// The seed's C loop and the six-tick loop on every built-in scene.
+INSTANTIATE_TEST_SUITE_P(EveryScene, RenderWholeTriangles,
+                         ::testing::Combine(::testing::Values("tmap_seed_c", "tmap_6tick"),
+                                            ::testing::ValuesIn(workloads::scene_names())),
+                         [](const ::testing::TestParamInfo<LoopAndScene>& info) {
+                           return std::get<0>(info.param) + "_on_" + std::get<1>(info.param);
+                         });
+
 // The seed's point: on small triangles the per-triangle and per-scanline setup costs more
 // than the pixels; on long scanlines little.
 TEST(WholeTriangleClaims, TheSetupDominatesSmallTrianglesAndNotLongScanlines) {

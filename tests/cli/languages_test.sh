@@ -47,4 +47,16 @@ expect RenderLinksTheLoopsHelpers 0 'mismatching pixels 0' '' -- \
 expect RenderWithoutTheHelperSaysWhatIsMissing 2 '' "undefined reference to .draw'" -- \
   render --loop "$in/span_call.c" -I "$asm" --scene mesh
 
+# The whole triangle in the simulator: asm/triangle.c calling the loop per scanline.
+expect TheTriangleRoutineDrawsTheScene 0 'with the triangle routine in the simulator too: [0-9.]+ .*mismatching pixels 0' '' -- \
+  render --loop tmap_6tick --scene cube --triangle "$asm/triangle.c"
+expect TheTriangleFigureIsInTheJson 0 '"whole_triangle_mismatched_pixels": 0' '' -- \
+  render --loop tmap_6tick --scene cube --triangle "$asm/triangle.c" --json
+expect TheTriangleColumnIsInTheTable 0 'tmap_5tick .* [0-9]+\.[0-9]{2}$' '' -- \
+  render --loop tmap_6tick --loop tmap_5tick --scene cube --triangle "$asm/triangle.c"
+expect APerspectiveLoopIsNotDrawnByTheTriangleRoutine 2 '' 'not a perspective loop' -- \
+  render --loop tmap_persp16 --scene cube --triangle "$asm/triangle.c"
+expect ATriangleFileWithoutTheRoutineSaysSo 2 '' 'no draw_triangle routine' -- \
+  render --loop tmap_6tick --scene cube --triangle "$in/draw.asm"
+
 finish

@@ -1,7 +1,9 @@
 // The x87 instructions. p5sim keeps the register stack, TOP, the empty registers, stack
-// faults, the control instructions and the pointers; every arithmetic result, conversion,
-// comparison and exception flag comes from the host's x87 (x87_host.h).
+// faults, the control instructions and the pointers, and converts FLD m32/m64 (exact);
+// every other arithmetic result, conversion, comparison and exception flag comes from the
+// host's x87 (x87_host.h).
 #include <algorithm>
+#include <bit>
 #include <cstring>
 
 #include "exec/context.h"
@@ -314,6 +316,54 @@ void exec_fld_register(Context& c) {
   note_pointers(c);
 }
 
+// A single or double as the x87 loads it: exact (the 80-bit format holds every value),
+// denormals normalized with DE, a signaling NaN quieted with IE. `fraction_bits` and
+// `exponent_bits` of the format; `raised` gets the flags.
+F80 extended_of(uint64_t bits, unsigned fraction_bits, unsigned exponent_bits, uint16_t& raised) {
+  const uint64_t fraction = bits & ((uint64_t{1} << fraction_bits) - 1);
+  const unsigned all_ones = (1u << exponent_bits) - 1, bias = all_ones >> 1;
+  const unsigned exponent = static_cast<unsigned>(bits >> fraction_bits) & all_ones;
+  const uint16_t sign = static_cast<uint16_t>((bits >> (fraction_bits + exponent_bits) & 1) << 15);
+  const unsigned shift = 63 - fraction_bits;  // the fraction below the explicit integer bit
+  if (exponent == 0) {
+    if (fraction == 0) return {0, sign};
+    raised |= DE;
+    const int top = std::countl_zero(fraction);  // the normalizing shift
+    return {fraction << top,
+            static_cast<uint16_t>(sign | (16383 + 63 + 1 - bias - fraction_bits - top))};
+  }
+  if (exponent == all_ones) {
+    const bool signaling = fraction != 0 && !(fraction >> (fraction_bits - 1) & 1);
+    if (signaling) raised |= IE;
+    return {uint64_t{1} << 63 | fraction << shift | (signaling ? uint64_t{1} << 62 : 0),
+            static_cast<uint16_t>(sign | 0x7FFF)};
+  }
+  return {uint64_t{1} << 63 | fraction << shift,
+          static_cast<uint16_t>(sign | (exponent - bias + 16383))};
+}
+
+// FLD m32 and m64 without the host: the push of the value extended_of gives; a push onto
+// a full register (stack overflow) and FLD m80 go to the host's.
+void exec_fld_memory(Context& c) {
+  const Operand& m = *memory_operand(c.in);
+  X87State& f = c.cpu.fpu;
+  if ((m.size != 4 && m.size != 8) || (f.empty >> ((f.top() - 1) & 7) & 1) == 0)
+    return exec_native(c);
+  if (takes_pending(c)) return;
+  const Addr address = c.effective_address(m.mem);
+  const uint64_t bits = c.load(address, m.size);
+  if (!c.ok()) return;
+  uint16_t raised = 0;
+  const F80 v = m.size == 4 ? extended_of(bits, 23, 8, raised) : extended_of(bits, 52, 11, raised);
+  if (stops_on(c, raised)) return;
+  f.status |= raised;
+  set_conditions(f, C1, 0);
+  f.set_top(f.top() - 1);
+  f.regs[f.physical(0)] = v;
+  set_empty(f, 0, false);
+  note_pointers(c, address);
+}
+
 void exec_fst_register(Context& c) {
   if (takes_pending(c)) return;
   X87State& f = c.cpu.fpu;
@@ -455,7 +505,7 @@ void exec_frstor(Context& c) {
 
 Handler x87_handler(const Insn& in) {
   switch (in.op) {
-    case Op::Fld: return memory_operand(in) ? exec_native : exec_fld_register;
+    case Op::Fld: return memory_operand(in) ? exec_fld_memory : exec_fld_register;
     case Op::Fst:
     case Op::Fstp: return memory_operand(in) ? exec_native : exec_fst_register;
     case Op::Fxch: return exec_fxch;

@@ -51,14 +51,16 @@ BENCHMARK(BM_P5simExecutor)
     ->ReportAggregatesOnly(true);
 
 // The same run as `p5sim analyze` does it: executor, timing model and analysis, as many
-// iterations as the loop runs (the fatmap loop: 10,000 scanlines of 320 pixels; the FP
-// workload: 10,000 passes over 16 vectors); with the p54c-120 memory system, or with every
-// data access an L1 hit (the pipeline model alone).
+// iterations as the loop runs (an iteration is one of its last backward branch: the fatmap
+// loop's 10,000 scanlines of 320 pixels, the FP workload's 10,000 passes over 16 vectors);
+// with the p54c-120 memory system, or with every data access an L1 hit (the pipeline model
+// alone). Exactly as many: a run that returns before the iterations asked is counted
+// again slot by slot (AnalyzeSession::run), which is not what this measures.
 void run_timing(benchmark::State& state, const char* file, bool perfect_dcache) {
   p5::AnalyzeOptions o;
   o.run.file = file;
   o.run.machine.perfect_dcache = perfect_dcache;
-  o.iterations = 320 * 10'000;
+  o.iterations = 10'000;
   uint64_t instructions = 0;
   for (auto _ : state) {
     auto created = p5::AnalyzeSession::create(o);

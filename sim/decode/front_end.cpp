@@ -192,6 +192,23 @@ std::vector<Program::LineStart> parse_decoded_lines(const std::string& text,
 
 namespace {
 
+// GNU as's .code16 and .code64 (and .code16gcc) make code of another mode, which p5sim
+// would run as 32-bit: an error at its line, as NASM's `bits 16` is.
+std::optional<Diag> other_mode_directive(const std::string& path) {
+  const SourceLanguage language = source_language(path);
+  if (language != SourceLanguage::GnuAs && language != SourceLanguage::PreprocessedGnuAs)
+    return std::nullopt;
+  const std::vector<std::string> lines = split_lines(slurp(path).value_or(""));
+  for (size_t i = 0; i < lines.size(); ++i) {
+    const std::vector<std::string> w = words(lines[i]);
+    if (!w.empty() && (w[0].starts_with(".code16") || w[0] == ".code64"))
+      return Diag{
+          path, static_cast<int>(i + 1), fmt::format("{}: p5sim runs 32-bit code only", w[0]),
+          {},   DiagKind::Assembly,      std::nullopt};
+  }
+  return std::nullopt;
+}
+
 // Places the sections as NASM's bin format does: code, read-only data, data, then bss.
 std::string linker_script(Addr origin) {
   return fmt::format("SECTIONS {{\n"
@@ -266,7 +283,10 @@ std::variant<Program, Diag> build_linked(const std::vector<std::string>& paths,
   if (dir.path().empty()) return Diag{paths[0], 0, "cannot create a temporary folder", {}};
   const std::string script = (dir.path() / "image.ld").string(),
                     elf = (dir.path() / "image.elf").string();
-  std::vector<std::string> link = {"ld", "-m", "elf_i386", "-T", script, "-o", elf};
+  // The image's stack and segment permissions mean nothing here: no warnings about them.
+  std::vector<std::string> link = {
+      "ld", "-m",   "elf_i386", "-z", "noexecstack", "--no-warn-rwx-segments",
+      "-T", script, "-o",       elf};
   for (size_t i = 0; i < paths.size(); ++i) {
     auto object = make_object(paths[i], source_language(paths[i]), o, dir.path(),
                               fmt::format("source{}.o", i));
@@ -277,7 +297,18 @@ std::variant<Program, Diag> build_linked(const std::vector<std::string>& paths,
   const ToolRun ld = run_tool(link, dir.path());
   if (!ld.started)
     return Diag{paths[0], 0, "cannot run ld", {"install it with: apt-get install binutils"}};
-  if (ld.exit_code != 0) return parse_tool_errors("ld", paths[0], ld.errors);
+  if (ld.exit_code != 0) {
+    // ld names the objects, which are temporary: the messages name their sources.
+    std::string errors = ld.errors;
+    auto replace_all = [&](const std::string& from, const std::string& to) {
+      for (size_t at = 0; (at = errors.find(from, at)) != std::string::npos; at += to.size())
+        errors.replace(at, from.size(), to);
+    };
+    for (size_t i = 0; i < paths.size(); ++i)
+      replace_all(link[link.size() - paths.size() + i], paths[i]);
+    replace_all((dir.path() / "").string(), "");
+    return parse_tool_errors("ld", paths[0], errors);
+  }
   const auto linked_file = slurp(elf);
   if (!linked_file) return Diag{paths[0], 0, "cannot read the linked image", {}};
   auto linked = read_linked_image(*linked_file, origin);
@@ -322,6 +353,7 @@ std::variant<Program, Diag> build_program(const std::vector<std::string>& paths,
     const fs::file_status st = fs::status(path, ec);
     if (!fs::exists(st)) return Diag{path, 0, "no such file", {}};
     if (!fs::is_regular_file(st)) return Diag{path, 0, "not a regular file", {}};
+    if (auto d = other_mode_directive(path)) return *d;
   }
   return build_linked(paths, options, origin);
 }

@@ -26,6 +26,8 @@ printf 'start:\n  movl %%eax, %%ebx\n  frobnicate %%eax\n' >"$scratch/bad.s"
 expect GnuAsErrorIsAtItsLine 2 '' 'bad\.s:3: error: .*frobnicate' -- run "$scratch/bad.s"
 printf 'int missing(void);\nvoid start(void) { missing(); }\n' >"$scratch/undefined.c"
 expect UndefinedSymbolIsNamed 2 '' "undefined reference to .missing'" -- run "$scratch/undefined.c"
+printf 'start:\n  .code16\n  ret\n' >"$scratch/mode.s"
+expect GnuAsOtherModesAreErrors 2 '' 'mode\.s:2: error: \.code16: p5sim runs 32-bit code only' -- run "$scratch/mode.s"
 
 # Several files, one program: C calling NASM; ld's errors at their files.
 expect SeveralFilesRunAsOne 0 'eax=00000007' '' -- run "$examples/outer.c" "$examples/add3.asm"
@@ -42,6 +44,9 @@ expect AMissingRoutineIsUndefined 2 '' "undefined reference to .add3'" -- run "$
 printf 'global add3\nadd3: ret\n' >"$scratch/again.asm"
 expect ARoutineTwiceIsAnError 2 '' 'again\.asm:2: error: multiple definition of .add3' -- \
   run "$examples/outer.c" "$examples/add3.asm" "$scratch/again.asm"
+keep() { cp "$err" "$scratch/stderr"; }
+keep
+check LdErrorsNameTheSourcesNotTheObjects fails grep -q 'p5sim-build' "$scratch/stderr"
 expect RenderLinksTheLoopsHelpers 0 'mismatching pixels 0' '' -- \
   render --loop "$in/span_call.c" --link "$in/draw.asm" -I "$asm" --scene mesh
 expect RenderWithoutTheHelperSaysWhatIsMissing 2 '' "undefined reference to .draw'" -- \

@@ -50,7 +50,9 @@ struct MachineConfig {
   bool perfect_dcache = false;
   // Every code fetch hits the code cache (the pipeline rules' tests assume hot code).
   bool perfect_icache = false;
-  uint32_t line_bytes = 32;   // L1 and L2 lines [9.1, 10.1]
+  // L1 and L2 lines [9.1, 10.1]; at most Memory's code line (kCodeLineBits), by which
+  // writes to code are told.
+  uint32_t line_bytes = 32;
   uint32_t l1d_bytes = 8192;  // 2-way, 128 sets, LRU, write-back, no write-allocate [9.1, 9.3]
   uint32_t l1d_ways = 2;
   uint32_t l1i_bytes = 8192;  // 2-way, LRU [10.1]

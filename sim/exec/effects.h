@@ -30,7 +30,7 @@ struct Effects {
   // Flags this step left undefined beyond the instruction's static set (the OF of a
   // multi-bit shift, say).
   FlagSet undefined_flags;
-  // The step wrote into a page holding decoded code: only such writes can hit the code
+  // The step wrote into a line holding decoded code: only such writes can hit the code
   // cache, so only they are snooped (P5-TIMING 10.4).
   bool wrote_code = false;
   // The x87 control word an FLDCW, FLDENV, FRSTOR, FNINIT or FNSAVE left: its precision

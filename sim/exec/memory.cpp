@@ -28,7 +28,7 @@ Memory::Page* Memory::refill_tlb(Addr addr) const {
 
 void Memory::note_write(Addr addr, unsigned size) {
   Page& p = *page(addr);
-  if (p.holds_code) {
+  if (p.holds_code && p.writes_decoded_line(addr, size)) {
     code_writes_.push_back({addr, size});
     has_events_ = true;
   }
@@ -135,9 +135,17 @@ bool Memory::is_loaded(Addr addr) const {
   return p && p->loaded;
 }
 
+// A write of note_write lies in one page.
+bool Memory::Page::writes_decoded_line(Addr addr, unsigned size) const {
+  const uint32_t first = (addr & (kPageSize - 1)) >> kCodeLineBits;
+  const uint32_t last = ((addr + size - 1) & (kPageSize - 1)) >> kCodeLineBits;
+  return decoded_lines.test(first) || decoded_lines.test(last);
+}
+
 void Memory::mark_decoded(Addr addr) {
   Page& p = page_for_write(addr);
   p.holds_code = true;
+  p.decoded_lines.set((addr & (kPageSize - 1)) >> kCodeLineBits);
   p.rewatch();
 }
 

@@ -74,8 +74,13 @@ class Memory {
   // write_block of code: the bytes may be executed (the program image, --mem files).
   void load(Addr addr, std::span<const uint8_t> data);
 
-  // A page holding decoded code reports writes to it, so that the predecode cache can drop
-  // instructions the program has overwritten.
+  // A write into a 32-byte line holding decoded code is reported (code_writes()), so that
+  // the predecode cache can drop instructions the program has overwritten and the timing
+  // model snoop its code cache. By the line, not the page: the code cache holds only lines
+  // from which instructions were fetched, so a write to data beside the code in its page
+  // (a small program's) can hit neither. The line is the code cache's (a multiple of it
+  // would do too, MachineConfig::line_bytes).
+  static constexpr uint32_t kCodeLineBits = 5;
   void mark_decoded(Addr addr);
   struct CodeWrite {
     Addr addr;
@@ -105,11 +110,14 @@ class Memory {
   struct Page {
     std::array<uint8_t, kPageSize> bytes{};
     bool watched = false;     // writes call note_write (one of the three below holds)
-    bool holds_code = false;  // decoded instructions: writes are code writes
+    bool holds_code = false;  // decoded instructions: writes to their lines are code writes
     bool guard = false;
     bool loaded = false;                                // holds bytes of load()
     Code code = Code::None;                             // which bytes may be executed
     std::unique_ptr<std::bitset<kPageSize>> code_bits;  // for Code::Some
+    // Bit i: line i holds decoded bytes (set with holds_code).
+    std::bitset<(kPageSize >> kCodeLineBits)> decoded_lines;
+    bool writes_decoded_line(Addr addr, unsigned size) const;
     void rewatch() { watched = holds_code || guard || code != Code::All; }
   };
   static constexpr uint32_t kL1Bits = 10;  // 1024 directories of 1024 pages

@@ -28,7 +28,7 @@ class MemoryHierarchy {
     uint16_t misaligned = 0;
     bool l1_hit = true;
   };
-  // A write that may touch code (its step wrote a page holding decoded code) is snooped
+  // A write that may touch code (its step wrote a line holding decoded code) is snooped
   // by the code cache.
   DataCost data_access(const MemAccess& a, Cycle now, bool may_touch_code) {
     if (access_kind(a, may_touch_code) == AccessKind::Free) {

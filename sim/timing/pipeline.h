@@ -183,8 +183,7 @@ class Pipeline {
   TraceIssue issue_trace_slot(const TraceSlot& t, const Step& u, const Step* v) {
     SlotMemo& memo = *t.memo;
     const Step& last = v ? *v : u;
-    if (last.fx.branch_taken != memo.last_taken || last.fx.next_eip != memo.last_next_eip)
-        [[unlikely]]
+    if (!memo.exits_as(last.fx.branch_taken, last.fx.next_eip)) [[unlikely]]
       return TraceIssue::Refused;
     Cycle end = now_ + memo.advance;
     TraceIssue done = TraceIssue::Stays;

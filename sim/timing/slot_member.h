@@ -32,7 +32,7 @@ struct SlotMember {
   bool taken() const { return step->fx.branch_taken; }
   uint8_t access_count() const { return step->fx.access_count; }
   const MemAccess& access(uint8_t i) const { return step->fx.accesses[i]; }
-  bool wrote_code() const { return step->fx.wrote_code; }  // a page holding decoded code
+  bool wrote_code() const { return step->fx.wrote_code; }  // a line holding decoded code
 };
 
 // The part of a REP a step that starts an instruction runs: every iteration of a string

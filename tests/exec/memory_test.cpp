@@ -51,6 +51,23 @@ TEST(Memory, WritesToCodePagesAreReported) {
   EXPECT_EQ(m.code_writes()[0].size, 2u);
 }
 
+// By the 32-byte line: data beside the code in its page is not code, but a write that
+// reaches into a line of decoded code, from the line before, is.
+TEST(Memory, WritesAreCodeWritesOnlyInLinesHoldingDecodedCode) {
+  Memory m;
+  m.write(0x400040, 4, 0);
+  m.mark_decoded(0x400040);
+  m.write(0x400060, 4, 1);  // the next line
+  m.write(0x40003C, 4, 1);  // the line before, to its end
+  m.write(0x400FF8, 8, 1);  // the page's last line
+  EXPECT_TRUE(m.code_writes().empty());
+  m.write(0x40005E, 2, 1);  // the decoded line's last bytes
+  m.write(0x40003E, 4, 1);  // from the line before into it
+  ASSERT_EQ(m.code_writes().size(), 2u);
+  EXPECT_EQ(m.code_writes()[0].addr, 0x40005Eu);
+  EXPECT_EQ(m.code_writes()[1].addr, 0x40003Eu);
+}
+
 // Code is what was loaded, to the byte, and what the program wrote (exec/memory.h).
 TEST(Memory, LoadedBytesAreCodeButTheZerosAfterThemAreNot) {
   Memory m;

@@ -1,8 +1,6 @@
 #pragma once
 #include <array>
 #include <cstdint>
-#include <cstring>
-#include <type_traits>
 #include <utility>
 
 #include "timing/memory_hierarchy.h"
@@ -40,10 +38,12 @@ struct MemoryReplay {
   struct WriteQueue {
     std::array<uint32_t, MachineConfig::write_buffers> buffers{};
     uint32_t bus = 0;
-    // Bytewise: no padding, so equal queues are equal bytes.
-    bool operator==(const WriteQueue& o) const { return std::memcmp(this, &o, sizeof o) == 0; }
+    // Field by field, bitwise: a memcmp or && would be compiled to 8-byte loads across
+    // the 4-byte stores that just wrote a queue, which cannot be forwarded and stall.
+    bool operator==(const WriteQueue& o) const {
+      return ((buffers[0] ^ o.buffers[0]) | (buffers[1] ^ o.buffers[1]) | (bus ^ o.bus)) == 0;
+    }
   };
-  static_assert(std::has_unique_object_representations_v<WriteQueue>);
   static WriteQueue write_queue(const MemoryHierarchy& h, Cycle from) {
     static_assert(MachineConfig::write_buffers == 2, "the queue's order is one comparison");
     using H = MemoryHierarchy;

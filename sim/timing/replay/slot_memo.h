@@ -36,8 +36,15 @@ struct SlotMemo {
   // carried state s: cheap fields first, the carried state's bytes last.
   bool matches(const CarriedState& s, const BranchResolver& branches, const SlotMember& u,
                const SlotMember& last) const {
-    return valid && rep == u.rep && last_taken == last.taken() && last_next_eip == last.next_eip &&
+    return valid && rep == u.rep && exits_as(last.taken(), last.next_eip) &&
            btb_version == branches.set_version(s.prev_u_addr) && before.same_as(s);
+  }
+  // Whether the slot's last instruction went as remembered. Bitwise, not &&: the compiler
+  // would otherwise read an Effects' branch_taken and next_eip as one 8-byte load, which
+  // the executor's separate narrower stores to them cannot forward, a stall of about a
+  // dozen clocks on every replayed slot.
+  bool exits_as(bool taken, Addr next_eip) const {
+    return ((static_cast<uint32_t>(taken != last_taken)) | (next_eip ^ last_next_eip)) == 0;
   }
   // Whether the fetches of u and v cost nothing: found free at the current code epoch
   // before, or looked up now. A REP's further iterations fetch nothing (microcode).

@@ -10,7 +10,8 @@ target_link_libraries(p5_decode PUBLIC p5_core fmt::fmt PRIVATE PkgConfig::CAPST
 add_library(p5_exec STATIC exec/memory.cpp exec/predecode_cache.cpp exec/executor.cpp
                            exec/alu.cpp exec/data.cpp exec/bits.cpp exec/shift.cpp
                            exec/mul.cpp exec/stack.cpp exec/branch.cpp exec/string.cpp
-                           exec/system.cpp exec/x87.cpp exec/x87_host.cpp)
+                           exec/system.cpp exec/x87.cpp exec/x87_host.cpp
+                           exec/x87_soft.cpp)
 target_link_libraries(p5_exec PUBLIC p5_decode)
 
 add_library(p5_driver STATIC driver/run_session.cpp driver/static_code.cpp driver/analyze_session.cpp

@@ -16,6 +16,7 @@ add_executable(p5_unit_tests
   exec/rep_string_test.cpp
   exec/predecode_cache_test.cpp
   exec/x87_test.cpp
+  exec/x87_soft_test.cpp
   timing/pairing_test.cpp
   timing/agi_test.cpp
   timing/btb_test.cpp

@@ -1,14 +1,15 @@
 // The x87 instructions. p5sim keeps the register stack, TOP, the empty registers, stack
 // faults, the control instructions and the pointers, and converts FLD m32/m64 (exact);
-// every other arithmetic result, conversion, comparison and exception flag comes from the
-// host's x87 (x87_host.h).
+// FADD, FSUB and FMUL and FST m32/m64 of ordinary operands are computed in software
+// (x87_soft.h); every other arithmetic result, conversion, comparison and exception flag
+// comes from the host's x87 (x87_host.h).
 #include <algorithm>
-#include <bit>
 #include <cstring>
 
 #include "exec/context.h"
 #include "exec/x87.h"
 #include "exec/x87_host.h"
+#include "exec/x87_soft.h"
 
 namespace p5 {
 
@@ -199,7 +200,8 @@ int destination_place(const Insn& in, unsigned second) {
 // puts them. A stack fault's masked response is the hardware's: IE and SF, the real
 // indefinite in each register written (values stored to memory are the native form's
 // of an indefinite operand), C1 = 1 for an overflow, 0 for an underflow.
-void exec_native(Context& c) {
+// `memory`: the memory operand's bytes when a caller has read them already.
+void exec_native(Context& c, const uint8_t* memory) {
   if (takes_pending(c)) return;
   X87State& f = c.cpu.fpu;
   const Insn& in = c.in;
@@ -236,7 +238,12 @@ void exec_native(Context& c) {
   // not happen, and its conditions are those of a NaN's.
   for (int k = 0; k < s.loads; ++k)
     call.in[k] = empty_at(k) || overflow ? kRealIndefinite : f.regs[physical_of(k)];
-  if (m && reads(m->access) && !read_bytes(c, address, m->size, call.memory)) return;
+  if (m && reads(m->access)) {
+    if (memory)
+      std::memcpy(call.memory, memory, m->size);
+    else if (!read_bytes(c, address, m->size, call.memory))
+      return;
+  }
 
   x87host::run(native_opcode, native_modrm, call, f.status & kExceptions);
   uint16_t raised = call.raised;
@@ -281,6 +288,79 @@ void exec_native(Context& c) {
   set_conditions(f, defined, conditions);
   note_pointers(c, address);
 }
+void exec_native(Context& c) { exec_native(c, nullptr); }
+
+// The result of a computation without the host (x87_soft.h): C1 from its rounding.
+void set_rounding(X87State& f, uint16_t raised, bool rounded_up) {
+  f.status |= raised;
+  set_conditions(f, C1, rounded_up ? C1 : 0);
+}
+
+// FADD, FSUB, FSUBR and FMUL, m32, m64 and register forms, P forms too: computed without
+// the host when x87_soft can; else, and on a stack fault, by exec_native.
+void exec_arithmetic(Context& c) {
+  if (takes_pending(c)) return;
+  X87State& f = c.cpu.fpu;
+  const Insn& in = c.in;
+  const Operand* m = memory_operand(in);
+  const uint8_t opcode = opcode_of(in);
+  // The destination's ST(i), and the source's when a register: D8 and memory forms write
+  // ST(0); DC and DE register forms write ST(i) from ST(0).
+  const bool to_st_i = !m && (opcode == 0xDC || opcode == 0xDE);
+  const unsigned destination = to_st_i ? in.fpu_index : 0, source = to_st_i ? 0 : in.fpu_index;
+  if (f.is_empty(destination) || (!m && f.is_empty(source))) return exec_native(c);
+  Addr address = 0;
+  uint64_t bits = 0;
+  F80 operand;
+  if (m) {
+    address = c.effective_address(m->mem);
+    bits = c.load(address, m->size);
+    if (!c.ok()) return;
+    uint16_t loading = 0;
+    operand = x87soft::extended(bits, m->size, loading);
+    if (loading != 0) return exec_native(c, reinterpret_cast<const uint8_t*>(&bits));
+  } else {
+    operand = f.st(source);
+  }
+  const F80& d = f.st(destination);
+  // The ModRM reg field: 0 add, 1 multiply, 4 subtract, 5 reverse subtract; the register
+  // forms that write ST(i) have 4 and 5 the other way round.
+  unsigned kind = (modrm_of(in) >> 3) & 7;
+  if (to_st_i && (kind == 4 || kind == 5)) kind ^= 1;
+  const std::optional<x87soft::Result> r = kind == 0   ? x87soft::add(d, operand, f.control)
+                                           : kind == 1 ? x87soft::multiply(d, operand, f.control)
+                                           : kind == 4 ? x87soft::subtract(d, operand, f.control)
+                                                       : x87soft::subtract(operand, d, f.control);
+  if (!r) return exec_native(c, m ? reinterpret_cast<const uint8_t*>(&bits) : nullptr);
+  if (stops_on(c, r->raised)) return;
+  f.regs[f.physical(destination)] = r->value;
+  if (opcode == 0xDE) {  // the P forms pop
+    set_empty(f, 0, true);
+    f.set_top(f.top() + 1);
+  }
+  set_rounding(f, r->raised, r->rounded_up);
+  note_pointers(c, address);
+}
+
+// FST and FSTP m32 and m64: computed without the host when x87_soft can.
+void exec_fst_memory(Context& c) {
+  if (takes_pending(c)) return;
+  X87State& f = c.cpu.fpu;
+  const Operand& m = *memory_operand(c.in);
+  if ((m.size != 4 && m.size != 8) || f.is_empty(0)) return exec_native(c);
+  const std::optional<x87soft::Stored> s = x87soft::store(f.st(0), m.size, f.control);
+  if (!s) return exec_native(c);
+  if (stops_on(c, s->raised)) return;
+  const Addr address = c.effective_address(m.mem);
+  c.store(address, m.size, s->bits);
+  if (!c.ok()) return;
+  if (c.in.op == Op::Fstp) {
+    set_empty(f, 0, true);
+    f.set_top(f.top() + 1);
+  }
+  set_rounding(f, s->raised, s->rounded_up);
+  note_pointers(c, address);
+}
 
 // FXAM of an empty register is told by the tag alone: C3 and C0 set, C1 the sign bit of
 // what the register still holds.
@@ -316,33 +396,7 @@ void exec_fld_register(Context& c) {
   note_pointers(c);
 }
 
-// A single or double as the x87 loads it: exact (the 80-bit format holds every value),
-// denormals normalized with DE, a signaling NaN quieted with IE. `fraction_bits` and
-// `exponent_bits` of the format; `raised` gets the flags.
-F80 extended_of(uint64_t bits, unsigned fraction_bits, unsigned exponent_bits, uint16_t& raised) {
-  const uint64_t fraction = bits & ((uint64_t{1} << fraction_bits) - 1);
-  const unsigned all_ones = (1u << exponent_bits) - 1, bias = all_ones >> 1;
-  const unsigned exponent = static_cast<unsigned>(bits >> fraction_bits) & all_ones;
-  const uint16_t sign = static_cast<uint16_t>((bits >> (fraction_bits + exponent_bits) & 1) << 15);
-  const unsigned shift = 63 - fraction_bits;  // the fraction below the explicit integer bit
-  if (exponent == 0) {
-    if (fraction == 0) return {0, sign};
-    raised |= DE;
-    const int top = std::countl_zero(fraction);  // the normalizing shift
-    return {fraction << top,
-            static_cast<uint16_t>(sign | (16383 + 63 + 1 - bias - fraction_bits - top))};
-  }
-  if (exponent == all_ones) {
-    const bool signaling = fraction != 0 && !(fraction >> (fraction_bits - 1) & 1);
-    if (signaling) raised |= IE;
-    return {uint64_t{1} << 63 | fraction << shift | (signaling ? uint64_t{1} << 62 : 0),
-            static_cast<uint16_t>(sign | 0x7FFF)};
-  }
-  return {uint64_t{1} << 63 | fraction << shift,
-          static_cast<uint16_t>(sign | (exponent - bias + 16383))};
-}
-
-// FLD m32 and m64 without the host: the push of the value extended_of gives; a push onto
+// FLD m32 and m64 without the host: the push of the value x87soft::extended gives; a push onto
 // a full register (stack overflow) and FLD m80 go to the host's.
 void exec_fld_memory(Context& c) {
   const Operand& m = *memory_operand(c.in);
@@ -354,7 +408,7 @@ void exec_fld_memory(Context& c) {
   const uint64_t bits = c.load(address, m.size);
   if (!c.ok()) return;
   uint16_t raised = 0;
-  const F80 v = m.size == 4 ? extended_of(bits, 23, 8, raised) : extended_of(bits, 52, 11, raised);
+  const F80 v = x87soft::extended(bits, m.size, raised);
   if (stops_on(c, raised)) return;
   f.status |= raised;
   set_conditions(f, C1, 0);
@@ -507,7 +561,15 @@ Handler x87_handler(const Insn& in) {
   switch (in.op) {
     case Op::Fld: return memory_operand(in) ? exec_fld_memory : exec_fld_register;
     case Op::Fst:
-    case Op::Fstp: return memory_operand(in) ? exec_native : exec_fst_register;
+    case Op::Fstp: return memory_operand(in) ? exec_fst_memory : exec_fst_register;
+    case Op::Fadd:
+    case Op::Faddp:
+    case Op::Fsub:
+    case Op::Fsubp:
+    case Op::Fsubr:
+    case Op::Fsubrp:
+    case Op::Fmul:
+    case Op::Fmulp: return exec_arithmetic;
     case Op::Fxch: return exec_fxch;
     case Op::Fxam: return exec_fxam;
     case Op::Ffree: return exec_ffree;

@@ -129,15 +129,18 @@ class Pipeline {
     listener_->on_slot(r);
   }
   // The only way a memo may change: the listener first has the repeats of its record, its
-  // remembered charge (of the slot as it was) goes, and the trace, which may hold it, too.
+  // remembered charge (of the slot as it was) goes, and the trace too when it holds it.
   void before_memo_changes(SlotMemo* memo) {
     if (memo) {
       if (memo->untold) teller_.tell_repeats();
       memo->charge.valid = false;
+      if (memo->trace_index >= 0) trace_.clear();
     }
-    trace_.clear();
     trace_.stop_recording();
   }
+  // After a computed slot changed the BTB: the trace's memos were checked against the BTB
+  // sets' versions when it was recorded, and a walk does not look at them again.
+  void after_btb_changes() { trace_.clear(); }
   // After every slot, once it is done with its memo: forgetting dropped code clears every
   // memo (the slot's own included), and the next slot's verdict must see the lost marks.
   void slot_done() {

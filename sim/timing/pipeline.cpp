@@ -60,7 +60,7 @@ void Pipeline::finish() {
 
 void Pipeline::compute_slot(const SlotMember& u, const SlotMember* v, PairVerdict verdict,
                             const Insn* next, SlotMemo* memo) {
-  if (!replay_slots_) memo = nullptr;
+  if (!replay_slots_ || (memo && trace_.keeps(*memo))) memo = nullptr;
   before_memo_changes(memo);
   SlotRecord r;
   r.seq = seq_;

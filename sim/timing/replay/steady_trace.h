@@ -30,6 +30,14 @@ class SteadyTrace {
   void stop_recording() { recording_.clear(); }
   // Forgets the cycle, before one of its memos changes.
   void clear();
+  // Whether a slot that would change memo, which the trace holds, leaves it as it is and
+  // is computed without a memo instead: a loop's entry issues its first slots from other
+  // carried states than its steady ones, and keeping those from the memos keeps the trace
+  // for the loop's next pass. Only kMaxSlots times between two walks, so that a trace
+  // whose steady state does not come back is given up.
+  bool keeps(const SlotMemo& memo) {
+    return memo.valid && memo.trace_index >= 0 && kept_since_walk_++ < kMaxSlots;
+  }
   // memo has a place in the trace, made at this code epoch.
   bool holds(const SlotMemo& memo, uint64_t epoch) const {
     return memo.trace_index >= 0 && epoch == epoch_;
@@ -47,6 +55,7 @@ class SteadyTrace {
     iteration_ = iteration;
     u_ = u;
     walking_ = true;
+    kept_since_walk_ = 0;
     recording_.clear();
   }
   bool walking() const { return walking_; }
@@ -77,6 +86,7 @@ class SteadyTrace {
   const Step* u_ = nullptr;
   uint32_t iteration_ = 0;
   const SlotMemo* last_issued_ = nullptr;
+  size_t kept_since_walk_ = 0;
 };
 
 }  // namespace p5

@@ -49,4 +49,20 @@ void Btb::decrement(Addr key, Entry& e) {
   changed(key);
 }
 
+void Btb::changed(Addr key) {
+  ++version_;
+  const uint32_t set = key & set_mask_;
+  std::string contents(reinterpret_cast<const char*>(&set), sizeof set);
+  for (uint32_t w = 0; w < ways_; ++w) {
+    const Entry& e = entries_[set_start(key) + w];
+    // A free way's tag and target are left from before and count for nothing.
+    const uint32_t fields[3] = {e.state, e.state ? e.tag : 0, e.state ? e.target : 0};
+    contents.append(reinterpret_cast<const char*>(fields), sizeof fields);
+  }
+  if (content_versions_.size() == kVersionsKept) content_versions_.clear();
+  const auto [it, added] = content_versions_.try_emplace(std::move(contents), next_set_version_);
+  if (added) ++next_set_version_;
+  set_versions_[set] = it->second;
+}
+
 }  // namespace p5

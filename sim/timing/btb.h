@@ -1,5 +1,7 @@
 #pragma once
 #include <cstdint>
+#include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "core/machine_config.h"
@@ -36,7 +38,10 @@ class Btb {
   void weaken(Addr key);
   // Changes whenever an entry does: equal versions mean equal predictions for every key.
   uint64_t version() const { return version_; }
-  // The same for the keys of key's set: equal ones mean an equal prediction for key.
+  // The same for the keys of key's set: equal ones mean an equal prediction for key. A
+  // set that comes back to contents it had gets their version again (a loop branch that
+  // leaves state 3 at the loop's exit and goes back to it when the loop runs again), so
+  // that what was remembered with it holds again.
   uint64_t set_version(Addr key) const { return set_versions_[key & set_mask_]; }
 
  private:
@@ -56,10 +61,7 @@ class Btb {
     return nullptr;
   }
   void decrement(Addr key, Entry& e);
-  void changed(Addr key) {
-    ++version_;
-    ++set_versions_[key & set_mask_];
-  }
+  void changed(Addr key);
 
   uint32_t set_bits_;  // sets are a power of two: index = low bits, tag = the rest
   uint32_t set_mask_;
@@ -69,6 +71,11 @@ class Btb {
   uint16_t lfsr_ = 0xACE1;
   uint64_t version_ = 0;
   std::vector<uint64_t> set_versions_;
+  // The version of each set's contents seen (the set's index, then each way's state, tag
+  // and target), at most kVersionsKept: then forgotten, and contents get new versions.
+  static constexpr size_t kVersionsKept = 1u << 16;
+  std::unordered_map<std::string, uint64_t> content_versions_;
+  uint64_t next_set_version_ = 1;  // 0: every set's first version, empty
 };
 
 }  // namespace p5

@@ -80,9 +80,7 @@ void Pipeline::compute_slot(const SlotMember& u, const SlotMember* v, PairVerdic
   emit(r);
   advance(v != nullptr, t.start + t.length + memory_clocks, nullptr);
   // A slot that loads the FP control word is not remembered: its precision is the step's.
-  const bool btb_unchanged = branches_.version() == btb_before;
-  if (!btb_unchanged) after_btb_changes();
-  const bool replayable = btb_unchanged && !sets_fp_precision(*u.insn);
+  const bool replayable = branches_.version() == btb_before && !sets_fp_precision(*u.insn);
   if (memo)
     memo->remember(before, state_, branches_, replayable, u, v ? *v : u,
                    static_cast<uint32_t>(t.start - begin),

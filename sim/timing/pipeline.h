@@ -138,9 +138,7 @@ class Pipeline {
     }
     trace_.stop_recording();
   }
-  // After a computed slot changed the BTB: the trace's memos were checked against the BTB
-  // sets' versions when it was recorded, and a walk does not look at them again.
-  void after_btb_changes() { trace_.clear(); }
+
   // After every slot, once it is done with its memo: forgetting dropped code clears every
   // memo (the slot's own included), and the next slot's verdict must see the lost marks.
   void slot_done() {
@@ -181,12 +179,13 @@ class Pipeline {
   }
   enum class TraceIssue : uint8_t { Stays, Leaves, Refused };
   // Issues the trace's current slot from its memo; Refused (before any change) when the
-  // last member's branch went otherwise, Leaves when the memory model changed the code
-  // cache's lines.
+  // last member's branch went otherwise or the BTB's prediction for the slot may have
+  // changed, Leaves when the memory model changed the code cache's lines.
   TraceIssue issue_trace_slot(const TraceSlot& t, const Step& u, const Step* v) {
     SlotMemo& memo = *t.memo;
     const Step& last = v ? *v : u;
-    if (!memo.exits_as(last.fx.branch_taken, last.fx.next_eip)) [[unlikely]]
+    if (!memo.exits_as(last.fx.branch_taken, last.fx.next_eip) ||
+        memo.btb_version != branches_.set_version(memo.before.prev_u_addr)) [[unlikely]]
       return TraceIssue::Refused;
     Cycle end = now_ + memo.advance;
     TraceIssue done = TraceIssue::Stays;

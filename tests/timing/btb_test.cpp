@@ -18,6 +18,23 @@ constexpr Addr kTarget = 0x00400100;
 
 // --- The Btb unit ---
 
+// What replay rests on: a set's version changes with its contents, and comes back when
+// they do (a loop branch stepping down to state 2 at its exit, back up to 3 on the next
+// pass); another set's version stays.
+TEST(Btb, SetVersionFollowsTheSetsContents) {
+  Btb btb(test::l1_machine());
+  const Addr other = kKey + 1;  // the next set
+  btb.update(kKey, true, kTarget);
+  const uint64_t strong = btb.set_version(kKey), elsewhere = btb.set_version(other);
+  btb.update(kKey, false, kTarget);
+  EXPECT_NE(btb.set_version(kKey), strong);
+  btb.update(kKey, true, kTarget);
+  EXPECT_EQ(btb.set_version(kKey), strong);
+  btb.update(kKey, true, kTarget + 4);  // state 3 again, another target
+  EXPECT_NE(btb.set_version(kKey), strong);
+  EXPECT_EQ(btb.set_version(other), elsewhere);
+}
+
 // P5-TIMING 8.3, 8.9: an entry is made only when a branch is taken.
 TEST(Btb, NotTakenBranchGetsNoEntry) {
   Btb btb(test::l1_machine());

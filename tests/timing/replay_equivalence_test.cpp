@@ -139,6 +139,14 @@ TEST(ReplayEquivalence, ARunThatReturnsInsideAnIterationMatchesSlotBySlot) {
   EXPECT_EQ(f.stalls[static_cast<size_t>(StallReason::MultiCycle)], 16);
 }
 
+// Nested loops (tests/report/nested/): the inner loop's steady trace is left at its exit
+// and walked again on the next pass, across its branch's BTB entry leaving state 3 and
+// coming back to it, and across the pass's first slots, issued from other carried states
+// than the trace's memos hold.
+TEST(ReplayEquivalence, NestedLoopFiguresMatchSlotBySlotCountingAndComputing) {
+  EXPECT_GE(expect_same_figures_for_files_in({"/tests/report/nested"}), 2);
+}
+
 // REP string loops (tests/report/rep/): each iteration of a REP is a slot, its further
 // iterations replayed from one memo and their write misses from one charge memo
 // (P5-TIMING 11, 9.4), and none of it in a trace.

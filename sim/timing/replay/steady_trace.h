@@ -10,9 +10,9 @@ namespace p5 {
 
 // A loop's steady state as the cycle of slots it issues, each a bulk replay right after
 // the one before. While the steps come as the cycle says, the pipeline issues each slot
-// from its memo without the lookups: the memos' instructions, carried states and BTB
-// version were checked when the cycle was recorded, and the code epoch is checked on
-// entry, so only the branch outcomes and the data accesses remain to be looked at.
+// from its memo without the lookups: the memos' instructions and carried states were
+// checked when the cycle was recorded, and the code epoch is checked on entry, so only
+// the branch outcomes, the BTB set versions and the data accesses remain to be looked at.
 struct TraceSlot {
   SlotMemo* memo;
   const Insn* u;

@@ -297,44 +297,55 @@ void set_rounding(X87State& f, uint16_t raised, bool rounded_up) {
 }
 
 // FADD, FSUB, FSUBR and FMUL, m32, m64 and register forms, P forms too: computed without
-// the host when x87_soft can; else, and on a stack fault, by exec_native.
+// the host when x87_soft can; else, and on a stack fault, by exec_native. One body for
+// each operation and form, chosen when the instruction is decoded (arithmetic_handler).
+enum class Arithmetic : uint8_t { Add, Multiply, Subtract, ReverseSubtract };
+enum class ArithmeticForm : uint8_t {
+  M32,      // ST(0) op m32
+  M64,      // ST(0) op m64
+  ToSt0,    // ST(0) op ST(i) into ST(0) (D8)
+  ToSti,    // ST(i) op ST(0) into ST(i) (DC)
+  ToStiPop  // the same, then a pop (DE)
+};
+template <Arithmetic Kind>
+std::optional<x87soft::Result> compute(const F80& destination, const F80& source,
+                                       uint16_t control) {
+  if constexpr (Kind == Arithmetic::Add) return x87soft::add(destination, source, control);
+  if constexpr (Kind == Arithmetic::Multiply)
+    return x87soft::multiply(destination, source, control);
+  if constexpr (Kind == Arithmetic::Subtract)
+    return x87soft::subtract(destination, source, control);
+  if constexpr (Kind == Arithmetic::ReverseSubtract)
+    return x87soft::subtract(source, destination, control);
+}
+
+template <Arithmetic Kind, ArithmeticForm Form>
 void exec_arithmetic(Context& c) {
+  constexpr bool kMemory = Form == ArithmeticForm::M32 || Form == ArithmeticForm::M64;
+  constexpr bool kToSti = Form == ArithmeticForm::ToSti || Form == ArithmeticForm::ToStiPop;
   if (takes_pending(c)) return;
   X87State& f = c.cpu.fpu;
-  const Insn& in = c.in;
-  const Operand* m = memory_operand(in);
-  const uint8_t opcode = opcode_of(in);
-  // The destination's ST(i), and the source's when a register: D8 and memory forms write
-  // ST(0); DC and DE register forms write ST(i) from ST(0).
-  const bool to_st_i = !m && (opcode == 0xDC || opcode == 0xDE);
-  const unsigned destination = to_st_i ? in.fpu_index : 0, source = to_st_i ? 0 : in.fpu_index;
-  if (f.is_empty(destination) || (!m && f.is_empty(source))) return exec_native(c);
+  const unsigned destination = kToSti ? c.in.fpu_index : 0, source = kToSti ? 0 : c.in.fpu_index;
+  if (f.is_empty(destination) || (!kMemory && f.is_empty(source))) return exec_native(c);
   Addr address = 0;
   uint64_t bits = 0;
   F80 operand;
-  if (m) {
-    address = c.effective_address(m->mem);
-    bits = c.load(address, m->size);
+  if constexpr (kMemory) {
+    constexpr unsigned kBytes = Form == ArithmeticForm::M32 ? 4 : 8;
+    address = c.effective_address(c.in.operands[0].mem);
+    bits = c.load(address, kBytes);
     if (!c.ok()) return;
     uint16_t loading = 0;
-    operand = x87soft::extended(bits, m->size, loading);
+    operand = x87soft::extended<kBytes>(bits, loading);
     if (loading != 0) return exec_native(c, reinterpret_cast<const uint8_t*>(&bits));
   } else {
     operand = f.st(source);
   }
-  const F80& d = f.st(destination);
-  // The ModRM reg field: 0 add, 1 multiply, 4 subtract, 5 reverse subtract; the register
-  // forms that write ST(i) have 4 and 5 the other way round.
-  unsigned kind = (modrm_of(in) >> 3) & 7;
-  if (to_st_i && (kind == 4 || kind == 5)) kind ^= 1;
-  const std::optional<x87soft::Result> r = kind == 0   ? x87soft::add(d, operand, f.control)
-                                           : kind == 1 ? x87soft::multiply(d, operand, f.control)
-                                           : kind == 4 ? x87soft::subtract(d, operand, f.control)
-                                                       : x87soft::subtract(operand, d, f.control);
-  if (!r) return exec_native(c, m ? reinterpret_cast<const uint8_t*>(&bits) : nullptr);
+  const std::optional<x87soft::Result> r = compute<Kind>(f.st(destination), operand, f.control);
+  if (!r) return exec_native(c, kMemory ? reinterpret_cast<const uint8_t*>(&bits) : nullptr);
   if (stops_on(c, r->raised)) return;
   f.regs[f.physical(destination)] = r->value;
-  if (opcode == 0xDE) {  // the P forms pop
+  if constexpr (Form == ArithmeticForm::ToStiPop) {
     set_empty(f, 0, true);
     f.set_top(f.top() + 1);
   }
@@ -342,24 +353,66 @@ void exec_arithmetic(Context& c) {
   note_pointers(c, address);
 }
 
+template <Arithmetic Kind>
+Handler arithmetic_handler(ArithmeticForm form) {
+  switch (form) {
+    case ArithmeticForm::M32: return exec_arithmetic<Kind, ArithmeticForm::M32>;
+    case ArithmeticForm::M64: return exec_arithmetic<Kind, ArithmeticForm::M64>;
+    case ArithmeticForm::ToSt0: return exec_arithmetic<Kind, ArithmeticForm::ToSt0>;
+    case ArithmeticForm::ToSti: return exec_arithmetic<Kind, ArithmeticForm::ToSti>;
+    case ArithmeticForm::ToStiPop: return exec_arithmetic<Kind, ArithmeticForm::ToStiPop>;
+  }
+  return exec_native;
+}
+// The operation from the ModRM reg field (0 add, 1 multiply, 4 subtract, 5 reverse
+// subtract; the forms that write ST(i) have 4 and 5 the other way round), the form from
+// the opcode and the operand.
+Handler arithmetic_handler(const Insn& in) {
+  const Operand* m = memory_operand(in);
+  const uint8_t opcode = opcode_of(in);
+  const ArithmeticForm form = m ? (m->size == 4 ? ArithmeticForm::M32 : ArithmeticForm::M64)
+                              : opcode == 0xD8 ? ArithmeticForm::ToSt0
+                              : opcode == 0xDC ? ArithmeticForm::ToSti
+                                               : ArithmeticForm::ToStiPop;
+  const bool to_sti = form == ArithmeticForm::ToSti || form == ArithmeticForm::ToStiPop;
+  switch ((modrm_of(in) >> 3) & 7) {
+    case 0: return arithmetic_handler<Arithmetic::Add>(form);
+    case 1: return arithmetic_handler<Arithmetic::Multiply>(form);
+    case 4:
+      return to_sti ? arithmetic_handler<Arithmetic::ReverseSubtract>(form)
+                    : arithmetic_handler<Arithmetic::Subtract>(form);
+    default:
+      return to_sti ? arithmetic_handler<Arithmetic::Subtract>(form)
+                    : arithmetic_handler<Arithmetic::ReverseSubtract>(form);
+  }
+}
+
 // FST and FSTP m32 and m64: computed without the host when x87_soft can.
+template <unsigned Bytes, bool Pop>
 void exec_fst_memory(Context& c) {
   if (takes_pending(c)) return;
   X87State& f = c.cpu.fpu;
-  const Operand& m = *memory_operand(c.in);
-  if ((m.size != 4 && m.size != 8) || f.is_empty(0)) return exec_native(c);
-  const std::optional<x87soft::Stored> s = x87soft::store(f.st(0), m.size, f.control);
+  if (f.is_empty(0)) return exec_native(c);
+  const std::optional<x87soft::Stored> s = x87soft::store(f.st(0), Bytes, f.control);
   if (!s) return exec_native(c);
   if (stops_on(c, s->raised)) return;
-  const Addr address = c.effective_address(m.mem);
-  c.store(address, m.size, s->bits);
+  const Addr address = c.effective_address(c.in.operands[0].mem);
+  c.store(address, Bytes, s->bits);
   if (!c.ok()) return;
-  if (c.in.op == Op::Fstp) {
+  if constexpr (Pop) {
     set_empty(f, 0, true);
     f.set_top(f.top() + 1);
   }
   set_rounding(f, s->raised, s->rounded_up);
   note_pointers(c, address);
+}
+Handler fst_memory_handler(const Insn& in) {
+  const bool pop = in.op == Op::Fstp;
+  switch (memory_operand(in)->size) {
+    case 4: return pop ? exec_fst_memory<4, true> : exec_fst_memory<4, false>;
+    case 8: return pop ? exec_fst_memory<8, true> : exec_fst_memory<8, false>;
+    default: return exec_native;  // m80
+  }
 }
 
 // FXAM of an empty register is told by the tag alone: C3 and C0 set, C1 the sign bit of
@@ -396,19 +449,18 @@ void exec_fld_register(Context& c) {
   note_pointers(c);
 }
 
-// FLD m32 and m64 without the host: the push of the value x87soft::extended gives; a push onto
-// a full register (stack overflow) and FLD m80 go to the host's.
+// FLD m32 and m64 without the host: the push of the value x87soft::extended gives; a push
+// onto a full register (stack overflow) goes to the host's.
+template <unsigned Bytes>
 void exec_fld_memory(Context& c) {
-  const Operand& m = *memory_operand(c.in);
   X87State& f = c.cpu.fpu;
-  if ((m.size != 4 && m.size != 8) || (f.empty >> ((f.top() - 1) & 7) & 1) == 0)
-    return exec_native(c);
+  if ((f.empty >> ((f.top() - 1) & 7) & 1) == 0) return exec_native(c);
   if (takes_pending(c)) return;
-  const Addr address = c.effective_address(m.mem);
-  const uint64_t bits = c.load(address, m.size);
+  const Addr address = c.effective_address(c.in.operands[0].mem);
+  const uint64_t bits = c.load(address, Bytes);
   if (!c.ok()) return;
   uint16_t raised = 0;
-  const F80 v = x87soft::extended(bits, m.size, raised);
+  const F80 v = x87soft::extended<Bytes>(bits, raised);
   if (stops_on(c, raised)) return;
   f.status |= raised;
   set_conditions(f, C1, 0);
@@ -416,6 +468,13 @@ void exec_fld_memory(Context& c) {
   f.regs[f.physical(0)] = v;
   set_empty(f, 0, false);
   note_pointers(c, address);
+}
+Handler fld_memory_handler(const Insn& in) {
+  switch (memory_operand(in)->size) {
+    case 4: return exec_fld_memory<4>;
+    case 8: return exec_fld_memory<8>;
+    default: return exec_native;  // m80
+  }
 }
 
 void exec_fst_register(Context& c) {
@@ -559,9 +618,9 @@ void exec_frstor(Context& c) {
 
 Handler x87_handler(const Insn& in) {
   switch (in.op) {
-    case Op::Fld: return memory_operand(in) ? exec_fld_memory : exec_fld_register;
+    case Op::Fld: return memory_operand(in) ? fld_memory_handler(in) : exec_fld_register;
     case Op::Fst:
-    case Op::Fstp: return memory_operand(in) ? exec_fst_memory : exec_fst_register;
+    case Op::Fstp: return memory_operand(in) ? fst_memory_handler(in) : exec_fst_register;
     case Op::Fadd:
     case Op::Faddp:
     case Op::Fsub:
@@ -569,7 +628,7 @@ Handler x87_handler(const Insn& in) {
     case Op::Fsubr:
     case Op::Fsubrp:
     case Op::Fmul:
-    case Op::Fmulp: return exec_arithmetic;
+    case Op::Fmulp: return arithmetic_handler(in);
     case Op::Fxch: return exec_fxch;
     case Op::Fxam: return exec_fxam;
     case Op::Ffree: return exec_ffree;

@@ -28,24 +28,32 @@ struct Rounded {
   int exponent;          // biased, one more when the rounding carried out
   bool inexact, up;
 };
-// Rounds `sig` (bit 127 set; every bit below it counts) to `bits` significant bits.
+// Rounds `sig` (bit 127 set; every bit below it counts) to `bits` significant bits, in
+// 64-bit words: the high word keeps the result, and the bits below the cut are gathered
+// left-aligned in one word, those of the low word folded into its bit 0 (only whether
+// they are zero matters once the cut is above them).
 Rounded round(bool negative, int exponent, u128 sig, unsigned bits, Rounding rc) {
-  const unsigned cut = 128 - bits;  // 64 or more
-  u128 kept = sig >> cut;
-  const u128 rest = sig & ((u128{1} << cut) - 1);
-  const u128 half = u128{1} << (cut - 1);
+  const uint64_t high = static_cast<uint64_t>(sig >> 64), low = static_cast<uint64_t>(sig);
+  const unsigned drop = 64 - bits;  // 40, 11 or 0 bits of the high word below the cut
+  uint64_t kept = high >> drop;
+  const uint64_t rest = drop == 0 ? low : high << (64 - drop) | (low != 0);
+  constexpr uint64_t kHalf = uint64_t{1} << 63;
   bool up = false;
   switch (rc) {
-    case Rounding::Nearest: up = rest > half || (rest == half && (kept & 1)); break;
+    case Rounding::Nearest: up = rest > kHalf || (rest == kHalf && (kept & 1)); break;
     case Rounding::Down: up = rest != 0 && negative; break;
     case Rounding::Up: up = rest != 0 && !negative; break;
     case Rounding::Chop: break;
   }
-  if (up && ((++kept) >> bits) != 0) {  // 1.11...1 rounded up to 10.0...0
-    kept >>= 1;
-    ++exponent;
+  if (up) {
+    ++kept;
+    // 1.11...1 rounded up to 10.0...0: for 64 bits the word wrapped to zero.
+    if (drop == 0 ? kept == 0 : (kept >> bits) != 0) {
+      kept = drop == 0 ? kHalf : kept >> 1;
+      ++exponent;
+    }
   }
-  return {static_cast<uint64_t>(kept << (64 - bits)), exponent, rest != 0, up};
+  return {kept << drop, exponent, rest != 0, up};
 }
 
 // The register result of an exact value: `sig` with bit 127 set, `exponent` biased.
@@ -106,30 +114,6 @@ std::optional<Result> sum(const F80& a, const F80& b, bool negate_b, uint16_t co
 }
 
 }  // namespace
-
-F80 extended(uint64_t bits, unsigned bytes, uint16_t& raised) {
-  const unsigned fraction_bits = bytes == 4 ? 23 : 52, exponent_bits = bytes == 4 ? 8 : 11;
-  const uint64_t fraction = bits & ((uint64_t{1} << fraction_bits) - 1);
-  const unsigned all_ones = (1u << exponent_bits) - 1, bias = all_ones >> 1;
-  const unsigned exponent = static_cast<unsigned>(bits >> fraction_bits) & all_ones;
-  const uint16_t sign = sign_bit((bits >> (fraction_bits + exponent_bits) & 1) != 0);
-  const unsigned shift = 63 - fraction_bits;  // the fraction below the explicit integer bit
-  if (exponent == 0) {
-    if (fraction == 0) return {0, sign};
-    raised |= x87::DE;
-    const int top = std::countl_zero(fraction);  // the normalizing shift
-    return {fraction << top,
-            static_cast<uint16_t>(sign | (kBias + 63 + 1 - bias - fraction_bits - top))};
-  }
-  if (exponent == all_ones) {
-    const bool signaling = fraction != 0 && !(fraction >> (fraction_bits - 1) & 1);
-    if (signaling) raised |= x87::IE;
-    return {uint64_t{1} << 63 | fraction << shift | (signaling ? uint64_t{1} << 62 : 0),
-            static_cast<uint16_t>(sign | 0x7FFF)};
-  }
-  return {uint64_t{1} << 63 | fraction << shift,
-          static_cast<uint16_t>(sign | (exponent - bias + kBias))};
-}
 
 std::optional<Result> add(const F80& a, const F80& b, uint16_t control) {
   return sum(a, b, false, control);

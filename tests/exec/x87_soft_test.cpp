@@ -18,7 +18,8 @@ using x87::C1;
 using x87::kExceptions;
 
 // Operands that meet each other: exponents near a shared centre (so that sums cancel and
-// align in every way), significands with runs of trailing zeros (exact results and ties),
+// align in every way), significands with runs of trailing zeros (exact results and ties)
+// or of leading ones (roundings that carry into the exponent),
 // the range's ends, and now and then a zero, denormal, unnormal, infinity or NaN.
 class Operands {
  public:
@@ -33,6 +34,7 @@ class Operands {
     const unsigned zeros = draw(4) ? draw(64) : 0;
     uint64_t significand = (uint64_t{1} << 63) | (bits() >> 1);
     significand = zeros >= 63 ? uint64_t{1} << 63 : significand >> zeros << zeros;
+    if (pick == 5) significand = ~uint64_t{0} << draw(64);  // 1.11...1: rounding carries out
     int exponent = draw(16) ? centre_ + static_cast<int>(draw(140)) - 70 : 1 + draw(0x7FFD);
     if (pick == 4) exponent = draw(2) ? 1 + draw(40) : 0x7FFE - draw(40);
     exponent = std::clamp(exponent, 1, 0x7FFE);
@@ -166,7 +168,8 @@ TEST(X87Soft, LoadOfM32AndM64IsTheHosts) {
       std::memcpy(call.memory, &bits, 8);
       x87host::run(bytes == 4 ? 0xD9 : 0xDD, 0x07, call, 0);  // FLD [rdi]
       uint16_t raised = 0;
-      const F80 v = x87soft::extended(bits, bytes, raised);
+      const F80 v =
+          bytes == 4 ? x87soft::extended<4>(bits, raised) : x87soft::extended<8>(bits, raised);
       ASSERT_EQ(v, call.out[0]) << bytes << " bytes " << std::hex << bits;
       ASSERT_EQ(raised, call.raised) << bytes << " bytes " << std::hex << bits;
     }

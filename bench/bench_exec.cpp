@@ -74,8 +74,8 @@ void run_timing(benchmark::State& state, const char* file, bool perfect_dcache) 
 }
 void BM_P5simTiming(benchmark::State& state) { run_timing(state, P5SIM_BENCH_LOOP, false); }
 void BM_P5simTimingAllInL1(benchmark::State& state) { run_timing(state, P5SIM_BENCH_LOOP, true); }
-// FP-heavy code: 52 of the 56 instructions a vector are x87 ones, each computed by the
-// host's x87 and timed by the FP rules.
+// FP-heavy code: 52 of the 56 instructions a vector are x87 ones (FLD, FMUL, FADDP and FSTP
+// m32, computed in software for such operands, and FXCH), each timed by the FP rules.
 void BM_P5simTimingFp(benchmark::State& state) { run_timing(state, P5SIM_BENCH_FP_LOOP, false); }
 BENCHMARK(BM_P5simTiming)
     ->Unit(benchmark::kMillisecond)

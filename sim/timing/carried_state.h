@@ -19,11 +19,11 @@ namespace p5 {
 // outside it (the BTB, the code cache) must be versioned and checked in
 // SlotMemo::matches instead.
 struct CarriedState {
-  const Insn* flush_culprit = nullptr;
-  RegSet prev_writes;          // AGI producers (6.1)
-  Addr prev_u_addr = 0;        // BTB key for this slot (8.5)
+  Addr prev_u_addr = 0;        // BTB key for this slot (8.5); first for SlotMemo's layout
   uint16_t flush = 0;          // penalty clocks before this slot starts
   uint16_t shadow_credit = 0;  // clocks that can hide prefix decode (7.2)
+  const Insn* flush_culprit = nullptr;
+  RegSet prev_writes;  // AGI producers (6.1)
   uint8_t shadow_slots_left = 0;
   StallReason flush_reason = StallReason::Mispredict;
   bool have_prev_slot = false;

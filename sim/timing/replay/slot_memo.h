@@ -16,21 +16,24 @@ namespace p5 {
 // version of that key's set stands for the prediction: a change elsewhere in the BTB
 // (another loop branch's state) leaves the memo good. Slots that change the BTB are not
 // remembered: their replay would skip the change.
-struct SlotMemo {
+//
+// What a walk of the steady trace reads of every slot comes first, with before's BTB key,
+// in one cache line: a loop's memos are many times the size of that part.
+struct alignas(64) SlotMemo {
   bool valid = false;
-  bool last_taken = false;  // how the slot's last instruction went
-  Addr last_next_eip = 0;
+  bool last_taken = false;      // how the slot's last instruction went
   RepPart rep = RepPart::None;  // of U
-  uint64_t btb_version = 0;     // of the BTB set of before.prev_u_addr
-  CarriedState before;
-  uint32_t start_offset = 0;  // of the slot's first clock from the clock before it
-  uint32_t advance = 0;       // clocks the slot adds, its stalls included
-  CarriedState after;
+  int32_t trace_index = -1;     // its place in the steady trace, if it is in it
+  Addr last_next_eip = 0;
+  uint32_t start_offset = 0;      // of the slot's first clock from the clock before it
+  uint32_t advance = 0;           // clocks the slot adds, its stalls included
+  uint64_t btb_version = 0;       // of the BTB set of before.prev_u_addr
   uint64_t untold = 0;            // bulk replays not yet passed to the listener
   uint64_t free_fetch_epoch = 0;  // the code epoch its fetches were last found free at
-  int32_t trace_index = -1;       // its place in the steady trace, if it is in it
-  SlotRecord record;              // seq, iterations, start and accesses are set at each replay
-  ChargeMemo charge;              // of its bulk replays
+  CarriedState before;            // prev_u_addr first
+  CarriedState after;
+  SlotRecord record;  // seq, iterations, start and accesses are set at each replay
+  ChargeMemo charge;  // of its bulk replays
 
   // The one test of whether the slot of u (ending in last) issues as remembered, from the
   // carried state s: cheap fields first, the carried state's bytes last.

@@ -138,7 +138,6 @@ class Pipeline {
     }
     trace_.stop_recording();
   }
-
   // After every slot, once it is done with its memo: forgetting dropped code clears every
   // memo (the slot's own included), and the next slot's verdict must see the lost marks.
   void slot_done() {
@@ -184,8 +183,8 @@ class Pipeline {
   TraceIssue issue_trace_slot(const TraceSlot& t, const Step& u, const Step* v) {
     SlotMemo& memo = *t.memo;
     const Step& last = v ? *v : u;
-    if (!memo.exits_as(last.fx.branch_taken, last.fx.next_eip) ||
-        memo.btb_version != branches_.set_version(memo.before.prev_u_addr)) [[unlikely]]
+    if (!memo.exits_as(last.fx.branch_taken, last.fx.next_eip) || !memo.predicted_alike(branches_))
+        [[unlikely]]
       return TraceIssue::Refused;
     Cycle end = now_ + memo.advance;
     TraceIssue done = TraceIssue::Stays;

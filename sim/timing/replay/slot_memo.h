@@ -40,7 +40,11 @@ struct alignas(64) SlotMemo {
   bool matches(const CarriedState& s, const BranchResolver& branches, const SlotMember& u,
                const SlotMember& last) const {
     return valid && rep == u.rep && exits_as(last.taken(), last.next_eip) &&
-           btb_version == branches.set_version(s.prev_u_addr) && before.same_as(s);
+           predicted_alike(branches) && before.same_as(s);
+  }
+  // Whether the BTB predicts for the slot as it did when it was remembered.
+  bool predicted_alike(const BranchResolver& branches) const {
+    return btb_version == branches.set_version(before.prev_u_addr);
   }
   // Whether the slot's last instruction went as remembered. Bitwise, not &&: the compiler
   // would otherwise read an Effects' branch_taken and next_eip as one 8-byte load, which

@@ -158,7 +158,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // The machines' speed drifts over a run: the four benchmarks' repetitions are
+  // The machines' speed drifts over a run: the benchmarks' repetitions are
   // interleaved, so that a slow phase slows them all and their ratios hold.
   std::vector<char*> args(argv, argv + argc);
   std::string interleave = "--benchmark_enable_random_interleaving=true";

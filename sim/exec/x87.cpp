@@ -15,12 +15,6 @@ namespace p5 {
 
 namespace x87 {
 
-Tag tag_of(const F80& v) {
-  if (v.exponent() == 0x7FFF) return Tag::Special;
-  if (v.exponent() == 0) return v.significand == 0 ? Tag::Zero : Tag::Special;
-  return (v.significand >> 63) != 0 ? Tag::Valid : Tag::Special;  // no integer bit: unnormal
-}
-
 std::string exception_names(uint16_t flags) {
   static constexpr const char* kNames[] = {"invalid operation (IE", "denormal operand (DE",
                                            "zero divide (ZE",       "overflow (OE",
@@ -144,6 +138,17 @@ void set_conditions(X87State& f, uint16_t mask, uint16_t values) {
 void set_empty(X87State& f, unsigned st, bool empty) {
   const unsigned bit = 1u << f.physical(st);
   f.empty = static_cast<uint8_t>(empty ? f.empty | bit : f.empty & ~bit);
+}
+// A push would land on a register that is not empty: a stack overflow.
+bool push_overflows(const X87State& f) { return (f.empty >> ((f.top() - 1) & 7) & 1) == 0; }
+void push(X87State& f, const F80& v) {
+  f.set_top(f.top() - 1);
+  f.regs[f.physical(0)] = v;
+  set_empty(f, 0, false);
+}
+void pop(X87State& f) {
+  set_empty(f, 0, true);
+  f.set_top(f.top() + 1);
 }
 
 // The comparisons: they write no register, only C0-C3 (and pop).
@@ -346,8 +351,7 @@ void exec_arithmetic(Context& c) {
   if (stops_on(c, r->raised)) return;
   f.regs[f.physical(destination)] = r->value;
   if constexpr (Form == ArithmeticForm::ToStiPop) {
-    set_empty(f, 0, true);
-    f.set_top(f.top() + 1);
+    pop(f);
   }
   set_rounding(f, r->raised, r->rounded_up);
   note_pointers(c, address);
@@ -400,8 +404,7 @@ void exec_fst_memory(Context& c) {
   c.store(address, Bytes, s->bits);
   if (!c.ok()) return;
   if constexpr (Pop) {
-    set_empty(f, 0, true);
-    f.set_top(f.top() + 1);
+    pop(f);
   }
   set_rounding(f, s->raised, s->rounded_up);
   note_pointers(c, address);
@@ -439,13 +442,11 @@ void exec_fld_register(Context& c) {
   X87State& f = c.cpu.fpu;
   const unsigned i = c.in.fpu_index;
   const bool underflow = f.is_empty(i);
-  const bool overflow = (f.empty >> ((f.top() - 1) & 7) & 1) == 0;
+  const bool overflow = push_overflows(f);
   const F80 v = underflow ? kRealIndefinite : f.st(i);
   if ((underflow || overflow) && !stack_fault(c, overflow && !underflow)) return;
   if (!underflow && !overflow) set_conditions(f, C1, 0);
-  f.set_top(f.top() - 1);
-  f.regs[f.physical(0)] = overflow ? kRealIndefinite : v;
-  set_empty(f, 0, false);
+  push(f, overflow ? kRealIndefinite : v);
   note_pointers(c);
 }
 
@@ -454,7 +455,7 @@ void exec_fld_register(Context& c) {
 template <unsigned Bytes>
 void exec_fld_memory(Context& c) {
   X87State& f = c.cpu.fpu;
-  if ((f.empty >> ((f.top() - 1) & 7) & 1) == 0) return exec_native(c);
+  if (push_overflows(f)) return exec_native(c);
   if (takes_pending(c)) return;
   const Addr address = c.effective_address(c.in.operands[0].mem);
   const uint64_t bits = c.load(address, Bytes);
@@ -464,9 +465,7 @@ void exec_fld_memory(Context& c) {
   if (stops_on(c, raised)) return;
   f.status |= raised;
   set_conditions(f, C1, 0);
-  f.set_top(f.top() - 1);
-  f.regs[f.physical(0)] = v;
-  set_empty(f, 0, false);
+  push(f, v);
   note_pointers(c, address);
 }
 Handler fld_memory_handler(const Insn& in) {
@@ -487,8 +486,7 @@ void exec_fst_register(Context& c) {
   f.regs[f.physical(i)] = underflow ? kRealIndefinite : f.st(0);
   set_empty(f, i, false);
   if (c.in.op == Op::Fstp) {
-    set_empty(f, 0, true);
-    f.set_top(f.top() + 1);
+    pop(f);
   }
   note_pointers(c);
 }

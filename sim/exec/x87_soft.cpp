@@ -8,7 +8,7 @@ namespace {
 using u128 = unsigned __int128;
 using x87::PE;
 
-constexpr int kBias = 16383, kMaxExponent = 0x7FFE;
+constexpr int kBias = x87::kExponentBias, kMaxExponent = 0x7FFE;
 enum class Rounding : unsigned { Nearest = 0, Down = 1, Up = 2, Chop = 3 };
 Rounding rounding_of(uint16_t control) { return static_cast<Rounding>(control >> 10 & 3); }
 // The significand bits of precision control 00, 10 and 11; 0 for the reserved 01.
@@ -17,10 +17,8 @@ unsigned precision_of(uint16_t control) {
   return kBits[control >> 8 & 3];
 }
 
-bool is_zero(const F80& v) { return v.exponent() == 0 && v.significand == 0; }
-bool is_normal(const F80& v) {
-  return v.exponent() != 0 && v.exponent() != 0x7FFF && (v.significand >> 63) != 0;
-}
+bool is_zero(const F80& v) { return x87::tag_of(v) == x87::Tag::Zero; }
+bool is_normal(const F80& v) { return x87::tag_of(v) == x87::Tag::Valid; }
 uint16_t sign_bit(bool negative) { return negative ? 0x8000 : 0; }
 
 struct Rounded {

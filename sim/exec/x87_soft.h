@@ -25,7 +25,7 @@ F80 extended(uint64_t bits, uint16_t& raised) {
   constexpr unsigned kFractionBits = Bytes == 4 ? 23 : 52, kExponentBits = Bytes == 4 ? 8 : 11;
   constexpr unsigned kAllOnes = (1u << kExponentBits) - 1, kFormatBias = kAllOnes >> 1;
   constexpr unsigned kShift = 63 - kFractionBits;  // the fraction below the integer bit
-  constexpr int kBias = 16383;
+  constexpr int kBias = x87::kExponentBias;
   const uint64_t fraction = bits & ((uint64_t{1} << kFractionBits) - 1);
   const unsigned exponent = static_cast<unsigned>(bits >> kFractionBits) & kAllOnes;
   const uint16_t sign = static_cast<uint16_t>((bits >> (kFractionBits + kExponentBits) & 1) << 15);

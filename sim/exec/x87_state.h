@@ -31,9 +31,16 @@ inline constexpr uint16_t kTopShift = 11, kTopMask = 7u << kTopShift;
 // After FNINIT: every exception masked, 64-bit precision, round to nearest.
 inline constexpr uint16_t kInitialControl = 0x037F;
 
-// The tag FSTENV stores for a non-empty register, from its contents.
+// The tag FSTENV stores for a non-empty register, from its contents: Valid for a finite
+// normal value, Zero, Special for the rest (denormals, unnormals, infinities, NaNs).
 enum class Tag : uint8_t { Valid = 0, Zero = 1, Special = 2, Empty = 3 };
-Tag tag_of(const F80& v);
+inline Tag tag_of(const F80& v) {
+  if (v.exponent() == 0x7FFF) return Tag::Special;
+  if (v.exponent() == 0) return v.significand == 0 ? Tag::Zero : Tag::Special;
+  return (v.significand >> 63) != 0 ? Tag::Valid : Tag::Special;  // no integer bit: unnormal
+}
+// The exponent bias of the 80-bit format.
+inline constexpr int kExponentBias = 16383;
 // "zero divide (ZE)", "invalid operation (IE, stack fault)", ...: status flags IE-PE and SF.
 std::string exception_names(uint16_t flags);
 }  // namespace x87
